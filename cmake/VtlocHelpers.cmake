@@ -1,0 +1,54 @@
+# Small helpers shared by every CMakeLists.txt of the project.
+
+# add_subdirectory() for every direct child of DIR that has a CMakeLists.txt, in sorted order.
+function(vtloc_add_child_dirs dir)
+  cmake_parse_arguments(ARG "" "" "EXCLUDE" ${ARGN})
+  file(GLOB children LIST_DIRECTORIES true RELATIVE ${CMAKE_SOURCE_DIR}/${dir} ${CMAKE_SOURCE_DIR}/${dir}/*)
+  list(SORT children)
+  foreach(child IN LISTS children)
+    if(child IN_LIST ARG_EXCLUDE)
+      continue()
+    endif()
+    if(EXISTS ${CMAKE_SOURCE_DIR}/${dir}/${child}/CMakeLists.txt)
+      add_subdirectory(${dir}/${child})
+    endif()
+  endforeach()
+endfunction()
+
+# vtloc_add_library(NAME DIR <dir> [DEPS ...]): a static library from DIR/src/*.cpp with public
+# headers in DIR/include. Sources are globbed so that new files need no CMake edits.
+function(vtloc_add_library name)
+  cmake_parse_arguments(ARG "" "DIR" "DEPS;PRIVATE_DEPS" ${ARGN})
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${ARG_DIR}/src/*.cpp ${ARG_DIR}/src/*.c)
+  if(sources)
+    add_library(${name} STATIC ${sources})
+    target_include_directories(${name} PUBLIC ${ARG_DIR}/include PRIVATE ${ARG_DIR}/src)
+    target_link_libraries(${name} PUBLIC ${ARG_DEPS} PRIVATE ${ARG_PRIVATE_DEPS})
+  else()
+    add_library(${name} INTERFACE)
+    target_include_directories(${name} INTERFACE ${ARG_DIR}/include)
+    target_link_libraries(${name} INTERFACE ${ARG_DEPS})
+  endif()
+endfunction()
+
+# vtloc_add_gtests(LABEL <label> LIBS ...): one GoogleTest executable per *_test.cpp in the
+# current source dir, registered with ctest under the given label (unit, integration, accuracy).
+function(vtloc_add_gtests)
+  cmake_parse_arguments(ARG "" "LABEL;TIMEOUT" "LIBS" ${ARGN})
+  find_package(GTest REQUIRED)
+  if(NOT ARG_TIMEOUT)
+    set(ARG_TIMEOUT 600)
+  endif()
+  file(GLOB tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+  foreach(test_source IN LISTS tests)
+    get_filename_component(stem ${test_source} NAME_WE)
+    get_filename_component(dir_name ${CMAKE_CURRENT_SOURCE_DIR} NAME)
+    set(target test_${dir_name}_${stem})
+    add_executable(${target} ${test_source})
+    target_link_libraries(${target} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main Threads::Threads)
+    set_target_properties(${target} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+    add_test(NAME ${dir_name}.${stem} COMMAND ${target} WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+    set_tests_properties(${dir_name}.${stem} PROPERTIES LABELS ${ARG_LABEL} TIMEOUT ${ARG_TIMEOUT}
+      ENVIRONMENT "VTLOC_SOURCE_DIR=${CMAKE_SOURCE_DIR};VTLOC_BUILD_DIR=${CMAKE_BINARY_DIR};VTLOC_DATA_DIR=${CMAKE_BINARY_DIR}/data")
+  endforeach()
+endfunction()

@@ -1,0 +1,1 @@
+# libs/ports: see its headers under include/vtloc/ports. (filled in by the ports work)
