@@ -1,0 +1,200 @@
+// Application XML loader: fields, expansion, nesting and error messages, against XML written here.
+#include "vtloc/ports/application.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+#include "vtloc/ports/ini_error.h"
+
+namespace vp = vtloc::ports;
+
+namespace {
+
+// The ConfigError message thrown while parsing xml, or "" when it parses.
+std::string errorOf(const std::string& xml) {
+  try {
+    vp::parseApplication(xml, "test.xml");
+  } catch (const vp::ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+const char* kSpecExample = R"(<application>
+  <name>Localizer Demo</name>
+  <description>filter fed by a simulated sensor</description>
+  <module>
+    <name>sensor_sim</name>
+    <parameters>--from sensor.ini --period 0.01</parameters>
+    <node>localhost</node>
+    <prefix>/sim</prefix>
+    <environment>YARP_CLOCK=/clock;LOG_LEVEL=2</environment>
+    <workdir>/opt/demo</workdir>
+  </module>
+  <module>
+    <name>localizer</name>
+    <parameters>--context localizer</parameters>
+    <node>localhost</node>
+    <dependencies><port timeout="10.0">/sim/sensor/data:o</port></dependencies>
+  </module>
+  <connection>
+    <from>/sim/sensor/data:o</from>
+    <to>/localizer/data:i</to>
+    <protocol>tcp</protocol>
+  </connection>
+</application>
+)";
+
+}  // namespace
+
+TEST(Application, ParsesTheReferenceExample) {
+  const vp::Application app = vp::parseApplication(kSpecExample, "demo.xml");
+  EXPECT_EQ(app.name, "Localizer_Demo");  // spaces become '_'
+  EXPECT_EQ(app.description, "filter fed by a simulated sensor");
+  ASSERT_EQ(app.modules.size(), 2u);
+  const vp::AppModule& sim = app.modules[0];
+  EXPECT_EQ(sim.name, "sensor_sim");
+  EXPECT_EQ(sim.parameters, "--from sensor.ini --period 0.01");
+  EXPECT_EQ(sim.node, "localhost");
+  EXPECT_EQ(sim.prefix, "/sim");
+  ASSERT_EQ(sim.environment.size(), 2u);
+  EXPECT_EQ(sim.environment[0], (std::pair<std::string, std::string>{"YARP_CLOCK", "/clock"}));
+  EXPECT_EQ(sim.environment[1], (std::pair<std::string, std::string>{"LOG_LEVEL", "2"}));
+  EXPECT_EQ(sim.workdir, "/opt/demo");
+  EXPECT_EQ(sim.line, 4);
+  const vp::AppModule& loc = app.modules[1];
+  ASSERT_EQ(loc.dependencies.size(), 1u);
+  EXPECT_EQ(loc.dependencies[0].port, "/sim/sensor/data:o");
+  EXPECT_DOUBLE_EQ(loc.dependencies[0].timeout, 10.0);
+  ASSERT_EQ(app.connections.size(), 1u);
+  EXPECT_EQ(app.connections[0].from, "/sim/sensor/data:o");
+  EXPECT_EQ(app.connections[0].to, "/localizer/data:i");
+  EXPECT_EQ(app.connections[0].protocol, "tcp");
+  EXPECT_FALSE(app.connections[0].persist);
+}
+
+TEST(Application, ExpandsEnvironmentAndVariables) {
+  ::setenv("VTLOC_APP_TEST_DIR", "/data/run7", 1);
+  const vp::Application app = vp::parseApplication(R"(<application>
+  <name>x</name>
+  <var name="robot">icubSim</var>
+  <module><name>m</name><parameters>--robot ${robot} --dir $ENV{VTLOC_APP_TEST_DIR}/out</parameters>
+    <ensure><wait when="start">1.5</wait><wait when="stop">3</wait></ensure></module>
+  <connection persist="true" qos="level:HIGH"><output external="true">/${robot}/a</output>
+    <input>/b</input></connection>
+</application>)",
+                                                   "t.xml");
+  ASSERT_EQ(app.modules.size(), 1u);
+  EXPECT_EQ(app.modules[0].parameters, "--robot icubSim --dir /data/run7/out");
+  EXPECT_DOUBLE_EQ(app.modules[0].wait_start, 1.5);
+  EXPECT_DOUBLE_EQ(app.modules[0].wait_stop, 3.0);
+  EXPECT_EQ(app.modules[0].node, "localhost");  // default when <node> is absent
+  ASSERT_EQ(app.connections.size(), 1u);
+  EXPECT_EQ(app.connections[0].from, "/icubSim/a");
+  EXPECT_TRUE(app.connections[0].from_external);
+  EXPECT_FALSE(app.connections[0].to_external);
+  EXPECT_TRUE(app.connections[0].persist);
+  EXPECT_EQ(app.connections[0].qos, "level:HIGH");
+}
+
+TEST(Application, ErrorsNameFileLineAndElement) {
+  EXPECT_EQ(errorOf("<application><name>a</name>\n<module><parameters>x</parameters></module>"
+                    "</application>"),
+            "test.xml:2: <module>: missing or empty <name> (the executable)");
+  EXPECT_EQ(errorOf("<application><name>a</name>\n\n<connection><from>/a</from></connection>"
+                    "</application>"),
+            "test.xml:3: <connection>: missing or empty <to>");
+  EXPECT_EQ(errorOf("<application><description>d</description></application>"),
+            "test.xml:1: <application>: missing or empty <name>");
+  EXPECT_EQ(errorOf("<app><name>a</name></app>"),
+            "test.xml:1: the root element must be <application>");
+  EXPECT_EQ(errorOf("<application><name>a</name>\n<module><name>m</name><paramters>x</paramters>"
+                    "</module></application>"),
+            "test.xml:2: <paramters>: unknown element inside <module>; did you mean 'parameters'?");
+  EXPECT_EQ(errorOf("<application><name>${nope}</name></application>"),
+            "test.xml:1: <name>: undefined variable '${nope}'");
+  ::unsetenv("VTLOC_APP_TEST_UNSET");
+  EXPECT_EQ(errorOf("<application><name>$ENV{VTLOC_APP_TEST_UNSET}</name></application>"),
+            "test.xml:1: <name>: environment variable 'VTLOC_APP_TEST_UNSET' is not set");
+  EXPECT_EQ(errorOf("<application><name>a</name><module><name>m</name><dependencies>"
+                    "<port timeout=\"soon\">/p</port></dependencies></module></application>"),
+            "test.xml:1: <port>: expected a non-negative number of seconds, got 'soon'");
+  EXPECT_EQ(errorOf("<application><name>a</name><module><name>m</name>"
+                    "<environment>A=1;B</environment></module></application>"),
+            "test.xml:1: <environment>: expected NAME=value, got 'B'");
+  // Malformed XML: tinyxml2's reason, with the line where parsing failed.
+  const std::string bad = errorOf("<application>\n<name>a</name>\n<module>\n</application>");
+  EXPECT_EQ(bad.rfind("test.xml:", 0), 0u) << bad;
+  EXPECT_NE(bad.find("malformed XML"), std::string::npos) << bad;
+}
+
+TEST(Application, LoadFileErrorsAndLimits) {
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("vtloc_app_test_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  EXPECT_THROW(vp::loadApplication(dir / "missing.xml"), vp::ConfigError);
+  {
+    std::ofstream big(dir / "big.xml");
+    big << "<application><name>a</name><description>";
+    big << std::string(vp::kMaxApplicationFileBytes, 'x') << "</description></application>";
+  }
+  try {
+    vp::loadApplication(dir / "big.xml");
+    ADD_FAILURE() << "oversized file accepted";
+  } catch (const vp::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("larger than"), std::string::npos) << e.what();
+  }
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Application, FlattenPrefixesNestedApplications) {
+  const vp::Application inner = vp::parseApplication(R"(<application><name>inner</name>
+  <module><name>cam</name><prefix>/left</prefix></module>
+  <connection><from>/left/cam:o</from><to>/viewer:i</to></connection>
+  <connection><from external="true">/robot/state:o</from><to>/left/cam/state:i</to></connection>
+</application>)",
+                                                     "inner.xml");
+  const vp::Application outer = vp::parseApplication(R"(<application><name>outer</name>
+  <module><name>top</name></module>
+  <application><name>inner</name><prefix>/r1</prefix></application>
+</application>)",
+                                                     "outer.xml");
+  ASSERT_EQ(outer.applications.size(), 1u);
+  const vp::Application flat = vp::flattenApplication(outer, [&](const std::string& name) {
+    EXPECT_EQ(name, "inner");
+    return inner;
+  });
+  ASSERT_EQ(flat.modules.size(), 2u);
+  EXPECT_EQ(flat.modules[0].prefix, "");
+  EXPECT_EQ(flat.modules[1].prefix, "/r1/left");
+  ASSERT_EQ(flat.connections.size(), 2u);
+  EXPECT_EQ(flat.connections[0].from, "/r1/left/cam:o");
+  EXPECT_EQ(flat.connections[0].to, "/r1/viewer:i");
+  EXPECT_EQ(flat.connections[1].from, "/robot/state:o");  // external: not prefixed
+  EXPECT_EQ(flat.connections[1].to, "/r1/left/cam/state:i");
+  // A self-including application is stopped by the depth bound.
+  const vp::Application loop = vp::parseApplication(
+      "<application><name>loop</name><application><name>loop</name></application></application>",
+      "loop.xml");
+  EXPECT_THROW(vp::flattenApplication(loop, [&](const std::string&) { return loop; }),
+               vp::ConfigError);
+}
+
+TEST(Application, CommittedExampleParses) {
+  const char* source = std::getenv("VTLOC_SOURCE_DIR");
+  ASSERT_NE(source, nullptr);
+  ::setenv("VTLOC_CONF_DIR", "/opt/vtloc/conf", 1);
+  const vp::Application app =
+      vp::loadApplication(std::filesystem::path(source) / "app" / "vtloc-example.xml");
+  EXPECT_EQ(app.name, "vtloc_example");
+  ASSERT_EQ(app.modules.size(), 2u);
+  EXPECT_EQ(app.modules[0].environment.at(0).second, "/opt/vtloc/conf");
+  EXPECT_EQ(app.connections.size(), 2u);
+  for (const auto& c : app.connections) {
+    EXPECT_EQ(c.from.front(), '/');
+    EXPECT_EQ(c.to.front(), '/');
+  }
+}
