@@ -1,0 +1,339 @@
+// YARP text form of Bottles: parsing (BottleImpl::fromString/smartAdd) and printing.
+#include <cerrno>
+#include <cfloat>
+#include <cstdio>
+#include <cstdlib>
+
+#include "vtloc/ports/bottle.h"
+#include "vtloc/ports/errors.h"
+
+namespace vtloc::ports {
+namespace {
+
+bool isSeparator(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == ','; }
+bool isDigit(char c) { return c >= '0' && c <= '9'; }
+bool isHex(char c) { return isDigit(c) || (c >= 'a' && c <= 'f') || (c >= 'A' && c <= 'F'); }
+
+// Integer syntax: [+-]digits or [+-]0x<1..8 hex digits>.
+bool parseInteger(const std::string& t, std::int64_t& out) {
+  std::size_t i = (t[0] == '+' || t[0] == '-') ? 1 : 0;
+  if (i >= t.size()) return false;
+  int base = 10;
+  if (t.size() > i + 2 && t[i] == '0' && (t[i + 1] == 'x' || t[i + 1] == 'X')) {
+    base = 16;
+    if (t.size() - i - 2 > 8) return false;
+    for (std::size_t k = i + 2; k < t.size(); ++k)
+      if (!isHex(t[k])) return false;
+  } else {
+    for (std::size_t k = i; k < t.size(); ++k)
+      if (!isDigit(t[k])) return false;
+  }
+  errno = 0;
+  char* end = nullptr;
+  long long v = std::strtoll(t.c_str(), &end, base);
+  if (errno == ERANGE || *end != '\0') return false;
+  out = v;
+  return true;
+}
+
+bool parseFloat(const std::string& t, double& out) {
+  if (t == "inf" || t == "+inf" || t == "-inf" || t == "nan") {
+    out = std::strtod(t.c_str(), nullptr);
+    return true;
+  }
+  char c = t[0];
+  if (!(isDigit(c) || c == '+' || c == '-' || c == '.')) return false;
+  if (t.find_first_of(".eE") == std::string::npos) return false;
+  char* end = nullptr;
+  double v = std::strtod(t.c_str(), &end);
+  if (*end != '\0' || end == t.c_str()) return false;
+  out = v;
+  return true;
+}
+
+class TextParser {
+ public:
+  TextParser(std::string_view text, Dialect d, const BottleLimits& limits)
+      : s_(text), dialect_(d), limits_(limits) {}
+
+  Bottle parse() {
+    Bottle b;
+    parseItems(b, '\0', 0);
+    return b;
+  }
+
+ private:
+  [[noreturn]] void fail(const std::string& why, std::size_t at) const {
+    throw ParseError("bottle text: " + why, at);
+  }
+
+  void count() {
+    if (++items_ > limits_.maxItems) fail("too many items", pos_);
+  }
+
+  void parseItems(Bottle& out, char close, std::size_t open_at) {
+    for (;;) {
+      while (pos_ < s_.size() && isSeparator(s_[pos_])) ++pos_;
+      if (pos_ >= s_.size()) {
+        if (close != '\0')
+          fail(std::string("unbalanced '") + (close == ')' ? '(' : '{') + "'", open_at);
+        return;
+      }
+      char c = s_[pos_];
+      if (c == close) {
+        ++pos_;
+        return;
+      }
+      if (c == ')' || c == '}' || c == ']') fail(std::string("unexpected '") + c + "'", pos_);
+      count();
+      if (c == '(') {
+        if (depth_ + 1 > limits_.maxDepth) fail("lists nested too deeply", pos_);
+        std::size_t at = pos_++;
+        ++depth_;
+        Bottle sub;
+        parseItems(sub, ')', at);
+        --depth_;
+        out.add(Value::makeList(std::move(sub)));
+      } else if (c == '{') {
+        out.add(parseBlob());
+      } else if (c == '[') {
+        out.add(parseVocab());
+      } else if (c == '"') {
+        out.add(Value::makeString(parseQuoted()));
+      } else {
+        out.add(parseBare());
+      }
+    }
+  }
+
+  Value parseBlob() {
+    std::size_t at = pos_++;
+    std::string bytes;
+    for (;;) {
+      while (pos_ < s_.size() && isSeparator(s_[pos_])) ++pos_;
+      if (pos_ >= s_.size()) fail("unbalanced '{'", at);
+      if (s_[pos_] == '}') {
+        ++pos_;
+        return Value::makeBlob(std::move(bytes));
+      }
+      std::size_t start = pos_;
+      while (pos_ < s_.size() && !isSeparator(s_[pos_]) && s_[pos_] != '}') ++pos_;
+      std::string tok(s_.substr(start, pos_ - start));
+      std::int64_t v = 0;
+      if (!parseInteger(tok, v) || v < -128 || v > 255)
+        fail("blob byte '" + tok + "' is not 0..255", start);
+      bytes.push_back(static_cast<char>(v & 0xFF));
+    }
+  }
+
+  Value parseVocab() {
+    std::size_t at = pos_++;
+    std::size_t end = s_.find(']', pos_);
+    if (end == std::string_view::npos) fail("unbalanced '['", at);
+    std::string_view word = s_.substr(pos_, end - pos_);
+    pos_ = end + 1;
+    if (dialect_ == Dialect::yarp4 && word.size() > 4) return Value::makeVocab64(word);
+    return Value::makeVocab32(word);
+  }
+
+  std::string parseQuoted() {
+    std::size_t at = pos_++;
+    std::string out;
+    while (pos_ < s_.size()) {
+      char c = s_[pos_++];
+      if (c == '"') return out;
+      if (c == '\\' && pos_ < s_.size()) {
+        char e = s_[pos_++];
+        switch (e) {
+          case 'n':
+            out.push_back('\n');
+            break;
+          case 'r':
+            out.push_back('\r');
+            break;
+          case '0':
+            out.push_back('\0');
+            break;
+          case 't':
+            out.push_back('\t');
+            break;
+          default:
+            out.push_back(e);
+            break;  // \\ and \" and anything else: the character itself
+        }
+        continue;
+      }
+      out.push_back(c);
+    }
+    fail("unterminated string", at);
+  }
+
+  Value parseBare() {
+    std::string tok;
+    bool escaped = false;
+    while (pos_ < s_.size()) {
+      char c = s_[pos_];
+      if (c == '\\' && pos_ + 1 < s_.size()) {
+        tok.push_back(s_[pos_ + 1]);
+        pos_ += 2;
+        escaped = true;
+        continue;
+      }
+      if (isSeparator(c) || c == '(' || c == ')' || c == '{' || c == '}' || c == '"') break;
+      tok.push_back(c);
+      ++pos_;
+    }
+    if (!escaped) {
+      if (tok == "true") return Value::makeVocab32Code('1');
+      if (tok == "false") return Value::makeVocab32Code(0);
+      if (tok == "null") return Value::makeVocab32("null");
+      std::int64_t i = 0;
+      if (parseInteger(tok, i)) {
+        if (i >= INT32_MIN && i <= INT32_MAX) return Value::makeInt32(static_cast<std::int32_t>(i));
+        return Value::makeInt64(i);
+      }
+      double f = 0;
+      if (parseFloat(tok, f)) return Value::makeFloat64(f);
+    }
+    return Value::makeString(std::move(tok));
+  }
+
+  std::string_view s_;
+  Dialect dialect_;
+  const BottleLimits& limits_;
+  std::size_t pos_ = 0;
+  std::size_t depth_ = 0;
+  std::size_t items_ = 0;
+};
+
+std::string formatFloat(double v, int digits) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*g", digits, v);
+  std::string s(buf);
+  // YARP appends ".0" to integral values so that they read back as floats.
+  if (s.find_first_of(".eEni") == std::string::npos) s += ".0";
+  return s;
+}
+
+bool plainChar(char c) {
+  return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || isDigit(c) || c == '_' || c == '.' ||
+         c == '-';
+}
+
+// Built by appending: GCC 12 warns falsely (-Wrestrict) on "x" + std::string + "y" at -O3.
+std::string bracket(char open, const std::string& inner, char close) {
+  std::string out;
+  out.reserve(inner.size() + 2);
+  out.push_back(open);
+  out += inner;
+  out.push_back(close);
+  return out;
+}
+
+}  // namespace
+
+Bottle Bottle::fromString(std::string_view text, Dialect d, const BottleLimits& limits) {
+  return TextParser(text, d, limits).parse();
+}
+
+std::string quoteIfNeeded(std::string_view s) {
+  bool quote = s.empty() || s == "true" || s == "false" || s == "null" || s == "inf" ||
+               s == "nan" || isDigit(s[0]) || s[0] == '.' || s[0] == '-';
+  for (char c : s) quote = quote || !plainChar(c);
+  if (!quote) return std::string(s);
+  std::string out = "\"";
+  for (char c : s) {
+    switch (c) {
+      case '\\':
+        out += "\\\\";
+        break;
+      case '"':
+        out += "\\\"";
+        break;
+      case '\n':
+        out += "\\n";
+        break;
+      case '\r':
+        out += "\\r";
+        break;
+      case '\0':
+        out += "\\0";
+        break;
+      default:
+        out.push_back(c);
+    }
+  }
+  out.push_back('"');
+  return out;
+}
+
+std::string Value::toString() const {
+  switch (kind_) {
+    case Kind::null:
+      return {};
+    case Kind::int8:
+    case Kind::int16:
+    case Kind::int32:
+    case Kind::int64:
+      return std::to_string(i_);
+    case Kind::float32:
+      return formatFloat(f_, FLT_DECIMAL_DIG);
+    case Kind::float64:
+      return formatFloat(f_, DECIMAL_DIG);
+    case Kind::vocab32:
+      if (i_ == '1') return "true";
+      if (i_ == 0) return "false";
+      return bracket('[', decodeVocab(i_), ']');
+    case Kind::vocab64:
+      return bracket('[', decodeVocab(i_), ']');
+    case Kind::string:
+      return quoteIfNeeded(s_);
+    case Kind::blob: {
+      std::string out = "{";
+      for (std::size_t k = 0; k < s_.size(); ++k) {
+        if (k) out.push_back(' ');
+        out += std::to_string(static_cast<unsigned char>(s_[k]));
+      }
+      out.push_back('}');
+      return out;
+    }
+    case Kind::list:
+    case Kind::dict:
+      return bracket('(', list_->toString(), ')');
+  }
+  return {};
+}
+
+std::string Bottle::toString() const {
+  std::string out;
+  for (std::size_t k = 0; k < items_.size(); ++k) {
+    if (k) out.push_back(' ');
+    out += items_[k].toString();
+  }
+  return out;
+}
+
+bool bottleTextNeedsMore(std::string_view text) {
+  int depth = 0;
+  bool quoted = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    char c = text[i];
+    if (c == '\\') {
+      if (i + 1 == text.size()) return true;  // a line ending in '\' continues
+      ++i;
+      continue;
+    }
+    if (quoted) {
+      quoted = c != '"';
+    } else if (c == '"') {
+      quoted = true;
+    } else if (c == '(' || c == '{') {
+      ++depth;
+    } else if ((c == ')' || c == '}') && depth > 0) {
+      --depth;
+    }
+  }
+  return quoted || depth > 0;
+}
+
+}  // namespace vtloc::ports

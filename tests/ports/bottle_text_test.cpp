@@ -1,0 +1,146 @@
+// Text form of Bottles against YARP's parsing and printing rules (protocol reference §4.1).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "vtloc/ports/bottle.h"
+#include "vtloc/ports/errors.h"
+
+using namespace vtloc::ports;
+
+TEST(BottleText, ParsesTokenTypes) {
+  Bottle b =
+      Bottle::fromString("1 -7 0x10 5000000000 2.5 1e3 -inf nan hello \"x y\" [go] {1 2 255}");
+  ASSERT_EQ(b.size(), 12u);
+  EXPECT_TRUE(b.get(0).isInt32());
+  EXPECT_EQ(b.get(1).asInt32(), -7);
+  EXPECT_EQ(b.get(2).asInt32(), 16);
+  EXPECT_TRUE(b.get(3).isInt64());
+  EXPECT_EQ(b.get(3).asInt64(), 5000000000LL);
+  EXPECT_TRUE(b.get(4).isFloat64());
+  EXPECT_EQ(b.get(4).asFloat64(), 2.5);
+  EXPECT_EQ(b.get(5).asFloat64(), 1000.0);
+  EXPECT_TRUE(std::isinf(b.get(6).asFloat64()) && b.get(6).asFloat64() < 0);
+  EXPECT_TRUE(std::isnan(b.get(7).asFloat64()));
+  EXPECT_TRUE(b.get(8).isString());
+  EXPECT_EQ(b.get(9).asString(), "x y");
+  EXPECT_TRUE(b.get(10).isVocab32());
+  EXPECT_EQ(b.get(10).asVocabCode(), 'g' + ('o' << 8));
+  EXPECT_TRUE(b.get(11).isBlob());
+  EXPECT_EQ(b.get(11).asBlob(), std::string("\x01\x02\xff", 3));
+}
+
+TEST(BottleText, SeparatorsAndNesting) {
+  Bottle b = Bottle::fromString("a,b\t(1 (2 3))\r\n c");
+  ASSERT_EQ(b.size(), 4u);
+  ASSERT_TRUE(b.get(2).isList());
+  const Bottle& l = *b.get(2).asList();
+  ASSERT_EQ(l.size(), 2u);
+  EXPECT_EQ(l.get(1).asList()->get(1).asInt32(), 3);
+  EXPECT_EQ(b.toString(), "a b (1 (2 3)) c");
+}
+
+TEST(BottleText, BoolsAndNull) {
+  Bottle b = Bottle::fromString("true false null");
+  EXPECT_EQ(b.get(0).asVocabCode(), '1');
+  EXPECT_EQ(b.get(1).asVocabCode(), 0);
+  EXPECT_TRUE(b.get(0).isBool());
+  EXPECT_TRUE(b.get(0).asBool());
+  EXPECT_EQ(b.toString(), "true false [null]");
+}
+
+TEST(BottleText, QuotingRules) {
+  EXPECT_EQ(quoteIfNeeded("hello"), "hello");
+  EXPECT_EQ(quoteIfNeeded("a_b.c-d"), "a_b.c-d");
+  EXPECT_EQ(quoteIfNeeded(""), "\"\"");
+  EXPECT_EQ(quoteIfNeeded("true"), "\"true\"");
+  EXPECT_EQ(quoteIfNeeded("1abc"), "\"1abc\"");
+  EXPECT_EQ(quoteIfNeeded("-x"), "\"-x\"");
+  EXPECT_EQ(quoteIfNeeded("/r"), "\"/r\"");
+  EXPECT_EQ(quoteIfNeeded("x y"), "\"x y\"");
+  EXPECT_EQ(quoteIfNeeded("a\"b\\c"), "\"a\\\"b\\\\c\"");
+  // The admin replies carry \r\n inside the string, printed as the 4 characters \r\n.
+  EXPECT_EQ(quoteIfNeeded("Added\r\n"), "\"Added\\r\\n\"");
+}
+
+TEST(BottleText, AdminReplyGoldenText) {
+  Bottle reply;
+  reply.addInt32(0);
+  reply.addString("Added connection from /w to tcp://r\r\n");
+  EXPECT_EQ(reply.toString(), "0 \"Added connection from /w to tcp://r\\r\\n\"");
+  Bottle back = Bottle::fromString(reply.toString());
+  EXPECT_EQ(back, reply);
+}
+
+TEST(BottleText, FloatPrintingAsYarp) {
+  EXPECT_EQ(Bottle::fromString("3.0").toString(), "3.0");
+  EXPECT_EQ(Bottle::fromString("2.5").toString(), "2.5");
+  EXPECT_EQ(Bottle::fromString("0.1").toString(), "0.100000000000000005551");
+  EXPECT_EQ(Bottle::fromString("-inf").toString(), "-inf");
+  EXPECT_EQ(Bottle::fromString("1e22").get(0).asFloat64(), 1e22);
+}
+
+TEST(BottleText, EscapesInStrings) {
+  Bottle b = Bottle::fromString(R"("a\nb\r\0c\\\"")");
+  EXPECT_EQ(b.get(0).asString(), std::string("a\nb\r\0c\\\"", 8));
+  EXPECT_EQ(Bottle::fromString(b.toString()), b);
+}
+
+TEST(BottleText, VocabLengthDependsOnDialect) {
+  Bottle v3 = Bottle::fromString("[senddata]", Dialect::yarp3);
+  EXPECT_TRUE(v3.get(0).isVocab32());
+  EXPECT_EQ(v3.toString(), "[send]");
+  Bottle v4 = Bottle::fromString("[senddata]", Dialect::yarp4);
+  EXPECT_TRUE(v4.get(0).isVocab64());
+  EXPECT_EQ(v4.toString(), "[senddata]");
+  EXPECT_EQ(Bottle::fromString("[abcdefghij]", Dialect::yarp4).toString(), "[abcdefgh]");
+}
+
+TEST(BottleText, RoundTripMixed) {
+  const char* text = "1 2.5 [ok] (a b) {1 2} \"x y\" (nested (deep (er 5)))";
+  Bottle b = Bottle::fromString(text);
+  EXPECT_EQ(b.toString(), "1 2.5 [ok] (a b) {1 2} \"x y\" (nested (deep (er 5)))");
+  EXPECT_EQ(Bottle::fromString(b.toString()), b);
+}
+
+TEST(BottleText, FindAndGroups) {
+  Bottle b = Bottle::fromString("name /foo (width 640) (height 480) (list 1 2 3)");
+  EXPECT_EQ(b.find("name").asString(), "/foo");
+  EXPECT_EQ(b.find("width").asInt32(), 640);
+  EXPECT_TRUE(b.find("nothere").isNull());
+  EXPECT_EQ(b.findGroup("list").size(), 4u);
+  EXPECT_TRUE(b.check("height"));
+  EXPECT_FALSE(b.check("depth"));
+}
+
+TEST(BottleText, ErrorsNamePositionAndReason) {
+  try {
+    Bottle::fromString("a (b c");
+    FAIL() << "expected ParseError";
+  } catch (const ParseError& e) {
+    EXPECT_EQ(e.offset(), 2u);
+    EXPECT_NE(std::string(e.what()).find("unbalanced '('"), std::string::npos);
+  }
+  EXPECT_THROW(Bottle::fromString("a )"), ParseError);
+  EXPECT_THROW(Bottle::fromString("\"open"), ParseError);
+  EXPECT_THROW(Bottle::fromString("[go"), ParseError);
+  EXPECT_THROW(Bottle::fromString("{1 2 256}"), ParseError);
+  EXPECT_THROW(Bottle::fromString("{1 x}"), ParseError);
+}
+
+TEST(BottleText, DepthLimit) {
+  std::string deep(100, '(');
+  deep += std::string(100, ')');
+  EXPECT_THROW(Bottle::fromString(deep), ParseError);
+  std::string ok(60, '(');
+  ok += std::string(60, ')');
+  EXPECT_NO_THROW(Bottle::fromString(ok));
+}
+
+TEST(BottleText, NeedsMoreLines) {
+  EXPECT_TRUE(bottleTextNeedsMore("a (b"));
+  EXPECT_TRUE(bottleTextNeedsMore("\"a b"));
+  EXPECT_TRUE(bottleTextNeedsMore("a \\"));
+  EXPECT_TRUE(bottleTextNeedsMore("{1 2"));
+  EXPECT_FALSE(bottleTextNeedsMore("a (b) \"c)\""));
+}
