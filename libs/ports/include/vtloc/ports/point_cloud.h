@@ -1,0 +1,33 @@
+#pragma once
+// yarp::sig::PointCloud<DataXYZ> on the wire. Not a Bottle: a packed 13-byte header
+// (int32 width, int32 height, int32 pointType, int8 isDense), then int32 LIST|FLOAT64 (sic),
+// int32 width*height, and 16 bytes per point (float x, y, z, pad).
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "vtloc/ports/bottle.h"
+
+namespace vtloc::ports {
+
+struct PointXYZ {
+  float x = 0, y = 0, z = 0;
+  friend bool operator==(const PointXYZ&, const PointXYZ&) = default;
+};
+
+struct PointCloudXYZ {
+  static constexpr std::int32_t kPointType = 2;  // PCL_POINT_XYZ
+  std::int32_t width = 0;                        // for unorganised clouds: the number of points
+  std::int32_t height = 1;
+  bool dense = true;
+  std::vector<PointXYZ> points;  // width*height
+  friend bool operator==(const PointCloudXYZ&, const PointCloudXYZ&) = default;
+};
+
+void writeWire(const PointCloudXYZ& c, std::string& out, Dialect d);
+// Throws ParseError on a wrong point type, size mismatch or truncated data.
+void readWire(PointCloudXYZ& c, std::string_view bytes, Dialect d, const BottleLimits& limits);
+
+}  // namespace vtloc::ports

@@ -1,0 +1,93 @@
+#include "vtloc/ports/sig_types.h"
+
+#include <cstdio>
+
+#include "vtloc/ports/byte_order.h"
+#include "vtloc/ports/errors.h"
+
+namespace vtloc::ports {
+namespace {
+
+void putDoubles(std::string& out, const std::vector<double>& v, Dialect d) {
+  putI32(out, tag::list | tag::float64(d));
+  putI32(out, static_cast<std::int32_t>(v.size()));
+  for (double x : v) putLE(out, x);
+}
+
+std::vector<double> numbersOf(const Bottle& b, const char* what) {
+  std::vector<double> v;
+  v.reserve(b.size());
+  for (std::size_t i = 0; i < b.size(); ++i) {
+    if (!b.get(i).isNumber())
+      throw ParseError(std::string(what) + ": item " + std::to_string(i) + " is not a number", 0);
+    v.push_back(b.get(i).asFloat64());
+  }
+  return v;
+}
+
+}  // namespace
+
+void writeWire(const Vector& v, std::string& out, Dialect d) { putDoubles(out, v.values, d); }
+
+void readWire(Vector& v, std::string_view bytes, Dialect d, const BottleLimits& limits) {
+  v.values = numbersOf(Bottle::fromBinary(bytes, d, limits), "vector");
+}
+
+void writeWire(const Matrix& m, std::string& out, Dialect d) {
+  if (m.rows < 0 || m.cols < 0 || m.values.size() != static_cast<std::size_t>(m.rows) * m.cols)
+    throw std::invalid_argument("matrix: values.size() != rows*cols");
+  putI32(out, tag::list);
+  putI32(out, 3);
+  putI32(out, tag::int32);
+  putI32(out, m.rows);
+  putI32(out, tag::int32);
+  putI32(out, m.cols);
+  putDoubles(out, m.values, d);
+}
+
+void readWire(Matrix& m, std::string_view bytes, Dialect d, const BottleLimits& limits) {
+  Bottle b = Bottle::fromBinary(bytes, d, limits);
+  if (b.size() != 3 || !b.get(0).isInteger() || !b.get(1).isInteger() || !b.get(2).isList())
+    throw ParseError("matrix: expected (rows cols (data...))", 0);
+  std::int64_t r = b.get(0).asInt64(), c = b.get(1).asInt64();
+  std::vector<double> vals = numbersOf(*b.get(2).asList(), "matrix");
+  if (r < 0 || c < 0 || static_cast<std::size_t>(r * c) != vals.size())
+    throw ParseError("matrix: " + std::to_string(vals.size()) + " values for " + std::to_string(r) +
+                         "x" + std::to_string(c),
+                     0);
+  m.rows = static_cast<std::int32_t>(r);
+  m.cols = static_cast<std::int32_t>(c);
+  m.values = std::move(vals);
+}
+
+std::string Stamp::toText() const {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%d %.15g", seq, time);
+  return buf;
+}
+
+Stamp Stamp::fromText(std::string_view text) {
+  Bottle b = Bottle::fromString(text);
+  if (b.size() < 2 || !b.get(0).isInteger() || !b.get(1).isNumber())
+    throw ParseError("stamp: expected \"seq time\", got \"" + std::string(text) + "\"", 0);
+  return Stamp{b.get(0).asInt32(), b.get(1).asFloat64()};
+}
+
+void writeWire(const Stamp& s, std::string& out, Dialect d) {
+  putI32(out, tag::list);
+  putI32(out, 2);
+  putI32(out, tag::int32);
+  putI32(out, s.seq);
+  putI32(out, tag::float64(d));
+  putLE(out, s.time);
+}
+
+void readWire(Stamp& s, std::string_view bytes, Dialect d, const BottleLimits& limits) {
+  Bottle b = Bottle::fromBinary(bytes, d, limits);
+  if (b.size() != 2 || !b.get(0).isInteger() || !b.get(1).isNumber())
+    throw ParseError("stamp: expected (seq time)", 0);
+  s.seq = b.get(0).asInt32();
+  s.time = b.get(1).asFloat64();
+}
+
+}  // namespace vtloc::ports
