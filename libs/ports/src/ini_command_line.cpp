@@ -1,0 +1,71 @@
+#include "vtloc/ports/ini_command_line.h"
+
+#include "vtloc/ports/errors.h"
+#include "vtloc/ports/ini_error.h"
+
+namespace vtloc::ports {
+namespace {
+
+[[noreturn]] void fail(std::size_t index, const std::string& problem) {
+  throw ConfigError(kCommandLineOrigin, 0,
+                    "argument " + std::to_string(index + 1) + ": " + problem);
+}
+
+void appendArgument(Bottle& values, const std::string& arg, std::size_t index) {
+  const bool structured =
+      !arg.empty() && std::string("({\"[").find(arg.front()) != std::string::npos;
+  if (!structured && arg.find_first_of(" \t\r\n") != std::string::npos) {
+    values.addString(arg);
+    return;
+  }
+  if (arg.empty()) {
+    values.addString("");
+    return;
+  }
+  try {
+    values.append(Bottle::fromString(arg));
+  } catch (const ParseError& e) {
+    fail(index, "bad value '" + arg + "': " + e.what());
+  }
+}
+
+// The property that `--a::b::key` writes into, and the final key.
+IniProperty& target(IniProperty& top, std::string& key, std::size_t index) {
+  IniProperty* where = &top;
+  for (std::size_t sep = key.find("::"); sep != std::string::npos; sep = key.find("::")) {
+    const std::string group = key.substr(0, sep);
+    if (group.empty()) fail(index, "empty group name in --" + key);
+    where = &where->group(group, {kCommandLineOrigin, 0});
+    key = key.substr(sep + 2);
+  }
+  if (key.empty()) fail(index, "empty key name");
+  return *where;
+}
+
+}  // namespace
+
+IniProperty parseCommandLine(const std::vector<std::string>& args) {
+  IniProperty top;
+  for (std::size_t i = 0; i < args.size();) {
+    const std::string& arg = args[i];
+    if (arg.rfind("--", 0) != 0) {
+      fail(i, "unexpected '" + arg + "' (options are written --key value)");
+    }
+    std::string key = arg.substr(2);
+    if (key.empty()) fail(i, "empty option name '--'");
+    Bottle values;
+    const std::size_t option_index = i;
+    if (const auto eq = key.find('='); eq != std::string::npos) {
+      appendArgument(values, key.substr(eq + 1), i);
+      key.resize(eq);
+    }
+    for (++i; i < args.size() && args[i].rfind("--", 0) != 0; ++i) {
+      appendArgument(values, args[i], i);
+    }
+    IniProperty& where = target(top, key, option_index);
+    where.put(key, std::move(values), {kCommandLineOrigin, 0});
+  }
+  return top;
+}
+
+}  // namespace vtloc::ports

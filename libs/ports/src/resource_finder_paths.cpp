@@ -1,0 +1,96 @@
+// ResourceFinder's search path (the order is documented in resource_finder.h).
+#include <cstdlib>
+#include <sstream>
+
+#include "vtloc/ports/resource_finder.h"
+
+namespace vtloc::ports {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string env(const char* name) {
+  const char* v = std::getenv(name);
+  return v ? v : "";
+}
+
+std::vector<fs::path> splitPaths(const std::string& list, const std::string& suffix) {
+  std::vector<fs::path> out;
+  std::stringstream all(list);
+  std::string item;
+  while (std::getline(all, item, ':')) {
+    if (!item.empty()) out.push_back(suffix.empty() ? fs::path(item) : fs::path(item) / suffix);
+  }
+  return out;
+}
+
+fs::path homeDir(const char* yarp_var, const char* xdg_var, const char* home_suffix) {
+  if (const std::string v = env(yarp_var); !v.empty()) return v;
+  if (const std::string v = env(xdg_var); !v.empty()) return fs::path(v) / "yarp";
+  if (const std::string home = env("HOME"); !home.empty()) return fs::path(home) / home_suffix;
+  return {};
+}
+
+std::vector<fs::path> systemDirs(const char* yarp_var, const char* xdg_var, const char* fallback) {
+  if (const std::string v = env(yarp_var); !v.empty()) return splitPaths(v, "");
+  if (const std::string v = env(xdg_var); !v.empty()) return splitPaths(v, "yarp");
+  return splitPaths(fallback, "");
+}
+
+fs::path projectConfDir() {
+  if (const char* v = std::getenv("VTLOC_CONF_DIR")) return v;  // empty disables
+  // This file is libs/ports/src/resource_finder_paths.cpp inside the source tree.
+  return fs::path(__FILE__).parent_path().parent_path().parent_path().parent_path() / "conf";
+}
+
+// The roots of step 5, in order.
+std::vector<fs::path> roots() {
+  std::vector<fs::path> out;
+  out.push_back(homeDir("YARP_DATA_HOME", "XDG_DATA_HOME", ".local/share/yarp"));
+  out.push_back(homeDir("YARP_CONFIG_HOME", "XDG_CONFIG_HOME", ".config/yarp"));
+  for (auto& d : systemDirs("YARP_CONFIG_DIRS", "XDG_CONFIG_DIRS", "/etc/xdg/yarp")) {
+    out.push_back(std::move(d));
+  }
+  for (auto& d :
+       systemDirs("YARP_DATA_DIRS", "XDG_DATA_DIRS", "/usr/local/share/yarp:/usr/share/yarp")) {
+    out.push_back(std::move(d));
+  }
+  out.push_back(projectConfDir());
+  std::vector<fs::path> nonempty;
+  for (auto& d : out) {
+    if (!d.empty()) nonempty.push_back(std::move(d));
+  }
+  return nonempty;
+}
+
+}  // namespace
+
+std::vector<fs::path> ResourceFinder::searchPath() const {
+  std::vector<fs::path> out;
+  std::error_code ec;
+  if (fs::path cwd = fs::current_path(ec); !ec) out.push_back(std::move(cwd));
+  if (!config_dir_.empty()) out.push_back(config_dir_);
+  const std::vector<fs::path> base = roots();
+  if (const std::string robot = env("YARP_ROBOT_NAME"); !robot.empty()) {
+    for (const auto& r : base) out.push_back(r / "robots" / robot);
+  }
+  if (!context_.empty()) {
+    for (const auto& r : base) out.push_back(r / "contexts" / context_);
+  }
+  out.insert(out.end(), base.begin(), base.end());
+  return out;
+}
+
+std::string ResourceFinder::findFile(std::string_view name) const {
+  if (name.empty()) return {};
+  std::error_code ec;
+  const fs::path p(name);
+  if (p.is_absolute()) return fs::is_regular_file(p, ec) ? p.string() : std::string();
+  for (const auto& dir : searchPath()) {
+    const fs::path candidate = dir / p;
+    if (fs::is_regular_file(candidate, ec)) return candidate.lexically_normal().string();
+  }
+  return {};
+}
+
+}  // namespace vtloc::ports

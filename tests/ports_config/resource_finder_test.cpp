@@ -1,0 +1,261 @@
+// ResourceFinder: command line over file, lookups, typed getters, key validation and the
+// findFile search order, using files and directories the tests create.
+#include "vtloc/ports/resource_finder.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+
+#include "temp_dir.h"
+#include "vtloc/ports/ini_command_line.h"
+#include "vtloc/ports/ini_error.h"
+
+namespace vp = vtloc::ports;
+
+namespace {
+
+// Points every search root at `root` subdirectories (or nowhere) so the host's files never
+// take part, and restores the working directory at the end.
+class IsolatedEnv {
+ public:
+  explicit IsolatedEnv(const std::filesystem::path& root) : cwd_(std::filesystem::current_path()) {
+    ::setenv("YARP_DATA_HOME", (root / "user").c_str(), 1);
+    ::setenv("YARP_CONFIG_HOME", (root / "userconf").c_str(), 1);
+    ::setenv("YARP_CONFIG_DIRS", (root / "etc").c_str(), 1);
+    ::setenv("YARP_DATA_DIRS",
+             ((root / "inst1").string() + ":" + (root / "inst2").string()).c_str(), 1);
+    ::setenv("VTLOC_CONF_DIR", (root / "project").c_str(), 1);
+    ::unsetenv("YARP_ROBOT_NAME");
+    std::filesystem::create_directories(root / "cwd");
+    std::filesystem::current_path(root / "cwd");
+  }
+  ~IsolatedEnv() { std::filesystem::current_path(cwd_); }
+
+ private:
+  std::filesystem::path cwd_;
+};
+
+template <class F>
+std::string errorOf(F&& f) {
+  try {
+    f();
+  } catch (const vp::ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST(CommandLine, OptionsFlagsGroupsAndValues) {
+  const vp::IniProperty p = vp::parseCommandLine(
+      {"--name", "/loc", "--verbose", "--list", "1", "2", "3", "--paren", "(4 5)", "--filter::n",
+       "300", "--label", "two words", "--period=0.5", "--neg", "-1"});
+  EXPECT_EQ(p.keys(), (std::vector<std::string>{"name", "verbose", "list", "paren", "filter",
+                                                "label", "period", "neg"}));
+  EXPECT_EQ(p.lookup("name")->values.get(0).asString(), "/loc");
+  EXPECT_TRUE(p.lookup("verbose")->values.empty());
+  EXPECT_EQ(p.lookup("list")->values.toString(), "1 2 3");
+  ASSERT_TRUE(p.lookup("paren")->values.get(0).isList());
+  EXPECT_EQ(p.lookup("filter")->group->lookup("n")->values.get(0).asInt32(), 300);
+  EXPECT_EQ(p.lookup("label")->values.size(), 1u);
+  EXPECT_EQ(p.lookup("label")->values.get(0).asString(), "two words");
+  EXPECT_DOUBLE_EQ(p.lookup("period")->values.get(0).asFloat64(), 0.5);
+  EXPECT_EQ(p.lookup("neg")->values.get(0).asInt32(), -1);
+  EXPECT_EQ(errorOf([] {
+              vp::parseCommandLine({"stray", "--a", "1"});
+            }),
+            "<command line>: argument 1: unexpected 'stray' (options are written --key value)");
+  EXPECT_EQ(errorOf([] {
+              vp::parseCommandLine({"--a", "1", "--"});
+            }),
+            "<command line>: argument 3: empty option name '--'");
+}
+
+TEST(ResourceFinder, CommandLineWinsOverFile) {
+  TempDir dir;
+  IsolatedEnv env(dir.path());
+  dir.write("cwd/mod.ini",
+            "x 5\n"
+            "y 6\n"
+            "[filter]\n"
+            "particles 300\n"
+            "sigma 0.5\n");
+  vp::ResourceFinder rf;
+  rf.setDefault("z", vp::Value(9));
+  rf.setDefault("x", vp::Value(1));  // defaults never win over file or command line
+  ASSERT_TRUE(rf.configure({"--from", "mod.ini", "--x", "7", "--filter::sigma", "0.25", "--w"}));
+  EXPECT_EQ(rf.find("x").asInt32(), 7);
+  EXPECT_EQ(rf.find("y").asInt32(), 6);
+  EXPECT_EQ(rf.find("z").asInt32(), 9);
+  EXPECT_TRUE(rf.check("w"));
+  EXPECT_TRUE(rf.find("w").isNull());
+  EXPECT_FALSE(rf.check("nothere"));
+  EXPECT_EQ(rf.check("nothere", vp::Value(3.5)).asFloat64(), 3.5);
+  EXPECT_EQ(rf.findGroup("filter").toString(), "filter (particles 300) (sigma 0.25)");
+  EXPECT_EQ(rf.findGroup("filter").find("particles").asInt32(), 300);
+  EXPECT_TRUE(rf.findGroup("none").empty());
+  EXPECT_EQ(rf.configFile(), (dir.path() / "cwd" / "mod.ini").string());
+  const vp::ResourceFinder filter = rf.findNestedResourceFinder("filter");
+  EXPECT_EQ(filter.getInt("particles", 0), 300);
+  EXPECT_DOUBLE_EQ(filter.getDouble("sigma", 0.0), 0.25);
+}
+
+TEST(ResourceFinder, MissingUserConfigFails) {
+  TempDir dir;
+  IsolatedEnv env(dir.path());
+  vp::ResourceFinder rf;
+  EXPECT_FALSE(rf.configure({"--from", "absent.ini"}));
+  EXPECT_EQ(rf.lastError().rfind("cannot find config file 'absent.ini'; searched: ", 0), 0u)
+      << rf.lastError();
+  vp::ResourceFinder with_default;  // a missing default config file is fine
+  with_default.setDefaultConfigFile("absent.ini");
+  EXPECT_TRUE(with_default.configure({"--a", "1"}));
+  EXPECT_EQ(with_default.find("a").asInt32(), 1);
+}
+
+TEST(ResourceFinder, TypedGettersAndTheirErrors) {
+  TempDir dir;
+  IsolatedEnv env(dir.path());
+  dir.write("cwd/t.ini",
+            "name /loc\n"
+            "rate 30\n"
+            "period 0.01\n"
+            "flag true\n"
+            "zero 0\n"
+            "origin (1 2 3)\n"
+            "flat 4 5\n"
+            "word hello\n"
+            "[g]\n"
+            "k 1\n");
+  vp::ResourceFinder rf;
+  ASSERT_TRUE(rf.configure({"--from", "t.ini", "--cli", "abc"}));
+  EXPECT_EQ(rf.getString("name", ""), "/loc");
+  EXPECT_EQ(rf.getString("absent", "dflt"), "dflt");
+  EXPECT_EQ(rf.getInt("rate", 0), 30);
+  EXPECT_DOUBLE_EQ(rf.getDouble("rate", 0.0), 30.0);  // an integer is a number
+  EXPECT_DOUBLE_EQ(rf.getDouble("period", 0.0), 0.01);
+  EXPECT_TRUE(rf.getBool("flag", false));
+  EXPECT_FALSE(rf.getBool("zero", true));
+  EXPECT_EQ(rf.getDoubles("origin", {}, 3), (std::vector<double>{1, 2, 3}));
+  EXPECT_EQ(rf.getDoubles("flat", {}), (std::vector<double>{4, 5}));
+  EXPECT_EQ(rf.getDoubles("absent", {7}), (std::vector<double>{7}));
+  const std::string file = (dir.path() / "cwd" / "t.ini").string();
+  EXPECT_EQ(errorOf([&] { rf.getDouble("word", 0); }),
+            file + ":8: key 'word': expected a number, got 'hello'");
+  EXPECT_EQ(errorOf([&] { rf.getInt("period", 0); }),
+            file + ":3: key 'period': expected an integer, got '0.0100000000000000002082'");
+  EXPECT_EQ(errorOf([&] { rf.getDouble("flat", 0); }),
+            file + ":7: key 'flat': expected one value, got '4 5'");
+  EXPECT_EQ(errorOf([&] { rf.getDoubles("origin", {}, 2); }),
+            file + ":6: key 'origin': expected 2 numbers, got '(1 2 3)'");
+  EXPECT_EQ(errorOf([&] { rf.getString("rate", ""); }),
+            file + ":2: key 'rate': expected a string, got '30'");
+  EXPECT_EQ(errorOf([&] { rf.getDouble("cli", 0); }),
+            "<command line>: key 'cli': expected a number, got 'abc'");
+  EXPECT_EQ(errorOf([&] { rf.getInt("g", 0); }),
+            file + ":9: key 'g': expected one value, got a group");
+  EXPECT_EQ(errorOf([&] { rf.findNestedResourceFinder("g").requireInt("missing"); }),
+            file +
+                ": missing required key 'missing' in group [g] (set it in the config file or "
+                "with --g::missing VALUE)");
+  EXPECT_EQ(errorOf([&] { rf.findNestedResourceFinder("rate"); }),
+            file + ":2: 'rate' is a key, but a group [rate] is expected");
+  EXPECT_EQ(rf.requireString("name"), "/loc");
+}
+
+TEST(ResourceFinder, UnknownKeysNameFileGroupAndSuggestion) {
+  TempDir dir;
+  IsolatedEnv env(dir.path());
+  dir.write("cwd/m.ini",
+            "period 0.1\n"
+            "[filter]\n"
+            "particles 300\n"
+            "sigmaa 0.5\n");
+  vp::ResourceFinder rf;
+  ASSERT_TRUE(rf.configure({"--from", "m.ini", "--context", "demo"}));
+  const std::string file = (dir.path() / "cwd" / "m.ini").string();
+  EXPECT_EQ(errorOf([&] { rf.validateKeys({"period", "filter"}); }), "");  // from/context allowed
+  EXPECT_EQ(errorOf([&] {
+              rf.validateGroup("filter", {"particles", "sigma"});
+            }),
+            file +
+                ":4: unknown key 'sigmaa' in group [filter]; did you mean 'sigma'? (known "
+                "keys: particles, sigma)");
+  EXPECT_EQ(errorOf([&] {
+              rf.validateKeys({"perod", "filter"});
+            }),
+            file + ":1: unknown key 'period'; did you mean 'perod'? (known keys: perod, filter)");
+  EXPECT_EQ(errorOf([&] { rf.validateKeys({"period"}); }),
+            file + ":2: unknown key 'filter' (known keys: period)");
+  vp::ResourceFinder cli;
+  ASSERT_TRUE(cli.configure({"--peroid", "1"}));
+  EXPECT_EQ(errorOf([&] { cli.validateKeys({"period"}); }),
+            "<command line>: unknown key 'peroid'; did you mean 'period'? (known keys: period)");
+}
+
+TEST(ResourceFinder, SearchOrder) {
+  TempDir dir;
+  IsolatedEnv env(dir.path());
+  const auto& root = dir.path();
+  // The same name in every place; each step removes the current winner to reveal the next.
+  const std::vector<std::filesystem::path> order = {
+      root / "cwd",
+      root / "main",                        // directory of the main config file
+      root / "user" / "contexts" / "ctx",   // user contexts
+      root / "etc" / "contexts" / "ctx",    // sysadmin contexts
+      root / "inst1" / "contexts" / "ctx",  // installed contexts, in $YARP_DATA_DIRS order
+      root / "inst2" / "contexts" / "ctx",
+      root / "project" / "contexts" / "ctx",  // the project's conf/
+      root / "user",                          // then the roots themselves
+      root / "userconf",
+      root / "etc",
+      root / "inst1",
+      root / "inst2",
+      root / "project",
+  };
+  for (const auto& d : order) dir.write((d / "f.txt").lexically_relative(root).string(), "x");
+  dir.write("main/main.ini", "a 1\n");
+  vp::ResourceFinder rf;
+  ASSERT_TRUE(rf.configure({"--from", (root / "main" / "main.ini").string(), "--context", "ctx"}));
+  EXPECT_EQ(rf.getContext(), "ctx");
+  for (const auto& d : order) {
+    EXPECT_EQ(rf.findFile("f.txt"), (d / "f.txt").string());
+    std::filesystem::remove(d / "f.txt");
+  }
+  EXPECT_EQ(rf.findFile("f.txt"), "");
+  // A robot directory comes before the contexts.
+  ::setenv("YARP_ROBOT_NAME", "icub", 1);
+  dir.write("inst2/robots/icub/f.txt", "x");
+  dir.write("user/contexts/ctx/f.txt", "x");
+  EXPECT_EQ(rf.findFile("f.txt"), (root / "inst2" / "robots" / "icub" / "f.txt").string());
+  ::unsetenv("YARP_ROBOT_NAME");
+  EXPECT_EQ(rf.findFile((root / "main" / "main.ini").string()),
+            (root / "main" / "main.ini").string());
+}
+
+TEST(ResourceFinder, ContextFileAndIncludesThroughTheSearchPath) {
+  TempDir dir;
+  IsolatedEnv env(dir.path());
+  dir.write("inst1/contexts/loc/loc.ini", "[include shared.ini]\nperiod 0.5\n");
+  dir.write("project/shared.ini", "shared 1\n");  // found through the search path
+  vp::ResourceFinder rf;
+  rf.setDefaultContext("loc");
+  rf.setDefaultConfigFile("loc.ini");
+  ASSERT_TRUE(rf.configure(std::vector<std::string>{}));
+  EXPECT_DOUBLE_EQ(rf.getDouble("period", 0), 0.5);
+  EXPECT_EQ(rf.getInt("shared", 0), 1);
+  // --context on the command line replaces the default context.
+  dir.write("user/contexts/other/loc.ini", "period 0.25\n");
+  vp::ResourceFinder other;
+  other.setDefaultContext("loc");
+  other.setDefaultConfigFile("loc.ini");
+  ASSERT_TRUE(other.configure({"--context", "other"}));
+  EXPECT_DOUBLE_EQ(other.getDouble("period", 0), 0.25);
+  // argv form: the program name is skipped.
+  const char* argv[] = {"prog", "--from", "loc.ini", "--period", "2"};
+  vp::ResourceFinder from_argv;
+  from_argv.setDefaultContext("loc");
+  ASSERT_TRUE(from_argv.configure(5, argv));
+  EXPECT_DOUBLE_EQ(from_argv.getDouble("period", 0), 2.0);
+}
