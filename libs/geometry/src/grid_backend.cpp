@@ -1,0 +1,160 @@
+// Grid nearest-point backend: parallel deterministic build, branch-light trilinear lookup.
+#include "vtloc/geometry/grid_backend.h"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <cmath>
+#include <stdexcept>
+
+#include "vtloc/geometry/mesh_ops.h"
+
+namespace vtloc::geometry {
+
+GridBackend::GridBackend(const TriangleMesh& mesh, const GridOptions& options)
+    : GridBackend(std::make_shared<const ExactBackend>(mesh), options) {}
+
+GridBackend::GridBackend(std::shared_ptr<const ExactBackend> exact, const GridOptions& options)
+    : exact_(std::move(exact)) {
+  if (!exact_) throw std::invalid_argument("grid backend needs an exact backend");
+  if (!(options.margin >= 0.0) || !std::isfinite(options.margin)) {
+    throw std::invalid_argument("grid margin must be >= 0");
+  }
+  if (!(options.cell_size > 0.0) && options.resolution < 2) {
+    throw std::invalid_argument("grid resolution must be >= 2 (or give a cell size > 0)");
+  }
+  Eigen::AlignedBox3d box = bounding_box(exact_->mesh());
+  box.min().array() -= options.margin;
+  box.max().array() += options.margin;
+  const double largest = box.sizes().maxCoeff();
+  h_ = options.cell_size > 0.0 ? options.cell_size : largest / (options.resolution - 1);
+  inv_h_ = 1.0 / h_;
+  const Eigen::Vector3d cells = (box.sizes() * inv_h_).array().ceil();
+  if ((cells.array() + 1.0).prod() > 4.0e8) {
+    throw std::invalid_argument("grid too large (> 4e8 nodes); use a coarser cell size");
+  }
+  nx_ = static_cast<int>(cells.x()) + 1;
+  ny_ = static_cast<int>(cells.y()) + 1;
+  nz_ = static_cast<int>(cells.z()) + 1;
+  // Centre the node lattice on the box so the margin is symmetric.
+  origin_ = box.center() - 0.5 * h_ * cells;
+  signed_ = options.signed_distance && exact_->is_closed();
+  nodes_.resize(static_cast<std::size_t>(nx_) * ny_ * nz_);
+
+  // One z-slab per task; each node is computed independently, so any schedule gives the same
+  // bits.
+  tbb::parallel_for(tbb::blocked_range<int>(0, nz_), [&](const tbb::blocked_range<int>& r) {
+    for (int iz = r.begin(); iz != r.end(); ++iz) {
+      for (int iy = 0; iy < ny_; ++iy) {
+        for (int ix = 0; ix < nx_; ++ix) {
+          const Vector3 x = origin_ + h_ * Vector3(ix, iy, iz);
+          double s = 0.0;
+          ClosestPoint c;
+          if (signed_) {
+            c = exact_->closest_signed(x, s);
+          } else {
+            c = exact_->closest(x);
+            s = std::sqrt(c.squared_distance);
+          }
+          const Vector3 o = c.point - x;
+          nodes_[(static_cast<std::size_t>(iz) * ny_ + iy) * nx_ + ix] = {
+              static_cast<float>(o.x()), static_cast<float>(o.y()), static_cast<float>(o.z()),
+              static_cast<float>(s)};
+        }
+      }
+    }
+  });
+}
+
+Eigen::AlignedBox3d GridBackend::bounds() const {
+  return {origin_, origin_ + h_ * Vector3(nx_ - 1, ny_ - 1, nz_ - 1)};
+}
+
+double GridBackend::distance_error_bound() const {
+  return 0.5 * std::sqrt(3.0) * h_ + 1e-6 * bounds().sizes().maxCoeff();
+}
+
+bool GridBackend::in_grid(const Vector3& q) const {
+  float unused[4];
+  return interpolate(q, unused);
+}
+
+inline bool GridBackend::interpolate(const Vector3& q, float out[4]) const {
+  const double gx = (q.x() - origin_.x()) * inv_h_;
+  const double gy = (q.y() - origin_.y()) * inv_h_;
+  const double gz = (q.z() - origin_.z()) * inv_h_;
+  // Written so that NaN fails the test too. The upper cell index is clamped below.
+  if (!(gx >= 0.0 && gy >= 0.0 && gz >= 0.0 && gx <= nx_ - 1 && gy <= ny_ - 1 && gz <= nz_ - 1)) {
+    return false;
+  }
+  const int ix = std::min(static_cast<int>(gx), nx_ - 2);
+  const int iy = std::min(static_cast<int>(gy), ny_ - 2);
+  const int iz = std::min(static_cast<int>(gz), nz_ - 2);
+  const float tx = static_cast<float>(gx - ix);
+  const float ty = static_cast<float>(gy - iy);
+  const float tz = static_cast<float>(gz - iz);
+  const std::size_t sx = 1, sy = static_cast<std::size_t>(nx_), sz = sy * ny_;
+  const Node* n = nodes_.data() + (iz * sz + iy * sy + ix);
+  const Node* c[8] = {n,      n + sx,      n + sy,      n + sy + sx,
+                      n + sz, n + sz + sx, n + sz + sy, n + sz + sy + sx};
+  float v[8][4];
+  for (int k = 0; k < 8; ++k) {
+    v[k][0] = c[k]->ox;
+    v[k][1] = c[k]->oy;
+    v[k][2] = c[k]->oz;
+    v[k][3] = c[k]->s;
+  }
+  for (int j = 0; j < 4; ++j) {
+    const float x00 = v[0][j] + tx * (v[1][j] - v[0][j]);
+    const float x10 = v[2][j] + tx * (v[3][j] - v[2][j]);
+    const float x01 = v[4][j] + tx * (v[5][j] - v[4][j]);
+    const float x11 = v[6][j] + tx * (v[7][j] - v[6][j]);
+    const float y0 = x00 + ty * (x10 - x00);
+    const float y1 = x01 + ty * (x11 - x01);
+    out[j] = y0 + tz * (y1 - y0);
+  }
+  return true;
+}
+
+inline ClosestPoint GridBackend::lookup(const Vector3& q) const {
+  float v[4];
+  if (!interpolate(q, v)) return exact_->closest(q);
+  const Vector3 o(v[0], v[1], v[2]);
+  const double d = std::abs(static_cast<double>(v[3]));
+  const double len = o.norm();
+  ClosestPoint out;
+  if (len > 1e-15) {
+    out.point = q + (d / len) * o;
+    out.squared_distance = d * d;
+  } else {
+    out.point = q + o;
+    out.squared_distance = len * len;
+  }
+  return out;
+}
+
+ClosestPoint GridBackend::closest(const Vector3& query) const { return lookup(query); }
+
+double GridBackend::squared_distance(const Vector3& query) const {
+  return lookup(query).squared_distance;
+}
+
+void GridBackend::closest_batch(std::span<const Vector3> queries,
+                                std::span<ClosestPoint> out) const {
+  if (out.size() != queries.size()) throw std::invalid_argument("closest_batch: size mismatch");
+  for (std::size_t i = 0; i < queries.size(); ++i) out[i] = lookup(queries[i]);
+}
+
+double GridBackend::signed_distance(const Vector3& query) const {
+  if (!signed_) throw std::logic_error("grid backend is unsigned (mesh not closed or signing off)");
+  float v[4];
+  if (!interpolate(query, v)) return exact_->signed_distance(query);
+  return v[3];
+}
+
+std::unique_ptr<NearestPointBackend> make_grid_backend(const TriangleMesh& mesh,
+                                                       const GridOptions& options) {
+  return std::make_unique<GridBackend>(mesh, options);
+}
+
+}  // namespace vtloc::geometry

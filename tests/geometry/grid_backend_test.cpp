@@ -1,0 +1,184 @@
+// Grid backend against the exact backend: the stated distance bound, exact fallback outside,
+// exactness in single-face regions, thread-count independence of the build.
+#include "vtloc/geometry/grid_backend.h"
+
+#include <gtest/gtest.h>
+#include <tbb/global_control.h>
+
+#include <random>
+
+#include "test_util.h"
+#include "vtloc/geometry/mesh_io.h"
+#include "vtloc/geometry/mesh_ops.h"
+#include "vtloc/geometry/primitives.h"
+
+namespace vtloc::geometry {
+namespace {
+
+TriangleMesh load_scaled(const std::string& name, double size) {
+  MeshLoadOptions o;
+  o.largest_dimension = size;
+  o.recenter = true;
+  return load_mesh(test::data_mesh(name), o);
+}
+
+// Random points within `band` of the surface: surface samples pushed along random directions.
+std::vector<Vector3> near_surface(const TriangleMesh& m, int n, double band, unsigned seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_int_distribution<std::size_t> face(0, m.faces.size() - 1);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::normal_distribution<double> g(0.0, 1.0);
+  std::vector<Vector3> q;
+  for (int i = 0; i < n; ++i) {
+    const auto& f = m.faces[face(rng)];
+    double a = u(rng), b = u(rng);
+    if (a + b > 1) a = 1 - a, b = 1 - b;
+    const Vector3 p = m.vertices[f[0]] + a * (m.vertices[f[1]] - m.vertices[f[0]]) +
+                      b * (m.vertices[f[2]] - m.vertices[f[0]]);
+    q.push_back(p + band * u(rng) * Vector3(g(rng), g(rng), g(rng)).normalized());
+  }
+  return q;
+}
+
+struct Stats {
+  double max_distance_error = 0.0;
+  double mean_point_error = 0.0;
+};
+
+Stats check_bound(const GridBackend& grid, const std::vector<Vector3>& queries) {
+  const double bound = grid.distance_error_bound();
+  Stats st;
+  int inside = 0;
+  for (const Vector3& q : queries) {
+    const ClosestPoint e = grid.exact().closest(q);
+    const ClosestPoint c = grid.closest(q);
+    if (!grid.in_grid(q)) continue;
+    ++inside;
+    const double err = std::abs(std::sqrt(c.squared_distance) - std::sqrt(e.squared_distance));
+    EXPECT_LE(err, bound) << q.transpose();
+    EXPECT_NEAR(c.squared_distance, (c.point - q).squaredNorm(), 1e-12);
+    st.max_distance_error = std::max(st.max_distance_error, err);
+    st.mean_point_error += (c.point - e.point).norm();
+  }
+  EXPECT_GT(inside, static_cast<int>(queries.size()) * 9 / 10);
+  st.mean_point_error /= std::max(inside, 1);
+  return st;
+}
+
+TEST(GridBackend, BoxWithinBoundAndExactOnFaces) {
+  GridOptions opt;
+  opt.resolution = 24;
+  opt.margin = 0.03;
+  const GridBackend grid(make_box(0.24, 0.17, 0.055), opt);
+  EXPECT_TRUE(grid.is_signed());
+  EXPECT_EQ(grid.name(), "grid");
+  const Stats st = check_bound(grid, near_surface(grid.exact().mesh(), 5000, 0.03, 21));
+  RecordProperty("box_max_distance_error_m", std::to_string(st.max_distance_error));
+  RecordProperty("box_mean_point_error_m", std::to_string(st.mean_point_error));
+  // Points over the middle of the top face: single-face region, interpolation is exact.
+  std::mt19937_64 rng(22);
+  std::uniform_real_distribution<double> ux(-0.06, 0.06), uy(-0.03, 0.03), uz(-0.02, 0.02);
+  for (int i = 0; i < 500; ++i) {
+    const Vector3 q(ux(rng), uy(rng), 0.0275 + 0.005 + std::abs(uz(rng)));
+    const ClosestPoint c = grid.closest(q);
+    const ClosestPoint e = grid.exact().closest(q);
+    EXPECT_LT((c.point - e.point).norm(), 1e-6) << q.transpose();
+  }
+}
+
+TEST(GridBackend, MeshesWithinBound) {
+  for (const auto& [name, res] : {std::pair{"elephant.off", 28}, std::pair{"bunny00.off", 20}}) {
+    GridOptions opt;
+    opt.resolution = res;
+    opt.margin = 0.02;
+    const GridBackend grid(load_scaled(name, 0.2), opt);
+    EXPECT_TRUE(grid.is_signed()) << name;
+    const Stats st = check_bound(grid, near_surface(grid.exact().mesh(), 3000, 0.02, 23));
+    RecordProperty(std::string(name) + "_max_distance_error_m",
+                   std::to_string(st.max_distance_error));
+    RecordProperty(std::string(name) + "_mean_point_error_m", std::to_string(st.mean_point_error));
+    EXPECT_LT(st.max_distance_error, grid.distance_error_bound());
+  }
+}
+
+TEST(GridBackend, UnsignedGridForOpenMeshWithinBound) {
+  TriangleMesh open = make_bottle(16);
+  open.faces.resize(open.faces.size() - 16);  // remove the top cap
+  GridOptions opt;
+  opt.resolution = 20;
+  opt.margin = 0.02;
+  const GridBackend grid(open, opt);
+  EXPECT_FALSE(grid.is_signed());
+  EXPECT_THROW(grid.signed_distance(Vector3::Zero()), std::logic_error);
+  check_bound(grid, near_surface(open, 2000, 0.02, 24));
+}
+
+TEST(GridBackend, SignedDistanceWithinBound) {
+  GridOptions opt;
+  opt.resolution = 20;
+  const GridBackend grid(make_bottle(24), opt);
+  for (const Vector3& q : near_surface(grid.exact().mesh(), 2000, 0.02, 25)) {
+    EXPECT_NEAR(grid.signed_distance(q), grid.exact().signed_distance(q),
+                grid.distance_error_bound());
+  }
+}
+
+TEST(GridBackend, OutsideGridMatchesExactExactly) {
+  GridOptions opt;
+  opt.resolution = 16;
+  opt.margin = 0.01;
+  const GridBackend grid(make_bottle(24), opt);
+  const Eigen::AlignedBox3d b = grid.bounds();
+  std::mt19937_64 rng(26);
+  std::uniform_real_distribution<double> u(-0.5, 0.5);
+  int outside = 0;
+  for (int i = 0; i < 500; ++i) {
+    const Vector3 q(u(rng), u(rng), u(rng));
+    if (b.contains(q)) continue;
+    ++outside;
+    EXPECT_FALSE(grid.in_grid(q));
+    const ClosestPoint c = grid.closest(q), e = grid.exact().closest(q);
+    EXPECT_EQ(c.point, e.point);
+    EXPECT_EQ(c.squared_distance, e.squared_distance);
+    EXPECT_EQ(grid.squared_distance(q), e.squared_distance);
+  }
+  EXPECT_GT(outside, 400);
+  // Non-finite queries are never looked up in the grid.
+  EXPECT_FALSE(grid.in_grid(Vector3(NAN, 0, 0)));
+}
+
+TEST(GridBackend, BatchEqualsSingleAndOptionsValidated) {
+  GridOptions opt;
+  opt.cell_size = 0.01;
+  const GridBackend grid(make_box(0.1, 0.1, 0.1), opt);
+  EXPECT_DOUBLE_EQ(grid.cell_size(), 0.01);
+  EXPECT_TRUE(grid.bounds().contains(Vector3::Constant(0.09)));
+  const auto q = near_surface(grid.exact().mesh(), 200, 0.06, 27);
+  std::vector<ClosestPoint> out(q.size());
+  grid.closest_batch(q, out);
+  for (std::size_t i = 0; i < q.size(); ++i) EXPECT_EQ(out[i].point, grid.closest(q[i]).point);
+  GridOptions bad;
+  bad.resolution = 1;
+  EXPECT_THROW(GridBackend(make_box(1, 1, 1), bad), std::invalid_argument);
+  bad = GridOptions{};
+  bad.margin = -1;
+  EXPECT_THROW(GridBackend(make_box(1, 1, 1), bad), std::invalid_argument);
+}
+
+TEST(GridBackend, BuildIndependentOfThreadCount) {
+  const auto exact = std::make_shared<const ExactBackend>(load_scaled("elephant.off", 0.2));
+  GridOptions opt;
+  opt.resolution = 20;
+  auto build = [&](int threads) {
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+    return std::make_unique<GridBackend>(exact, opt);
+  };
+  const auto one = build(1);
+  const auto two = build(2);
+  for (const Vector3& q : near_surface(exact->mesh(), 1000, 0.02, 28)) {
+    ASSERT_EQ(one->closest(q).point, two->closest(q).point);
+  }
+}
+
+}  // namespace
+}  // namespace vtloc::geometry
