@@ -1,0 +1,62 @@
+#pragma once
+// A ray-cast depth camera: one MuJoCo ray per pixel, so whatever is in front of the object (the
+// hand) hides it. Points of the object are segmented by the geom each ray hits.
+#include <cstdint>
+#include <random>
+#include <vector>
+
+#include "vtloc/sim/world.h"
+
+namespace vtloc::sim {
+
+struct CameraIntrinsics {
+  int width = 160;
+  int height = 120;
+  double fx = 140.0;  // pixels
+  double fy = 140.0;
+  double cx = 79.5;  // principal point (pixel centres are at integer coordinates)
+  double cy = 59.5;
+
+  /// Square pixels, principal point at the image centre, vertical field of view in radians.
+  static CameraIntrinsics from_fov(int width, int height, double fov_y);
+};
+
+/// Pose of a camera optical frame (z forward, x right, y down) at `eye` looking at `target`,
+/// with the root's z as "up". Throws std::invalid_argument if eye == target or the view is
+/// vertical.
+Pose look_at(const Vector3& eye, const Vector3& target);
+
+struct DepthCameraConfig {
+  CameraIntrinsics intrinsics;
+  /// Optical frame -> root frame. Default: iCub's left eye looking at the thesis object.
+  Pose pose = look_at({-0.06, -0.034, 0.33}, {-0.40, 0.0, -0.07});
+  double noise_sigma = 0.002;     // Gaussian noise per coordinate of every point (m)
+  double outlier_fraction = 0.0;  // fraction of object points moved along their ray
+  double outlier_range = 0.05;    // outliers move by U(-range, range) along the ray (m)
+  double max_range = 3.0;         // m
+};
+
+enum class PixelLabel : std::uint8_t { none = 0, object = 1, hand = 2, scene = 3 };
+
+struct DepthFrame {
+  double time = 0.0;
+  int width = 0;
+  int height = 0;
+  std::vector<float> depth;        // row-major, along the optical axis (m), 0 = no hit
+  std::vector<PixelLabel> labels;  // row-major
+  PointCloud object_points;        // segmented object points with noise, root frame
+  std::vector<int> object_pixels;  // pixel index of each object point
+};
+
+class DepthCamera {
+ public:
+  DepthCamera(DepthCameraConfig config, std::uint64_t seed);
+  DepthFrame capture(const World& world);
+  const DepthCameraConfig& config() const { return config_; }
+
+ private:
+  DepthCameraConfig config_;
+  std::mt19937_64 rng_;
+};
+
+}  // namespace vtloc::sim

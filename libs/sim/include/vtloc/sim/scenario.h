@@ -1,0 +1,75 @@
+#pragma once
+// Everything that defines a simulated world: frames, table, object, hand and physics settings.
+#include <string>
+
+#include "vtloc/geometry/triangle_mesh.h"
+#include "vtloc/sim/hand_model.h"
+
+namespace vtloc::sim {
+
+struct TableConfig {
+  /// Centre of the top surface in the world frame; the top is horizontal.
+  Vector3 top_centre_world{0.45, 0.0, 0.50};
+  double length = 1.0;  // along world x
+  double width = 0.8;   // along world y
+  double thickness = 0.03;
+  /// Sliding friction of the object on the table (the thesis used 0.1 for the table).
+  double friction = 0.1;
+};
+
+struct ObjectConfig {
+  std::string name = "object";
+  /// Object model in its own frame (metres). For collisions MuJoCo uses the convex hull of the
+  /// mesh: exact for boxes, a good approximation for bottles, wrong for concave shapes. Rays (the
+  /// depth camera) hit the actual triangles.
+  geometry::TriangleMesh mesh;
+  double mass = 0.8;  // kg; inertia follows from the mesh volume at uniform density
+  /// Friction of the fingertips on the object (MuJoCo takes the larger of the two geoms' values).
+  double friction = 1.0;
+  /// Initial pose in the root frame. Its height is adjusted so that the lowest vertex rests on
+  /// the table (plus `drop_height`) when `place_on_table` is set.
+  Pose initial_pose;
+  bool place_on_table = true;
+  double drop_height = 0.0005;
+};
+
+struct HandConfig {
+  HandGeometry geometry;
+  HandJoints initial;               // encoders at start (also the "home" pose)
+  double slide_stiffness = 3000.0;  // N/m, position servo of the wrist slides
+  double slide_damping = 75.0;      // N s/m, velocity servo (tracks the commanded velocity)
+  double slide_armature = 0.2;      // kg, reflected inertia of the "arm"
+  double yaw_stiffness = 30.0;      // N m/rad
+  double yaw_damping = 0.6;         // N m s/rad
+  double yaw_armature = 0.002;      // kg m^2
+  double finger_stiffness = 0.5;    // N m/rad
+  double finger_damping = 0.02;     // N m s/rad (joint damping, integrated implicitly)
+  double finger_armature = 2e-4;    // kg m^2
+  double finger_max_torque = 0.3;   // N m
+  bool gravity_compensation = true;
+};
+
+struct Scenario {
+  /// Pose of the robot root frame in the world. The thesis: (0, 0, 0.6), yaw pi.
+  Pose root_in_world;
+  TableConfig table;
+  ObjectConfig object;
+  HandConfig hand;
+  double timestep = 0.002;  // s
+  /// Record the object's ground-truth pose at every physics step.
+  bool record_ground_truth = true;
+};
+
+/// The thesis set-up with the given object: robot at (0, 0, 0.6) yaw pi in the world, table top
+/// at 0.50 m (the thesis's shelf), the object about 0.40 m in front of the root, yaw 2.17 rad in
+/// the root frame (the thesis's -0.97 rad in the world), hand at its home pose away from the
+/// object.
+Scenario thesis_scenario(const geometry::TriangleMesh& object_mesh, double object_mass = 0.8);
+
+/// An axis-aligned box mesh centred at the origin (12 triangles, outward CCW faces).
+geometry::TriangleMesh box_mesh(double size_x, double size_y, double size_z);
+
+/// The hand's home joints of the thesis scenario: wrist to the right of and above the object.
+HandJoints home_joints();
+
+}  // namespace vtloc::sim

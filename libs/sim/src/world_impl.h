@@ -1,0 +1,49 @@
+#pragma once
+// World internals shared with the sensors of this library.
+#include <mujoco/mujoco.h>
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "vtloc/sim/world.h"
+
+namespace vtloc::sim {
+
+struct World::Impl {
+  Scenario scenario;
+  std::string xml;
+  mjModel* model = nullptr;
+  mjData* data = nullptr;
+  Pose root_in_world;
+  Pose world_in_root;
+  int object_body = -1;
+  int object_geom = -1;
+  int object_qpos = -1;             // freejoint: position (3) then quaternion w x y z (4)
+  int object_dof = -1;              // linear (3) then angular (3, body frame)
+  std::array<int, 4> wrist_qpos{};  // x, y, z, yaw
+  std::array<int, 4> wrist_dof{};
+  std::array<std::array<int, 2>, kFingerCount> finger_qpos{};
+  std::array<int, kFingerCount> tip_geom{};
+  std::vector<int> hand_dofs;
+  int first_actuator_pos = 0;  // wrist pos (4), wrist vel (4), fingers (8)
+  HandCommand command;
+  std::vector<TimedPose> ground_truth;
+
+  ~Impl();
+
+  Vector3 to_root(const mjtNum* world_point) const {
+    return world_in_root.transform(Vector3(world_point[0], world_point[1], world_point[2]));
+  }
+  Vector3 direction_to_root(const mjtNum* world_dir) const {
+    return world_in_root.orientation * Vector3(world_dir[0], world_dir[1], world_dir[2]);
+  }
+  Vector3 to_world(const Vector3& root_point) const { return root_in_world.transform(root_point); }
+  /// Reads the hand joints from any mjData of this model (e.g. a kinematics copy).
+  HandJoints read_joints(const mjData* d) const;
+  /// Writes the hand joints into any mjData of this model.
+  void write_joints(mjData* d, const HandJoints& joints) const;
+  Pose object_pose_now() const;
+};
+
+}  // namespace vtloc::sim
