@@ -1,0 +1,86 @@
+#pragma once
+// RFModule: the life cycle of a vtloc daemon, as YARP's (reference §6, os/RFModule.cpp).
+//
+//   runModule(rf): configure(rf); false (or an exception) returns 1 without calling close().
+//   Then, until stopping: updateModule() (false ends the loop), then sleep until the next
+//   deadline start + k * getPeriod() on the steady clock (an overrun restarts the schedule from
+//   now instead of bursting to catch up). stopModule() wakes the sleep at once. Finally close(),
+//   and runModule returns 0 (1 if updateModule threw).
+//
+// Signals: while runModule runs, the first such module of the process owns SIGINT and SIGTERM.
+// The handler only writes a byte to a pipe (async-signal-safe); a watcher thread reads it and
+// calls stopModule(), which sets the flag and calls interruptModule() (so a blocked
+// updateModule can be released), and close() then runs in the thread that called runModule.
+// A second signal restores the default action and re-raises it: the process dies at once.
+//
+// RPC: rpcHandler() is the per-request function to hand to an RpcServer (YARP's attach()):
+// it calls respond(), falls back to basicRespond() when respond() returns false, and the reply
+// is to be sent only when it is non-empty. respond() runs in the RPC thread, concurrently with
+// updateModule(): protect shared state.
+
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <functional>
+#include <mutex>
+#include <string>
+
+#include "vtloc/ports/bottle.h"
+#include "vtloc/ports/resource_finder.h"
+
+namespace vtloc::ports {
+
+// bool(command, reply): fills reply; returns whether the reply must be written back.
+using RpcHandler = std::function<bool(const Bottle& command, Bottle& reply)>;
+
+class RFModule {
+ public:
+  RFModule() = default;
+  virtual ~RFModule() = default;
+  RFModule(const RFModule&) = delete;
+  RFModule& operator=(const RFModule&) = delete;
+
+  virtual bool configure(ResourceFinder& rf);  // default: true
+  virtual double getPeriod() { return 1.0; }   // seconds between updateModule() starts
+  virtual bool updateModule() = 0;
+  // Default: basicRespond(). Return false to let basicRespond() add its answer.
+  virtual bool respond(const Bottle& command, Bottle& reply);
+  virtual bool interruptModule() { return true; }  // unblock whatever updateModule waits on
+  virtual bool close() { return true; }
+
+  int runModule(ResourceFinder& rf);  // configure, then the loop
+  int runModule();                    // the loop only (configure already done)
+
+  // Asks the loop to end (any thread); calls interruptModule() once. With wait, returns when
+  // runModule has finished (do not wait from inside updateModule or respond).
+  bool stopModule(bool wait = false);
+  bool isStopping() const { return stopping_.load(); }
+
+  // `quit`/`exit` (first four letters, as a vocab) or `bye`: reply [bye] and stop.
+  // Anything else: reply "command not recognized" and return false.
+  bool basicRespond(const Bottle& command, Bottle& reply);
+  RpcHandler rpcHandler();
+
+  // YARP's naming helper: getName() is "/name", getName("rpc") is "/name/rpc".
+  void setName(std::string name);
+  std::string getName(const std::string& sub = "") const;
+
+  // The next wake-up after `deadline` for a loop of period `period`, as runModule computes it:
+  // deadline + period, or `now` if that is already past (no catch-up burst, no drift).
+  static std::chrono::steady_clock::time_point nextDeadline(
+      std::chrono::steady_clock::time_point deadline, double period,
+      std::chrono::steady_clock::time_point now);
+
+ private:
+  int loop();
+  std::string label() const { return name_.empty() ? std::string("RFModule") : name_; }
+
+  std::atomic<bool> stopping_{false};
+  std::atomic<bool> interrupted_{false};
+  std::mutex mutex_;
+  std::condition_variable wake_;
+  bool running_ = false;  // guarded by mutex_
+  std::string name_;
+};
+
+}  // namespace vtloc::ports

@@ -1,0 +1,132 @@
+#include "vtloc/ports/rf_module.h"
+
+#include <cmath>
+#include <cstdio>
+#include <exception>
+
+#include "rf_module_signals.h"
+
+namespace vtloc::ports {
+bool RFModule::configure(ResourceFinder& /*rf*/) { return true; }
+
+bool RFModule::respond(const Bottle& command, Bottle& reply) {
+  return basicRespond(command, reply);
+}
+
+int RFModule::runModule(ResourceFinder& rf) {
+  bool configured = false;
+  try {
+    configured = configure(rf);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s: configuration failed: %s\n", label().c_str(), e.what());
+    return 1;
+  }
+  if (!configured) {
+    std::fprintf(stderr, "%s: configure() failed\n", label().c_str());
+    return 1;
+  }
+  return runModule();
+}
+
+int RFModule::runModule() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    running_ = true;
+  }
+  int rc = 0;
+  {
+    SignalStopper signals(this);
+    rc = loop();
+  }
+  try {
+    close();
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s: close() threw: %s\n", label().c_str(), e.what());
+    rc = 1;
+  }
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    running_ = false;
+  }
+  wake_.notify_all();
+  return rc;
+}
+
+int RFModule::loop() {
+  auto deadline = std::chrono::steady_clock::now();
+  while (!isStopping()) {
+    try {
+      if (!updateModule()) break;
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "%s: updateModule() threw: %s\n", label().c_str(), e.what());
+      return 1;
+    }
+    deadline = nextDeadline(deadline, getPeriod(), std::chrono::steady_clock::now());
+    std::unique_lock<std::mutex> lock(mutex_);
+    wake_.wait_until(lock, deadline, [this] { return isStopping(); });
+  }
+  return 0;
+}
+
+std::chrono::steady_clock::time_point RFModule::nextDeadline(
+    std::chrono::steady_clock::time_point deadline, double period,
+    std::chrono::steady_clock::time_point now) {
+  if (!(period > 0.0) || !std::isfinite(period)) period = 0.0;
+  const auto next = deadline + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                   std::chrono::duration<double>(period));
+  return next < now ? now : next;
+}
+
+bool RFModule::stopModule(bool wait) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    stopping_.store(true);
+  }
+  wake_.notify_all();
+  if (!interrupted_.exchange(true)) interruptModule();
+  if (wait) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    wake_.wait(lock, [this] { return !running_; });
+  }
+  return true;
+}
+
+bool RFModule::basicRespond(const Bottle& command, Bottle& reply) {
+  const Value& head = command.get(0);
+  if (head.isString() || head.isVocab()) {
+    const std::string word = head.asString();
+    const std::string first4 = word.substr(0, 4);
+    if (first4 == "quit" || first4 == "exit" || word == "bye") {
+      reply.addVocab32("bye");
+      stopModule(false);
+      return true;
+    }
+  }
+  reply.addString("command not recognized");
+  return false;
+}
+
+RpcHandler RFModule::rpcHandler() {
+  return [this](const Bottle& command, Bottle& reply) {
+    try {
+      if (!respond(command, reply)) basicRespond(command, reply);
+    } catch (const std::exception& e) {
+      reply.clear();
+      reply.addVocab32("fail");
+      reply.addString(e.what());
+    }
+    return !reply.empty();
+  };
+}
+
+void RFModule::setName(std::string name) {
+  if (!name.empty() && name.front() != '/') name.insert(name.begin(), '/');
+  name_ = std::move(name);
+}
+
+std::string RFModule::getName(const std::string& sub) const {
+  if (sub.empty()) return name_;
+  return name_ + (sub.front() == '/' ? "" : "/") + sub;
+}
+
+}  // namespace vtloc::ports
