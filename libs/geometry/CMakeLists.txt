@@ -4,6 +4,13 @@
 find_package(CGAL REQUIRED GLOBAL)
 find_package(assimp REQUIRED GLOBAL)
 find_package(TBB REQUIRED GLOBAL)
+
+# The CGAL translation unit is compiled apart: CGAL's usage requirements (-frounding-math)
+# would otherwise slow down the hot loops of every other file of the library.
+add_library(vtloc_geometry_cgal OBJECT cgal/cgal_mesh_tree.cpp)
+target_include_directories(vtloc_geometry_cgal PRIVATE include src)
+target_link_libraries(vtloc_geometry_cgal PRIVATE Eigen3::Eigen CGAL::CGAL)
+
 vtloc_add_library(vtloc_geometry DIR ${CMAKE_CURRENT_SOURCE_DIR}
   DEPS Eigen3::Eigen
-  PRIVATE_DEPS CGAL::CGAL assimp::assimp TBB::tbb Threads::Threads)
+  PRIVATE_DEPS vtloc_geometry_cgal assimp::assimp TBB::tbb Threads::Threads)
