@@ -10,6 +10,7 @@
 #include <atomic>
 #include <cmath>
 #include <fstream>
+#include <functional>
 #include <thread>
 
 #include "temp_dir.h"
@@ -118,7 +119,7 @@ TEST(RFModule, ScheduleHasNoDriftAndNoCatchUpBurst) {
 
 TEST(RFModule, BasicRespondAndTheRpcHandler) {
   Counting m;
-  vp::RpcHandler handle = m.rpcHandler();
+  const auto handle = [&m](const vp::Bottle& c, vp::Bottle& r) { return m.handleRpc(c, r); };
   vp::Bottle reply;
   // Anything unknown: the stock reply is doubled (respond() = basicRespond(), then fallback).
   EXPECT_TRUE(handle(vp::Bottle("hello"), reply));
@@ -130,7 +131,7 @@ TEST(RFModule, BasicRespondAndTheRpcHandler) {
   for (const char* word : {"quit", "quitting", "exit", "bye", "[quit]"}) {
     Counting q;
     vp::Bottle r;
-    EXPECT_TRUE(q.rpcHandler()(vp::Bottle(word), r)) << word;
+    EXPECT_TRUE(q.handleRpc(vp::Bottle(word), r)) << word;
     EXPECT_EQ(r.toString(), "[bye]") << word;
     EXPECT_TRUE(q.isStopping()) << word;
     EXPECT_EQ(q.interrupts.load(), 1) << word;
@@ -148,15 +149,15 @@ TEST(RFModule, BasicRespondAndTheRpcHandler) {
     }
   } p;
   vp::Bottle r;
-  EXPECT_TRUE(p.rpcHandler()(vp::Bottle("ping"), r));
+  EXPECT_TRUE(p.handleRpc(vp::Bottle("ping"), r));
   EXPECT_EQ(r.toString(), "pong");
   r.clear();
-  EXPECT_FALSE(p.rpcHandler()(vp::Bottle("silent"), r));
+  EXPECT_FALSE(p.handleRpc(vp::Bottle("silent"), r));
   r.clear();
-  EXPECT_TRUE(p.rpcHandler()(vp::Bottle("other"), r));
+  EXPECT_TRUE(p.handleRpc(vp::Bottle("other"), r));
   EXPECT_EQ(r.toString(), "\"command not recognized\"");
   r.clear();
-  EXPECT_TRUE(p.rpcHandler()(vp::Bottle("boom"), r));
+  EXPECT_TRUE(p.handleRpc(vp::Bottle("boom"), r));
   EXPECT_EQ(r.toString(), "[fail] exploded");
 }
 
@@ -301,4 +302,20 @@ TEST(RFModuleSignals, HandlersAreRestoredAfterRunModule) {
   struct sigaction after {};
   ::sigaction(SIGTERM, nullptr, &after);
   EXPECT_EQ(before.sa_handler, after.sa_handler);
+}
+
+TEST(RFModule, AttachInstallsTheHandlerOnAServer) {
+  struct FakeServer {  // the part of RpcServer that attach() uses
+    std::function<void(const vp::Bottle&, vp::Bottle&)> handler;
+    void setHandler(std::function<void(const vp::Bottle&, vp::Bottle&)> h) {
+      handler = std::move(h);
+    }
+  } server;
+  Counting m;
+  m.attach(server);
+  ASSERT_TRUE(server.handler);
+  vp::Bottle reply;
+  server.handler(vp::Bottle("quit"), reply);
+  EXPECT_EQ(reply.toString(), "[bye]");
+  EXPECT_TRUE(m.isStopping());
 }

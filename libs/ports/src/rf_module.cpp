@@ -106,17 +106,15 @@ bool RFModule::basicRespond(const Bottle& command, Bottle& reply) {
   return false;
 }
 
-RpcHandler RFModule::rpcHandler() {
-  return [this](const Bottle& command, Bottle& reply) {
-    try {
-      if (!respond(command, reply)) basicRespond(command, reply);
-    } catch (const std::exception& e) {
-      reply.clear();
-      reply.addVocab32("fail");
-      reply.addString(e.what());
-    }
-    return !reply.empty();
-  };
+bool RFModule::handleRpc(const Bottle& command, Bottle& reply) {
+  try {
+    if (!respond(command, reply)) basicRespond(command, reply);
+  } catch (const std::exception& e) {
+    reply.clear();
+    reply.addVocab32("fail");
+    reply.addString(e.what());
+  }
+  return !reply.empty();
 }
 
 void RFModule::setName(std::string name) {

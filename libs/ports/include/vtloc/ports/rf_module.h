@@ -13,15 +13,15 @@
 // updateModule can be released), and close() then runs in the thread that called runModule.
 // A second signal restores the default action and re-raises it: the process dies at once.
 //
-// RPC: rpcHandler() is the per-request function to hand to an RpcServer (YARP's attach()):
-// it calls respond(), falls back to basicRespond() when respond() returns false, and the reply
-// is to be sent only when it is non-empty. respond() runs in the RPC thread, concurrently with
+// RPC: attach(server) makes an RpcServer (rpc.h; call it before server.open()) answer with
+// handleRpc(), YARP's attach(): respond(), then basicRespond() when respond() returns false.
+// YARP writes only non-empty replies; our RpcServer always replies, so an empty reply goes out
+// as an empty Bottle. respond() runs in the RPC connection's thread, concurrently with
 // updateModule(): protect shared state.
 
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
-#include <functional>
 #include <mutex>
 #include <string>
 
@@ -29,9 +29,6 @@
 #include "vtloc/ports/resource_finder.h"
 
 namespace vtloc::ports {
-
-// bool(command, reply): fills reply; returns whether the reply must be written back.
-using RpcHandler = std::function<bool(const Bottle& command, Bottle& reply)>;
 
 class RFModule {
  public:
@@ -59,7 +56,14 @@ class RFModule {
   // `quit`/`exit` (first four letters, as a vocab) or `bye`: reply [bye] and stop.
   // Anything else: reply "command not recognized" and return false.
   bool basicRespond(const Bottle& command, Bottle& reply);
-  RpcHandler rpcHandler();
+  // One RPC request as attach() handles it; returns whether YARP would send the reply
+  // (non-empty). An exception from respond() becomes the reply `[fail] "what"`.
+  bool handleRpc(const Bottle& command, Bottle& reply);
+  // Any server with setHandler(std::function<void(const Bottle&, Bottle&)>), i.e. RpcServer.
+  template <class Server>
+  void attach(Server& server) {
+    server.setHandler([this](const Bottle& command, Bottle& reply) { handleRpc(command, reply); });
+  }
 
   // YARP's naming helper: getName() is "/name", getName("rpc") is "/name/rpc".
   void setName(std::string name);
