@@ -108,6 +108,9 @@ TEST(ResourceFinder, MissingUserConfigFails) {
   EXPECT_FALSE(rf.configure({"--from", "absent.ini"}));
   EXPECT_EQ(rf.lastError().rfind("cannot find config file 'absent.ini'; searched: ", 0), 0u)
       << rf.lastError();
+  std::filesystem::create_directories(dir.path() / "cwd" / "adir.ini");
+  vp::ResourceFinder not_a_file;
+  EXPECT_FALSE(not_a_file.configure({"--from", "adir.ini"}));  // a directory is not a config file
   vp::ResourceFinder with_default;  // a missing default config file is fine
   with_default.setDefaultConfigFile("absent.ini");
   EXPECT_TRUE(with_default.configure({"--a", "1"}));

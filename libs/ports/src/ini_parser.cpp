@@ -247,6 +247,10 @@ class Parser {
 
  public:
   IniProperty parseFile(const std::string& path) {
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec)) {
+      throw ConfigError(path, 0, "not a readable regular file");
+    }
     std::ifstream in(path, std::ios::binary);
     if (!in) throw ConfigError(path, 0, "cannot open file");
     std::string text;

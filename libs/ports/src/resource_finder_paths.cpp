@@ -81,16 +81,32 @@ std::vector<fs::path> ResourceFinder::searchPath() const {
   return out;
 }
 
-std::string ResourceFinder::findFile(std::string_view name) const {
+namespace {
+template <class Accept>
+std::string firstMatch(const std::vector<fs::path>& dirs, std::string_view name, Accept accept) {
   if (name.empty()) return {};
-  std::error_code ec;
   const fs::path p(name);
-  if (p.is_absolute()) return fs::is_regular_file(p, ec) ? p.string() : std::string();
-  for (const auto& dir : searchPath()) {
+  if (p.is_absolute()) return accept(p) ? p.string() : std::string();
+  for (const auto& dir : dirs) {
     const fs::path candidate = dir / p;
-    if (fs::is_regular_file(candidate, ec)) return candidate.lexically_normal().string();
+    if (accept(candidate)) return candidate.lexically_normal().string();
   }
   return {};
+}
+}  // namespace
+
+std::string ResourceFinder::findFile(std::string_view name) const {
+  return firstMatch(searchPath(), name, [](const fs::path& p) {
+    std::error_code ec;
+    return fs::is_regular_file(p, ec);
+  });
+}
+
+std::string ResourceFinder::findPath(std::string_view name) const {
+  return firstMatch(searchPath(), name, [](const fs::path& p) {
+    std::error_code ec;
+    return fs::is_directory(p, ec);
+  });
 }
 
 }  // namespace vtloc::ports

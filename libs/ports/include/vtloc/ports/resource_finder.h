@@ -12,7 +12,7 @@
 //   configure returns false (lastError() says why) only when a user-given --from cannot be
 //   found; a malformed file or command line throws ConfigError naming file and line.
 //
-// findFile(name) search order, first existing regular file wins:
+// findFile(name) search order, first existing regular file wins (findPath: first directory):
 //   0. `name` itself if absolute;
 //   1. the current directory;
 //   2. the directory of the main config file (once one was loaded);
@@ -92,6 +92,7 @@ class ResourceFinder {
 
   // ---- files
   std::string findFile(std::string_view name) const;  // "" when not found
+  std::string findPath(std::string_view name) const;  // the same for a directory
   std::vector<std::filesystem::path> searchPath() const;
   const std::string& getContext() const { return context_; }
   const std::string& configFile() const { return config_file_; }  // "" when none was loaded
