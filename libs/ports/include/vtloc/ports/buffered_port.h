@@ -1,0 +1,177 @@
+#pragma once
+// BufferedPort<T>: YARP's buffered port. Writes go out in the background (one sender per
+// output; a busy output skips the message, so a slow reader never blocks the writer). The
+// reader acks at once and keeps only the newest message unless strict, in which case it
+// queues up to PortOptions::maxPending messages (then the connection waits: no loss).
+
+#include <condition_variable>
+#include <deque>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <thread>
+
+#include "vtloc/ports/log.h"
+#include "vtloc/ports/port_core.h"
+#include "vtloc/ports/portable.h"
+#include "vtloc/ports/sig_types.h"
+
+namespace vtloc::ports {
+
+template <Portable T>
+class BufferedPort {
+ public:
+  BufferedPort() {
+    core_.setHandler([this](Message& msg, Bottle*) { onMessage(msg); });
+  }
+  ~BufferedPort() { close(); }
+  BufferedPort(const BufferedPort&) = delete;
+  BufferedPort& operator=(const BufferedPort&) = delete;
+
+  void open(const std::string& name, const PortOptions& opts = {}) {
+    {
+      std::lock_guard<std::mutex> lk(m_);
+      closing_ = false;
+    }
+    core_.open(name, opts);
+  }
+  void close() {
+    {
+      std::lock_guard<std::mutex> lk(m_);
+      closing_ = true;
+      cv_.notify_all();
+    }
+    core_.close();
+    if (callback_thread_.joinable()) callback_thread_.join();
+  }
+  bool isOpen() const { return core_.isOpen(); }
+  const std::string& name() const { return core_.name(); }
+  PortCore& core() { return core_; }
+  bool addOutput(const std::string& target, std::optional<Carrier> c = std::nullopt,
+                 std::string* why = nullptr) {
+    return core_.addOutput(target, c, why);
+  }
+  bool addOutput(const Contact& c, Carrier carrier = Carrier::tcp, std::string* why = nullptr) {
+    return core_.addOutput(c, carrier, why);
+  }
+
+  // ---- writing
+  T& prepare() { return prepared_; }  // reused between writes: clear it before filling
+  void setEnvelope(const Stamp& s) { envelope_ = s; }
+  void setAutoStamp(bool on) { auto_stamp_ = on; }
+  // Returns at once; strict first waits for the previous write on every output.
+  void write(bool strict = false) {
+    auto bytes = std::make_shared<std::string>();
+    writeWire(prepared_, *bytes, core_.options().dialect);
+    core_.writeBackground(std::move(bytes), nextEnvelope(), strict);
+  }
+  void writeStrict() { write(true); }
+  void waitForWrite() { core_.waitForWrites(); }
+
+  // ---- reading
+  void setStrict(bool strict = true) {
+    std::lock_guard<std::mutex> lk(m_);
+    strict_ = strict;
+  }
+  // The next message (newest one unless strict); nullptr if !wait and none is waiting, or
+  // when interrupted/closed. The object stays valid until the next read().
+  T* read(bool wait = true) {
+    std::unique_lock<std::mutex> lk(m_);
+    if (wait) cv_.wait(lk, [&] { return !queue_.empty() || closing_ || interrupted_; });
+    interrupted_ = false;
+    if (queue_.empty()) return nullptr;
+    current_ = std::move(queue_.front());
+    queue_.pop_front();
+    cv_.notify_all();  // room for a strict writer waiting on the bound
+    return &current_->value;
+  }
+  std::size_t getPendingReads() {
+    std::lock_guard<std::mutex> lk(m_);
+    return queue_.size();
+  }
+  bool getEnvelope(Stamp& s) const {
+    if (!current_ || current_->envelope.empty()) return false;
+    try {
+      s = Stamp::fromText(current_->envelope);
+      return true;
+    } catch (const std::exception&) {
+      return false;
+    }
+  }
+  void interrupt() {
+    std::lock_guard<std::mutex> lk(m_);
+    interrupted_ = true;
+    cv_.notify_all();
+  }
+  // Delivers each message to `cb` from a dedicated thread (newest only unless strict).
+  void useCallback(std::function<void(T&)> cb) {
+    callback_ = std::move(cb);
+    callback_thread_ = std::thread([this] {
+      for (;;) {
+        T* v = read(true);
+        if (v == nullptr) {
+          std::lock_guard<std::mutex> lk(m_);
+          if (closing_) return;
+          continue;
+        }
+        callback_(*v);
+      }
+    });
+  }
+
+ private:
+  struct Item {
+    T value;
+    std::string envelope;
+  };
+
+  std::string nextEnvelope() {
+    if (auto_stamp_) {
+      Stamp s = envelope_.value_or(Stamp{-1, 0.0});
+      s.seq += 1;
+      s.time = std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch())
+                   .count();
+      envelope_ = s;
+    }
+    return envelope_ ? envelope_->toText() : std::string();
+  }
+
+  void onMessage(Message& msg) {
+    Item item;
+    try {
+      BottleLimits limits;
+      limits.maxBytes = core_.options().maxMessageBytes;
+      readWire(item.value, msg.object, core_.options().dialect, limits);
+    } catch (const std::exception& e) {
+      logWarn(core_.name() + ": message from " + msg.sender + " ignored: " + e.what());
+      return;
+    }
+    item.envelope = std::move(msg.envelope);
+    std::unique_lock<std::mutex> lk(m_);
+    if (strict_) {
+      cv_.wait(lk, [&] { return queue_.size() < core_.options().maxPending || closing_; });
+      if (closing_) return;
+    } else {
+      queue_.clear();  // latest wins
+    }
+    queue_.push_back(std::move(item));
+    cv_.notify_all();
+  }
+
+  PortCore core_;
+  T prepared_{};
+  std::optional<Stamp> envelope_;
+  bool auto_stamp_ = false;
+  std::mutex m_;
+  std::condition_variable cv_;
+  std::deque<Item> queue_;
+  std::optional<Item> current_;
+  bool strict_ = false;
+  bool closing_ = false;
+  bool interrupted_ = false;
+  std::function<void(T&)> callback_;
+  std::thread callback_thread_;
+};
+
+}  // namespace vtloc::ports

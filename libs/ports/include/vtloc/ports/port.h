@@ -1,0 +1,110 @@
+#pragma once
+// Port: YARP's lossless port. write() sends to every output in the caller's thread and waits
+// for each ack; a reader without callback acks only after read() took the message (lockstep:
+// a slow reader slows the writer). read(x, true) must be followed by reply().
+
+#include <condition_variable>
+#include <functional>
+#include <mutex>
+#include <optional>
+#include <string>
+
+#include "vtloc/ports/log.h"
+#include "vtloc/ports/port_core.h"
+#include "vtloc/ports/portable.h"
+#include "vtloc/ports/sig_types.h"
+
+namespace vtloc::ports {
+
+class Port {
+ public:
+  Port();
+  ~Port();
+  Port(const Port&) = delete;
+  Port& operator=(const Port&) = delete;
+
+  void open(const std::string& name, const PortOptions& opts = {});  // throws with the reason
+  void close();
+  bool isOpen() const { return core_.isOpen(); }
+  const std::string& name() const { return core_.name(); }
+  PortCore& core() { return core_; }
+
+  bool addOutput(const std::string& target, std::optional<Carrier> carrier = std::nullopt,
+                 std::string* why = nullptr) {
+    return core_.addOutput(target, carrier, why);
+  }
+  bool addOutput(const Contact& c, Carrier carrier = Carrier::tcp, std::string* why = nullptr) {
+    return core_.addOutput(c, carrier, why);
+  }
+  void setTimeout(std::chrono::milliseconds t) { core_.setTimeout(t); }
+
+  // Envelope for the next writes; with auto-stamping every write gets seq+1 and the time now.
+  void setEnvelope(const Stamp& s) { envelope_ = s; }
+  void setAutoStamp(bool on) { auto_stamp_ = on; }
+  // The envelope of the last message read (false if it had none).
+  bool getEnvelope(Stamp& s) const;
+
+  template <Portable T>
+  bool write(const T& v) {
+    std::string bytes;
+    writeWire(v, bytes, core_.options().dialect);
+    return core_.write(bytes, nextEnvelope()) > 0 || core_.outputCount() == 0;
+  }
+  // Writes and waits for a reply (to the first output).
+  template <Portable T>
+  bool write(const T& v, Bottle& reply, std::string* why = nullptr) {
+    std::string bytes;
+    writeWire(v, bytes, core_.options().dialect);
+    return core_.request(bytes, nextEnvelope(), reply, why);
+  }
+
+  // Blocks for the next message (false when closed/interrupted, or it did not decode as T).
+  template <Portable T>
+  bool read(T& v, bool will_reply = false) {
+    Message* m = take(will_reply);
+    if (m == nullptr) return false;
+    try {
+      BottleLimits limits;
+      limits.maxBytes = core_.options().maxMessageBytes;
+      readWire(v, m->object, core_.options().dialect, limits);
+    } catch (const std::exception& e) {
+      logWarn(name() + ": message from " + m->sender + " ignored: " + e.what());
+      release();
+      return false;
+    }
+    if (!will_reply || !slot_reply_) release();
+    return true;
+  }
+  // Answers the message taken by read(x, true).
+  void reply(const Bottle& b);
+  // Releases blocked read() calls (they return false).
+  void interrupt();
+
+  // Callback in the connection's thread instead of read() (set before open()). `reply` is
+  // null unless the sender waits for one.
+  void setReader(std::function<void(const Message& msg, Bottle* reply)> cb) {
+    callback_ = std::move(cb);
+  }
+
+ private:
+  std::string nextEnvelope();
+  void onMessage(Message& msg, Bottle* reply);
+  Message* take(bool will_reply);
+  void release();
+
+  PortCore core_;
+  std::function<void(const Message&, Bottle*)> callback_;
+  std::optional<Stamp> envelope_;
+  bool auto_stamp_ = false;
+  std::mutex m_;
+  std::condition_variable cv_;
+  Message* slot_ = nullptr;
+  Bottle* slot_reply_ = nullptr;
+  bool taken_ = false;
+  bool released_ = false;
+  bool closing_ = false;
+  bool interrupted_ = false;
+  std::string last_envelope_;
+};
+
+}  // namespace vtloc::ports

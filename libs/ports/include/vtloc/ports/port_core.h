@@ -1,0 +1,131 @@
+#pragma once
+// The engine shared by Port, BufferedPort and the RPC ports (YARP's PortCore): a listening
+// socket with one thread per accepted connection, a set of outputs, the admin commands, and
+// registration with the name server. Payloads are opaque object bytes (binary wire form).
+
+#include <atomic>
+#include <chrono>
+#include <cstddef>
+#include <functional>
+#include <limits>
+#include <list>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "vtloc/ports/bottle.h"
+#include "vtloc/ports/name_client.h"
+#include "vtloc/ports/protocol.h"
+
+namespace vtloc::ports {
+
+class TcpStream;
+class TcpListener;
+class OutputUnit;
+struct InputUnit;
+
+struct PortOptions {
+  std::string bindAddress = "127.0.0.1";  // nothing listens elsewhere unless asked
+  std::string advertiseHost;              // host registered with the name server (default: bind)
+  int portNumber = 0;                     // 0: the OS picks
+  std::chrono::milliseconds timeout{0};   // reads/writes on established connections; 0 = none
+  std::chrono::milliseconds handshakeTimeout{10000};
+  std::chrono::milliseconds connectTimeout{5000};
+  std::size_t maxMessageBytes = 64u << 20;  // larger messages are rejected before allocating
+  std::size_t maxPending = 1024;            // strict BufferedPort readers: queue bound
+  Dialect dialect = defaultDialect();
+  bool registerName = true;                     // with the name server at open / close
+  std::optional<NameServerAddress> nameServer;  // default: found from the YARP config
+  bool allowOutputs = true;                     // false for RPC servers
+  std::size_t maxOutputs = std::numeric_limits<std::size_t>::max();  // 1 for RPC clients
+};
+
+// One received data message.
+struct Message {
+  std::string object;    // the object's binary wire form
+  std::string envelope;  // envelope text ("7 12.5"), "" if none
+  std::string sender;
+  Carrier carrier = Carrier::tcp;
+  bool wantsReply = false;
+};
+
+// Called in the connection's thread. For reply-wanted messages `reply` is non-null; what it
+// holds afterwards is sent back (YARP clients hang on no reply, so an empty one is sent).
+using MessageHandler = std::function<void(Message& msg, Bottle* reply)>;
+// Serves connections whose magic is NAME_SER (the name server), given the stream.
+using RawCarrierHandler = std::function<void(TcpStream& stream)>;
+
+class PortCore {
+ public:
+  PortCore();
+  ~PortCore();
+  PortCore(const PortCore&) = delete;
+  PortCore& operator=(const PortCore&) = delete;
+
+  void setHandler(MessageHandler h);  // before open()
+  void setRawCarrierHandler(RawCarrierHandler h);
+
+  // Applies YARP_PORT_PREFIX / YARP_RENAME<safe> / YARP_PORTNUMBER<safe>, listens, registers.
+  // Throws std::runtime_error with the reason (bad name, cannot listen, no name server).
+  void open(const std::string& name, const PortOptions& opts = {});
+  void close();  // idempotent; unregisters, closes every connection, joins every thread
+  bool isOpen() const { return open_.load(); }
+  const std::string& name() const { return name_; }
+  Contact contact() const;
+  const PortOptions& options() const { return opts_; }
+  void setTimeout(std::chrono::milliseconds t) { opts_.timeout = t; }
+
+  // ---- outputs. `why` receives the reason on failure.
+  bool addOutput(const std::string& target, std::optional<Carrier> carrier = std::nullopt,
+                 std::string* why = nullptr);
+  bool addOutput(const Contact& target, Carrier carrier, std::string* why = nullptr);
+  bool removeOutput(const std::string& target);
+  bool removeInput(const std::string& source);
+  std::vector<std::string> outputNames() const;
+  std::vector<std::string> inputNames() const;
+  std::size_t outputCount() const;
+  std::size_t inputCount() const;
+
+  // ---- writing
+  // In the caller's thread, to each output in turn, each waiting for its ack (Port::write).
+  // A failing output is dropped with a logged reason. Returns the outputs that got it.
+  std::size_t write(std::string_view object, const std::string& envelope);
+  // In the background (BufferedPort::write): each idle output takes the message, a busy one
+  // skips it; strict first waits until every output is idle. Returns outputs that took it.
+  std::size_t writeBackground(std::shared_ptr<const std::string> object,
+                              const std::string& envelope, bool strict);
+  void waitForWrites();
+  // Request/reply on the (first) output. False with `why` on failure or timeout.
+  bool request(std::string_view object, const std::string& envelope, Bottle& reply,
+               std::string* why = nullptr);
+
+  // ---- admin commands ([ver] [list] [add] [del] [help]), as received on 'a' messages.
+  Bottle adminCommand(const Bottle& cmd);
+
+ private:
+  friend struct InputServer;
+  void acceptLoop();
+  void serve(std::shared_ptr<InputUnit> unit);
+  void reapInputs(bool all);
+  std::vector<std::shared_ptr<OutputUnit>> snapshotOutputs();
+  void dropOutput(const std::shared_ptr<OutputUnit>& u, const std::string& reason);
+
+  std::string name_;
+  PortOptions opts_;
+  Contact contact_;
+  bool registered_ = false;
+  std::atomic<bool> open_{false};
+  MessageHandler handler_;
+  RawCarrierHandler raw_handler_;
+  std::unique_ptr<TcpListener> listener_;
+  std::thread accept_thread_;
+  mutable std::mutex inputs_mutex_;
+  std::list<std::shared_ptr<InputUnit>> inputs_;
+  mutable std::mutex outputs_mutex_;
+  std::vector<std::shared_ptr<OutputUnit>> outputs_;
+};
+
+}  // namespace vtloc::ports

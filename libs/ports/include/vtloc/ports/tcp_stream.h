@@ -1,0 +1,91 @@
+#pragma once
+// A buffered TCP stream with per-operation timeouts, on standalone Asio. Each stream owns its
+// io_context and is used by one thread (YARP runs one thread per connection); only
+// requestClose() may be called from another thread, and it wakes a blocked operation.
+
+#include <atomic>
+#include <chrono>
+#include <cstddef>
+#include <memory>
+#include <string>
+#include <string_view>
+
+namespace vtloc::ports {
+
+struct Endpoint {
+  std::string host;
+  int port = 0;
+  std::string toString() const { return host + ":" + std::to_string(port); }
+};
+
+class TcpStream {
+ public:
+  using Duration = std::chrono::milliseconds;
+  static constexpr Duration kNoTimeout{0};
+
+  TcpStream();
+  ~TcpStream();
+  TcpStream(const TcpStream&) = delete;
+  TcpStream& operator=(const TcpStream&) = delete;
+
+  // Connects (throws ConnectionClosed / TimeoutError with the address in the message).
+  static std::unique_ptr<TcpStream> connect(const Endpoint& to, Duration timeout);
+
+  void setTimeout(Duration t) { timeout_ = t; }  // for every later read and write; 0 = none
+  Duration timeout() const { return timeout_; }
+
+  // Reads exactly n bytes; throws ConnectionClosed on EOF, TimeoutError on timeout.
+  void readExact(char* dst, std::size_t n);
+  std::string readExact(std::size_t n);
+  // Discards n bytes.
+  void skip(std::size_t n);
+  // Reads a line up to '\n' (dropped, and a preceding '\r' too); ProtocolError past max_len.
+  std::string readLine(std::size_t max_len = 65536);
+  // True when at least one byte can be read; false at EOF (waits under the timeout).
+  bool waitReadable();
+
+  void write(std::string_view data);
+  void write(std::string_view a, std::string_view b);  // gathered, one syscall when possible
+
+  // Thread-safe: marks the stream closed and wakes any blocked operation.
+  void requestClose();
+  bool closeRequested() const { return close_requested_.load(); }
+  void close();  // owner thread only
+
+  int localPort() const;
+  Endpoint remote() const;
+
+ private:
+  friend class TcpListener;
+  struct Impl;
+  std::size_t fill();  // reads more into the buffer; returns bytes added (0 never: throws)
+  std::unique_ptr<Impl> impl_;
+  Duration timeout_ = kNoTimeout;
+  std::atomic<bool> close_requested_{false};
+  std::string buf_;
+  std::size_t rpos_ = 0;
+  std::size_t rend_ = 0;
+};
+
+// A listening socket. accept() blocks until a connection arrives or close() is called
+// (from any thread), in which case it returns nullptr.
+class TcpListener {
+ public:
+  TcpListener(const std::string& bind_address, int port);  // port 0: the OS picks one
+  ~TcpListener();
+  TcpListener(const TcpListener&) = delete;
+  TcpListener& operator=(const TcpListener&) = delete;
+
+  std::unique_ptr<TcpStream> accept();
+  void close();  // thread-safe
+  int port() const { return port_; }
+  const std::string& address() const { return address_; }
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  std::string address_;
+  int port_ = 0;
+};
+
+}  // namespace vtloc::ports

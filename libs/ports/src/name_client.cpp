@@ -1,0 +1,90 @@
+#include "vtloc/ports/name_client.h"
+
+#include <sstream>
+
+#include "vtloc/ports/errors.h"
+#include "vtloc/ports/tcp_stream.h"
+
+namespace vtloc::ports {
+
+std::string Contact::registrationLine() const {
+  return "registration name " + name + " ip " + host + " port " + std::to_string(port) + " type " +
+         carrier;
+}
+
+std::optional<Contact> Contact::fromRegistration(std::string_view line) {
+  std::istringstream in{std::string(line)};
+  std::vector<std::string> tok;
+  for (std::string t; in >> t;) tok.push_back(t);
+  if (tok.size() < 9 || tok[0] != "registration") return std::nullopt;
+  Contact c;
+  c.name = tok[2];
+  c.host = tok[4];
+  c.port = std::atoi(tok[6].c_str());
+  c.carrier = tok[8];
+  return c;
+}
+
+NameServerAddress NameClient::server() const { return server_ ? *server_ : findNameServer(); }
+
+std::vector<std::string> NameClient::command(std::string_view line, bool bottle_mode) const {
+  NameServerAddress s = server();
+  Endpoint ep{s.host, s.port};
+  std::unique_ptr<TcpStream> stream;
+  try {
+    stream = TcpStream::connect(ep, timeout_);
+  } catch (const std::exception& e) {
+    throw std::runtime_error("name server at " + ep.toString() + " is not reachable (" + e.what() +
+                             ")");
+  }
+  stream->setTimeout(timeout_);
+  std::string out = "NAME_SERVER ";
+  out += line;
+  out += bottle_mode ? "\r\n" : "\n";
+  stream->write(out);
+  std::vector<std::string> lines;
+  for (;;) {
+    std::string l;
+    try {
+      l = stream->readLine();
+    } catch (const ConnectionClosed&) {
+      break;  // a server that closes first: take what we have
+    }
+    if (l.size() > 1 && l[0] == '*') break;
+    lines.push_back(l);
+    if (l.size() > 1 && l[0] == '[') break;
+  }
+  stream->close();  // the client closes, never the server
+  return lines;
+}
+
+std::optional<Contact> NameClient::query(std::string_view name) const {
+  if (name == yarpNamespace()) {
+    NameServerAddress s = server();
+    return Contact{std::string(name), s.host, s.port, "tcp"};
+  }
+  for (const std::string& l : command("query " + std::string(name)))
+    if (auto c = Contact::fromRegistration(l)) return c;
+  return std::nullopt;
+}
+
+Contact NameClient::registerName(const Contact& c) const {
+  std::string line = "register " + c.name;
+  if (c.valid()) line += " " + c.carrier + " " + c.host + " " + std::to_string(c.port);
+  for (const std::string& l : command(line, true))
+    if (auto r = Contact::fromRegistration(l)) return *r;
+  throw std::runtime_error("name server did not register " + c.name);
+}
+
+void NameClient::unregisterName(std::string_view name) const {
+  command("unregister " + std::string(name));
+}
+
+std::vector<Contact> NameClient::list() const {
+  std::vector<Contact> out;
+  for (const std::string& l : command("list"))
+    if (auto c = Contact::fromRegistration(l)) out.push_back(*c);
+  return out;
+}
+
+}  // namespace vtloc::ports

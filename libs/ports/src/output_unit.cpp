@@ -1,0 +1,169 @@
+#include "output_unit.h"
+
+#include "stream_source.h"
+#include "vtloc/ports/errors.h"
+#include "vtloc/ports/log.h"
+
+namespace vtloc::ports {
+
+OutputUnit::OutputUnit(std::string target, Contact contact, Carrier carrier,
+                       const PortOptions& opts)
+    : target_(std::move(target)), contact_(std::move(contact)), carrier_(carrier), opts_(opts) {}
+
+OutputUnit::~OutputUnit() { stop(); }
+
+void OutputUnit::open(const std::string& sender) {
+  stream_ = TcpStream::connect({contact_.host, contact_.port}, opts_.connectTimeout);
+  stream_->setTimeout(opts_.handshakeTimeout);
+  if (carrierIsText(carrier_)) {
+    stream_->write(carrierMagic(carrier_) + sender + "\r\n");
+    if (carrier_ == Carrier::text_ack) stream_->readLine(1000);  // "Welcome <name>"
+  } else {
+    stream_->write(carrierMagic(carrier_) + encodeSenderName(sender));
+    std::string reply = stream_->readExact(8);
+    if (!isHeaderReply(reply)) throw ProtocolError("bad header reply from " + target_);
+  }
+  stream_->setTimeout(opts_.timeout);
+}
+
+void OutputUnit::readAck() {
+  auto extra = parseAck(stream_->readExact(kAckSize));
+  if (!extra) throw ProtocolError("expected an ack from " + target_);
+  if (*extra > 0) stream_->skip(std::min<std::size_t>(static_cast<std::size_t>(*extra), 1u << 20));
+}
+
+Bottle OutputUnit::readBinaryReply() {
+  BottleLimits limits;
+  limits.maxBytes = opts_.maxMessageBytes;
+  for (;;) {
+    std::string head = stream_->readExact(4);
+    if (head[0] == 'Y' && head[1] == 'A') {  // a stray ack (tolerated, §2.6): skip it
+      stream_->skip(4);
+      continue;
+    }
+    StreamSource src(*stream_, head);
+    return readBinaryBottle(src, opts_.dialect, limits);
+  }
+}
+
+void OutputUnit::send(std::string_view object, const std::string& envelope, Bottle* reply) {
+  std::lock_guard<std::timed_mutex> lk(send_mutex_);
+  sendLocked(object, envelope, reply);
+}
+
+void OutputUnit::sendLocked(std::string_view object, const std::string& envelope, Bottle* reply) {
+  if (!stream_) throw ConnectionClosed("output to " + target_ + " is not open");
+  const char cmd = reply ? 'd' : 'D';
+  if (carrierIsText(carrier_)) {
+    // Text carriers carry Bottle text; other objects cannot go this way.
+    Bottle b = Bottle::fromBinary(object, opts_.dialect);
+    std::string line(1, cmd);
+    if (!envelope.empty()) {
+      line.push_back(' ');
+      line += envelope;
+    }
+    line += "\r\n";
+    line += b.toString();
+    line += "\r\n";
+    stream_->write(line);
+    if (carrier_ == Carrier::text_ack) {
+      if (reply) {
+        std::string text = stream_->readLine(opts_.maxMessageBytes);
+        while (bottleTextNeedsMore(text)) {
+          text.push_back('\n');
+          text += stream_->readLine(opts_.maxMessageBytes);
+        }
+        *reply = Bottle::fromString(text, opts_.dialect);
+      }
+      std::string ack = stream_->readLine(1000);
+      if (ack != "<ACK>") throw ProtocolError("expected <ACK> from " + target_ + ", got " + ack);
+    } else if (reply) {
+      throw ProtocolError("the text carrier cannot carry replies (use text_ack)");
+    }
+    return;
+  }
+  std::string header;
+  if (envelope.empty()) {
+    header = encodePortCommand(cmd);
+  } else {
+    std::string text(1, cmd);
+    text.push_back(' ');
+    text += envelope;
+    header = encodePortCommandText(text);
+  }
+  FramedMessage m = frameMessage(header, object);
+  stream_->write(m.head, m.body);
+  if (reply) *reply = readBinaryReply();
+  if (carrier_ == Carrier::tcp) readAck();
+}
+
+bool OutputUnit::post(std::shared_ptr<const std::string> object, const std::string& envelope) {
+  std::lock_guard<std::mutex> lk(m_);
+  if (busy_ || stopping_ || failed_) return false;
+  if (!thread_.joinable()) thread_ = std::thread([this] { backgroundLoop(); });
+  pending_ = std::move(object);
+  pending_envelope_ = envelope;
+  busy_ = true;
+  cv_.notify_all();
+  return true;
+}
+
+void OutputUnit::waitIdle() {
+  std::unique_lock<std::mutex> lk(m_);
+  cv_.wait(lk, [&] { return !busy_ || stopping_ || failed_; });
+}
+
+void OutputUnit::backgroundLoop() {
+  std::unique_lock<std::mutex> lk(m_);
+  for (;;) {
+    cv_.wait(lk, [&] { return pending_ != nullptr || stopping_; });
+    if (stopping_ && pending_ == nullptr) return;
+    auto object = std::move(pending_);
+    std::string envelope = pending_envelope_;
+    lk.unlock();
+    try {
+      send(*object, envelope, nullptr);
+    } catch (const std::exception& e) {
+      failure_ = e.what();
+      failed_ = true;
+    }
+    lk.lock();
+    busy_ = false;
+    cv_.notify_all();
+    if (failed_) return;
+  }
+}
+
+void OutputUnit::stop() {
+  {
+    std::lock_guard<std::mutex> lk(m_);
+    if (stopping_) return;
+    stopping_ = true;
+    cv_.notify_all();
+  }
+  // Close politely (q, then its ack) if the connection is idle soon; otherwise abort it.
+  std::unique_lock<std::timed_mutex> lk(send_mutex_, std::defer_lock);
+  if (!lk.try_lock_for(std::chrono::milliseconds(500))) {
+    if (stream_) stream_->requestClose();
+    lk.lock();
+  }
+  if (stream_ && !failed_ && !stream_->closeRequested()) {
+    try {
+      stream_->setTimeout(std::chrono::milliseconds(500));
+      if (carrierIsText(carrier_)) {
+        stream_->write("q\r\n");
+        if (carrier_ == Carrier::text_ack) stream_->readLine(1000);
+      } else {
+        stream_->write(encodeQuitMessage());
+        if (carrier_ == Carrier::tcp) readAck();
+      }
+    } catch (const std::exception&) {
+      // The peer may already be gone; closing anyway.
+    }
+  }
+  if (stream_) stream_->close();
+  lk.unlock();
+  if (thread_.joinable()) thread_.join();
+}
+
+}  // namespace vtloc::ports

@@ -1,0 +1,305 @@
+// PortCore lifecycle, outputs and writing. Serving inputs: port_input.cpp; admin: port_admin.cpp.
+#include "vtloc/ports/port_core.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cstdlib>
+
+#include "input_unit.h"
+#include "output_unit.h"
+#include "vtloc/ports/errors.h"
+#include "vtloc/ports/log.h"
+#include "vtloc/ports/tcp_stream.h"
+
+namespace vtloc::ports {
+
+namespace {
+std::string safeName(const std::string& name) {
+  std::string s;
+  for (char c : name) s.push_back(std::isalnum(static_cast<unsigned char>(c)) ? c : '_');
+  return s;
+}
+std::string env(const std::string& key) {
+  const char* v = std::getenv(key.c_str());
+  return v ? std::string(v) : std::string();
+}
+}  // namespace
+
+PortCore::PortCore() = default;
+PortCore::~PortCore() { close(); }
+
+void PortCore::setHandler(MessageHandler h) { handler_ = std::move(h); }
+void PortCore::setRawCarrierHandler(RawCarrierHandler h) { raw_handler_ = std::move(h); }
+
+void PortCore::open(const std::string& requested, const PortOptions& opts) {
+  if (open_) throw std::logic_error("port " + name_ + " is already open");
+  opts_ = opts;
+  // Open-time environment, as Port::open: rename, then prefix; a fixed socket number.
+  std::string name = requested;
+  if (std::string r = env("YARP_RENAME" + safeName(name)); !r.empty()) name = r;
+  name = env("YARP_PORT_PREFIX") + name;
+  if (std::string p = env("YARP_PORTNUMBER" + safeName(name)); !p.empty() && opts_.portNumber == 0)
+    opts_.portNumber = std::atoi(p.c_str());
+  if (!isValidPortName(name))
+    throw std::runtime_error("invalid port name '" + name +
+                             "' (must start with '/', not end with '/', have no spaces)");
+  name_ = name;
+  listener_ = std::make_unique<TcpListener>(opts_.bindAddress, opts_.portNumber);
+  std::string host = opts_.advertiseHost;
+  if (host.empty()) host = listener_->address() == "0.0.0.0" ? "127.0.0.1" : listener_->address();
+  contact_ = Contact{name_, host, listener_->port(), "tcp"};
+  if (opts_.registerName) {
+    try {
+      NameClient nc = opts_.nameServer ? NameClient(*opts_.nameServer) : NameClient();
+      nc.registerName(contact_);
+      registered_ = true;
+    } catch (const std::exception& e) {
+      listener_.reset();
+      throw std::runtime_error("cannot open " + name_ + ": " + e.what());
+    }
+  }
+  open_ = true;
+  accept_thread_ = std::thread([this] { acceptLoop(); });
+}
+
+void PortCore::close() {
+  if (!open_.exchange(false)) return;
+  if (registered_) {
+    try {
+      NameClient nc = opts_.nameServer ? NameClient(*opts_.nameServer) : NameClient();
+      nc.unregisterName(name_);
+    } catch (const std::exception& e) {
+      logWarn(name_ + ": could not unregister: " + e.what());
+    }
+    registered_ = false;
+  }
+  listener_->close();
+  if (accept_thread_.joinable()) accept_thread_.join();
+  std::vector<std::shared_ptr<OutputUnit>> outs;
+  {
+    std::lock_guard<std::mutex> lk(outputs_mutex_);
+    outs.swap(outputs_);
+  }
+  for (auto& u : outs) u->stop();
+  {
+    std::lock_guard<std::mutex> lk(inputs_mutex_);
+    for (auto& in : inputs_) in->stream->requestClose();
+  }
+  reapInputs(true);
+  listener_.reset();
+}
+
+Contact PortCore::contact() const { return contact_; }
+
+void PortCore::acceptLoop() {
+  for (;;) {
+    std::unique_ptr<TcpStream> s = listener_->accept();
+    if (!s) return;
+    reapInputs(false);
+    auto unit = std::make_shared<InputUnit>();
+    unit->stream = std::move(s);
+    std::lock_guard<std::mutex> lk(inputs_mutex_);
+    if (!open_) {
+      unit->stream->close();
+      return;
+    }
+    inputs_.push_back(unit);
+    unit->thread = std::thread([this, unit] { serve(unit); });
+  }
+}
+
+void PortCore::reapInputs(bool all) {
+  std::list<std::shared_ptr<InputUnit>> finished;
+  {
+    std::lock_guard<std::mutex> lk(inputs_mutex_);
+    for (auto it = inputs_.begin(); it != inputs_.end();) {
+      if (all || (*it)->done) {
+        finished.push_back(*it);
+        it = inputs_.erase(it);
+      } else {
+        ++it;
+      }
+    }
+  }
+  for (auto& u : finished)
+    if (u->thread.joinable()) u->thread.join();
+}
+
+bool PortCore::addOutput(const std::string& target, std::optional<Carrier> carrier,
+                         std::string* why) {
+  if (!opts_.allowOutputs) {
+    if (why) *why = "Outputs not allowed";
+    return false;
+  }
+  std::string name = target;
+  // A contact string "carrier:/name" (e.g. "tcp://r") names its carrier.
+  if (auto pos = target.find(":/"); pos != std::string::npos && target[0] != '/') {
+    auto c = carrierFromName(target.substr(0, pos));
+    if (!c) {
+      if (why) *why = "Do not know how to connect to " + target;
+      return false;
+    }
+    carrier = c;
+    name = target.substr(pos + 1);
+  }
+  std::optional<Contact> c;
+  try {
+    NameClient nc = opts_.nameServer ? NameClient(*opts_.nameServer) : NameClient();
+    c = nc.query(name);
+  } catch (const std::exception& e) {
+    if (why) *why = e.what();
+    return false;
+  }
+  if (!c) {
+    if (why) *why = "Do not know how to connect to " + target;
+    return false;
+  }
+  if (!carrier) carrier = carrierFromName(c->carrier).value_or(Carrier::tcp);
+  return addOutput(*c, *carrier, why);
+}
+
+bool PortCore::addOutput(const Contact& target, Carrier carrier, std::string* why) {
+  if (!open_) {
+    if (why) *why = "port is not open";
+    return false;
+  }
+  if (!opts_.allowOutputs) {
+    if (why) *why = "Outputs not allowed";
+    return false;
+  }
+  removeOutput(target.name);  // a new connection to the same target replaces the old one
+  if (outputCount() >= opts_.maxOutputs) {
+    if (why) *why = "RPC output already connected";
+    return false;
+  }
+  auto unit = std::make_shared<OutputUnit>(target.name, target, carrier, opts_);
+  try {
+    unit->open(name_);
+  } catch (const std::exception& e) {
+    if (why) *why = "Cannot connect to " + target.name + " (" + e.what() + ")";
+    return false;
+  }
+  std::lock_guard<std::mutex> lk(outputs_mutex_);
+  outputs_.push_back(unit);
+  return true;
+}
+
+bool PortCore::removeOutput(const std::string& target) {
+  std::shared_ptr<OutputUnit> found;
+  {
+    std::lock_guard<std::mutex> lk(outputs_mutex_);
+    auto it = std::find_if(outputs_.begin(), outputs_.end(),
+                           [&](const auto& u) { return u->target() == target; });
+    if (it == outputs_.end()) return false;
+    found = *it;
+    outputs_.erase(it);
+  }
+  found->stop();
+  return true;
+}
+
+bool PortCore::removeInput(const std::string& source) {
+  bool any = false;
+  std::lock_guard<std::mutex> lk(inputs_mutex_);
+  for (auto& in : inputs_) {
+    if (in->ready && !in->done && in->sender == source) {
+      in->stream->requestClose();
+      any = true;
+    }
+  }
+  return any;
+}
+
+std::vector<std::string> PortCore::outputNames() const {
+  std::lock_guard<std::mutex> lk(outputs_mutex_);
+  std::vector<std::string> v;
+  for (auto& u : outputs_)
+    if (!u->failed()) v.push_back(u->target());
+  return v;
+}
+
+std::vector<std::string> PortCore::inputNames() const {
+  std::lock_guard<std::mutex> lk(inputs_mutex_);
+  std::vector<std::string> v;
+  for (auto& in : inputs_)
+    if (in->ready && !in->done) v.push_back(in->sender);
+  return v;
+}
+
+std::size_t PortCore::outputCount() const { return outputNames().size(); }
+std::size_t PortCore::inputCount() const { return inputNames().size(); }
+
+std::vector<std::shared_ptr<OutputUnit>> PortCore::snapshotOutputs() {
+  std::vector<std::shared_ptr<OutputUnit>> failed, live;
+  {
+    std::lock_guard<std::mutex> lk(outputs_mutex_);
+    for (auto& u : outputs_) (u->failed() ? failed : live).push_back(u);
+    if (!failed.empty()) outputs_ = live;
+  }
+  for (auto& u : failed) {
+    logWarn(name_ + ": dropped output to " + u->target() + ": " + u->failure());
+    u->stop();
+  }
+  return live;
+}
+
+void PortCore::dropOutput(const std::shared_ptr<OutputUnit>& u, const std::string& reason) {
+  logWarn(name_ + ": dropped output to " + u->target() + ": " + reason);
+  {
+    std::lock_guard<std::mutex> lk(outputs_mutex_);
+    outputs_.erase(std::remove(outputs_.begin(), outputs_.end(), u), outputs_.end());
+  }
+  u->stop();
+}
+
+std::size_t PortCore::write(std::string_view object, const std::string& envelope) {
+  std::size_t n = 0;
+  for (auto& u : snapshotOutputs()) {
+    try {
+      u->send(object, envelope, nullptr);
+      ++n;
+    } catch (const std::exception& e) {
+      dropOutput(u, e.what());
+    }
+  }
+  return n;
+}
+
+std::size_t PortCore::writeBackground(std::shared_ptr<const std::string> object,
+                                      const std::string& envelope, bool strict) {
+  std::size_t n = 0;
+  for (auto& u : snapshotOutputs()) {
+    if (strict) u->waitIdle();
+    if (u->post(object, envelope)) {
+      ++n;
+    } else {
+      logDebug(name_ + ": skipping " + u->target() + " (still sending the previous message)");
+    }
+  }
+  return n;
+}
+
+void PortCore::waitForWrites() {
+  for (auto& u : snapshotOutputs()) u->waitIdle();
+}
+
+bool PortCore::request(std::string_view object, const std::string& envelope, Bottle& reply,
+                       std::string* why) {
+  auto outs = snapshotOutputs();
+  if (outs.empty()) {
+    if (why) *why = "no connection";
+    return false;
+  }
+  try {
+    outs.front()->send(object, envelope, &reply);
+    return true;
+  } catch (const std::exception& e) {
+    if (why) *why = e.what();
+    dropOutput(outs.front(), e.what());
+    return false;
+  }
+}
+
+}  // namespace vtloc::ports

@@ -1,0 +1,173 @@
+// Serving one accepted connection: carrier detection, handshake, then messages until 'q',
+// EOF or a protocol error (which drops only this connection, with a logged reason).
+#include "input_unit.h"
+#include "vtloc/ports/errors.h"
+#include "vtloc/ports/log.h"
+#include "vtloc/ports/port_core.h"
+
+namespace vtloc::ports {
+
+struct InputServer {
+  PortCore& core;
+  InputUnit& unit;
+  TcpStream& s;
+
+  std::string who() const {
+    return core.name() + " <- " + (unit.sender.empty() ? s.remote().toString() : unit.sender);
+  }
+
+  // Hands a data message to the port; returns the reply (always one when it is wanted).
+  Bottle deliver(Message& msg) {
+    Bottle reply;
+    if (core.handler_) {
+      try {
+        core.handler_(msg, msg.wantsReply ? &reply : nullptr);
+      } catch (const std::exception& e) {
+        logWarn(who() + ": message handler failed: " + e.what());
+      }
+    }
+    return reply;
+  }
+
+  Bottle admin(std::string_view object_or_text, bool text) {
+    try {
+      Bottle cmd = text ? Bottle::fromString(object_or_text, core.opts_.dialect)
+                        : Bottle::fromBinary(object_or_text, core.opts_.dialect);
+      return core.adminCommand(cmd);
+    } catch (const ParseError& e) {
+      logWarn(who() + ": malformed admin command: " + e.what());
+      return Bottle::fromString("[fail] \"malformed command\"");
+    }
+  }
+
+  void serveBinary(Carrier carrier) {
+    std::string len4 = s.readExact(4);
+    unit.sender = decodeSenderName(s.readExact(senderNameLength(len4)));
+    s.write(encodeHeaderReply(core.contact().port));
+    s.setTimeout(core.opts_.timeout);
+    unit.ready = true;
+    const bool acks = carrier == Carrier::tcp;
+    for (;;) {
+      std::string prefix(kIndexPrefixSize, '\0');
+      if (!s.waitReadable()) return;  // EOF between messages: a normal close
+      s.readExact(prefix.data(), prefix.size());
+      IndexPrefix ip = parseIndexPrefix(prefix);
+      std::size_t total =
+          parseIndexLengths(s.readExact(ip.lengthsBytes()), core.opts_.maxMessageBytes);
+      std::string payload = s.readExact(total);  // consumed whole, even if it will not parse
+      PortCommand cmd;
+      std::size_t used = 0;
+      try {
+        cmd = parsePortCommand(payload, used);
+      } catch (const ProtocolError& e) {
+        logWarn(who() + ": message ignored: " + e.what());
+        if (acks) s.write(encodeAck());
+        continue;
+      }
+      std::string_view object = std::string_view(payload).substr(used);
+      if (cmd.ch == 'q') {
+        if (acks) s.write(encodeAck());
+        return;
+      }
+      if (cmd.ch == 'a') {
+        std::string out;
+        admin(object, false).appendBinary(out, core.opts_.dialect);
+        s.write(out);
+      } else if (cmd.ch == 'd' || cmd.ch == 'D') {
+        Message msg{std::string(object), cmd.envelope(), unit.sender, carrier, cmd.wantsReply()};
+        Bottle reply = deliver(msg);
+        if (msg.wantsReply) {
+          std::string out;
+          reply.appendBinary(out, core.opts_.dialect);  // raw, no index (§2.7)
+          s.write(out);
+        }
+      } else {
+        logWarn(who() + ": port command '" + cmd.text + "' not understood");
+      }
+      if (acks) s.write(encodeAck());
+    }
+  }
+
+  std::string readBottleText() {
+    std::string text = s.readLine(core.opts_.maxMessageBytes);
+    while (bottleTextNeedsMore(text)) {
+      text += "\n";
+      text += s.readLine(core.opts_.maxMessageBytes);
+      if (text.size() > core.opts_.maxMessageBytes)
+        throw ProtocolError("text message exceeds the limit of " +
+                            std::to_string(core.opts_.maxMessageBytes) + " bytes");
+    }
+    return text;
+  }
+
+  void serveText(Carrier carrier) {
+    unit.sender = s.readLine(1000);
+    s.write("Welcome " + unit.sender + "\r\n");
+    s.setTimeout(core.opts_.timeout);
+    unit.ready = true;
+    const bool acks = carrier == Carrier::text_ack;
+    for (;;) {
+      if (!s.waitReadable()) return;
+      std::string line = s.readLine(1000);
+      if (line.empty()) continue;
+      const char ch = line[0];
+      if (ch == 'q') {
+        if (acks) s.write("<ACK>\r\n");
+        return;
+      }
+      if (ch == 'a') {
+        Bottle reply = admin(readBottleText(), true);
+        if (acks) s.write(reply.toString() + "\r\n<ACK>\r\n");
+        continue;
+      }
+      if (ch == 'd' || ch == 'D') {
+        std::string text = readBottleText();
+        Message msg{
+            {}, line.size() > 2 ? line.substr(2) : std::string(), unit.sender, carrier, ch == 'd'};
+        Bottle reply;
+        try {
+          msg.object = Bottle::fromString(text, core.opts_.dialect).toBinary(core.opts_.dialect);
+          reply = deliver(msg);
+        } catch (const ParseError& e) {
+          logWarn(who() + ": malformed text message ignored: " + e.what());
+        }
+        if (acks)
+          s.write((msg.wantsReply ? reply.toString() + "\r\n" : std::string()) + "<ACK>\r\n");
+        continue;
+      }
+      logWarn(who() + ": port command '" + line + "' not understood");
+      if (acks) s.write("<ACK>\r\n");
+    }
+  }
+};
+
+void PortCore::serve(std::shared_ptr<InputUnit> unit) {
+  TcpStream& s = *unit->stream;
+  InputServer server{*this, *unit, s};
+  try {
+    s.setTimeout(opts_.handshakeTimeout);
+    std::string magic(kMagicSize, '\0');
+    if (s.waitReadable()) {  // a probe connects and closes without a byte (yarp exists)
+      s.readExact(magic.data(), magic.size());
+      std::optional<Carrier> c = carrierFromMagic(magic);
+      if (!c) throw ProtocolError("unknown carrier (first bytes are not a YARP header)");
+      unit->carrier = *c;
+      if (*c == Carrier::name_server) {
+        if (!raw_handler_) throw ProtocolError("name-server request sent to a port");
+        raw_handler_(s);
+      } else if (carrierIsText(*c)) {
+        server.serveText(*c);
+      } else {
+        server.serveBinary(*c);
+      }
+    }
+  } catch (const ConnectionClosed& e) {
+    if (!s.closeRequested()) logDebug(server.who() + ": connection ended: " + e.what());
+  } catch (const std::exception& e) {
+    logWarn(server.who() + ": dropping connection: " + e.what());
+  }
+  s.close();
+  unit->done = true;
+}
+
+}  // namespace vtloc::ports

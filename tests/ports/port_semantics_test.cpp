@@ -1,0 +1,278 @@
+// Port, BufferedPort and RPC semantics in one process over loopback (no name server).
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <thread>
+
+#include "vtloc/ports/buffered_port.h"
+#include "vtloc/ports/point_cloud.h"
+#include "vtloc/ports/port.h"
+#include "vtloc/ports/rpc.h"
+
+using namespace vtloc::ports;
+using namespace std::chrono_literals;
+
+namespace {
+PortOptions local() {
+  PortOptions o;
+  o.registerName = false;
+  return o;
+}
+template <typename P>
+Contact contactOf(P& p) {
+  return p.core().contact();
+}
+Bottle numbered(int i) {
+  Bottle b;
+  b.addString("msg");
+  b.addInt32(i);
+  return b;
+}
+}  // namespace
+
+TEST(PortSemantics, WriteWithoutOutputsSucceeds) {
+  Port w;
+  w.open("/w", local());
+  EXPECT_TRUE(w.write(numbered(1)));
+}
+
+TEST(PortSemantics, PortIsLosslessAndOrdered) {
+  Port r;
+  r.open("/r", local());
+  Port w;
+  w.open("/w", local());
+  ASSERT_TRUE(w.addOutput(contactOf(r)));
+  std::thread writer([&] {
+    for (int i = 0; i < 300; ++i) ASSERT_TRUE(w.write(numbered(i)));
+  });
+  for (int i = 0; i < 300; ++i) {
+    Bottle b;
+    ASSERT_TRUE(r.read(b));
+    ASSERT_EQ(b.get(1).asInt32(), i);
+  }
+  writer.join();
+}
+
+TEST(PortSemantics, ManyOutputsEachGetEverything) {
+  std::vector<std::unique_ptr<BufferedPort<Bottle>>> readers;
+  Port w;
+  w.open("/w", local());
+  for (int k = 0; k < 3; ++k) {
+    readers.push_back(std::make_unique<BufferedPort<Bottle>>());
+    readers.back()->setStrict();
+    readers.back()->open("/r" + std::to_string(k), local());
+    ASSERT_TRUE(w.addOutput(contactOf(*readers.back())));
+  }
+  for (int i = 0; i < 50; ++i) ASSERT_TRUE(w.write(numbered(i)));
+  for (auto& r : readers)
+    for (int i = 0; i < 50; ++i) {
+      Bottle* b = r->read();
+      ASSERT_NE(b, nullptr);
+      EXPECT_EQ(b->get(1).asInt32(), i);
+    }
+  EXPECT_EQ(w.core().outputCount(), 3u);
+}
+
+TEST(PortSemantics, BufferedReaderKeepsOnlyTheNewest) {
+  BufferedPort<Bottle> r;
+  r.open("/r", local());
+  BufferedPort<Bottle> w;
+  w.open("/w", local());
+  ASSERT_TRUE(w.addOutput(contactOf(r)));
+  for (int i = 0; i < 100; ++i) {
+    w.prepare() = numbered(i);
+    w.writeStrict();  // each one is delivered (and acked) before the next
+  }
+  w.waitForWrite();
+  Bottle* b = r.read(false);
+  ASSERT_NE(b, nullptr);
+  EXPECT_EQ(b->get(1).asInt32(), 99);
+  EXPECT_EQ(r.read(false), nullptr);
+}
+
+TEST(PortSemantics, StrictReaderLosesNothingWithinItsBound) {
+  PortOptions o = local();
+  o.maxPending = 4;
+  BufferedPort<Bottle> r;
+  r.setStrict();
+  r.open("/r", o);
+  Port w;
+  w.open("/w", local());
+  ASSERT_TRUE(w.addOutput(contactOf(r)));
+  std::thread writer([&] {
+    for (int i = 0; i < 40; ++i) ASSERT_TRUE(w.write(numbered(i)));
+  });
+  std::size_t max_pending = 0;
+  for (int i = 0; i < 40; ++i) {
+    std::this_thread::sleep_for(1ms);  // a slow reader
+    max_pending = std::max(max_pending, r.getPendingReads());
+    Bottle* b = r.read();
+    ASSERT_NE(b, nullptr);
+    EXPECT_EQ(b->get(1).asInt32(), i);
+  }
+  writer.join();
+  EXPECT_LE(max_pending, 4u);
+}
+
+TEST(PortSemantics, SlowReaderDoesNotBlockBufferedWriter) {
+  Port stuck;  // never read: its connection thread waits forever in the hand-off
+  stuck.open("/stuck", local());
+  std::atomic<int> last{-1};
+  BufferedPort<Bottle> fast;
+  fast.open("/fast", local());
+  fast.useCallback([&](Bottle& b) { last = b.get(1).asInt32(); });
+  BufferedPort<Bottle> w;
+  w.open("/w", local());
+  ASSERT_TRUE(w.addOutput(contactOf(stuck)));
+  ASSERT_TRUE(w.addOutput(contactOf(fast)));
+  // write() must keep returning although one output never acks; a message that found the
+  // fast output still busy is skipped for it, so it is written again until it arrives.
+  for (int i = 0; i < 20; ++i) {
+    while (last.load() < i) {
+      w.prepare() = numbered(i);
+      w.write();
+      std::this_thread::sleep_for(1ms);
+    }
+  }
+  EXPECT_EQ(last.load(), 19);
+  w.close();
+  stuck.close();
+}
+
+TEST(PortSemantics, DeadReaderIsDroppedOthersContinue) {
+  auto r1 = std::make_unique<BufferedPort<Bottle>>();
+  r1->setStrict();
+  r1->open("/r1", local());
+  BufferedPort<Bottle> r2;
+  r2.setStrict();
+  r2.open("/r2", local());
+  Port w;
+  w.open("/w", local());
+  ASSERT_TRUE(w.addOutput(contactOf(*r1)));
+  ASSERT_TRUE(w.addOutput(contactOf(r2)));
+  for (int i = 0; i < 10; ++i) ASSERT_TRUE(w.write(numbered(i)));
+  r1.reset();  // the reader goes away mid-stream
+  for (int i = 10; i < 30; ++i) w.write(numbered(i));
+  EXPECT_EQ(w.core().outputCount(), 1u);
+  for (int i = 0; i < 30; ++i) {
+    Bottle* b = r2.read();
+    ASSERT_NE(b, nullptr);
+    EXPECT_EQ(b->get(1).asInt32(), i);
+  }
+}
+
+TEST(PortSemantics, EnvelopesCarrySequenceAndTime) {
+  BufferedPort<Bottle> r;
+  r.setStrict();
+  r.open("/r", local());
+  BufferedPort<Bottle> w;
+  w.open("/w", local());
+  w.setAutoStamp(true);
+  ASSERT_TRUE(w.addOutput(contactOf(r)));
+  for (int i = 0; i < 3; ++i) {
+    w.prepare() = numbered(i);
+    w.writeStrict();
+  }
+  for (int i = 0; i < 3; ++i) {
+    ASSERT_NE(r.read(), nullptr);
+    Stamp s;
+    ASSERT_TRUE(r.getEnvelope(s));
+    EXPECT_EQ(s.seq, i);
+    EXPECT_GT(s.time, 1e9);
+  }
+}
+
+TEST(PortSemantics, PointCloudThroughBufferedPort) {
+  BufferedPort<PointCloudXYZ> r;
+  r.setStrict();
+  r.open("/cloud:i", local());
+  BufferedPort<PointCloudXYZ> w;
+  w.open("/cloud:o", local());
+  ASSERT_TRUE(w.addOutput(contactOf(r)));
+  PointCloudXYZ& c = w.prepare();
+  c.width = 5000;
+  for (int i = 0; i < 5000; ++i) c.points.push_back({float(i), float(-i), 0.5f});
+  w.writeStrict();
+  PointCloudXYZ* got = r.read();
+  ASSERT_NE(got, nullptr);
+  EXPECT_EQ(*got, c);
+}
+
+TEST(PortSemantics, RpcRequestReplyAndReadReplyApi) {
+  RpcServer s1;
+  s1.setHandler([](const Bottle& req, Bottle& reply) {
+    reply.addString("sum");
+    reply.addInt32(req.get(0).asInt32() + req.get(1).asInt32());
+  });
+  s1.open("/sum", local());
+  RpcClient c;
+  c.open("/client", local());
+  ASSERT_TRUE(c.connect(s1.port().core().contact()));
+  Bottle reply;
+  ASSERT_TRUE(c.write(Bottle::fromString("2 40"), reply));
+  EXPECT_EQ(reply.toString(), "sum 42");
+
+  RpcServer s2;  // read()/reply() instead of a handler
+  s2.open("/manual", local());
+  std::thread t([&] {
+    Bottle req;
+    ASSERT_TRUE(s2.read(req));
+    Bottle out;
+    out.addString("got");
+    out.append(req);
+    s2.reply(out);
+  });
+  RpcClient c2;
+  c2.open("/client2", local());
+  ASSERT_TRUE(c2.connect(s2.port().core().contact()));
+  ASSERT_TRUE(c2.write(Bottle::fromString("x"), reply));
+  EXPECT_EQ(reply.toString(), "got x");
+  t.join();
+  // A second output is refused.
+  std::string why;
+  EXPECT_FALSE(c2.port().addOutput(s1.port().core().contact(), Carrier::tcp, &why));
+  EXPECT_EQ(why, "RPC output already connected");
+}
+
+TEST(PortSemantics, RpcTimeoutFailsAndDropsTheConnection) {
+  std::atomic<bool> release{false};
+  RpcServer s;
+  s.setHandler([&](const Bottle&, Bottle& reply) {
+    while (!release) std::this_thread::sleep_for(5ms);
+    reply.addString("late");
+  });
+  s.open("/slow", local());
+  RpcClient c;
+  c.open("/client", local());
+  c.setTimeout(200ms);
+  ASSERT_TRUE(c.connect(s.port().core().contact()));
+  Bottle reply;
+  std::string why;
+  EXPECT_FALSE(c.write(Bottle::fromString("hi"), reply, &why));
+  EXPECT_NE(why.find("timed out"), std::string::npos) << why;
+  EXPECT_EQ(c.port().core().outputCount(), 0u);
+  release = true;
+  // It reconnects on the next request.
+  EXPECT_TRUE(c.write(Bottle::fromString("again"), reply, &why)) << why;
+  EXPECT_EQ(reply.toString(), "late");
+}
+
+TEST(PortSemantics, OversizeMessagesAreRejected) {
+  PortOptions small = local();
+  small.maxMessageBytes = 1000;
+  BufferedPort<Bottle> r;
+  r.setStrict();
+  r.open("/r", small);
+  Port w;
+  w.open("/w", local());
+  ASSERT_TRUE(w.addOutput(contactOf(r)));
+  Bottle big;
+  big.addBlob(std::string(5000, 'x'));
+  w.write(big);  // the reader drops the connection
+  EXPECT_EQ(w.core().outputCount(), 0u);
+  ASSERT_TRUE(w.addOutput(contactOf(r)));  // a new connection works
+  ASSERT_TRUE(w.write(numbered(7)));
+  Bottle* b = r.read();
+  ASSERT_NE(b, nullptr);
+  EXPECT_EQ(b->get(1).asInt32(), 7);
+}
