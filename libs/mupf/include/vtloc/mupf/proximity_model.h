@@ -1,0 +1,52 @@
+#pragma once
+// The proximity (closest-point) measurement model of Petrovskaya & Khatib used by the MUPF:
+// hᵢ(x) = x ∘ closest(x⁻¹ ∘ pᵢ), the surface point nearest to each measured point pᵢ at pose x.
+// Per-point likelihood: Gaussian with σ, optionally mixed with a uniform outlier density
+// (heavy-tailed), so one stray point cannot dominate a step.
+#include <memory>
+#include <vector>
+
+#include "vtloc/geometry/nearest_point.h"
+#include "vtloc/mupf/measurement_model.h"
+
+namespace vtloc::mupf {
+
+struct ProximityNoise {
+  double sigma = 0.005;              // m, per coordinate
+  double outlier_probability = 0.0;  // ε of the mixture (1−ε) N(r; σ²I) + ε ρ; 0 = pure Gaussian
+  double outlier_density = 1.0;      // ρ, per m³ (uniform outliers over about a cubic metre)
+  double robust_update_scale = 0.0;  // > 0: in the UKF update, points with |r| > c·s get their
+                                     // variance scaled by (|r|/(c·s))², s = max(σ, median |r|)
+};
+
+class ProximityModel final : public MeasurementModel {
+ public:
+  ProximityModel(std::shared_ptr<const geometry::NearestPointBackend> backend,
+                 std::vector<geometry::Vector3> points, ProximityNoise noise);
+
+  Eigen::Index size() const override { return y_.size(); }
+  const Eigen::VectorXd& measurement() const override { return y_; }
+  void predict(const geometry::Pose& x, Eigen::Ref<Eigen::VectorXd> out) const override;
+  void update_variances(const Eigen::VectorXd& residual_at_mean,
+                        Eigen::Ref<Eigen::VectorXd> out) const override;
+  double log_likelihood(const Eigen::VectorXd& residual) const override;
+  double log_likelihood_at(const geometry::Pose& x) const override;
+
+  /// Log-likelihood from per-point squared distances (the same kernel as log_likelihood).
+  double log_likelihood_from_squared(const double* squared_distances, std::size_t count) const;
+  /// Mean point-to-surface distance at pose x (the thesis's performance index).
+  double mean_distance(const geometry::Pose& x) const;
+
+  const std::vector<geometry::Vector3>& points() const { return points_; }
+  const ProximityNoise& noise() const { return noise_; }
+
+ private:
+  std::shared_ptr<const geometry::NearestPointBackend> backend_;
+  std::vector<geometry::Vector3> points_;
+  Eigen::VectorXd y_;
+  ProximityNoise noise_;
+  double log_inlier_norm_ = 0.0;  // log (1−ε)(2πσ²)^(−3/2)
+  double log_outlier_ = 0.0;      // log ε ρ
+};
+
+}  // namespace vtloc::mupf

@@ -1,0 +1,135 @@
+#include "vtloc/mupf/proximity_model.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <stdexcept>
+#include <string>
+
+namespace vtloc::mupf {
+namespace {
+
+// Per-thread scratch so the hot loop allocates nothing once warmed up.
+struct Scratch {
+  std::vector<geometry::Vector3> queries;
+  std::vector<geometry::ClosestPoint> results;
+  std::vector<double> norms;
+};
+Scratch& scratch(std::size_t m) {
+  thread_local Scratch s;
+  if (s.queries.size() < m) {
+    s.queries.resize(m);
+    s.results.resize(m);
+    s.norms.resize(m);
+  }
+  return s;
+}
+
+}  // namespace
+
+ProximityModel::ProximityModel(std::shared_ptr<const geometry::NearestPointBackend> backend,
+                               std::vector<geometry::Vector3> points, ProximityNoise noise)
+    : backend_(std::move(backend)), points_(std::move(points)), noise_(noise) {
+  if (!backend_) throw std::invalid_argument("proximity model: no nearest-point backend");
+  if (points_.empty()) throw std::invalid_argument("proximity model: needs at least one point");
+  if (!(noise_.sigma > 0.0) || !std::isfinite(noise_.sigma))
+    throw std::invalid_argument("proximity model: sigma must be > 0, got " +
+                                std::to_string(noise_.sigma));
+  if (!(noise_.outlier_probability >= 0.0 && noise_.outlier_probability < 1.0))
+    throw std::invalid_argument("proximity model: outlier_probability must be in [0, 1)");
+  if (noise_.outlier_probability > 0.0 && !(noise_.outlier_density > 0.0))
+    throw std::invalid_argument("proximity model: outlier_density must be > 0");
+  y_.resize(3 * static_cast<Eigen::Index>(points_.size()));
+  for (std::size_t i = 0; i < points_.size(); ++i) {
+    if (!points_[i].allFinite())
+      throw std::invalid_argument("proximity model: point " + std::to_string(i) + " is not finite");
+    y_.segment<3>(3 * static_cast<Eigen::Index>(i)) = points_[i];
+  }
+  const double var = noise_.sigma * noise_.sigma;
+  log_inlier_norm_ =
+      std::log1p(-noise_.outlier_probability) - 1.5 * std::log(2.0 * std::numbers::pi * var);
+  log_outlier_ = noise_.outlier_probability > 0.0
+                     ? std::log(noise_.outlier_probability * noise_.outlier_density)
+                     : -std::numeric_limits<double>::infinity();
+}
+
+void ProximityModel::predict(const geometry::Pose& x, Eigen::Ref<Eigen::VectorXd> out) const {
+  const std::size_t m = points_.size();
+  Scratch& s = scratch(m);
+  const geometry::Matrix3 r = x.rotation();
+  const geometry::Matrix3 rt = r.transpose();
+  for (std::size_t i = 0; i < m; ++i) s.queries[i] = rt * (points_[i] - x.position);
+  backend_->closest_batch({s.queries.data(), m}, {s.results.data(), m});
+  for (std::size_t i = 0; i < m; ++i)
+    out.segment<3>(3 * static_cast<Eigen::Index>(i)) = r * s.results[i].point + x.position;
+}
+
+void ProximityModel::update_variances(const Eigen::VectorXd& residual,
+                                      Eigen::Ref<Eigen::VectorXd> out) const {
+  const double var = noise_.sigma * noise_.sigma;
+  out.setConstant(var);
+  if (noise_.robust_update_scale <= 0.0) return;
+  const std::size_t m = points_.size();
+  Scratch& s = scratch(m);
+  for (std::size_t i = 0; i < m; ++i)
+    s.norms[i] = residual.segment<3>(3 * static_cast<Eigen::Index>(i)).norm();
+  std::vector<double>& tmp = s.norms;
+  // Median residual sets the scale, so a far-away particle (all residuals large) still moves.
+  std::vector<double> sorted(tmp.begin(), tmp.begin() + static_cast<std::ptrdiff_t>(m));
+  std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(m / 2),
+                   sorted.end());
+  const double scale = noise_.robust_update_scale * std::max(noise_.sigma, sorted[m / 2]);
+  for (std::size_t i = 0; i < m; ++i) {
+    if (tmp[i] > scale) {
+      const double f = tmp[i] / scale;
+      out.segment<3>(3 * static_cast<Eigen::Index>(i)).setConstant(var * f * f);
+    }
+  }
+}
+
+double ProximityModel::log_likelihood_from_squared(const double* d2, std::size_t count) const {
+  const double inv2var = 0.5 / (noise_.sigma * noise_.sigma);
+  double sum = 0.0;
+  for (std::size_t i = 0; i < count; ++i) {
+    const double a = log_inlier_norm_ - d2[i] * inv2var;
+    if (noise_.outlier_probability > 0.0) {
+      // log(e^a + e^b) without overflow.
+      const double hi = std::max(a, log_outlier_), lo = std::min(a, log_outlier_);
+      sum += hi + std::log1p(std::exp(lo - hi));
+    } else {
+      sum += a;
+    }
+  }
+  return sum;
+}
+
+double ProximityModel::log_likelihood(const Eigen::VectorXd& residual) const {
+  const std::size_t m = points_.size();
+  Scratch& s = scratch(m);
+  for (std::size_t i = 0; i < m; ++i)
+    s.norms[i] = residual.segment<3>(3 * static_cast<Eigen::Index>(i)).squaredNorm();
+  return log_likelihood_from_squared(s.norms.data(), m);
+}
+
+double ProximityModel::log_likelihood_at(const geometry::Pose& x) const {
+  const std::size_t m = points_.size();
+  Scratch& s = scratch(m);
+  const geometry::Matrix3 rt = x.rotation().transpose();
+  for (std::size_t i = 0; i < m; ++i) s.queries[i] = rt * (points_[i] - x.position);
+  backend_->closest_batch({s.queries.data(), m}, {s.results.data(), m});
+  for (std::size_t i = 0; i < m; ++i) s.norms[i] = s.results[i].squared_distance;
+  return log_likelihood_from_squared(s.norms.data(), m);
+}
+
+double ProximityModel::mean_distance(const geometry::Pose& x) const {
+  const std::size_t m = points_.size();
+  Scratch& s = scratch(m);
+  for (std::size_t i = 0; i < m; ++i) s.queries[i] = x.inverse_transform(points_[i]);
+  backend_->closest_batch({s.queries.data(), m}, {s.results.data(), m});
+  double sum = 0.0;
+  for (std::size_t i = 0; i < m; ++i) sum += std::sqrt(s.results[i].squared_distance);
+  return sum / static_cast<double>(m);
+}
+
+}  // namespace vtloc::mupf

@@ -1,0 +1,63 @@
+#include "vtloc/mupf/ukf_update.h"
+
+#include <Eigen/Cholesky>
+#include <Eigen/LU>
+#include <stdexcept>
+
+#include "vtloc/mupf/matrix_sqrt.h"
+
+namespace vtloc::mupf {
+
+namespace {
+using Matrix13 = Eigen::Matrix<double, 13, 13>;
+using Vector13 = Eigen::Matrix<double, 13, 1>;
+using Offsets = Eigen::Matrix<double, 6, 13>;
+}  // namespace
+
+PoseGaussian ukf_correct(const PoseGaussian& predicted, const MeasurementModel& model,
+                         const UnscentedTransform& ut, UkfWorkspace& ws, UkfSolver solver,
+                         double covariance_floor) {
+  if (ut.dimension() != 6) throw std::logic_error("ukf_correct: the pose state needs n = 6");
+  const Eigen::Index p = model.size();
+  const Offsets x_dev = ut.pose_offsets(predicted.covariance);  // X̃ (sigma offsets have mean 0)
+  ws.y.resize(p, 13);
+  for (int j = 0; j < 13; ++j) model.predict(predicted.mean.oplus(x_dev.col(j)), ws.y.col(j));
+  const Eigen::Map<const Vector13> wm(ut.mean_weights().data());
+  const Eigen::Map<const Vector13> wc(ut.cov_weights().data());
+  const Eigen::VectorXd& y = model.measurement();
+  ws.residual = y - ws.y.col(0);
+  ws.variances.resize(p);
+  model.update_variances(ws.residual, ws.variances);
+  ws.y_mean.noalias() = ws.y * wm;
+  ws.y.colwise() -= ws.y_mean;  // Ỹ
+  ws.residual = y - ws.y_mean;  // innovation
+  geometry::Vector6 dx;
+  geometry::Matrix6 reduction;  // K Pyy Kᵀ = Pxy Kᵀ
+  if (solver == UkfSolver::push_through) {
+    const Eigen::VectorXd inv_sd = ws.variances.cwiseSqrt().cwiseInverse();
+    ws.scaled = inv_sd.asDiagonal() * ws.y;  // V^(−1/2) Ỹ
+    Matrix13 g = Matrix13::Zero();
+    g.selfadjointView<Eigen::Lower>().rankUpdate(ws.scaled.transpose());
+    g = g.selfadjointView<Eigen::Lower>();  // G = Ỹᵀ V⁻¹ Ỹ
+    const Vector13 b = ws.scaled.transpose() * inv_sd.cwiseProduct(ws.residual);  // Ỹᵀ V⁻¹ e
+    const Matrix13 m = Matrix13::Identity() + g * wc.asDiagonal();                // I + G D
+    const Eigen::PartialPivLU<Matrix13> lu(m);
+    const Offsets xd = x_dev * wc.asDiagonal();  // X̃ D
+    dx = xd * lu.solve(b);
+    // Pxy Kᵀ = X̃ D (I + G D)⁻¹ G D X̃ᵀ.
+    reduction = xd * lu.solve(g * xd.transpose());
+  } else {
+    Eigen::MatrixXd pyy = ws.y * wc.asDiagonal() * ws.y.transpose();
+    pyy.diagonal() += ws.variances;
+    const Eigen::MatrixXd pxy = x_dev * wc.asDiagonal() * ws.y.transpose();
+    const Eigen::MatrixXd k = pyy.transpose().partialPivLu().solve(pxy.transpose()).transpose();
+    dx = k * ws.residual;
+    reduction = k * pyy * k.transpose();
+  }
+  PoseGaussian out;
+  out.mean = predicted.mean.oplus(dx);
+  out.covariance = make_positive_definite(predicted.covariance - reduction, covariance_floor);
+  return out;
+}
+
+}  // namespace vtloc::mupf
