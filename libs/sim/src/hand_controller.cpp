@@ -352,6 +352,8 @@ ControlOutput HandController::update(double time, const HandJoints& encoders,
       ref_.position.yaw = yaw_at_start_ + wrist_rotation_.angle(t);
       ref_.yaw_rate = t < config_.rotate_duration ? config_.rotate_rate : 0.0;
       out.fingertip_velocity = horizontal(tip_rotation_.velocity(t));
+      out.pivot = tip_rotation_.centre;
+      if (t < config_.rotate_duration) out.angular_velocity = {0.0, 0.0, config_.rotate_rate};
       close_fingers(dt, touching, false, encoders);
       out.tactile = true;
       if (t >= config_.rotate_duration) {

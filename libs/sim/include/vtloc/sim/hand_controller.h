@@ -67,6 +67,10 @@ struct ControlOutput {
   HandCommand command;
   /// Commanded velocity of the pushing fingertip in the root frame with z = 0 (the filter input).
   Vector3 fingertip_velocity = Vector3::Zero();
+  /// Commanded angular velocity of the hand (root frame) and the point it turns about: non-zero
+  /// only while rotating. The thesis fed only the linear velocity to the filter.
+  Vector3 angular_velocity = Vector3::Zero();
+  Vector3 pivot = Vector3::Zero();
   /// True while a push, pull or rotation runs: the filter tracks with touch.
   bool tactile = false;
   Phase phase = Phase::idle;
