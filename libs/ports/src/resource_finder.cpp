@@ -58,7 +58,10 @@ bool ResourceFinder::configure(const std::vector<std::string>& args) {
     last_error_ = "cannot find config file '" + from + "'" +
                   (context_.empty() ? std::string() : " (context '" + context_ + "')") +
                   "; searched:";
-    for (const auto& dir : searchPath()) last_error_ += " " + dir.string();
+    for (const auto& dir : searchPath()) {
+      last_error_ += ' ';  // not `" " + string`: GCC 12 -O3 reports a false -Wrestrict on it
+      last_error_ += dir.string();
+    }
     return false;
   }
   IniParseOptions options;

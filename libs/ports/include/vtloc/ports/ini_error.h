@@ -16,11 +16,7 @@ class ConfigError : public std::runtime_error {
   int line() const { return line_; }  // 0 when not tied to a line
 
  private:
-  static std::string format(const std::string& file, int line, const std::string& problem) {
-    std::string where = file.empty() ? std::string("<config>") : file;
-    if (line > 0) where += ":" + std::to_string(line);
-    return where + ": " + problem;
-  }
+  static std::string format(const std::string& file, int line, const std::string& problem);
 
   std::string file_;
   int line_;
