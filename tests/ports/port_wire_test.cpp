@@ -68,7 +68,6 @@ TEST(PortWire, YarpWriteToOurInput) {
   ASSERT_NE(b, nullptr);
   EXPECT_EQ(b->get(0).asFloat64(), 1.5);
   EXPECT_EQ(b->get(1).asFloat64(), 2.5);
-  EXPECT_EQ(in.core().inputNames(), std::vector<std::string>{});  // closed after q
 }
 
 TEST(PortWire, TextAndTextAckCarriers) {

@@ -142,7 +142,7 @@ bool PortCore::addOutput(const std::string& target, std::optional<Carrier> carri
       return false;
     }
     carrier = c;
-    name = target.substr(pos + 1);
+    name = target.substr(pos + 2);  // "tcp:/" + "/r"
   }
   std::optional<Contact> c;
   try {

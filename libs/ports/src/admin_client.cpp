@@ -1,0 +1,103 @@
+#include "vtloc/ports/admin_client.h"
+
+#include "vtloc/ports/errors.h"
+#include "vtloc/ports/protocol.h"
+#include "vtloc/ports/tcp_stream.h"
+
+namespace vtloc::ports {
+
+Bottle adminRequest(const Contact& c, const Bottle& cmd, std::chrono::milliseconds timeout) {
+  auto s = TcpStream::connect({c.host, c.port}, timeout);
+  s->setTimeout(timeout);
+  s->write(carrierMagic(Carrier::text_ack) + "admin\r\n");
+  s->readLine(1000);  // Welcome admin
+  s->write("a\r\n" + cmd.toString() + "\r\n");
+  std::string text = s->readLine();
+  while (bottleTextNeedsMore(text)) {
+    text.push_back('\n');
+    text += s->readLine();
+  }
+  std::string ack = s->readLine(1000);
+  if (ack != "<ACK>") throw ProtocolError("admin reply from " + c.name + " lacks <ACK>");
+  s->close();
+  return Bottle::fromString(text);
+}
+
+namespace {
+
+std::optional<Contact> lookup(const NameClient& nc, const std::string& name, AdminResult& r) {
+  try {
+    auto c = nc.query(name);
+    if (!c) r.message = "port " + name + " is not registered";
+    return c;
+  } catch (const std::exception& e) {
+    r.message = e.what();
+    return std::nullopt;
+  }
+}
+
+AdminResult fromReply(const Bottle& reply) {
+  AdminResult r;
+  const Value& v0 = reply.get(0);
+  std::string text = reply.get(1).asString();
+  // Success: int32 0; legacy fallback: a first string starting with A(dded) or R(emoved).
+  r.ok =
+      (v0.isInt32() && v0.asInt32() == 0) || (v0.isString() && !v0.asString().empty() &&
+                                              (v0.asString()[0] == 'A' || v0.asString()[0] == 'R'));
+  while (!text.empty() && (text.back() == '\n' || text.back() == '\r')) text.pop_back();
+  r.message = text.empty() ? reply.toString() : text;
+  return r;
+}
+
+}  // namespace
+
+AdminResult connectPorts(const NameClient& nc, const std::string& src, const std::string& dst,
+                         const std::string& carrier) {
+  AdminResult r;
+  auto a = lookup(nc, src, r);
+  if (!a) return r;
+  auto b = lookup(nc, dst, r);
+  if (!b) return r;
+  std::string via = carrier.empty() ? b->carrier : carrier;
+  Bottle cmd;
+  cmd.addVocab32("add");
+  cmd.addString(via + ":/" + dst);
+  try {
+    return fromReply(adminRequest(*a, cmd));
+  } catch (const std::exception& e) {
+    r.message = "cannot reach " + src + ": " + e.what();
+    return r;
+  }
+}
+
+AdminResult disconnectPorts(const NameClient& nc, const std::string& src, const std::string& dst) {
+  AdminResult r;
+  auto a = lookup(nc, src, r);
+  if (!a) return r;
+  Bottle cmd;
+  cmd.addVocab32("del");
+  cmd.addString(dst);
+  try {
+    return fromReply(adminRequest(*a, cmd));
+  } catch (const std::exception& e) {
+    r.message = "cannot reach " + src + ": " + e.what();
+    return r;
+  }
+}
+
+std::optional<std::string> connectionCarrier(const NameClient& nc, const std::string& src,
+                                             const std::string& dst) {
+  AdminResult r;
+  auto a = lookup(nc, src, r);
+  if (!a) return std::nullopt;
+  Bottle cmd;
+  cmd.addVocab32("list");
+  cmd.addVocab32("out");
+  cmd.addString(dst);
+  Bottle reply = adminRequest(*a, cmd);
+  const Value& c = reply.find("carrier");
+  if (c.isNull()) return std::nullopt;
+  return c.asString();
+}
+
+}  // namespace vtloc::ports

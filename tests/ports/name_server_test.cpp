@@ -1,0 +1,181 @@
+// Name server and name client against the reference exchanges (§1.3, §8 A/B/E), and the
+// connect/disconnect admin flow of `yarp connect` through the name server.
+#include "vtloc/ports/name_server.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+#include "vtloc/ports/admin_client.h"
+#include "vtloc/ports/buffered_port.h"
+#include "vtloc/ports/port.h"
+#include "vtloc/ports/tcp_stream.h"
+
+using namespace vtloc::ports;
+using namespace std::chrono_literals;
+
+namespace {
+
+class NameServerTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    NameServerOptions o;
+    o.port = 0;
+    server_ = std::make_unique<NameServer>(o);
+    server_->start();
+    addr_ = server_->address();
+  }
+  std::unique_ptr<TcpStream> dial() {
+    auto s = TcpStream::connect({addr_.host, addr_.port}, 2000ms);
+    s->setTimeout(5000ms);
+    return s;
+  }
+  PortOptions portOptions() {
+    PortOptions p;
+    p.nameServer = addr_;
+    return p;
+  }
+  std::unique_ptr<NameServer> server_;
+  NameServerAddress addr_;
+};
+
+}  // namespace
+
+TEST_F(NameServerTest, RegisterQueryUnregisterGoldenLines) {
+  auto s = dial();
+  s->write("NAME_SERVER register /foo tcp 127.0.0.1 12345\r\n");
+  EXPECT_EQ(s->readLine(), "registration name /foo ip 127.0.0.1 port 12345 type tcp");
+  EXPECT_EQ(s->readLine(), "*** end of message");
+  // Same connection, next line: the server skips 12 bytes of prefix again.
+  s->write("NAME_SERVER query /foo\n");
+  EXPECT_EQ(s->readLine(), "registration name /foo ip 127.0.0.1 port 12345 type tcp");
+  EXPECT_EQ(s->readLine(), "*** end of message");
+  s->write("NAME_SERVER unregister /foo\n");
+  EXPECT_EQ(s->readExact(20), "*** end of message\r\n");
+  s->write("NAME_SERVER query /nothere\n");
+  EXPECT_EQ(s->readExact(20), "*** end of message\r\n");
+  s->write("NAME_SERVER announce /r\n");
+  EXPECT_EQ(s->readExact(6), "[ok]\r\n");
+}
+
+TEST_F(NameServerTest, AllocationPropertiesAndList) {
+  NameClient nc(addr_);
+  Contact bar = nc.registerName(Contact{"/bar", "", 0, "tcp"});
+  EXPECT_EQ(bar.port, addr_.port + 2);
+  EXPECT_EQ(bar.host, "127.0.0.1");  // the peer's address as the server sees it
+  EXPECT_EQ(nc.command("set /bar color red green", true),
+            std::vector<std::string>{"port /bar property color = green red"});
+  EXPECT_EQ(nc.command("get /bar color"),
+            std::vector<std::string>{"port /bar property color = green red"});
+  EXPECT_EQ(nc.command("check /bar color red"),
+            std::vector<std::string>{"port /bar property color value red present true"});
+  nc.registerName(Contact{"/alpha", "127.0.0.1", 4000, "tcp"});
+  auto all = nc.list();
+  ASSERT_EQ(all.size(), 3u);  // /alpha, /bar, /root (alphabetical)
+  EXPECT_EQ(all[0].name, "/alpha");
+  EXPECT_EQ(all[2].name, "/root");
+  EXPECT_EQ(all[2].port, addr_.port);
+  nc.unregisterName("/bar");
+  EXPECT_FALSE(nc.query("/bar").has_value());
+  // "..." fields: what a port sends when only its socket number is fixed.
+  EXPECT_EQ(nc.command("register /r ... ... 10100", true),
+            std::vector<std::string>{"registration name /r ip 127.0.0.1 port 10100 type tcp"});
+}
+
+TEST_F(NameServerTest, PortsRegisterAndConnectLikeYarpConnect) {
+  Port out;
+  out.open("/out", portOptions());
+  BufferedPort<Bottle> in;
+  in.setStrict();
+  in.open("/r", portOptions());
+  NameClient nc(addr_);
+  auto q = nc.query("/out");
+  ASSERT_TRUE(q.has_value());
+  EXPECT_EQ(q->port, out.core().contact().port);
+
+  // The admin exchange of §8 E, byte for byte.
+  auto a = TcpStream::connect({q->host, q->port}, 2000ms);
+  a->setTimeout(5000ms);
+  a->write("CONNACK admin\r\n");
+  EXPECT_EQ(a->readLine(), "Welcome admin");
+  a->write("a\r\n[list] [out] \"/r\"\r\n");
+  EXPECT_EQ(a->readExact(9), "\r\n<ACK>\r\n");  // empty line: no such output yet
+  a->write("a\r\n[add] \"tcp://r\"\r\n");
+  EXPECT_EQ(a->readLine(), "0 \"Added connection from /out to tcp://r\\r\\n\"");
+  EXPECT_EQ(a->readLine(), "<ACK>");
+  a->write("a\r\n[list] [out] \"/r\"\r\n");
+  EXPECT_EQ(a->readLine(), "(from \"/out\") (to \"/r\") (carrier tcp)");
+  EXPECT_EQ(a->readLine(), "<ACK>");
+
+  ASSERT_TRUE(out.write(Bottle::fromString("hello world")));
+  Bottle* b = in.read();
+  ASSERT_NE(b, nullptr);
+  EXPECT_EQ(b->toString(), "hello world");
+  EXPECT_EQ(connectionCarrier(nc, "/out", "/r"), std::optional<std::string>("tcp"));
+
+  a->write("a\r\n[del] \"/r\"\r\n");
+  EXPECT_EQ(a->readLine(), "0 \"Removed connection from /out to /r\\r\\n\"");
+  EXPECT_EQ(a->readLine(), "<ACK>");
+  a->write("a\r\n[del] \"/r\"\r\n");
+  EXPECT_EQ(a->readLine(),
+            "-1 \"Could not find an outgoing connection to /r\\r\\nCould not find an incoming "
+            "connection from /r\\r\\n\"");
+  EXPECT_EQ(out.core().outputCount(), 0u);
+
+  // The same through the admin client, with an explicit carrier.
+  AdminResult r = connectPorts(nc, "/out", "/r", "text_ack");
+  EXPECT_TRUE(r.ok) << r.message;
+  EXPECT_EQ(connectionCarrier(nc, "/out", "/r"), std::optional<std::string>("text_ack"));
+  ASSERT_TRUE(out.write(Bottle::fromString("via text")));
+  b = in.read();
+  ASSERT_NE(b, nullptr);
+  EXPECT_EQ(b->toString(), "via text");
+  EXPECT_TRUE(disconnectPorts(nc, "/out", "/r").ok);
+  EXPECT_FALSE(disconnectPorts(nc, "/out", "/r").ok);
+  EXPECT_FALSE(connectPorts(nc, "/out", "/nothere").ok);
+}
+
+TEST_F(NameServerTest, CloseUnregistersAndNameCanBeReused) {
+  NameClient nc(addr_);
+  {
+    BufferedPort<Bottle> r;
+    r.open("/again", portOptions());
+    EXPECT_TRUE(nc.query("/again").has_value());
+  }
+  EXPECT_FALSE(nc.query("/again").has_value());
+  BufferedPort<Bottle> r2;
+  r2.open("/again", portOptions());
+  EXPECT_TRUE(nc.query("/again").has_value());
+}
+
+TEST(NameConfig, FilesAndNamespaces) {
+  namespace fs = std::filesystem;
+  fs::path dir = fs::temp_directory_path() / ("vtloc-nc-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  ::setenv("YARP_CONFIG_HOME", dir.c_str(), 1);
+  ::unsetenv("YARP_NAMESPACE");
+  EXPECT_EQ(yarpConfigHome(), dir);
+  EXPECT_EQ(yarpNamespace(), "/root");
+  EXPECT_EQ(nameServerFile(), dir / "yarp.conf");
+  EXPECT_THROW(findNameServer(), std::runtime_error);
+  writeNameServerFile(nameServerFile(), {"127.0.0.1", 10000, "yarp"});
+  std::ifstream in(dir / "yarp.conf");
+  std::string content((std::istreambuf_iterator<char>(in)), {});
+  EXPECT_EQ(content, "127.0.0.1 10000 yarp\n");
+  EXPECT_EQ(findNameServer().port, 10000);
+  ::setenv("YARP_NAMESPACE", "/my/ns", 1);
+  EXPECT_EQ(yarpNamespace(), "/my/ns");
+  EXPECT_EQ(nameServerFileName("/my/ns"), "_my_ns.conf");
+  ::unsetenv("YARP_NAMESPACE");
+  EXPECT_EQ(parseNameServerConfig("[name]\nhost 10.0.0.2\nport 10005\n", "x").port, 10005);
+  EXPECT_THROW(parseNameServerConfig("garbage", "file.conf"), std::runtime_error);
+  EXPECT_TRUE(isValidPortName("/a/b:o"));
+  EXPECT_FALSE(isValidPortName("a"));
+  EXPECT_FALSE(isValidPortName("/a/"));
+  EXPECT_FALSE(isValidPortName("/a b"));
+  fs::remove_all(dir);
+  ::unsetenv("YARP_CONFIG_HOME");
+}
