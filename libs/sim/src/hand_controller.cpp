@@ -88,17 +88,35 @@ ApproachPlan HandController::plan_approach(const Pose& estimate, bool corner) co
   }
   const Vector3 n = best;
   const Vector3 e = Vector3::UnitZ().cross(n);
-  double far = -std::numeric_limits<double>::infinity(), top = far;
+  double top = -std::numeric_limits<double>::infinity();
   double bottom = std::numeric_limits<double>::infinity();
-  double e_min = std::numeric_limits<double>::infinity(), e_max = -e_min;
+  std::vector<Vector3> points;
+  points.reserve(model_.vertices.size());
   for (const auto& v : model_.vertices) {
-    const Vector3 p = estimate.transform(v);
-    far = std::max(far, n.dot(p - centre));
-    top = std::max(top, p.z());
-    bottom = std::min(bottom, p.z());
-    e_min = std::min(e_min, e.dot(p - centre));
-    e_max = std::max(e_max, e.dot(p - centre));
+    points.push_back(estimate.transform(v));
+    top = std::max(top, points.back().z());
+    bottom = std::min(bottom, points.back().z());
   }
+  const double knuckle_z = std::max(
+      bottom + std::min(0.5 * (top - bottom), config_.max_contact_height) + config_.contact_drop,
+      top + config_.top_clearance);
+  // Extent of the object at the height where the fingertips will meet it (all of it if no
+  // vertex lies in that band, e.g. a box's side faces between its top and bottom vertices).
+  const double contact_z = knuckle_z - config_.contact_drop;
+  auto extents = [&](bool band) {
+    double far = -std::numeric_limits<double>::infinity();
+    double e_min = std::numeric_limits<double>::infinity(), e_max = -e_min;
+    for (const auto& p : points) {
+      if (band && std::abs(p.z() - contact_z) > 0.015) continue;
+      far = std::max(far, n.dot(p - centre));
+      e_min = std::min(e_min, e.dot(p - centre));
+      e_max = std::max(e_max, e.dot(p - centre));
+    }
+    return std::array<double, 3>{far, e_min, e_max};
+  };
+  std::array<double, 3> extent = extents(true);
+  if (!std::isfinite(extent[0])) extent = extents(false);
+  const double far = extent[0], e_min = extent[1], e_max = extent[2];
   ApproachPlan plan;
   plan.face_normal = n;
   plan.top = top;
@@ -110,12 +128,15 @@ ApproachPlan HandController::plan_approach(const Pose& estimate, bool corner) co
     shift = config_.corner_fraction * (e_max - e_min) * (config_.rotate_rate < 0 ? -1.0 : 1.0);
   }
   plan.knuckle = horizontal(centre) + n * (far + config_.knuckle_outset) + e * shift;
-  plan.knuckle.z() =
-      bottom + std::min(0.5 * (top - bottom), config_.max_contact_height) + config_.contact_drop;
+  plan.knuckle.z() = knuckle_z;
   const Vector3 base =
       Eigen::AngleAxisd(plan.yaw, Vector3::UnitZ()) * hand_.finger(Finger::middle).base;
   plan.wrist = plan.knuckle - base;
   return plan;
+}
+
+Vector3 HandController::drag(const Vector3& delta) const {
+  return config_.drag_along_face_normal ? Vector3(-delta.norm() * face_normal_) : delta;
 }
 
 double HandController::finger_rate(Finger f) const {
@@ -171,7 +192,7 @@ void HandController::close_fingers(double dt, const std::array<bool, kFingerCoun
   for (Finger f : config_.fingers) {
     const auto i = static_cast<std::size_t>(f);
     auto& target = ref_.position.flexion[i];
-    if (latch && latched_[i]) continue;
+    if (latch && (latched_[i] || exhausted_[i])) continue;
     if (touching[i]) {
       // Stop where the finger touches and press slightly: the servo's spring is the grip.
       if (latch) {
@@ -182,6 +203,10 @@ void HandController::close_fingers(double dt, const std::array<bool, kFingerCoun
     }
     for (int l = 0; l < 2; ++l) {
       target[l] = std::min(target[l] + finger_rate(f) * dt, hand_.flexion_max);
+    }
+    if (latch && target[0] >= hand_.flexion_max &&
+        encoders.flexion[i][0] > hand_.flexion_max - 0.05) {
+      exhausted_[i] = true;
     }
   }
 }
@@ -211,6 +236,7 @@ void HandController::start_pending(double time, const HandJoints& encoders) {
       return;
     case Pending::approach: {
       const ApproachPlan plan = plan_approach(pending_estimate_, pending_corner_);
+      face_normal_ = plan.face_normal;
       const double safe = plan.top + config_.clearance;
       Vector3 lift = ref_.position.wrist;
       lift.z() = std::max(lift.z(), safe);
@@ -221,6 +247,7 @@ void HandController::start_pending(double time, const HandJoints& encoders) {
         ref_.position.finger(f) = {config_.open_flexion, config_.open_flexion};
       }
       latched_.fill(false);
+      exhausted_.fill(false);
       approach_done_ = false;
       phase_ = Phase::approach_arm;
       return;
@@ -232,7 +259,7 @@ void HandController::start_pending(double time, const HandJoints& encoders) {
         return;
       }
       approach_done_ = false;
-      push_path_ = {ref_.position.wrist, config_.push_delta, config_.push_duration};
+      push_path_ = {ref_.position.wrist, drag(config_.push_delta), config_.push_duration};
       phase_ = Phase::push;
       return;
     case Pending::pull:
@@ -242,7 +269,7 @@ void HandController::start_pending(double time, const HandJoints& encoders) {
         return;
       }
       approach_done_ = false;
-      pull_path_ = {ref_.position.wrist, config_.pull_delta, config_.pull_duration};
+      pull_path_ = {ref_.position.wrist, drag(config_.pull_delta), config_.pull_duration};
       phase_ = Phase::pull;
       return;
     case Pending::rotate: {
@@ -311,9 +338,19 @@ ControlOutput HandController::update(double time, const HandJoints& encoders,
     case Phase::approach_fingers: {
       close_fingers(dt, touching, true, encoders);
       bool all = true;
-      for (Finger f : config_.fingers) all = all && latched_[static_cast<std::size_t>(f)];
-      if (all) {
+      int touching_count = 0;
+      for (Finger f : config_.fingers) {
+        const auto i = static_cast<std::size_t>(f);
+        all = all && (latched_[i] || exhausted_[i]);
+        touching_count += latched_[i];
+      }
+      const int needed = std::min<int>(config_.min_touching, config_.fingers.size());
+      if (all && touching_count >= needed) {
         approach_done_ = true;
+        phase_ = Phase::idle;
+      } else if (all) {
+        message_ =
+            "approach failed: fewer than " + std::to_string(needed) + " fingers touched the object";
         phase_ = Phase::idle;
       } else if (t > config_.approach_timeout) {
         message_ = "approach failed: not every finger touched within the timeout";

@@ -41,20 +41,30 @@ struct ControllerConfig {
   double open_flexion = 0.17;              // both joints when open (rad)
   double press = 0.015;  // target beyond the touching angle (rad): grip force, kept below friction
   double approach_timeout = 15.0;  // fingers approach (s)
+  /// The approach succeeds when every finger touches or is fully closed without touching (it
+  /// passed beside a narrow object), and at least this many touch.
+  int min_touching = 2;
   // Approach geometry: the middle knuckle sits `knuckle_outset` beyond the far face (the palm
   // stays outside the object's footprint), high enough that the curling fingertip, which drops
   // about `contact_drop` below the knuckle before it comes back, meets the face at
   // min(half the object's height, max_contact_height) above its bottom. Transfers happen
   // `clearance` above the estimated top.
+  // The palm lies over the object, so the knuckle stays at least `top_clearance` above the top:
+  // tall objects are hooked below their top, and the far face is taken at the contact height.
   double knuckle_outset = 0.02;
   double contact_drop = 0.043;
   double max_contact_height = 0.08;
+  double top_clearance = 0.015;
   double clearance = 0.06;
   double corner_fraction = 0.25;  // shift along the far edge for approach-corner (of its length)
   double arm_speed = 0.15;        // average wrist speed of transfers (m/s)
   double arm_yaw_speed = 1.0;     // rad/s
   // Thesis trajectories (root frame: +x is towards the robot).
   Vector3 push_delta{0.17, 0.0, 0.0};
+  /// Drag along the far face's inward normal (|push_delta| and |pull_delta| long) instead of
+  /// along the root-frame deltas. The thesis dragged along root +x whatever the object's yaw,
+  /// which with the thesis yaw pulls 34 degrees off the face normal and turns the box.
+  bool drag_along_face_normal = false;
   double push_duration = 4.0;
   Vector3 pull_delta{0.10, 0.0, 0.0};
   double pull_duration = 2.0;
@@ -121,6 +131,7 @@ class HandController {
   void close_fingers(double dt, const std::array<bool, kFingerCount>& touching, bool latch,
                      const HandJoints& encoders);
   double finger_rate(Finger f) const;
+  Vector3 drag(const Vector3& delta) const;
 
   HandGeometry hand_;
   ControllerConfig config_;
@@ -139,10 +150,12 @@ class HandController {
   HandCommand ref_;
   std::vector<ArmSegment> segments_;
   std::array<bool, kFingerCount> latched_{};
+  std::array<bool, kFingerCount> exhausted_{};  // closed to the limit without touching
   MinimumJerk push_path_;
   ConstantVelocity pull_path_;
   VerticalRotation tip_rotation_, wrist_rotation_;
   double yaw_at_start_ = 0.0;
+  Vector3 face_normal_ = Vector3(-1, 0, 0);  // of the last approach
 };
 
 }  // namespace vtloc::sim
