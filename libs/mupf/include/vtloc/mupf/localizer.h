@@ -1,0 +1,57 @@
+#pragma once
+// Static localisation from one point cloud and/or a set of contact points, from a wide prior.
+// The UKF proposal of each particle acts like a Gauss-Newton (ICP-like) step, so the cloud is
+// presented several times in random subsets while the measurement σ is annealed from
+// sigma_start down to the modality's σ and the artificial process noise shrinks with it. During
+// the burn-in the weights are reset every step (the particles are independent local optimisers);
+// afterwards the weights accumulate, with the memory window, and resampling concentrates the
+// particles on the best basins. The result is the Saha MAP of the last step.
+#include <functional>
+#include <memory>
+#include <vector>
+
+#include "vtloc/mupf/filter_config.h"
+#include "vtloc/mupf/point_filter.h"
+
+namespace vtloc::mupf {
+
+struct LocalizerOptions {
+  int steps = 30;                // filter steps over the same data
+  int points_per_step = 40;      // random visual subset per step (all points if fewer)
+  int contacts_per_step = 5;     // random tactile subset per step
+  double sigma_start = 0.03;     // m, annealed geometrically to the modality's σ
+  double anneal_fraction = 0.6;  // fraction of the steps over which σ and Q shrink
+  double burn_in_fraction = 0.5;
+  /// Artificial process noise per step at the start and at the end (tangent variances).
+  geometry::Vector6 q_start =
+      (geometry::Vector6() << 1e-4, 1e-4, 1e-4, 4e-3, 4e-3, 4e-3).finished();
+  geometry::Vector6 q_end = (geometry::Vector6() << 1e-6, 1e-6, 1e-6, 1e-5, 1e-5, 1e-5).finished();
+  int memory_window = 4;
+  /// Final refinement of the MAP: iterated UKF corrections (each from the previous mean with a
+  /// fixed small covariance, i.e. damped Gauss-Newton) on all points; kept only if it raises the
+  /// likelihood of all points. 0 disables.
+  int refine_iterations = 5;
+  int refine_max_points = 500;
+};
+
+struct LocalizationResult {
+  geometry::Pose map;
+  geometry::Pose mean;
+  geometry::Pose unrefined_map;    // the filter's MAP before the final refinement
+  double performance_index = 0.0;  // mean point-to-surface distance of all points at the MAP
+  int steps = 0;
+  double final_effective_sample_size = 0.0;
+};
+
+/// Progress callback: (step done, total steps).
+using ProgressFn = std::function<void(int, int)>;
+
+/// Uses config.particles, seed, prior, noise and robust settings; overrides process noise,
+/// burn-in, resampling step and memory as the schedule requires. Throws on empty input.
+LocalizationResult localize(const FilterConfig& config,
+                            std::shared_ptr<const geometry::NearestPointBackend> backend,
+                            const std::vector<geometry::Vector3>& cloud,
+                            const std::vector<geometry::Vector3>& contacts,
+                            const LocalizerOptions& options = {}, const ProgressFn& progress = {});
+
+}  // namespace vtloc::mupf
