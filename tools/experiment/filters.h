@@ -1,0 +1,42 @@
+#pragma once
+// The filters compared by the experiments, as thin adapters over vtloc::mupf::PointFilter.
+// Visual localisation runs once (in the main filter); every tracking filter then starts from a
+// copy of its particle set, as the thesis's companion filters did.
+#include <memory>
+#include <vector>
+
+#include "options.h"
+#include "vtloc/mupf/motion_model.h"
+#include "vtloc/mupf/point_filter.h"
+
+namespace vtloc::experiment {
+
+using geometry::Pose;
+using geometry::Vector3;
+
+class TrackingFilter {
+ public:
+  virtual ~TrackingFilter() = default;
+  FilterKind kind() const { return kind_; }
+  /// One tactile step with the measured contact points and the known input since the last step.
+  virtual void track(const std::vector<Vector3>& points, const mupf::MotionInput& input) = 0;
+  /// Visuo-tactile matching cycle (hand still, touching); only the corrected filter uses it.
+  virtual void match(const std::vector<Vector3>& points) { (void)points; }
+  virtual Pose estimate() const = 0;
+  /// Points handed to the filter in the last step (after any correction).
+  const std::vector<Vector3>& last_points() const { return last_points_; }
+
+ protected:
+  explicit TrackingFilter(FilterKind kind) : kind_(kind) {}
+  std::vector<Vector3> last_points_;
+
+ private:
+  FilterKind kind_;
+};
+
+/// Builds a tracking filter of the given kind from the localised main filter.
+std::unique_ptr<TrackingFilter> make_tracking_filter(FilterKind kind,
+                                                     const mupf::PointFilter& localised,
+                                                     const mupf::FilterConfig& tracking_config);
+
+}  // namespace vtloc::experiment

@@ -1,0 +1,182 @@
+#include "options.h"
+
+#include <charconv>
+#include <cstdio>
+#include <sstream>
+#include <stdexcept>
+
+namespace vtloc::experiment {
+
+const char* to_string(ScenarioKind s) {
+  return s == ScenarioKind::translation ? "translation" : "rotation";
+}
+
+const char* to_string(FilterKind f) {
+  switch (f) {
+    case FilterKind::standard:
+      return "standard";
+    case FilterKind::prediction_only:
+      return "prediction-only";
+    case FilterKind::vision_only:
+      return "vision-only";
+    case FilterKind::corrected:
+      return "corrected";
+  }
+  return "?";
+}
+
+std::string usage() {
+  return R"(vtloc-experiment: the thesis experiments in the simulated world (MuJoCo).
+
+Each trial: the object rests on the table (pose randomly perturbed around the thesis pose),
+visual localisation from the thesis prior with thesis clouds (100 points, sigma 5.5 mm, every
+0.5 s), approach (corner approach for rotation), then a push (minimum-jerk, 0.17 m in 4 s) or a
+rotation (-15 deg/s for 4 s) tracked with the fingertip contacts and the commanded fingertip
+velocity as input. All filters of a run see the same trial; the first one drives the hand.
+
+usage: vtloc-experiment --scenario translation|rotation
+                        --filter standard|prediction-only|vision-only|corrected[,more...]
+                        --object box|bottle|FILE [options]
+options:
+  --mismatch-deg A   kinematic offset of the wrist yaw encoder (deg) (default 0)
+  --trials K         number of trials (default 1)
+  --seed S           seed of trial 0; trial k uses S + k (default 1)
+  --out DIR          output directory (default experiment-out)
+  --json             print the summary as one JSON object on stdout
+  --particles N      particles per filter (default 300)
+  --clouds N         clouds used for visual localisation (default 4)
+  --chunk N          points per visual filter step (default 10)
+  --perturbation F   scale of the initial pose perturbation, 0 = exact thesis pose (default 1:
+                     +-2 cm in x and y, +-10 deg in yaw)
+  --start vision|truth
+                     start the approach and tracking from the visual estimate (default) or
+                     from particles around the true pose (isolates tracking)
+  --angular-input    feed the commanded yaw rate about the estimated centre as input too
+                     (the thesis fed only the linear fingertip velocity)
+  --drag-normal      drag along the far face's inward normal instead of root +x (the thesis
+                     dragged along +x, 34 deg off the face normal at the thesis yaw)
+  --no-plots         do not render PNG plots
+  --no-exports       do not write clouds, contacts and ground truth
+  --quiet            no progress on stderr
+  --help             this text
+outputs in DIR: trial_NNN/steps.csv (every filter step), trial_NNN/cloud_NNN.ply,
+trial_NNN/contacts.csv, trial_NNN/ground_truth.csv, summary.json, plots/*.png
+)";
+}
+
+namespace {
+
+template <class T>
+T parse_number(const std::string& flag, const std::string& text) {
+  T value{};
+  const char* end = text.data() + text.size();
+  auto [ptr, ec] = std::from_chars(text.data(), end, value);
+  if (ec != std::errc() || ptr != end) {
+    throw std::invalid_argument(flag + ": not a number: '" + text + "'");
+  }
+  return value;
+}
+
+FilterKind parse_filter(const std::string& name) {
+  if (name == "standard") return FilterKind::standard;
+  if (name == "prediction-only") return FilterKind::prediction_only;
+  if (name == "vision-only") return FilterKind::vision_only;
+  if (name == "corrected") return FilterKind::corrected;
+  throw std::invalid_argument("--filter: unknown filter '" + name +
+                              "' (standard, prediction-only, vision-only, corrected)");
+}
+
+}  // namespace
+
+std::optional<Options> parse_options(int argc, char** argv) {
+  Options o;
+  bool have_scenario = false, have_filter = false, have_object = false;
+  for (int i = 1; i < argc; ++i) {
+    const std::string flag = argv[i];
+    auto value = [&]() -> std::string {
+      if (i + 1 >= argc) throw std::invalid_argument(flag + ": missing value");
+      return argv[++i];
+    };
+    if (flag == "--help" || flag == "-h") {
+      std::fputs(usage().c_str(), stdout);
+      return std::nullopt;
+    } else if (flag == "--scenario") {
+      const std::string v = value();
+      if (v == "translation") {
+        o.scenario = ScenarioKind::translation;
+      } else if (v == "rotation") {
+        o.scenario = ScenarioKind::rotation;
+      } else {
+        throw std::invalid_argument("--scenario: expected translation or rotation, got '" + v +
+                                    "'");
+      }
+      have_scenario = true;
+    } else if (flag == "--filter") {
+      o.filters.clear();
+      std::stringstream list(value());
+      for (std::string name; std::getline(list, name, ',');) {
+        const FilterKind f = parse_filter(name);
+        for (FilterKind g : o.filters) {
+          if (g == f) throw std::invalid_argument("--filter: '" + name + "' given twice");
+        }
+        o.filters.push_back(f);
+      }
+      if (o.filters.empty()) throw std::invalid_argument("--filter: empty list");
+      have_filter = true;
+    } else if (flag == "--object") {
+      o.object = value();
+      have_object = true;
+    } else if (flag == "--mismatch-deg") {
+      o.mismatch_deg = parse_number<double>(flag, value());
+      if (std::abs(o.mismatch_deg) > 45) throw std::invalid_argument("--mismatch-deg: |A| <= 45");
+    } else if (flag == "--trials") {
+      o.trials = parse_number<int>(flag, value());
+      if (o.trials < 1) throw std::invalid_argument("--trials: must be >= 1");
+    } else if (flag == "--seed") {
+      o.seed = parse_number<std::uint64_t>(flag, value());
+    } else if (flag == "--out") {
+      o.out = value();
+      if (o.out.empty()) throw std::invalid_argument("--out: empty path");
+    } else if (flag == "--json") {
+      o.json = true;
+    } else if (flag == "--particles") {
+      o.particles = parse_number<int>(flag, value());
+      if (o.particles < 1) throw std::invalid_argument("--particles: must be >= 1");
+    } else if (flag == "--clouds") {
+      o.clouds = parse_number<int>(flag, value());
+      if (o.clouds < 1) throw std::invalid_argument("--clouds: must be >= 1");
+    } else if (flag == "--chunk") {
+      o.chunk = parse_number<int>(flag, value());
+      if (o.chunk < 1) throw std::invalid_argument("--chunk: must be >= 1");
+    } else if (flag == "--perturbation") {
+      o.perturbation = parse_number<double>(flag, value());
+      if (o.perturbation < 0 || o.perturbation > 3) {
+        throw std::invalid_argument("--perturbation: must be in [0, 3]");
+      }
+    } else if (flag == "--start") {
+      const std::string v = value();
+      if (v != "vision" && v != "truth") {
+        throw std::invalid_argument("--start: expected vision or truth, got '" + v + "'");
+      }
+      o.start_from_truth = v == "truth";
+    } else if (flag == "--drag-normal") {
+      o.drag_along_normal = true;
+    } else if (flag == "--angular-input") {
+      o.angular_input = true;
+    } else if (flag == "--no-plots") {
+      o.plots = false;
+    } else if (flag == "--no-exports") {
+      o.exports = false;
+    } else if (flag == "--quiet") {
+      o.quiet = true;
+    } else {
+      throw std::invalid_argument("unknown option '" + flag + "' (see --help)");
+    }
+  }
+  if (!have_scenario) throw std::invalid_argument("--scenario is required (see --help)");
+  if (!have_filter) throw std::invalid_argument("--filter is required (see --help)");
+  if (!have_object) throw std::invalid_argument("--object is required (see --help)");
+  return o;
+}
+
+}  // namespace vtloc::experiment

@@ -1,0 +1,46 @@
+#pragma once
+// Command line of vtloc-experiment, validated into a plain struct.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace vtloc::experiment {
+
+enum class ScenarioKind { translation, rotation };
+enum class FilterKind { standard, prediction_only, vision_only, corrected };
+
+const char* to_string(ScenarioKind s);
+const char* to_string(FilterKind f);
+
+struct Options {
+  ScenarioKind scenario = ScenarioKind::translation;
+  std::vector<FilterKind> filters = {FilterKind::standard};  // the first one drives the hand
+  std::string object = "box";
+  double mismatch_deg = 0.0;  // encoder offset of the wrist yaw joint
+  int trials = 1;
+  std::uint64_t seed = 1;
+  std::string out = "experiment-out";
+  bool json = false;
+  bool plots = true;
+  bool exports = true;
+  int particles = 300;
+  int clouds = 4;           // thesis clouds (0.5 s apart) for visual localisation
+  int chunk = 10;           // points per visual filter step
+  double perturbation = 1;  // scale of the per-trial random initial-pose perturbation
+  bool quiet = false;
+  /// Start tracking from particles around the true pose instead of the visual estimate (isolates
+  /// tracking from localisation).
+  bool start_from_truth = false;
+  /// Also feed the commanded rotation (about the estimated centre) as input; the thesis did not.
+  bool angular_input = false;
+  /// Drag along the far face's normal instead of the thesis's root +x.
+  bool drag_along_normal = false;
+};
+
+/// Throws std::invalid_argument with a one-line reason on bad input. Returns nullopt for --help
+/// (after printing the usage to stdout).
+std::optional<Options> parse_options(int argc, char** argv);
+std::string usage();
+
+}  // namespace vtloc::experiment

@@ -1,0 +1,167 @@
+#include "summary.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace vtloc::experiment {
+
+namespace {
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  const std::size_t mid = v.size() / 2;
+  std::nth_element(v.begin(), v.begin() + mid, v.end());
+  double m = v[mid];
+  if (v.size() % 2 == 0) m = 0.5 * (m + *std::max_element(v.begin(), v.begin() + mid));
+  return m;
+}
+
+double rmse(const std::vector<double>& v) {
+  if (v.empty()) return 0.0;
+  double s = 0.0;
+  for (double x : v) s += x * x;
+  return std::sqrt(s / v.size());
+}
+
+double maximum(const std::vector<double>& v) {
+  return v.empty() ? 0.0 : *std::max_element(v.begin(), v.end());
+}
+
+ErrorStats stats(const std::vector<const StepRecord*>& steps) {
+  ErrorStats s;
+  s.count = steps.size();
+  std::vector<double> t, r, a, ms;
+  for (const StepRecord* p : steps) {
+    t.push_back(p->error.translation_mm);
+    r.push_back(p->error.rotation_deg);
+    a.push_back(p->error.add_s_mm);
+    ms.push_back(p->step_ms);
+  }
+  s.translation_median_mm = median(t);
+  s.translation_rmse_mm = rmse(t);
+  s.translation_max_mm = maximum(t);
+  s.rotation_median_deg = median(r);
+  s.rotation_rmse_deg = rmse(r);
+  s.rotation_max_deg = maximum(r);
+  s.add_s_median_mm = median(a);
+  s.step_median_ms = median(ms);
+  return s;
+}
+
+nlohmann::json stats_json(const ErrorStats& s) {
+  return {{"steps", s.count},
+          {"translation_median_mm", s.translation_median_mm},
+          {"translation_rmse_mm", s.translation_rmse_mm},
+          {"translation_max_mm", s.translation_max_mm},
+          {"rotation_median_deg", s.rotation_median_deg},
+          {"rotation_rmse_deg", s.rotation_rmse_deg},
+          {"rotation_max_deg", s.rotation_max_deg},
+          {"add_s_median_mm", s.add_s_median_mm},
+          {"median_step_ms", s.step_median_ms}};
+}
+
+}  // namespace
+
+RunSummary summarise(const Options& options, const std::vector<TrialRecord>& trials) {
+  RunSummary r;
+  r.options = options;
+  r.trials = static_cast<int>(trials.size());
+  const std::string main = to_string(options.filters.front());
+  std::vector<const StepRecord*> main_steps, last_visual;
+  double simulated = 0.0, physics = 0.0;
+  int localized = 0, approached = 0;
+  for (const TrialRecord& t : trials) {
+    localized += t.localized;
+    approached += t.approached;
+    simulated += t.simulated_s;
+    physics += t.physics_wall_s;
+    const StepRecord* last = nullptr;
+    for (const StepRecord& s : t.steps) {
+      if (s.filter == main) main_steps.push_back(&s);
+      if (s.phase == "visual") last = &s;
+    }
+    if (last) last_visual.push_back(last);
+  }
+  if (!trials.empty()) {
+    r.localization_success_rate = static_cast<double>(localized) / trials.size();
+    r.approach_success_rate = static_cast<double>(approached) / trials.size();
+  }
+  r.real_time_factor = physics > 0 ? simulated / physics : 0.0;
+  std::vector<double> ms;
+  for (const StepRecord* s : main_steps) ms.push_back(s->step_ms);
+  r.median_step_ms = median(ms);
+  const ErrorStats localization = stats(last_visual);
+  for (FilterKind k : options.filters) {
+    FilterSummary f;
+    f.name = to_string(k);
+    f.localization = localization;
+    std::vector<const StepRecord*> tactile;
+    for (const TrialRecord& t : trials) {
+      for (const StepRecord& s : t.steps) {
+        if (s.filter == f.name && s.phase == "tactile") tactile.push_back(&s);
+      }
+    }
+    f.tracking = stats(tactile);
+    r.filters.push_back(f);
+  }
+  return r;
+}
+
+std::string format_table(const RunSummary& s) {
+  std::string out;
+  char line[512];
+  std::snprintf(line, sizeof line,
+                "scenario %s, object %s, mismatch %.1f deg, %d trials (seed %llu): "
+                "localisation success %.0f %%, approach success %.0f %%, median step %.2f ms, "
+                "physics real-time factor %.1f\n",
+                to_string(s.options.scenario), s.options.object.c_str(), s.options.mismatch_deg,
+                s.trials, static_cast<unsigned long long>(s.options.seed),
+                100 * s.localization_success_rate, 100 * s.approach_success_rate, s.median_step_ms,
+                s.real_time_factor);
+  out += line;
+  std::snprintf(line, sizeof line, "%-16s %-13s %6s | %8s %8s %8s | %8s %8s %8s | %8s %8s\n",
+                "filter", "phase", "steps", "t_med_mm", "t_rms_mm", "t_max_mm", "r_med_deg",
+                "r_rms_deg", "r_max_deg", "ADDS_mm", "step_ms");
+  out += line;
+  auto row = [&](const std::string& name, const char* phase, const ErrorStats& e) {
+    std::snprintf(line, sizeof line,
+                  "%-16s %-13s %6zu | %8.2f %8.2f %8.2f | %8.2f %8.2f %8.2f | %8.2f %8.3f\n",
+                  name.c_str(), phase, e.count, e.translation_median_mm, e.translation_rmse_mm,
+                  e.translation_max_mm, e.rotation_median_deg, e.rotation_rmse_deg,
+                  e.rotation_max_deg, e.add_s_median_mm, e.step_median_ms);
+    out += line;
+  };
+  if (!s.filters.empty()) row("(shared)", "localisation", s.filters.front().localization);
+  for (const FilterSummary& f : s.filters) row(f.name, "tracking", f.tracking);
+  return out;
+}
+
+nlohmann::json to_json(const RunSummary& s) {
+  nlohmann::json j;
+  j["trials"] = s.trials;
+  j["localization_success_rate"] = s.localization_success_rate;
+  j["median_step_ms"] = s.median_step_ms;
+  const ErrorStats& main = s.filters.front().tracking;
+  j["tracking"] = {{"translation_rmse_mm", main.translation_rmse_mm},
+                   {"rotation_rmse_deg", main.rotation_rmse_deg},
+                   {"translation_max_mm", main.translation_max_mm},
+                   {"rotation_max_deg", main.rotation_max_deg},
+                   {"translation_median_mm", main.translation_median_mm},
+                   {"rotation_median_deg", main.rotation_median_deg},
+                   {"add_s_median_mm", main.add_s_median_mm},
+                   {"steps", main.count}};
+  j["scenario"] = to_string(s.options.scenario);
+  j["object"] = s.options.object;
+  j["mismatch_deg"] = s.options.mismatch_deg;
+  j["seed"] = s.options.seed;
+  j["particles"] = s.options.particles;
+  j["approach_success_rate"] = s.approach_success_rate;
+  j["physics_real_time_factor"] = s.real_time_factor;
+  j["localization"] = stats_json(s.filters.front().localization);
+  j["filters"] = nlohmann::json::object();
+  for (const FilterSummary& f : s.filters) j["filters"][f.name] = stats_json(f.tracking);
+  return j;
+}
+
+}  // namespace vtloc::experiment

@@ -1,0 +1,230 @@
+#include "trial.h"
+
+#include <chrono>
+#include <cmath>
+#include <memory>
+#include <numbers>
+#include <random>
+
+#include "filters.h"
+#include "vtloc/geometry/exact_backend.h"
+#include "vtloc/geometry/object_library.h"
+#include "vtloc/sim/contact_sensor.h"
+#include "vtloc/sim/hand_controller.h"
+#include "vtloc/sim/thesis_cloud.h"
+
+namespace vtloc::experiment {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
+
+constexpr double kControlPeriod = 0.01;  // s: controller, contacts and tactile steps at 100 Hz
+constexpr double kMatchingDuration = 0.5;
+
+/// The closed loop of world, contact sensor and controller, advanced one control period at a time.
+struct Loop {
+  sim::World& world;
+  sim::ContactSensor& sensor;
+  sim::HandController& controller;
+  TrialRecord& record;
+  double physics_s = 0.0;
+  sim::ControlOutput out;
+  sim::Contacts contacts;
+
+  void period() {
+    const auto t0 = Clock::now();
+    std::array<bool, sim::kFingerCount> touching{};
+    for (const auto& c : contacts.fingertips) touching[static_cast<std::size_t>(c.finger)] = true;
+    out = controller.update(world.time(), world.hand_joints(), touching);
+    world.set_hand_command(out.command);
+    world.run_until(world.time() + kControlPeriod);
+    contacts = sensor.read(world);
+    if (!contacts.fingertips.empty()) record.contacts.push_back(contacts);
+    physics_s += seconds_since(t0);
+  }
+};
+
+std::vector<Vector3> measured_points(const sim::Contacts& c) {
+  std::vector<Vector3> points;
+  for (const auto& f : c.fingertips) points.push_back(f.point);
+  return points;
+}
+
+}  // namespace
+
+ObjectModel load_object(const std::string& spec) {
+  ObjectModel o;
+  o.name = spec;
+  o.mesh = geometry::resolve_object(spec);
+  o.box_symmetric = geometry::is_preset(spec) && geometry::is_box_preset(spec);
+  o.mass = o.box_symmetric ? 0.8 : 0.5;  // the thesis's box and mustard bottle
+  return o;
+}
+
+TrialRecord run_trial(const Options& options, const ObjectModel& object, int index) {
+  const auto wall0 = Clock::now();
+  TrialRecord record;
+  record.index = index;
+  record.seed = options.seed + static_cast<std::uint64_t>(index);
+  std::mt19937_64 rng(record.seed);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+
+  // The world: the thesis pose, perturbed per trial.
+  sim::Scenario scenario = sim::thesis_scenario(object.mesh, object.mass);
+  const double p = options.perturbation;
+  scenario.object.initial_pose.position += Vector3(0.02 * p * unit(rng), 0.02 * p * unit(rng), 0);
+  scenario.object.initial_pose.orientation =
+      Eigen::AngleAxisd(2.17 + 10.0 * p * unit(rng) * std::numbers::pi / 180.0, Vector3::UnitZ());
+  sim::World world(scenario);
+  sim::ContactSensorConfig sensing;
+  sensing.include_thumb = false;  // as in the thesis: thumb excluded
+  sensing.encoder_offset.yaw = options.mismatch_deg * std::numbers::pi / 180.0;
+  sim::ContactSensor sensor(world, sensing);
+  sim::ControllerConfig control;
+  control.drag_along_face_normal = options.drag_along_normal;
+  sim::HandController controller(scenario.hand.geometry, control, object.mesh);
+  sim::ThesisCloud camera({}, record.seed ^ 0x9e3779b97f4a7c15ULL);
+  Loop loop{world, sensor, controller, record, 0.0, {}, {}};
+
+  const ErrorMetric metric(object.mesh, geometry::symmetries_for_object(object.name), 300, 7);
+  auto add_step = [&](const std::string& filter, int step, const std::string& phase,
+                      const Pose& estimate, int points, double ms) {
+    StepRecord s;
+    s.filter = filter;
+    s.step = step;
+    s.time = world.time();
+    s.phase = phase;
+    s.truth = world.object_pose();
+    s.estimate = estimate;
+    s.error = metric(s.truth, estimate);
+    s.points = points;
+    s.step_ms = ms;
+    record.steps.push_back(std::move(s));
+  };
+
+  // Filter settings: the thesis cloud's noise for vision, the tactile defaults for touch.
+  mupf::FilterConfig config;
+  config.particles = options.particles;
+  config.seed = record.seed;
+  config.visual.sigma = 0.0055;
+  auto backend = std::shared_ptr<const geometry::NearestPointBackend>(
+      geometry::make_exact_backend(object.mesh));
+  mupf::PointFilter localiser(config, backend);
+  localiser.initialise();
+  const std::string main_name = to_string(options.filters.front());
+
+  // Settle, then visual localisation with the hand at home.
+  world.run_until(0.3);
+  int step = 0;
+  for (int c = 0; c < options.clouds; ++c) {
+    while (world.time() < 0.3 + 0.5 * c - 1e-9) loop.period();
+    sim::PointCloud cloud = camera.sample(world);
+    record.clouds.push_back(cloud);
+    const double dt = 0.5 / std::max<std::size_t>(1, cloud.points.size() / options.chunk);
+    for (std::size_t first = 0; first + options.chunk <= cloud.points.size();
+         first += options.chunk) {
+      mupf::PointStep s;
+      s.points.assign(cloud.points.begin() + first, cloud.points.begin() + first + options.chunk);
+      s.modality = mupf::Modality::visual;
+      s.input.dt = dt;
+      const auto t0 = Clock::now();
+      localiser.step(s);
+      add_step(main_name, step++, "visual", localiser.map_estimate(), options.chunk,
+               1000.0 * seconds_since(t0));
+    }
+  }
+  record.localization_error = record.steps.empty() ? PoseError{} : record.steps.back().error;
+  record.localized = record.localization_error.translation_mm <= kSuccessTranslationMm &&
+                     record.localization_error.rotation_deg <= kSuccessRotationDeg;
+
+  if (options.start_from_truth) {
+    // Particles scattered around the true pose (2 mm, 1 degree), as if vision had been perfect.
+    std::normal_distribution<double> gauss(0.0, 1.0);
+    mupf::ParticleSet set(static_cast<std::size_t>(options.particles));
+    const double st = 0.002, sr = std::numbers::pi / 180.0;
+    for (auto& particle : set) {
+      geometry::Vector6 d;
+      for (int i = 0; i < 6; ++i) d[i] = gauss(rng) * (i < 3 ? st : sr);
+      particle.state = world.object_pose().oplus(d);
+      particle.covariance.setZero();
+      particle.covariance.diagonal() << st * st, st * st, st * st, sr * sr, sr * sr, sr * sr;
+      particle.log_weight = 0.0;
+    }
+    localiser.initialise(std::move(set));
+  }
+
+  // Approach the estimated object (the corner before a rotation).
+  const Pose estimate = localiser.map_estimate();
+  const bool rotation = options.scenario == ScenarioKind::rotation;
+  controller.approach(estimate, rotation);
+  const double approach_end = world.time() + 30.0;
+  do {
+    loop.period();
+  } while (!controller.idle() && world.time() < approach_end);
+  record.approached = controller.approach_done();
+  if (!record.approached) {
+    record.failure =
+        controller.message().empty() ? "approach did not finish" : controller.message();
+  } else {
+    std::vector<std::unique_ptr<TrackingFilter>> filters;
+    for (FilterKind k : options.filters) {
+      filters.push_back(make_tracking_filter(k, localiser, config));
+    }
+    // Visuo-tactile matching while the hand holds still (only the corrected filter uses it).
+    bool matching = false;
+    for (const auto& f : filters) matching = matching || f->kind() == FilterKind::corrected;
+    if (matching) {
+      const double end = world.time() + kMatchingDuration;
+      while (world.time() < end - 1e-9) {
+        loop.period();
+        const auto points = measured_points(loop.contacts);
+        if (points.size() < 2) continue;
+        for (auto& f : filters) {
+          if (f->kind() != FilterKind::corrected) continue;
+          const auto t0 = Clock::now();
+          f->match(points);
+          add_step(to_string(f->kind()), step, "matching", f->estimate(),
+                   static_cast<int>(points.size()), 1000.0 * seconds_since(t0));
+        }
+        ++step;
+      }
+    }
+    // Push or rotation with tactile tracking; the input is the commanded fingertip velocity.
+    if (rotation) {
+      controller.rotate(estimate);
+    } else {
+      controller.push();
+    }
+    mupf::InputAccumulator input;
+    do {
+      loop.period();
+      if (options.angular_input) {
+        input.set_velocity(loop.out.fingertip_velocity, loop.out.angular_velocity, loop.out.pivot);
+      } else {
+        input.set_velocity(loop.out.fingertip_velocity);
+      }
+      input.advance(kControlPeriod);
+      const auto points = measured_points(loop.contacts);
+      if (points.size() < 2) continue;  // skipped step: the input keeps accumulating
+      const mupf::MotionInput u = input.take();
+      for (auto& f : filters) {
+        const auto t0 = Clock::now();
+        f->track(points, u);
+        add_step(to_string(f->kind()), step, "tactile", f->estimate(),
+                 static_cast<int>(f->last_points().size()), 1000.0 * seconds_since(t0));
+      }
+      ++step;
+    } while (loop.out.tactile);
+  }
+  record.ground_truth = world.ground_truth();
+  record.simulated_s = world.time();
+  record.physics_wall_s = loop.physics_s;
+  record.wall_s = seconds_since(wall0);
+  return record;
+}
+
+}  // namespace vtloc::experiment

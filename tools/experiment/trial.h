@@ -1,0 +1,58 @@
+#pragma once
+// One trial of an experiment: the simulated world, the sensors, the hand controller and the
+// filters, run through localisation, approach and the push or rotation.
+#include <string>
+#include <vector>
+
+#include "metrics.h"
+#include "options.h"
+#include "vtloc/geometry/triangle_mesh.h"
+#include "vtloc/sim/types.h"
+
+namespace vtloc::experiment {
+
+struct StepRecord {
+  std::string filter;
+  int step = 0;
+  double time = 0.0;  // simulated s
+  std::string phase;  // "visual", "matching" or "tactile"
+  geometry::Pose truth;
+  geometry::Pose estimate;
+  PoseError error;
+  int points = 0;
+  double step_ms = 0.0;
+};
+
+struct TrialRecord {
+  int index = 0;
+  std::uint64_t seed = 0;
+  bool localized = false;  // main filter within the success thresholds after vision
+  bool approached = false;
+  PoseError localization_error;
+  std::string failure;  // why the trial stopped early (empty if it did not)
+  std::vector<StepRecord> steps;
+  std::vector<sim::PointCloud> clouds;
+  std::vector<sim::Contacts> contacts;
+  std::vector<sim::TimedPose> ground_truth;
+  double simulated_s = 0.0;
+  double wall_s = 0.0;
+  double physics_wall_s = 0.0;  // wall time spent in the physics and sensors only
+};
+
+struct ObjectModel {
+  std::string name;
+  geometry::TriangleMesh mesh;
+  double mass = 0.5;
+  bool box_symmetric = false;
+};
+
+/// The object of --object: a preset ("box", "bottle", ...) or a mesh file.
+ObjectModel load_object(const std::string& spec);
+
+/// Success thresholds of visual localisation.
+inline constexpr double kSuccessTranslationMm = 10.0;
+inline constexpr double kSuccessRotationDeg = 10.0;
+
+TrialRecord run_trial(const Options& options, const ObjectModel& object, int index);
+
+}  // namespace vtloc::experiment
