@@ -1,0 +1,74 @@
+#pragma once
+// A private YARP environment per test: temp YARP_CONFIG_HOME, a vtloc-server on an
+// OS-chosen port (found from its --json line), and helpers to start vtloc processes.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <filesystem>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "process.h"
+#include "vtloc/ports/name_client.h"
+#include "vtloc/ports/port_core.h"
+
+namespace vtloc::test {
+
+class YarpEnv : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    namespace fs = std::filesystem;
+    const char* b = std::getenv("VTLOC_BUILD_DIR");
+    bin_ = fs::path(b ? b : ".") / "bin";
+    home_ = fs::temp_directory_path() /
+            ("vtloc-it-" + std::to_string(::getpid()) + "-" +
+             ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(home_);
+    fs::create_directories(home_);
+    ::setenv("YARP_CONFIG_HOME", home_.c_str(), 1);
+    ::unsetenv("YARP_NAMESPACE");
+    server_ = start({"vtloc-server", "--socket", "0", "--write", "--json"});
+    auto j = nlohmann::json::parse(server_->readLine());
+    addr_ = {j["host"], j["port"].get<int>(), "yarp"};
+  }
+  void TearDown() override {
+    server_->signal(SIGTERM);
+    server_->wait();
+    std::filesystem::remove_all(home_);
+  }
+  std::unique_ptr<Process> start(std::vector<std::string> argv) {
+    argv[0] = (bin_ / argv[0]).string();
+    return std::make_unique<Process>(
+        argv, std::map<std::string, std::string>{{"YARP_CONFIG_HOME", home_.string()},
+                                                 {"VTLOC_PORTS_LOG", "warn"}});
+  }
+  // Waits (bounded) until `name` is registered.
+  bool waitRegistered(const std::string& name) {
+    ports::NameClient nc(addr_);
+    for (int i = 0; i < 400; ++i) {
+      if (nc.query(name)) return true;
+      std::this_thread::sleep_for(std::chrono::milliseconds(25));
+    }
+    return false;
+  }
+  bool waitUnregistered(const std::string& name) {
+    ports::NameClient nc(addr_);
+    for (int i = 0; i < 400; ++i) {
+      if (!nc.query(name)) return true;
+      std::this_thread::sleep_for(std::chrono::milliseconds(25));
+    }
+    return false;
+  }
+  ports::PortOptions portOptions() const {
+    ports::PortOptions o;
+    o.nameServer = addr_;
+    return o;
+  }
+
+  std::filesystem::path bin_, home_;
+  std::unique_ptr<Process> server_;
+  ports::NameServerAddress addr_;
+};
+
+}  // namespace vtloc::test
