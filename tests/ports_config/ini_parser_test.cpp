@@ -62,6 +62,16 @@ TEST(IniParser, KeysValuesAndTypes) {
   EXPECT_EQ(p.lookup("enabled")->origin.line, 8);
 }
 
+TEST(IniParser, WindowsLineEndingsAndByteOrderMark) {
+  const auto p = parse(
+      "\xEF\xBB\xBF"
+      "a 1\r\nb two // c\r\n[g]\r\nk (1\r\n 2)\r\n");
+  EXPECT_EQ(p.keys(), (std::vector<std::string>{"a", "b", "g"}));
+  EXPECT_EQ(values(p, "a").get(0).asInt32(), 1);
+  EXPECT_EQ(values(p, "b").get(0).asString(), "two");
+  EXPECT_EQ(p.lookup("g")->group->lookup("k")->values.toString(), "(1 2)");
+}
+
 TEST(IniParser, CommentsAndQuoting) {
   const auto p = parse(
       "// a whole-line comment\n"

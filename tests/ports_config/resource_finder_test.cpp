@@ -222,6 +222,7 @@ TEST(ResourceFinder, SearchOrder) {
   vp::ResourceFinder rf;
   ASSERT_TRUE(rf.configure({"--from", (root / "main" / "main.ini").string(), "--context", "ctx"}));
   EXPECT_EQ(rf.getContext(), "ctx");
+  EXPECT_EQ(rf.getHomeContextPath(), (root / "user" / "contexts" / "ctx").string());
   for (const auto& d : order) {
     EXPECT_EQ(rf.findFile("f.txt"), (d / "f.txt").string());
     std::filesystem::remove(d / "f.txt");

@@ -134,6 +134,7 @@ class Parser {
   Parser(const IniParseOptions& options, int depth) : options_(options), depth_(depth) {}
 
   IniProperty parse(std::string_view text, const std::string& file) {
+    if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);  // UTF-8 byte-order mark
     file_ = file;
     const auto parent = std::filesystem::path(file).parent_path();
     dir_ = parent.empty() ? std::string(".") : parent.string();

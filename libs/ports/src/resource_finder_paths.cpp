@@ -95,6 +95,12 @@ std::string firstMatch(const std::vector<fs::path>& dirs, std::string_view name,
 }
 }  // namespace
 
+std::string ResourceFinder::getHomeContextPath() const {
+  const fs::path home = homeDir("YARP_DATA_HOME", "XDG_DATA_HOME", ".local/share/yarp");
+  if (context_.empty() || home.empty()) return {};
+  return (home / "contexts" / context_).string();
+}
+
 std::string ResourceFinder::findFile(std::string_view name) const {
   return firstMatch(searchPath(), name, [](const fs::path& p) {
     std::error_code ec;

@@ -95,6 +95,9 @@ class ResourceFinder {
   std::string findPath(std::string_view name) const;  // the same for a directory
   std::vector<std::filesystem::path> searchPath() const;
   const std::string& getContext() const { return context_; }
+  // Where this context's user files go: <$YARP_DATA_HOME>/contexts/<context> (not created;
+  // "" without a context or a user data directory).
+  std::string getHomeContextPath() const;
   const std::string& configFile() const { return config_file_; }  // "" when none was loaded
 
   const IniProperty& property() const { return config_; }
