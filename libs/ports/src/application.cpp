@@ -4,9 +4,9 @@
 
 #include <algorithm>
 #include <cstdlib>
-#include <fstream>
 #include <sstream>
 
+#include "ini_read_file.h"
 #include "vtloc/ports/ini_error.h"
 #include "vtloc/ports/ini_suggest.h"
 
@@ -295,18 +295,7 @@ Application parseApplication(std::string_view xml, const std::string& file_label
 }
 
 Application loadApplication(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw ConfigError(file.string(), 0, "cannot open application file");
-  std::string xml;
-  char buffer[65536];
-  while (in.read(buffer, sizeof buffer) || in.gcount() > 0) {
-    xml.append(buffer, static_cast<std::size_t>(in.gcount()));
-    if (xml.size() > kMaxApplicationFileBytes) {
-      throw ConfigError(file.string(), 0,
-                        "file larger than " + std::to_string(kMaxApplicationFileBytes) + " bytes");
-    }
-  }
-  return parseApplication(xml, file.string());
+  return parseApplication(readConfigFile(file.string(), kMaxApplicationFileBytes), file.string());
 }
 
 Application flattenApplication(const Application& app,

@@ -1,9 +1,9 @@
 #include "vtloc/ports/ini_parser.h"
 
 #include <cstdlib>
-#include <fstream>
 #include <vector>
 
+#include "ini_read_file.h"
 #include "vtloc/ports/errors.h"
 #include "vtloc/ports/ini_error.h"
 
@@ -248,22 +248,7 @@ class Parser {
 
  public:
   IniProperty parseFile(const std::string& path) {
-    std::error_code ec;
-    if (!std::filesystem::is_regular_file(path, ec)) {
-      throw ConfigError(path, 0, "not a readable regular file");
-    }
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw ConfigError(path, 0, "cannot open file");
-    std::string text;
-    char buffer[65536];
-    while (in.read(buffer, sizeof buffer) || in.gcount() > 0) {
-      text.append(buffer, static_cast<std::size_t>(in.gcount()));
-      if (text.size() > options_.limits.maxFileBytes) {
-        throw ConfigError(
-            path, 0, "file larger than " + std::to_string(options_.limits.maxFileBytes) + " bytes");
-      }
-    }
-    return parse(text, path);
+    return parse(readConfigFile(path, options_.limits.maxFileBytes), path);
   }
 
  private:
