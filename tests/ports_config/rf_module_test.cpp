@@ -319,3 +319,54 @@ TEST(RFModule, AttachInstallsTheHandlerOnAServer) {
   EXPECT_EQ(reply.toString(), "[bye]");
   EXPECT_TRUE(m.isStopping());
 }
+
+TEST(RFModule, RunModuleMainExplainsBadInputInOneLine) {
+  {
+    Counting m;
+    vp::ResourceFinder rf;
+    const char* argv[] = {"/usr/bin/vtloc-x", "stray"};
+    testing::internal::CaptureStderr();
+    EXPECT_EQ(vp::runModuleMain(m, rf, 2, argv), 1);
+    EXPECT_EQ(testing::internal::GetCapturedStderr(),
+              "vtloc-x: <command line>: argument 1: unexpected 'stray' (options are written --key "
+              "value)\n");
+    EXPECT_EQ(m.updates.load(), 0);
+  }
+  {
+    Counting m;
+    vp::ResourceFinder rf;
+    const char* argv[] = {"vtloc-x", "--from", "/nonexistent/vtloc/x.ini"};
+    testing::internal::CaptureStderr();
+    EXPECT_EQ(vp::runModuleMain(m, rf, 3, argv), 1);
+    EXPECT_EQ(
+        testing::internal::GetCapturedStderr(),
+        "vtloc-x: cannot find config file '/nonexistent/vtloc/x.ini'; searched: " +
+            [&] {
+              std::string dirs;
+              for (const auto& d : rf.searchPath()) {
+                if (!dirs.empty()) dirs += ' ';  // += only: GCC 12 -Wrestrict
+                dirs += d.string();
+              }
+              return dirs;
+            }() +
+            "\n");
+  }
+  {
+    Counting m;
+    vp::ResourceFinder rf;
+    const char* argv[] = {"vtloc-x", "--help"};
+    testing::internal::CaptureStdout();
+    EXPECT_EQ(vp::runModuleMain(m, rf, 2, argv, "usage: vtloc-x [--from FILE]"), 0);
+    EXPECT_EQ(testing::internal::GetCapturedStdout(), "usage: vtloc-x [--from FILE]\n");
+    EXPECT_EQ(m.updates.load(), 0);
+  }
+  {
+    Counting m;
+    m.stop_at = 2;
+    vp::ResourceFinder rf;
+    const char* argv[] = {"vtloc-x", "--period", "0.5"};
+    EXPECT_EQ(vp::runModuleMain(m, rf, 3, argv), 0);
+    EXPECT_EQ(m.updates.load(), 2);
+    EXPECT_DOUBLE_EQ(rf.getDouble("period", 0), 0.5);
+  }
+}

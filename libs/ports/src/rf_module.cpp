@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <exception>
+#include <filesystem>
 
 #include "rf_module_signals.h"
 
@@ -125,6 +126,26 @@ void RFModule::setName(std::string name) {
 std::string RFModule::getName(const std::string& sub) const {
   if (sub.empty()) return name_;
   return name_ + (sub.front() == '/' ? "" : "/") + sub;
+}
+
+int runModuleMain(RFModule& module, ResourceFinder& rf, int argc, const char* const argv[],
+                  const std::string& help) {
+  const std::string program = argc > 0 ? std::filesystem::path(argv[0]).filename().string() : "";
+  try {
+    if (!rf.configure(argc, argv)) {
+      std::fprintf(stderr, "%s: %s\n", program.c_str(), rf.lastError().c_str());
+      return 1;
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s: %s\n", program.c_str(), e.what());
+    return 1;
+  }
+  if (!help.empty() && rf.check("help")) {
+    std::fputs(help.c_str(), stdout);
+    if (help.back() != '\n') std::fputc('\n', stdout);
+    return 0;
+  }
+  return module.runModule(rf);
 }
 
 }  // namespace vtloc::ports

@@ -87,4 +87,11 @@ class RFModule {
   std::string name_;
 };
 
+// The usual main() of a module: rf.configure(argc, argv), then module.runModule(rf).
+// `--help` prints `help` to stdout and returns 0 without running the module (when help is
+// non-empty). A bad command line or config file prints one line "<program>: <reason>" to
+// stderr and returns 1.
+int runModuleMain(RFModule& module, ResourceFinder& rf, int argc, const char* const argv[],
+                  const std::string& help = "");
+
 }  // namespace vtloc::ports
