@@ -1,29 +1,35 @@
 #include "filters.h"
 
+#include "vtloc/mupf/mismatch_correction.h"
+
 namespace vtloc::experiment {
 
 namespace {
 
-mupf::PointFilter clone(const mupf::PointFilter& source, mupf::FilterConfig config) {
-  mupf::PointFilter f(std::move(config), source.backend());
-  f.initialise(source.core().particles());
+mupf::PointFilter make_filter(const TrackingStart& start, mupf::FilterConfig config) {
+  mupf::PointFilter f(std::move(config), start.backend);
+  f.initialise(start.particles);
   return f;
+}
+
+mupf::PointStep tactile_step(const std::vector<Vector3>& points, const mupf::MotionInput& input) {
+  mupf::PointStep s;
+  s.points = points;
+  s.modality = mupf::Modality::tactile;
+  s.input = input;
+  return s;
 }
 
 /// The thesis's UPF: predict with the fingertip input, correct with the contact points.
 class StandardFilter final : public TrackingFilter {
  public:
-  StandardFilter(const mupf::PointFilter& localised, mupf::FilterConfig config, FilterKind kind)
-      : TrackingFilter(kind),
-        filter_(clone(localised, std::move(config))),
-        estimate_(localised.map_estimate()) {}
+  explicit StandardFilter(const TrackingStart& start)
+      : TrackingFilter(FilterKind::standard),
+        filter_(make_filter(start, start.config)),
+        estimate_(start.visual_estimate) {}
   void track(const std::vector<Vector3>& points, const mupf::MotionInput& input) override {
     last_points_ = points;
-    mupf::PointStep s;
-    s.points = points;
-    s.modality = mupf::Modality::tactile;
-    s.input = input;
-    filter_.step(s);
+    filter_.step(tactile_step(points, input));
     estimate_ = filter_.map_estimate();
   }
   Pose estimate() const override { return estimate_; }
@@ -36,21 +42,18 @@ class StandardFilter final : public TrackingFilter {
 /// Same input, no correction: the particles are dead-reckoned with the fingertip displacement.
 class PredictionOnlyFilter final : public TrackingFilter {
  public:
-  PredictionOnlyFilter(const mupf::PointFilter& localised, mupf::FilterConfig config)
+  explicit PredictionOnlyFilter(const TrackingStart& start)
       : TrackingFilter(FilterKind::prediction_only),
-        filter_(clone(localised,
-                      [&] {
-                        config.correction = false;
-                        return config;
-                      }())),
-        estimate_(localised.map_estimate()) {}
-  void track(const std::vector<Vector3>& points, const mupf::MotionInput& input) override {
-    (void)points;
+        filter_(make_filter(start,
+                            [&] {
+                              mupf::FilterConfig c = start.config;
+                              c.correction = false;
+                              return c;
+                            }())),
+        estimate_(start.visual_estimate) {}
+  void track(const std::vector<Vector3>&, const mupf::MotionInput& input) override {
     last_points_.clear();
-    mupf::PointStep s;  // no points: prediction only
-    s.modality = mupf::Modality::tactile;
-    s.input = input;
-    filter_.step(s);
+    filter_.step(tactile_step({}, input));  // no points: prediction only
     estimate_ = filter_.map_estimate();
   }
   Pose estimate() const override { return estimate_; }
@@ -63,8 +66,8 @@ class PredictionOnlyFilter final : public TrackingFilter {
 /// The estimate of the visual localisation, frozen during touch (the lower bound).
 class VisionOnlyFilter final : public TrackingFilter {
  public:
-  explicit VisionOnlyFilter(const mupf::PointFilter& localised)
-      : TrackingFilter(FilterKind::vision_only), estimate_(localised.map_estimate()) {}
+  explicit VisionOnlyFilter(const TrackingStart& start)
+      : TrackingFilter(FilterKind::vision_only), estimate_(start.visual_estimate) {}
   void track(const std::vector<Vector3>& points, const mupf::MotionInput&) override {
     last_points_ = points;
   }
@@ -74,48 +77,33 @@ class VisionOnlyFilter final : public TrackingFilter {
   Pose estimate_;
 };
 
-/// Visuo-tactile mismatch correction (thesis §6.3): an auxiliary filter tracks the object in the
-/// kinematic frame of the contacts; after the matching cycles the offset between the visual and
-/// the tactile estimate, M = T_tac^-1 T_vis, is held fixed in the object frame, and every raw
-/// point p becomes T_tac,k M T_tac,k^-1 p before the main filter sees it. Unlike the thesis the
-/// translation of M is kept.
+/// Visuo-tactile mismatch correction (thesis §6.3, mupf::MismatchCorrection): an auxiliary
+/// filter tracks the object in the kinematic frame of the raw contacts; after the matching
+/// cycles the main filter sees the raw points corrected into the visual frame.
 class CorrectedFilter final : public TrackingFilter {
  public:
-  CorrectedFilter(const mupf::PointFilter& localised, mupf::FilterConfig config)
+  explicit CorrectedFilter(const TrackingStart& start)
       : TrackingFilter(FilterKind::corrected),
-        main_(clone(localised, config)),
-        aux_(clone(localised, config)),
-        visual_(localised.map_estimate()),
-        estimate_(localised.map_estimate()) {}
+        main_(make_filter(start, start.config)),
+        aux_(make_filter(start, start.config)),
+        visual_(start.visual_estimate),
+        estimate_(start.visual_estimate) {}
 
   void match(const std::vector<Vector3>& points) override {
-    mupf::PointStep s;
-    s.points = points;
-    s.modality = mupf::Modality::tactile;
-    s.input.dt = 0.01;
-    aux_.step(s);
-    offset_ = aux_.map_estimate().inverse() * visual_;
-    matched_ = true;
+    mupf::MotionInput still;
+    still.dt = 0.01;
+    aux_.step(tactile_step(points, still));
+    correction_ = mupf::MismatchCorrection(aux_.map_estimate(), visual_);
   }
 
   void track(const std::vector<Vector3>& points, const mupf::MotionInput& input) override {
-    std::vector<Vector3> corrected = points;
-    if (matched_) {
-      mupf::PointStep a;
-      a.points = points;
-      a.modality = mupf::Modality::tactile;
-      a.input = input;
-      aux_.step(a);
-      const Pose tac = aux_.map_estimate();
-      const Pose map = tac * offset_ * tac.inverse();
-      for (auto& p : corrected) p = map.transform(p);
+    if (correction_.known()) {
+      aux_.step(tactile_step(points, input));
+      last_points_ = correction_.correct(points, aux_.map_estimate());
+    } else {
+      last_points_ = points;
     }
-    last_points_ = corrected;
-    mupf::PointStep s;
-    s.points = std::move(corrected);
-    s.modality = mupf::Modality::tactile;
-    s.input = input;
-    main_.step(s);
+    main_.step(tactile_step(last_points_, input));
     estimate_ = main_.map_estimate();
   }
   Pose estimate() const override { return estimate_; }
@@ -123,24 +111,21 @@ class CorrectedFilter final : public TrackingFilter {
  private:
   mupf::PointFilter main_, aux_;
   Pose visual_, estimate_;
-  Pose offset_;
-  bool matched_ = false;
+  mupf::MismatchCorrection correction_;
 };
 
 }  // namespace
 
-std::unique_ptr<TrackingFilter> make_tracking_filter(FilterKind kind,
-                                                     const mupf::PointFilter& localised,
-                                                     const mupf::FilterConfig& config) {
+std::unique_ptr<TrackingFilter> make_tracking_filter(FilterKind kind, const TrackingStart& start) {
   switch (kind) {
     case FilterKind::standard:
-      return std::make_unique<StandardFilter>(localised, config, kind);
+      return std::make_unique<StandardFilter>(start);
     case FilterKind::prediction_only:
-      return std::make_unique<PredictionOnlyFilter>(localised, config);
+      return std::make_unique<PredictionOnlyFilter>(start);
     case FilterKind::vision_only:
-      return std::make_unique<VisionOnlyFilter>(localised);
+      return std::make_unique<VisionOnlyFilter>(start);
     case FilterKind::corrected:
-      return std::make_unique<CorrectedFilter>(localised, config);
+      return std::make_unique<CorrectedFilter>(start);
   }
   return nullptr;
 }

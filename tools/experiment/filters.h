@@ -1,7 +1,7 @@
 #pragma once
-// The filters compared by the experiments, as thin adapters over vtloc::mupf::PointFilter.
-// Visual localisation runs once (in the main filter); every tracking filter then starts from a
-// copy of its particle set, as the thesis's companion filters did.
+// The filters compared by the experiments, as thin adapters over vtloc::mupf. Every tracking
+// filter starts from the same particle set, drawn around the visual estimate, as the thesis's
+// companion filters started from copies of the main one.
 #include <memory>
 #include <vector>
 
@@ -34,9 +34,13 @@ class TrackingFilter {
   FilterKind kind_;
 };
 
-/// Builds a tracking filter of the given kind from the localised main filter.
-std::unique_ptr<TrackingFilter> make_tracking_filter(FilterKind kind,
-                                                     const mupf::PointFilter& localised,
-                                                     const mupf::FilterConfig& tracking_config);
+struct TrackingStart {
+  mupf::ParticleSet particles;
+  Pose visual_estimate;
+  std::shared_ptr<const geometry::NearestPointBackend> backend;
+  mupf::FilterConfig config;  // tactile settings of the tracking filters
+};
+
+std::unique_ptr<TrackingFilter> make_tracking_filter(FilterKind kind, const TrackingStart& start);
 
 }  // namespace vtloc::experiment

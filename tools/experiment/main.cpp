@@ -27,21 +27,12 @@ void write_plots(const ve::Options& options, const std::vector<ve::TrialRecord>&
   const std::size_t max_lines = 10;
   // Per filter: translation and rotation error against time since tracking started, per trial.
   std::map<std::string, std::vector<ve::Series>> translation, rotation;
-  std::vector<ve::Series> loc_t, loc_r;
   for (const ve::TrialRecord& t : trials) {
     if (static_cast<std::size_t>(t.index) >= max_lines) break;
     const std::string label = "trial " + std::to_string(t.index);
-    ve::Series lt{label, {}, {}}, lr{label, {}, {}};
     std::map<std::string, ve::Series> tt, rr;
     double start = -1.0;
     for (const ve::StepRecord& s : t.steps) {
-      if (s.phase == "visual") {
-        lt.x.push_back(s.step);
-        lt.y.push_back(s.error.translation_mm);
-        lr.x.push_back(s.step);
-        lr.y.push_back(s.error.rotation_deg);
-        continue;
-      }
       if (s.phase != "tactile") continue;
       if (start < 0) start = s.time;
       auto& a = tt[s.filter];
@@ -52,18 +43,10 @@ void write_plots(const ve::Options& options, const std::vector<ve::TrialRecord>&
       b.x.push_back(s.time - start);
       b.y.push_back(s.error.rotation_deg);
     }
-    loc_t.push_back(lt);
-    loc_r.push_back(lr);
     for (auto& [f, s] : tt) translation[f].push_back(s);
     for (auto& [f, s] : rr) rotation[f].push_back(s);
   }
   const std::string what = std::string(ve::to_string(options.scenario)) + ", " + options.object;
-  ve::render_line_chart(dir + "/localisation_translation.png",
-                        "visual localisation (" + options.object + ")", "visual step",
-                        "translation error (mm)", loc_t);
-  ve::render_line_chart(dir + "/localisation_rotation.png",
-                        "visual localisation (" + options.object + ")", "visual step",
-                        "rotation error (deg)", loc_r);
   std::vector<ve::Series> compare_t, compare_r;
   for (const auto& [f, s] : translation) {
     ve::render_line_chart(dir + "/" + f + "_translation.png", f + " UPF: " + what,

@@ -45,7 +45,7 @@ options:
   --json             print the summary as one JSON object on stdout
   --particles N      particles per filter (default 300)
   --clouds N         clouds used for visual localisation (default 4)
-  --chunk N          points per visual filter step (default 10)
+  --localize-steps N filter steps of the localiser over the clouds (default 30)
   --perturbation F   scale of the initial pose perturbation, 0 = exact thesis pose (default 1:
                      +-2 cm in x and y, +-10 deg in yaw)
   --start vision|truth
@@ -55,6 +55,10 @@ options:
                      (the thesis fed only the linear fingertip velocity)
   --drag-normal      drag along the far face's inward normal instead of root +x (the thesis
                      dragged along +x, 34 deg off the face normal at the thesis yaw)
+  --q-xy V           tracking process noise of x and y, m^2/s (default 1e-5)
+  --q-yaw V          tracking process noise of the yaw, rad^2/s (default 1e-3)
+  --planar           z, roll and pitch nearly constant in the motion model (the object slides
+                     on the table); default: the same noise on every axis, as in the thesis
   --no-plots         do not render PNG plots
   --no-exports       do not write clouds, contacts and ground truth
   --quiet            no progress on stderr
@@ -145,9 +149,9 @@ std::optional<Options> parse_options(int argc, char** argv) {
     } else if (flag == "--clouds") {
       o.clouds = parse_number<int>(flag, value());
       if (o.clouds < 1) throw std::invalid_argument("--clouds: must be >= 1");
-    } else if (flag == "--chunk") {
-      o.chunk = parse_number<int>(flag, value());
-      if (o.chunk < 1) throw std::invalid_argument("--chunk: must be >= 1");
+    } else if (flag == "--localize-steps") {
+      o.localize_steps = parse_number<int>(flag, value());
+      if (o.localize_steps < 1) throw std::invalid_argument("--localize-steps: must be >= 1");
     } else if (flag == "--perturbation") {
       o.perturbation = parse_number<double>(flag, value());
       if (o.perturbation < 0 || o.perturbation > 3) {
@@ -159,6 +163,14 @@ std::optional<Options> parse_options(int argc, char** argv) {
         throw std::invalid_argument("--start: expected vision or truth, got '" + v + "'");
       }
       o.start_from_truth = v == "truth";
+    } else if (flag == "--q-xy") {
+      o.q_xy = parse_number<double>(flag, value());
+      if (!(o.q_xy > 0)) throw std::invalid_argument("--q-xy: must be > 0");
+    } else if (flag == "--q-yaw") {
+      o.q_yaw = parse_number<double>(flag, value());
+      if (!(o.q_yaw > 0)) throw std::invalid_argument("--q-yaw: must be > 0");
+    } else if (flag == "--planar") {
+      o.planar = true;
     } else if (flag == "--drag-normal") {
       o.drag_along_normal = true;
     } else if (flag == "--angular-input") {

@@ -26,7 +26,7 @@ struct Options {
   bool exports = true;
   int particles = 300;
   int clouds = 4;           // thesis clouds (0.5 s apart) for visual localisation
-  int chunk = 10;           // points per visual filter step
+  int localize_steps = 30;  // filter steps of the static localiser over the clouds
   double perturbation = 1;  // scale of the per-trial random initial-pose perturbation
   bool quiet = false;
   /// Start tracking from particles around the true pose instead of the visual estimate (isolates
@@ -36,6 +36,12 @@ struct Options {
   bool angular_input = false;
   /// Drag along the far face's normal instead of the thesis's root +x.
   bool drag_along_normal = false;
+  /// Tracking process noise per second: x and y (m^2/s), z, roll and pitch (tiny when planar:
+  /// the object slides on the table), yaw (rad^2/s). planar = false (the thesis) uses q_xy for
+  /// every position axis and q_yaw for every rotation axis.
+  bool planar = false;
+  double q_xy = 1e-5;
+  double q_yaw = 1e-3;
 };
 
 /// Throws std::invalid_argument with a one-line reason on bad input. Returns nullopt for --help

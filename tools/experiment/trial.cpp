@@ -9,6 +9,7 @@
 #include "filters.h"
 #include "vtloc/geometry/exact_backend.h"
 #include "vtloc/geometry/object_library.h"
+#include "vtloc/mupf/localizer.h"
 #include "vtloc/sim/contact_sensor.h"
 #include "vtloc/sim/hand_controller.h"
 #include "vtloc/sim/thesis_cloud.h"
@@ -90,7 +91,10 @@ TrialRecord run_trial(const Options& options, const ObjectModel& object, int ind
   sim::ThesisCloud camera({}, record.seed ^ 0x9e3779b97f4a7c15ULL);
   Loop loop{world, sensor, controller, record, 0.0, {}, {}};
 
-  const ErrorMetric metric(object.mesh, geometry::symmetries_for_object(object.name), 300, 7);
+  auto backend = std::shared_ptr<const geometry::NearestPointBackend>(
+      geometry::make_exact_backend(object.mesh));
+  const ErrorMetric metric(object.mesh, backend, geometry::symmetries_for_object(object.name), 300,
+                           7);
   auto add_step = [&](const std::string& filter, int step, const std::string& phase,
                       const Pose& estimate, int points, double ms) {
     StepRecord s;
@@ -111,54 +115,60 @@ TrialRecord run_trial(const Options& options, const ObjectModel& object, int ind
   config.particles = options.particles;
   config.seed = record.seed;
   config.visual.sigma = 0.0055;
-  auto backend = std::shared_ptr<const geometry::NearestPointBackend>(
-      geometry::make_exact_backend(object.mesh));
-  mupf::PointFilter localiser(config, backend);
-  localiser.initialise();
   const std::string main_name = to_string(options.filters.front());
 
-  // Settle, then visual localisation with the hand at home.
+  // Settle, then take the clouds with the hand at home and localise from the thesis prior.
   world.run_until(0.3);
-  int step = 0;
+  std::vector<Vector3> all_points;
   for (int c = 0; c < options.clouds; ++c) {
     while (world.time() < 0.3 + 0.5 * c - 1e-9) loop.period();
     sim::PointCloud cloud = camera.sample(world);
-    record.clouds.push_back(cloud);
-    const double dt = 0.5 / std::max<std::size_t>(1, cloud.points.size() / options.chunk);
-    for (std::size_t first = 0; first + options.chunk <= cloud.points.size();
-         first += options.chunk) {
-      mupf::PointStep s;
-      s.points.assign(cloud.points.begin() + first, cloud.points.begin() + first + options.chunk);
-      s.modality = mupf::Modality::visual;
-      s.input.dt = dt;
-      const auto t0 = Clock::now();
-      localiser.step(s);
-      add_step(main_name, step++, "visual", localiser.map_estimate(), options.chunk,
-               1000.0 * seconds_since(t0));
-    }
+    all_points.insert(all_points.end(), cloud.points.begin(), cloud.points.end());
+    record.clouds.push_back(std::move(cloud));
   }
-  record.localization_error = record.steps.empty() ? PoseError{} : record.steps.back().error;
+  mupf::LocalizerOptions localizer;
+  localizer.steps = options.localize_steps;
+  const auto t_loc = Clock::now();
+  const mupf::LocalizationResult located =
+      mupf::localize(config, backend, all_points, {}, localizer);
+  const double loc_ms = 1000.0 * seconds_since(t_loc);
+  int step = 0;
+  add_step(main_name, step++, "visual", located.map, static_cast<int>(all_points.size()),
+           loc_ms / std::max(1, located.steps));
+  record.localization_ms = loc_ms;
+  record.localization_error = record.steps.back().error;
   record.localized = record.localization_error.translation_mm <= kSuccessTranslationMm &&
                      record.localization_error.rotation_deg <= kSuccessRotationDeg;
 
-  if (options.start_from_truth) {
-    // Particles scattered around the true pose (2 mm, 1 degree), as if vision had been perfect.
+  // Tracking starts from particles around the visual estimate (or around the truth, to isolate
+  // tracking from localisation), each with that spread as its covariance.
+  const Pose estimate = options.start_from_truth ? world.object_pose() : located.map;
+  TrackingStart start;
+  start.visual_estimate = estimate;
+  start.backend = backend;
+  start.config = config;
+  {
+    const double small = 1e-9;  // planar: height, roll and pitch barely diffuse
+    const double q_z = options.planar ? small : options.q_xy;
+    const double q_tilt = options.planar ? small : options.q_yaw;
+    start.config.process_noise << options.q_xy, options.q_xy, q_z, q_tilt, q_tilt, options.q_yaw;
+  }
+  {
     std::normal_distribution<double> gauss(0.0, 1.0);
-    mupf::ParticleSet set(static_cast<std::size_t>(options.particles));
-    const double st = 0.002, sr = std::numbers::pi / 180.0;
-    for (auto& particle : set) {
+    const double st = options.start_from_truth ? 0.002 : 0.004;
+    const double sr = (options.start_from_truth ? 1.0 : 2.0) * std::numbers::pi / 180.0;
+    start.particles.resize(static_cast<std::size_t>(options.particles));
+    for (auto& particle : start.particles) {
       geometry::Vector6 d;
       for (int i = 0; i < 6; ++i) d[i] = gauss(rng) * (i < 3 ? st : sr);
-      particle.state = world.object_pose().oplus(d);
+      particle.state = estimate.oplus(d);
       particle.covariance.setZero();
       particle.covariance.diagonal() << st * st, st * st, st * st, sr * sr, sr * sr, sr * sr;
       particle.log_weight = 0.0;
     }
-    localiser.initialise(std::move(set));
   }
 
   // Approach the estimated object (the corner before a rotation).
-  const Pose estimate = localiser.map_estimate();
   const bool rotation = options.scenario == ScenarioKind::rotation;
   controller.approach(estimate, rotation);
   const double approach_end = world.time() + 30.0;
@@ -171,9 +181,7 @@ TrialRecord run_trial(const Options& options, const ObjectModel& object, int ind
         controller.message().empty() ? "approach did not finish" : controller.message();
   } else {
     std::vector<std::unique_ptr<TrackingFilter>> filters;
-    for (FilterKind k : options.filters) {
-      filters.push_back(make_tracking_filter(k, localiser, config));
-    }
+    for (FilterKind k : options.filters) filters.push_back(make_tracking_filter(k, start));
     // Visuo-tactile matching while the hand holds still (only the corrected filter uses it).
     bool matching = false;
     for (const auto& f : filters) matching = matching || f->kind() == FilterKind::corrected;

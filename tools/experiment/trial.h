@@ -37,6 +37,7 @@ struct TrialRecord {
   double simulated_s = 0.0;
   double wall_s = 0.0;
   double physics_wall_s = 0.0;  // wall time spent in the physics and sensors only
+  double localization_ms = 0.0;
 };
 
 struct ObjectModel {
