@@ -176,6 +176,7 @@ TEST(IniParser, MalformedInputNamesFileAndLine) {
             "t.ini:3: unbalanced '(' or '{' (missing closing bracket)");
   EXPECT_EQ(errorOf("a 1\n[group\n"), "t.ini:2: section header without closing ']'");
   EXPECT_EQ(errorOf("[]\n"), "t.ini:1: empty section header []");
+  EXPECT_EQ(errorOf("[g] x\n"), "t.ini:1: text after ']' in a section header");
   EXPECT_EQ(errorOf("[a b c]\n"), "t.ini:1: section header with more than two words: [a b c]");
   EXPECT_EQ(errorOf("x 1\n(1 2)\n"),
             "t.ini:2: expected `key value...` or `[group]`, found '(1 2)'");

@@ -370,3 +370,34 @@ TEST(RFModule, RunModuleMainExplainsBadInputInOneLine) {
     EXPECT_DOUBLE_EQ(rf.getDouble("period", 0), 0.5);
   }
 }
+
+TEST(RFModuleSignals, SignalsDuringAStuckCloseForceTheExitOnTheSecond) {
+  int fds[2];
+  ASSERT_EQ(::pipe(fds), 0);
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    ::close(fds[0]);
+    struct StuckClose : vp::RFModule {
+      int fd;
+      explicit StuckClose(int f) : fd(f) {}
+      bool updateModule() override { return false; }  // straight to close()
+      bool interruptModule() override { return ::write(fd, "i", 1) == 1; }
+      bool close() override {
+        (void)!::write(fd, "c", 1);
+        for (;;) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+      }
+    } m(fds[1]);
+    vp::ResourceFinder rf;
+    ::_exit(m.runModule(rf));
+  }
+  ::close(fds[1]);
+  EXPECT_EQ(readByte(fds[0]), 'c');
+  ::kill(pid, SIGTERM);  // first: handled (stopModule -> interruptModule), close goes on
+  EXPECT_EQ(readByte(fds[0]), 'i');
+  ::kill(pid, SIGTERM);  // second: forced
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  ::close(fds[0]);
+  ASSERT_TRUE(WIFSIGNALED(status)) << status;
+  EXPECT_EQ(WTERMSIG(status), SIGTERM);
+}

@@ -263,7 +263,10 @@ class Parser {
   }
 
   IniProperty* header(IniProperty& top, std::string_view text) {
-    if (text.back() != ']') fail("section header without closing ']'");
+    if (text.back() != ']') {
+      fail(text.find(']') == std::string_view::npos ? "section header without closing ']'"
+                                                    : "text after ']' in a section header");
+    }
     const std::string inner = expand(text.substr(1, text.size() - 2), top, top);
     const std::vector<std::string> t = headerTokens(inner);
     if (t.empty()) fail("empty section header []");

@@ -36,14 +36,16 @@ int RFModule::runModule() {
   }
   int rc = 0;
   {
+    // close() runs with the handlers still installed: a signal during it changes nothing,
+    // a second one forces the exit.
     SignalStopper signals(this);
     rc = loop();
-  }
-  try {
-    close();
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "%s: close() threw: %s\n", label().c_str(), e.what());
-    rc = 1;
+    try {
+      close();
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "%s: close() threw: %s\n", label().c_str(), e.what());
+      rc = 1;
+    }
   }
   {
     std::lock_guard<std::mutex> lock(mutex_);

@@ -10,7 +10,8 @@
 // Signals: while runModule runs, the first such module of the process owns SIGINT and SIGTERM.
 // The handler only writes a byte to a pipe (async-signal-safe); a watcher thread reads it and
 // calls stopModule(), which sets the flag and calls interruptModule() (so a blocked
-// updateModule can be released), and close() then runs in the thread that called runModule.
+// updateModule can be released), and close() then runs in the thread that called runModule
+// (still owning the signals, so that a second signal during a slow close() forces the exit).
 // A second signal restores the default action and re-raises it: the process dies at once.
 //
 // RPC: attach(server) makes an RpcServer (rpc.h; call it before server.open()) answer with
