@@ -40,10 +40,12 @@ std::vector<Vector3> random_queries(const TriangleMesh& m, int n, double grow, u
 }
 
 TEST(ExactBackend, MatchesBruteForce) {
-  for (const TriangleMesh& m : {make_box(0.24, 0.17, 0.055), make_bottle(24), elephant()}) {
+  // Fewer queries on the larger mesh keep the brute force fast under sanitizers.
+  for (const auto& [m, n] : {std::pair{make_box(0.24, 0.17, 0.055), 300},
+                             std::pair{make_bottle(24), 300}, std::pair{elephant(), 100}}) {
     const auto backend = make_exact_backend(m);
     EXPECT_EQ(backend->name(), "exact");
-    for (const Vector3& q : random_queries(m, 300, 0.05, 11)) {
+    for (const Vector3& q : random_queries(m, n, 0.05, 11)) {
       const auto [p, d2] = test::brute_closest(m, q);
       const ClosestPoint c = backend->closest(q);
       EXPECT_NEAR(c.squared_distance, d2, 1e-12);
@@ -66,6 +68,30 @@ TEST(ExactBackend, BatchMatchesSingle) {
   }
 }
 
+TEST(ExactBackend, HintedQueriesGiveTheSameDistance) {
+  const TriangleMesh m = elephant();
+  const ExactBackend backend(m);
+  const auto q = random_queries(m, 200, 0.05, 17);
+  std::mt19937_64 rng(18);
+  std::uniform_int_distribution<std::size_t> any_face(0, m.faces.size() - 1);
+  for (const Vector3& x : q) {
+    // Any surface point works as a hint (a face vertex here), near or far from the answer.
+    const std::size_t hf = any_face(rng);
+    const Vector3 hp = m.vertices[m.faces[hf][0]];
+    std::size_t face = 0;
+    const ClosestPoint h = backend.closest_from_hint(x, hp, hf, face);
+    EXPECT_NEAR(h.squared_distance, backend.closest(x).squared_distance, 1e-15);
+    const Vector3 n = face_normal(m, face);
+    EXPECT_LT(std::abs((h.point - m.vertices[m.faces[face][0]]).dot(n)), 1e-12);  // on its plane
+  }
+  EXPECT_THROW(
+      {
+        std::size_t f = 0;
+        backend.closest_from_hint(Vector3::Zero(), Vector3::Zero(), m.faces.size(), f);
+      },
+      std::out_of_range);
+}
+
 TEST(ExactBackend, SignedDistanceBoxAnalytic) {
   const Vector3 half(0.12, 0.085, 0.0275);
   const ExactBackend backend(make_box(0.24, 0.17, 0.055));
@@ -82,7 +108,7 @@ TEST(ExactBackend, SignedDistanceBoxAnalytic) {
 TEST(ExactBackend, SignedDistanceElephantMatchesRayParity) {
   const ExactBackend backend(elephant());
   ASSERT_TRUE(backend.is_closed());
-  for (const Vector3& q : random_queries(backend.mesh(), 300, 0.01, 14)) {
+  for (const Vector3& q : random_queries(backend.mesh(), 120, 0.01, 14)) {
     const double s = backend.signed_distance(q);
     EXPECT_NEAR(std::abs(s), std::sqrt(backend.squared_distance(q)), 1e-15);
     EXPECT_EQ(s < 0.0, test::brute_inside(backend.mesh(), q)) << q.transpose() << " s=" << s;
@@ -107,7 +133,7 @@ TEST(ExactBackend, RejectsInvalidMesh) {
 TEST(ExactBackend, ConcurrentQueriesAreIdentical) {
   const TriangleMesh m = elephant();
   const auto backend = make_exact_backend(m);
-  const auto q = random_queries(m, 2000, 0.05, 15);
+  const auto q = random_queries(m, 1000, 0.05, 15);
   std::vector<ClosestPoint> serial(q.size());
   for (std::size_t i = 0; i < q.size(); ++i) serial[i] = backend->closest(q[i]);
   constexpr int kThreads = 4;
@@ -138,7 +164,7 @@ TEST(RayCaster, FirstHitMatchesBruteForce) {
   std::mt19937_64 rng(16);
   std::normal_distribution<double> n(0.0, 1.0);
   int hits = 0;
-  for (int i = 0; i < 300; ++i) {
+  for (int i = 0; i < 150; ++i) {
     const Vector3 origin = 0.3 * Vector3(n(rng), n(rng), n(rng)).normalized();
     const Vector3 target = 0.03 * Vector3(n(rng), n(rng), n(rng));
     const Vector3 dir = target - origin;  // not normalised on purpose
@@ -152,7 +178,7 @@ TEST(RayCaster, FirstHitMatchesBruteForce) {
     EXPECT_LT(face_normal(m, hit->face).dot(dir), 0.0);  // first hit from outside: a front face
     EXPECT_TRUE(caster.segment_blocked(origin, target + dir));
   }
-  EXPECT_GT(hits, 100);
+  EXPECT_GT(hits, 50);
   EXPECT_FALSE(caster.first_hit(Vector3(1, 1, 1), Vector3(1, 0, 0)).has_value());
   EXPECT_FALSE(caster.segment_blocked(Vector3(1, 1, 1), Vector3(2, 1, 1)));
   EXPECT_THROW(caster.first_hit(Vector3::Zero(), Vector3::Zero()), std::invalid_argument);

@@ -66,6 +66,28 @@ ClosestPoint ExactBackend::closest(const Vector3& query, std::size_t& face) cons
   return out;
 }
 
+ClosestPoint ExactBackend::closest_from_hint(const Vector3& query, const Vector3& hint_point,
+                                             std::size_t hint_face, std::size_t& face) const {
+  if (hint_face >= tree_->triangles.size()) throw std::out_of_range("closest_from_hint: bad face");
+  const auto hint =
+      std::make_pair(detail::MeshTree::point(hint_point),
+                     tree_->triangles.cbegin() + static_cast<std::ptrdiff_t>(hint_face));
+  const auto [p, id] =
+      tree_->tree.closest_point_and_primitive(detail::MeshTree::point(query), hint);
+  face = tree_->face_of(id);
+  ClosestPoint out;
+  out.point = detail::MeshTree::vec(p);
+  out.squared_distance = (query - out.point).squaredNorm();
+  return out;
+}
+
+double ExactBackend::side(const Vector3& query, const Vector3& c, std::size_t face) const {
+  if (!tree_->closed) {
+    throw std::logic_error("signed distance needs a closed, consistently oriented mesh");
+  }
+  return tree_->normals.sign(tree_->mesh, face, c, query) < 0.0 ? -1.0 : 1.0;
+}
+
 ClosestPoint ExactBackend::closest(const Vector3& query) const {
   std::size_t face = 0;
   return closest(query, face);
@@ -79,8 +101,7 @@ ClosestPoint ExactBackend::closest_signed(const Vector3& query, double& signed_d
   }
   std::size_t face = 0;
   const ClosestPoint c = closest(query, face);
-  const double s = tree_->normals.sign(tree_->mesh, face, c.point, query);
-  signed_distance = (s < 0.0 ? -1.0 : 1.0) * std::sqrt(c.squared_distance);
+  signed_distance = side(query, c.point, face) * std::sqrt(c.squared_distance);
   return c;
 }
 

@@ -43,19 +43,19 @@ GridBackend::GridBackend(std::shared_ptr<const ExactBackend> exact, const GridOp
 
   // One z-slab per task; each node is computed independently, so any schedule gives the same
   // bits.
+  // One z-slab per task. Along each x row the previous node's answer seeds the tree search
+  // (a large speed-up); rows start unseeded, so the values do not depend on the schedule.
   tbb::parallel_for(tbb::blocked_range<int>(0, nz_), [&](const tbb::blocked_range<int>& r) {
     for (int iz = r.begin(); iz != r.end(); ++iz) {
       for (int iy = 0; iy < ny_; ++iy) {
+        ClosestPoint c;
+        std::size_t face = 0;
         for (int ix = 0; ix < nx_; ++ix) {
           const Vector3 x = origin_ + h_ * Vector3(ix, iy, iz);
-          double s = 0.0;
-          ClosestPoint c;
-          if (signed_) {
-            c = exact_->closest_signed(x, s);
-          } else {
-            c = exact_->closest(x);
-            s = std::sqrt(c.squared_distance);
-          }
+          c = ix == 0 ? exact_->closest(x, face)
+                      : exact_->closest_from_hint(x, c.point, face, face);
+          const double d = std::sqrt(c.squared_distance);
+          const double s = signed_ ? exact_->side(x, c.point, face) * d : d;
           const Vector3 o = c.point - x;
           nodes_[(static_cast<std::size_t>(iz) * ny_ + iy) * nx_ + ix] = {
               static_cast<float>(o.x()), static_cast<float>(o.y()), static_cast<float>(o.z()),

@@ -26,6 +26,15 @@ class ExactBackend final : public NearestPointBackend {
   ClosestPoint closest(const Vector3& query, std::size_t& face) const;
   std::string name() const override { return "exact"; }
 
+  /// As closest(query, face), but the search starts from a known surface point on face
+  /// `hint_face` (e.g. the answer for a nearby query): same distance, much faster for coherent
+  /// query sequences such as grid rows.
+  ClosestPoint closest_from_hint(const Vector3& query, const Vector3& hint_point,
+                                 std::size_t hint_face, std::size_t& face) const;
+  /// Inside/outside sign (+1 outside, -1 inside) of `query` given its closest point `c` on
+  /// `face`. Throws std::logic_error if !is_closed().
+  double side(const Vector3& query, const Vector3& c, std::size_t face) const;
+
   /// True when the mesh is closed and consistently oriented, so inside/outside is defined.
   bool is_closed() const;
   /// Signed distance (negative inside), with the sign from angle-weighted pseudo-normals at the
