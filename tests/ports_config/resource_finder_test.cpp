@@ -210,8 +210,8 @@ TEST(ResourceFinder, SearchOrder) {
       root / "inst1" / "contexts" / "ctx",  // installed contexts, in $YARP_DATA_DIRS order
       root / "inst2" / "contexts" / "ctx",
       root / "project" / "contexts" / "ctx",  // the project's conf/
-      root / "user",                          // then the roots themselves
-      root / "userconf",
+      root / "userconf",                      // then the config home
+      root / "user",                          // and the share roots themselves
       root / "etc",
       root / "inst1",
       root / "inst2",
@@ -219,6 +219,7 @@ TEST(ResourceFinder, SearchOrder) {
   };
   for (const auto& d : order) dir.write((d / "f.txt").lexically_relative(root).string(), "x");
   dir.write("main/main.ini", "a 1\n");
+  dir.write("userconf/contexts/ctx/f.txt", "x");  // the config home holds no contexts
   vp::ResourceFinder rf;
   ASSERT_TRUE(rf.configure({"--from", (root / "main" / "main.ini").string(), "--context", "ctx"}));
   EXPECT_EQ(rf.getContext(), "ctx");

@@ -43,24 +43,29 @@ fs::path projectConfDir() {
   return fs::path(__FILE__).parent_path().parent_path().parent_path().parent_path() / "conf";
 }
 
-// The roots of step 5, in order.
-std::vector<fs::path> roots() {
+void appendNonEmpty(std::vector<fs::path>& out, std::vector<fs::path> dirs) {
+  for (auto& d : dirs) {
+    if (!d.empty()) out.push_back(std::move(d));
+  }
+}
+
+// Roots holding robots/ and contexts/ (user, sysadmin, installed, project), in order.
+std::vector<fs::path> shareRoots() {
   std::vector<fs::path> out;
-  out.push_back(homeDir("YARP_DATA_HOME", "XDG_DATA_HOME", ".local/share/yarp"));
-  out.push_back(homeDir("YARP_CONFIG_HOME", "XDG_CONFIG_HOME", ".config/yarp"));
-  for (auto& d : systemDirs("YARP_CONFIG_DIRS", "XDG_CONFIG_DIRS", "/etc/xdg/yarp")) {
-    out.push_back(std::move(d));
-  }
-  for (auto& d :
-       systemDirs("YARP_DATA_DIRS", "XDG_DATA_DIRS", "/usr/local/share/yarp:/usr/share/yarp")) {
-    out.push_back(std::move(d));
-  }
-  out.push_back(projectConfDir());
-  std::vector<fs::path> nonempty;
-  for (auto& d : out) {
-    if (!d.empty()) nonempty.push_back(std::move(d));
-  }
-  return nonempty;
+  appendNonEmpty(out, {homeDir("YARP_DATA_HOME", "XDG_DATA_HOME", ".local/share/yarp")});
+  appendNonEmpty(out, systemDirs("YARP_CONFIG_DIRS", "XDG_CONFIG_DIRS", "/etc/xdg/yarp"));
+  appendNonEmpty(
+      out, systemDirs("YARP_DATA_DIRS", "XDG_DATA_DIRS", "/usr/local/share/yarp:/usr/share/yarp"));
+  appendNonEmpty(out, {projectConfDir()});
+  return out;
+}
+
+// The roots searched directly (step 5): the user config home comes first.
+std::vector<fs::path> plainRoots() {
+  std::vector<fs::path> out;
+  appendNonEmpty(out, {homeDir("YARP_CONFIG_HOME", "XDG_CONFIG_HOME", ".config/yarp")});
+  appendNonEmpty(out, shareRoots());
+  return out;
 }
 
 }  // namespace
@@ -70,14 +75,14 @@ std::vector<fs::path> ResourceFinder::searchPath() const {
   std::error_code ec;
   if (fs::path cwd = fs::current_path(ec); !ec) out.push_back(std::move(cwd));
   if (!config_dir_.empty()) out.push_back(config_dir_);
-  const std::vector<fs::path> base = roots();
+  const std::vector<fs::path> share = shareRoots();
   if (const std::string robot = env("YARP_ROBOT_NAME"); !robot.empty()) {
-    for (const auto& r : base) out.push_back(r / "robots" / robot);
+    for (const auto& r : share) out.push_back(r / "robots" / robot);
   }
   if (!context_.empty()) {
-    for (const auto& r : base) out.push_back(r / "contexts" / context_);
+    for (const auto& r : share) out.push_back(r / "contexts" / context_);
   }
-  out.insert(out.end(), base.begin(), base.end());
+  appendNonEmpty(out, plainRoots());
   return out;
 }
 

@@ -16,11 +16,12 @@
 //   0. `name` itself if absolute;
 //   1. the current directory;
 //   2. the directory of the main config file (once one was loaded);
-//   3. if $YARP_ROBOT_NAME is set: <root>/robots/$YARP_ROBOT_NAME/ for each root below;
-//   4. if a context is set: <root>/contexts/<context>/ for each root below;
-//   5. each root itself, in this order:
+//   3. if $YARP_ROBOT_NAME is set: <root>/robots/$YARP_ROBOT_NAME/ for each share root;
+//   4. if a context is set: <root>/contexts/<context>/ for each share root;
+//   5. $YARP_CONFIG_HOME (default $XDG_CONFIG_HOME/yarp, else ~/.config/yarp), then each
+//      share root itself.
+//   The share roots, in order:
 //        $YARP_DATA_HOME    (default $XDG_DATA_HOME/yarp, else ~/.local/share/yarp)   user
-//        $YARP_CONFIG_HOME  (default $XDG_CONFIG_HOME/yarp, else ~/.config/yarp)       user
 //        $YARP_CONFIG_DIRS  (':'-separated; default each $XDG_CONFIG_DIRS entry + /yarp,
 //                            else /etc/xdg/yarp)                                        sysadmin
 //        $YARP_DATA_DIRS    (':'-separated; default each $XDG_DATA_DIRS entry + /yarp,
