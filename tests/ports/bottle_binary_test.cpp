@@ -91,9 +91,10 @@ TEST(BottleBinary, EmptyBottleAndEmbeddedNul) {
   EXPECT_EQ(Bottle::fromBinary(b.toBinary()), b);
 }
 
-TEST(BottleBinary, LegacyTrailingNulStripped) {
+TEST(BottleBinary, TrailingNulIsKeptForExactRoundTrips) {
   Bottle b = Bottle::fromBinary(hex("04 01 00 00 01 00 00 00 03 00 00 00 68 69 00"));
-  EXPECT_EQ(b.get(0).asString(), "hi");
+  EXPECT_EQ(b.get(0).asString(), std::string("hi\0", 3));
+  EXPECT_EQ(toHex(b.toBinary()), "04 01 00 00 01 00 00 00 03 00 00 00 68 69 00");
 }
 
 TEST(BottleBinary, UnambiguousTagsDecodeInEitherDialect) {

@@ -221,12 +221,10 @@ class Decoder {
       case 10:  // the one ambiguous tag: float64 in 3.x, float32 in 4.x
         if (dialect_ == Dialect::yarp3) return Value::makeFloat64(getLE<double>(take(8)));
         return Value::makeFloat32(getLE<float>(take(4)));
-      case tag::string: {
-        std::string s = readBytes();
-        // Writers before 2015 appended a NUL; drop one trailing NUL tolerantly.
-        if (!s.empty() && s.back() == '\0') s.pop_back();
-        return Value::makeString(std::move(s));
-      }
+      // Strings keep every byte, a trailing NUL too (as 3.12 and 4.0 do), so that round trips
+      // are exact; writers before 2015 that appended a NUL show it as a last character.
+      case tag::string:
+        return Value::makeString(readBytes());
       case tag::blob:
         return Value::makeBlob(readBytes());
       default:

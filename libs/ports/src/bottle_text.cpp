@@ -130,7 +130,10 @@ class TextParser {
     std::size_t at = pos_++;
     std::size_t end = s_.find(']', pos_);
     if (end == std::string_view::npos) fail("unbalanced '['", at);
-    std::string_view word = s_.substr(pos_, end - pos_);
+    // NULs are dropped (they would vanish when printed) so that text round trips are exact.
+    std::string word;
+    for (char c : s_.substr(pos_, end - pos_))
+      if (c != '\0') word.push_back(c);
     pos_ = end + 1;
     if (dialect_ == Dialect::yarp4 && word.size() > 4) return Value::makeVocab64(word);
     return Value::makeVocab32(word);

@@ -64,7 +64,7 @@ Value Value::makeVocab32(std::string_view word) { return makeVocab32Code(encodeV
 Value Value::makeVocab32Code(std::int32_t code) {
   Value r;
   r.kind_ = Kind::vocab32;
-  r.i_ = code;
+  r.i_ = static_cast<std::uint32_t>(code);  // zero-extended: 4 characters, not 8
   return r;
 }
 Value Value::makeVocab64(std::string_view word) { return makeVocab64Code(encodeVocab64(word)); }

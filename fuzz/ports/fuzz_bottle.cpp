@@ -1,0 +1,64 @@
+// Fuzzes the Bottle decoders. Byte 0 picks the form: binary in dialect 3 or 4, text, or the
+// Vector / Matrix / PointCloud readers. Whatever decodes must survive a round trip.
+#include <cstddef>
+#include <cstdint>
+#include <cstdlib>
+#include <string_view>
+
+#include "vtloc/ports/bottle.h"
+#include "vtloc/ports/errors.h"
+#include "vtloc/ports/point_cloud.h"
+#include "vtloc/ports/sig_types.h"
+
+using namespace vtloc::ports;
+
+namespace {
+BottleLimits limits() {
+  BottleLimits l;
+  l.maxBytes = 1 << 20;
+  l.maxItems = 1 << 16;
+  return l;
+}
+void check(bool ok) {
+  if (!ok) std::abort();
+}
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  if (size < 1) return 0;
+  std::string_view in(reinterpret_cast<const char*>(data) + 1, size - 1);
+  const int mode = data[0] % 6;
+  try {
+    if (mode == 0 || mode == 1) {
+      Dialect d = mode == 0 ? Dialect::yarp3 : Dialect::yarp4;
+      std::size_t used = 0;
+      Bottle b = Bottle::fromBinary(in, d, limits(), &used);
+      check(used <= in.size());
+      Bottle again = Bottle::fromBinary(b.toBinary(d), d, limits());
+      // 3.x has no vocab64 (it is cut to 4 characters), so only 4.x must be exact.
+      if (d == Dialect::yarp4) check(again == b);
+      (void)b.toString();
+    } else if (mode == 2) {
+      Bottle b = Bottle::fromString(in, Dialect::yarp4, limits());
+      check(Bottle::fromString(b.toString(), Dialect::yarp4, limits()) == b);
+      check(Bottle::fromBinary(b.toBinary(Dialect::yarp4), Dialect::yarp4, limits()) == b);
+      (void)bottleTextNeedsMore(in);
+    } else if (mode == 3) {
+      Vector v;
+      readWire(v, in, Dialect::yarp3, limits());
+    } else if (mode == 4) {
+      Matrix m;
+      readWire(m, in, Dialect::yarp4, limits());
+      std::string out;
+      writeWire(m, out, Dialect::yarp4);
+    } else {
+      PointCloudXYZ c;
+      readWire(c, in, Dialect::yarp4, limits());
+      std::string out;
+      writeWire(c, out, Dialect::yarp4);
+      check(out.size() == in.size());
+    }
+  } catch (const ParseError&) {
+  }
+  return 0;
+}
