@@ -42,7 +42,10 @@ Localises a static object with the memory unscented particle filter and prints i
   --particles N            number of particles (default 400)
   --steps K                localisation steps over the data (default 30)
   --sigma-visual S         visual noise (default 0.005 m); --sigma-tactile S (default 0.003 m)
-  --backend grid|exact     nearest-point backend (default grid, 2 mm cells)
+  --backend grid|exact     nearest-point backend (default grid, 3 mm cells, 0.12 m margin); the
+                           final refinement always uses the exact backend
+  --viewpoint x,y,z        camera position of the cloud (root frame): enables the free-space
+                           term (the ray from each point to the camera must not cross the object)
   --seed S                 random seed (default 1)
   --threads T              worker threads (default: all cores)
   --json                   print one JSON object instead of text
@@ -86,7 +89,7 @@ geometry::Vector3 centroid(const std::vector<geometry::Vector3>& pts) {
 int main(int argc, char** argv) {
   std::string mesh_spec, cloud_path, contacts_path, backend_name = "grid", rotation = "thesis";
   std::optional<double> mesh_size;
-  std::optional<geometry::Vector3> prior_center;
+  std::optional<geometry::Vector3> prior_center, viewpoint;
   double prior_radius = 0.4;
   long particles = 400, steps = 30, threads = 0;
   unsigned long long seed = 1;
@@ -123,6 +126,8 @@ int main(int argc, char** argv) {
       contacts_path = value();
     else if (a == "--prior-center")
       prior_center = parse_vec3(a, value());
+    else if (a == "--viewpoint")
+      viewpoint = parse_vec3(a, value());
     else if (a == "--prior-radius")
       prior_radius = parse_double(a, value());
     else if (a == "--prior-rotation")
@@ -170,11 +175,13 @@ int main(int argc, char** argv) {
       throw std::runtime_error(contacts_path + ": no finite points");
     auto exact = std::make_shared<geometry::ExactBackend>(mesh);
     std::shared_ptr<const geometry::NearestPointBackend> backend = exact;
+    std::shared_ptr<const geometry::GridBackend> grid;
     if (backend_name == "grid") {
       geometry::GridOptions g;
-      g.cell_size = 0.002;
-      g.margin = 0.03;
-      backend = std::make_shared<geometry::GridBackend>(exact, g);
+      g.cell_size = 0.003;
+      g.margin = 0.12;  // far-away particles stay on the grid (outside it the exact one answers)
+      grid = std::make_shared<geometry::GridBackend>(exact, g);
+      backend = grid;
     }
     cfg.particles = static_cast<int>(particles);
     cfg.seed = seed;
@@ -185,6 +192,21 @@ int main(int argc, char** argv) {
     cfg.validate();
     mupf::LocalizerOptions opt;
     opt.steps = static_cast<int>(steps);
+    opt.refine_backend = exact;
+    if (viewpoint) {
+      if (grid && grid->is_signed()) {
+        opt.free_space.signed_distance = [grid](const geometry::Vector3& q) {
+          return grid->signed_distance(q);
+        };
+      } else if (exact->is_closed()) {
+        opt.free_space.signed_distance = [exact](const geometry::Vector3& q) {
+          return exact->signed_distance(q);
+        };
+      } else {
+        throw std::runtime_error("--viewpoint needs a closed mesh (inside/outside undefined)");
+      }
+      opt.free_space.viewpoint = *viewpoint;
+    }
     mupf::ProgressFn progress;
     if (!quiet)
       progress = [](int k, int n) {

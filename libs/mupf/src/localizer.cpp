@@ -63,6 +63,7 @@ LocalizationResult localize(const FilterConfig& config,
       s.points = subset(pts, count, rng);
       s.modality = m;
       s.input.dt = dt;
+      if (m == Modality::visual) s.free_space = o.free_space;
       const double target = cfg.noise(m).sigma;
       s.sigma =
           std::exp((1.0 - f) * std::log(std::max(o.sigma_start, target)) + f * std::log(target));
@@ -85,17 +86,22 @@ LocalizationResult localize(const FilterConfig& config,
         backend,
         evenly_spaced_subset(all, static_cast<std::size_t>(std::max(o.refine_max_points, 1))),
         filter.noise(m));
+    // Levenberg-Marquardt-like: the prior covariance is the trust region; a pass that lowers
+    // the likelihood is rejected and the region shrinks, an accepted one widens it again.
     geometry::Vector6 d;
-    d << 1e-5, 1e-5, 1e-5, 1e-4, 1e-4, 1e-4;  // damping: a few mm and about half a degree per pass
-    PoseGaussian g{result.map, d.asDiagonal()};
+    d << 4e-6, 4e-6, 4e-6, 3e-5, 3e-5, 3e-5;  // about 2 mm and 0.3 degrees
     UkfWorkspace ws;
     double best = model.log_likelihood_at(result.map);
     for (int it = 0; it < o.refine_iterations; ++it) {
-      g = ukf_correct({g.mean, d.asDiagonal()}, model, filter.core().unscented(), ws);
+      const PoseGaussian g =
+          ukf_correct({result.map, d.asDiagonal()}, model, filter.core().unscented(), ws);
       const double ll = model.log_likelihood_at(g.mean);
       if (ll > best) {
         best = ll;
         result.map = g.mean;
+        d *= 2.0;
+      } else {
+        d *= 0.25;
       }
     }
   }

@@ -24,12 +24,15 @@ StepResult PointFilter::step(const PointStep& s) {
   memory_.apply_motion(s.input.displacement);
   std::vector<ProximityModel> models;
   models.reserve(memory_.past().size() + 1);
-  if (!s.points.empty()) models.emplace_back(backend_, s.points, noise(s.modality, s.sigma));
+  if (!s.points.empty())
+    models.emplace_back(backend_, s.points, noise(s.modality, s.sigma),
+                        s.modality == Modality::visual ? s.free_space : FreeSpace{});
   for (const MemoryEntry& e : memory_.past()) {
     // An annealing override applies to past sets of the same modality too, so that all terms of
     // one step share a temperature.
     const double sigma = e.modality == s.modality ? s.sigma : 0.0;
-    models.emplace_back(backend_, e.points, noise(e.modality, sigma));
+    models.emplace_back(backend_, e.points, noise(e.modality, sigma),
+                        e.modality == Modality::visual ? s.free_space : FreeSpace{});
   }
   std::vector<const MeasurementModel*> weight_models;
   for (const auto& m : models) weight_models.push_back(&m);

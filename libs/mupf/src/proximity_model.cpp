@@ -29,8 +29,12 @@ Scratch& scratch(std::size_t m) {
 }  // namespace
 
 ProximityModel::ProximityModel(std::shared_ptr<const geometry::NearestPointBackend> backend,
-                               std::vector<geometry::Vector3> points, ProximityNoise noise)
-    : backend_(std::move(backend)), points_(std::move(points)), noise_(noise) {
+                               std::vector<geometry::Vector3> points, ProximityNoise noise,
+                               FreeSpace free_space)
+    : backend_(std::move(backend)),
+      points_(std::move(points)),
+      noise_(noise),
+      free_space_(std::move(free_space)) {
   if (!backend_) throw std::invalid_argument("proximity model: no nearest-point backend");
   if (points_.empty()) throw std::invalid_argument("proximity model: needs at least one point");
   if (!(noise_.sigma > 0.0) || !std::isfinite(noise_.sigma))
@@ -45,6 +49,13 @@ ProximityModel::ProximityModel(std::shared_ptr<const geometry::NearestPointBacke
     if (!points_[i].allFinite())
       throw std::invalid_argument("proximity model: point " + std::to_string(i) + " is not finite");
     y_.segment<3>(3 * static_cast<Eigen::Index>(i)) = points_[i];
+  }
+  if (free_space_) {
+    for (const auto& p : points_) {
+      const geometry::Vector3 ray = free_space_.viewpoint - p;
+      const double len = ray.norm();
+      if (len > 2.0 * free_space_.offset) probes_.push_back(p + ray * (free_space_.offset / len));
+    }
   }
   const double var = noise_.sigma * noise_.sigma;
   log_inlier_norm_ =
@@ -119,7 +130,17 @@ double ProximityModel::log_likelihood_at(const geometry::Pose& x) const {
   for (std::size_t i = 0; i < m; ++i) s.queries[i] = rt * (points_[i] - x.position);
   backend_->closest_batch({s.queries.data(), m}, {s.results.data(), m});
   for (std::size_t i = 0; i < m; ++i) s.norms[i] = s.results[i].squared_distance;
-  return log_likelihood_from_squared(s.norms.data(), m);
+  double ll = log_likelihood_from_squared(s.norms.data(), m);
+  if (free_space_) {
+    // Capped at 3σ so that the probe of a stray (outlier) point cannot dominate the weight.
+    const double inv2var = 0.5 / (noise_.sigma * noise_.sigma);
+    const double cap = 3.0 * noise_.sigma;
+    for (const auto& probe : probes_) {
+      const double depth = free_space_.signed_distance(rt * (probe - x.position));
+      if (depth < 0.0) ll -= std::min(depth * depth, cap * cap) * inv2var;
+    }
+  }
+  return ll;
 }
 
 double ProximityModel::mean_distance(const geometry::Pose& x) const {

@@ -27,11 +27,16 @@ struct LocalizerOptions {
       (geometry::Vector6() << 1e-4, 1e-4, 1e-4, 4e-3, 4e-3, 4e-3).finished();
   geometry::Vector6 q_end = (geometry::Vector6() << 1e-6, 1e-6, 1e-6, 1e-5, 1e-5, 1e-5).finished();
   int memory_window = 4;
-  /// Final refinement of the MAP: iterated UKF corrections (each from the previous mean with a
-  /// fixed small covariance, i.e. damped Gauss-Newton) on all points; kept only if it raises the
-  /// likelihood of all points. 0 disables.
-  int refine_iterations = 5;
-  int refine_max_points = 500;
+  /// Final refinement of the MAP: iterated UKF corrections on all points, each from the best
+  /// pose so far with a small covariance as trust region (damped Gauss-Newton); a pass is kept
+  /// only if it raises the likelihood of all points. 0 disables.
+  int refine_iterations = 12;
+  int refine_max_points = 600;
+  /// Backend for the refinement (e.g. the exact one when the filter runs on a grid); null: the
+  /// filter's backend.
+  std::shared_ptr<const geometry::NearestPointBackend> refine_backend;
+  /// Optional free-space term for the visual points (camera position and signed distance).
+  FreeSpace free_space;
 };
 
 struct LocalizationResult {

@@ -15,8 +15,9 @@ namespace vtloc::mupf {
 struct PointStep {
   std::vector<geometry::Vector3> points;  // root frame; empty = prediction only
   Modality modality = Modality::visual;
-  MotionInput input;   // known displacement since the last step, and Δt
-  double sigma = 0.0;  // > 0 overrides the modality's σ for this step (annealing schedules)
+  MotionInput input;     // known displacement since the last step, and Δt
+  double sigma = 0.0;    // > 0 overrides the modality's σ for this step (annealing schedules)
+  FreeSpace free_space;  // optional visibility term for visual points (see proximity_model.h)
 };
 
 class PointFilter {

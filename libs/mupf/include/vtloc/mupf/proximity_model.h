@@ -3,6 +3,7 @@
 // hᵢ(x) = x ∘ closest(x⁻¹ ∘ pᵢ), the surface point nearest to each measured point pᵢ at pose x.
 // Per-point likelihood: Gaussian with σ, optionally mixed with a uniform outlier density
 // (heavy-tailed), so one stray point cannot dominate a step.
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -10,6 +11,18 @@
 #include "vtloc/mupf/measurement_model.h"
 
 namespace vtloc::mupf {
+
+/// Optional free-space (visibility) term for visual points: the segment from each measured point
+/// towards the camera is free space, so a probe `offset` metres along it must lie outside the
+/// object. A hypothesis that places object material there (e.g. the box flipped so that the
+/// observed face becomes its far side) loses −½ (depth/σ)² per violating point. Used in the
+/// weights only, not in the UKF update. Needs the object's signed distance (negative inside).
+struct FreeSpace {
+  std::function<double(const geometry::Vector3&)> signed_distance;  // object frame
+  geometry::Vector3 viewpoint = geometry::Vector3::Zero();          // camera, root frame
+  double offset = 0.02;                                             // m along the ray
+  explicit operator bool() const { return static_cast<bool>(signed_distance); }
+};
 
 struct ProximityNoise {
   double sigma = 0.005;              // m, per coordinate
@@ -22,7 +35,8 @@ struct ProximityNoise {
 class ProximityModel final : public MeasurementModel {
  public:
   ProximityModel(std::shared_ptr<const geometry::NearestPointBackend> backend,
-                 std::vector<geometry::Vector3> points, ProximityNoise noise);
+                 std::vector<geometry::Vector3> points, ProximityNoise noise,
+                 FreeSpace free_space = {});
 
   Eigen::Index size() const override { return y_.size(); }
   const Eigen::VectorXd& measurement() const override { return y_; }
@@ -47,6 +61,8 @@ class ProximityModel final : public MeasurementModel {
   ProximityNoise noise_;
   double log_inlier_norm_ = 0.0;  // log (1−ε)(2πσ²)^(−3/2)
   double log_outlier_ = 0.0;      // log ε ρ
+  FreeSpace free_space_;
+  std::vector<geometry::Vector3> probes_;  // root-frame free-space probes, one per point
 };
 
 }  // namespace vtloc::mupf
