@@ -7,6 +7,7 @@
 
 #include "temp_dir.h"
 #include "vtloc/ports/ini_error.h"
+#include "vtloc/ports/ini_suggest.h"
 
 namespace vp = vtloc::ports;
 
@@ -237,4 +238,19 @@ TEST(IniParser, IncludesNextToTheFileAndThroughTheResolver) {
   EXPECT_NE(err.find("includes nested deeper than 8 levels"), std::string::npos) << err;
   EXPECT_NE(errorOf("[include nowhere.ini]\n").find("cannot find included file 'nowhere.ini'"),
             std::string::npos);
+}
+
+TEST(IniSuggest, EditDistanceAndSuggestions) {
+  // Textbook Levenshtein distances.
+  EXPECT_EQ(vp::editDistance("kitten", "sitting"), 3u);
+  EXPECT_EQ(vp::editDistance("flaw", "lawn"), 2u);
+  EXPECT_EQ(vp::editDistance("", "abc"), 3u);
+  EXPECT_EQ(vp::editDistance("same", "same"), 0u);
+  const std::vector<std::string> keys = {"period", "particles", "sigma", "name"};
+  EXPECT_EQ(vp::closestMatch("peroid", keys), "period");  // a swap is two edits; 6/3 = 2 allowed
+  EXPECT_EQ(vp::closestMatch("PERIOD", keys), "period");  // case only
+  EXPECT_EQ(vp::closestMatch("sigm", keys), "sigma");
+  EXPECT_EQ(vp::closestMatch("colour", keys), "");  // nothing plausible
+  EXPECT_EQ(vp::didYouMean("nme", keys), "; did you mean 'name'?");
+  EXPECT_EQ(vp::didYouMean("zzz", keys), "");
 }
