@@ -53,8 +53,9 @@ options:
                      from particles around the true pose (isolates tracking)
   --angular-input    feed the commanded yaw rate about the estimated centre as input too
                      (the thesis fed only the linear fingertip velocity)
-  --drag-normal      drag along the far face's inward normal instead of root +x (the thesis
-                     dragged along +x, 34 deg off the face normal at the thesis yaw)
+  --drag-x           drag along root +x as the thesis did; by default the push drags along the
+                     far face's inward normal, because at the thesis yaw +x is 34 deg off the
+                     normal and the "translation" turns the box by about 20 deg
   --q-xy V           tracking process noise of x and y, m^2/s (default 1e-5)
   --q-yaw V          tracking process noise of the yaw, rad^2/s (default 1e-3)
   --planar           z, roll and pitch nearly constant in the motion model (the object slides
@@ -171,8 +172,8 @@ std::optional<Options> parse_options(int argc, char** argv) {
       if (!(o.q_yaw > 0)) throw std::invalid_argument("--q-yaw: must be > 0");
     } else if (flag == "--planar") {
       o.planar = true;
-    } else if (flag == "--drag-normal") {
-      o.drag_along_normal = true;
+    } else if (flag == "--drag-x") {
+      o.drag_along_normal = false;
     } else if (flag == "--angular-input") {
       o.angular_input = true;
     } else if (flag == "--no-plots") {

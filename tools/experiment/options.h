@@ -34,8 +34,8 @@ struct Options {
   bool start_from_truth = false;
   /// Also feed the commanded rotation (about the estimated centre) as input; the thesis did not.
   bool angular_input = false;
-  /// Drag along the far face's normal instead of the thesis's root +x.
-  bool drag_along_normal = false;
+  /// Drag along the far face's inward normal (default), or along root +x as the thesis did.
+  bool drag_along_normal = true;
   /// Tracking process noise per second: x and y (m^2/s), z, roll and pitch (tiny when planar:
   /// the object slides on the table), yaw (rad^2/s). planar = false (the thesis) uses q_xy for
   /// every position axis and q_yaw for every rotation axis.
