@@ -4,6 +4,7 @@
 
 #include "hex.h"
 #include "vtloc/ports/buffered_port.h"
+#include "vtloc/ports/byte_order.h"
 #include "vtloc/ports/errors.h"
 #include "vtloc/ports/port.h"
 #include "vtloc/ports/rpc.h"
@@ -48,7 +49,7 @@ TEST(PortWire, YarpWriteToOurInput) {
   s->write(hex("59 41 E4 1E 00 00 52 50 03 00 00 00 2F 77 00"));
   std::string reply = s->readExact(8);
   EXPECT_EQ(toHex(reply.substr(0, 2)), "59 41");
-  EXPECT_EQ(*reinterpret_cast<const int*>(reply.data() + 2), in.core().contact().port);
+  EXPECT_EQ(getI32(reply.data() + 2), in.core().contact().port);
   s->write(idx(8, 26) +
            hex("00 00 00 00 7E 44 00 01 04 01 00 00 02 00 00 00 05 00 00 00 68 65 6C 6C "
                "6F 05 00 00 00 77 6F 72 6C 64"));

@@ -46,9 +46,14 @@ std::string Port::nextEnvelope() {
 }
 
 bool Port::getEnvelope(Stamp& s) const {
-  if (last_envelope_.empty()) return false;
+  std::string env;
+  {
+    std::lock_guard<std::mutex> lk(m_);
+    env = last_envelope_;
+  }
+  if (env.empty()) return false;
   try {
-    s = Stamp::fromText(last_envelope_);
+    s = Stamp::fromText(env);
     return true;
   } catch (const std::exception&) {
     return false;
@@ -57,7 +62,10 @@ bool Port::getEnvelope(Stamp& s) const {
 
 void Port::onMessage(Message& msg, Bottle* reply) {
   if (callback_) {
-    last_envelope_ = msg.envelope;
+    {
+      std::lock_guard<std::mutex> lk(m_);
+      last_envelope_ = msg.envelope;
+    }
     callback_(msg, reply);
     return;
   }

@@ -96,7 +96,7 @@ class Port {
   std::function<void(const Message&, Bottle*)> callback_;
   std::optional<Stamp> envelope_;
   bool auto_stamp_ = false;
-  std::mutex m_;
+  mutable std::mutex m_;
   std::condition_variable cv_;
   Message* slot_ = nullptr;
   Bottle* slot_reply_ = nullptr;
