@@ -3,6 +3,9 @@
 // filter measurements live), cycled so that the timing includes cache effects of spread queries.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <iostream>
 #include <map>
@@ -86,6 +89,34 @@ void run_batch(benchmark::State& state, const std::string& mesh) {
                          benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
+// --accuracy: grid vs exact error statistics on the same near-surface queries as the timing.
+int print_accuracy() {
+  std::cout
+      << "mesh       faces  h_mm   bound_mm  max|dd|_mm  mean|dd|_mm  mean|dp|_mm  p95|dp|_mm\n";
+  for (const std::string mesh : {"box", "elephant", "bunny00"}) {
+    Fixture& f = fixture(mesh);
+    std::vector<double> dd, dp;
+    for (const auto& q : f.queries) {
+      if (!f.grid->in_grid(q)) continue;
+      const vg::ClosestPoint e = f.exact->closest(q), g = f.grid->closest(q);
+      dd.push_back(std::abs(std::sqrt(g.squared_distance) - std::sqrt(e.squared_distance)));
+      dp.push_back((g.point - e.point).norm());
+    }
+    auto mean = [](const std::vector<double>& v) {
+      double s = 0;
+      for (double x : v) s += x;
+      return s / static_cast<double>(v.size());
+    };
+    std::vector<double> sorted = dp;
+    std::sort(sorted.begin(), sorted.end());
+    std::printf("%-9s %6zu  %5.2f  %8.3f  %10.3f  %11.4f  %11.4f  %10.3f\n", mesh.c_str(),
+                f.exact->mesh().faces.size(), 1e3 * f.grid->cell_size(),
+                1e3 * f.grid->distance_error_bound(), 1e3 * *std::max_element(dd.begin(), dd.end()),
+                1e3 * mean(dd), 1e3 * mean(dp), 1e3 * sorted[sorted.size() * 95 / 100]);
+  }
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -95,9 +126,11 @@ int main(int argc, char** argv) {
                    "along the largest side, 3 cm margin), box / elephant / bunny00 scaled to\n"
                    "0.2 m. Meshes from $VTLOC_DATA_DIR/meshes (default " VTLOC_DEFAULT_DATA_DIR
                    "/meshes).\nGoogle Benchmark flags apply, e.g. --benchmark_format=json, "
-                   "--benchmark_filter=grid.\n";
+                   "--benchmark_filter=grid.\n"
+                   "--accuracy prints grid-vs-exact error statistics instead of timings.\n";
       return 0;
     }
+    if (std::string(argv[i]) == "--accuracy") return print_accuracy();
   }
   for (const std::string mesh : {"box", "elephant", "bunny00"}) {
     benchmark::RegisterBenchmark(("exact/" + mesh).c_str(), run, mesh, false);
