@@ -276,3 +276,43 @@ TEST(PortSemantics, OversizeMessagesAreRejected) {
   ASSERT_NE(b, nullptr);
   EXPECT_EQ(b->get(1).asInt32(), 7);
 }
+
+TEST(PortSemantics, VectorAndMatrixThroughTextAndBinaryCarriers) {
+  BufferedPort<Vector> rv;
+  rv.setStrict();
+  rv.open("/v:i", local());
+  Port w;
+  w.open("/v:o", local());
+  // Over text_ack a Vector travels as Bottle text and is read back as a Vector.
+  ASSERT_TRUE(w.addOutput(contactOf(rv), Carrier::text_ack));
+  Vector v{{1.0, -2.5, 1e-3}};
+  ASSERT_TRUE(w.write(v));
+  Vector* got = rv.read();
+  ASSERT_NE(got, nullptr);
+  EXPECT_EQ(*got, v);
+
+  BufferedPort<Matrix> rm;
+  rm.setStrict();
+  rm.open("/m:i", local());
+  Port wm;
+  wm.open("/m:o", local());
+  ASSERT_TRUE(wm.addOutput(contactOf(rm), Carrier::fast_tcp));
+  Matrix m{2, 2, {1, 2, 3, 4}};
+  ASSERT_TRUE(wm.write(m));
+  Matrix* gm = rm.read();
+  ASSERT_NE(gm, nullptr);
+  EXPECT_EQ(*gm, m);
+}
+
+TEST(PortSemantics, BindAddressDefaultsToLoopback) {
+  ::unsetenv("YARP_IP");
+  EXPECT_EQ(defaultBindAddress(), "127.0.0.1");
+  Port p;
+  p.open("/bind", local());
+  EXPECT_EQ(p.core().contact().host, "127.0.0.1");
+  PortOptions bad = local();
+  bad.bindAddress = "not-an-ip";
+  Port q;
+  EXPECT_THROW(q.open("/bad", bad), std::invalid_argument);
+  EXPECT_THROW(q.open("no-slash", local()), std::runtime_error);
+}

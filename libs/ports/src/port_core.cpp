@@ -27,6 +27,11 @@ std::string env(const std::string& key) {
 }
 }  // namespace
 
+std::string defaultBindAddress() {
+  std::string ip = env("YARP_IP");
+  return ip.empty() ? "127.0.0.1" : ip;
+}
+
 PortCore::PortCore() = default;
 PortCore::~PortCore() { close(); }
 

@@ -27,11 +27,14 @@ class TcpListener;
 class OutputUnit;
 struct InputUnit;
 
+// $YARP_IP if set (as YARP ports use it), else 127.0.0.1: nothing listens elsewhere unless asked.
+std::string defaultBindAddress();
+
 struct PortOptions {
-  std::string bindAddress = "127.0.0.1";  // nothing listens elsewhere unless asked
-  std::string advertiseHost;              // host registered with the name server (default: bind)
-  int portNumber = 0;                     // 0: the OS picks
-  std::chrono::milliseconds timeout{0};   // reads/writes on established connections; 0 = none
+  std::string bindAddress = defaultBindAddress();
+  std::string advertiseHost;             // host registered with the name server (default: bind)
+  int portNumber = 0;                    // 0: the OS picks
+  std::chrono::milliseconds timeout{0};  // reads/writes on established connections; 0 = none
   std::chrono::milliseconds handshakeTimeout{10000};
   std::chrono::milliseconds connectTimeout{5000};
   std::size_t maxMessageBytes = 64u << 20;  // larger messages are rejected before allocating
