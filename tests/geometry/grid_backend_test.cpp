@@ -6,6 +6,7 @@
 #include <tbb/global_control.h>
 
 #include <random>
+#include <thread>
 
 #include "test_util.h"
 #include "vtloc/geometry/mesh_io.h"
@@ -163,6 +164,51 @@ TEST(GridBackend, BatchEqualsSingleAndOptionsValidated) {
   bad = GridOptions{};
   bad.margin = -1;
   EXPECT_THROW(GridBackend(make_box(1, 1, 1), bad), std::invalid_argument);
+}
+
+TEST(GridBackend, GradientAgainstBoxGeometry) {
+  GridOptions opt;
+  opt.resolution = 24;
+  opt.margin = 0.03;
+  const GridBackend grid(make_box(0.24, 0.17, 0.055), opt);
+  // Above and just below the top face centre region, beyond the +x face, and outside the grid.
+  EXPECT_LT((grid.distance_gradient(Vector3(0.01, 0.02, 0.04)) - Vector3::UnitZ()).norm(), 1e-5);
+  EXPECT_LT((grid.distance_gradient(Vector3(0.01, 0.02, 0.02)) - Vector3::UnitZ()).norm(), 1e-5);
+  EXPECT_LT((grid.distance_gradient(Vector3(0.13, 0.0, 0.0)) - Vector3::UnitX()).norm(), 1e-5);
+  EXPECT_LT((grid.distance_gradient(Vector3(1.0, 0.0, 0.0)) - Vector3::UnitX()).norm(), 1e-12);
+  EXPECT_LT((grid.distance_gradient(Vector3(0.0, 0.0, -1.0)) + Vector3::UnitZ()).norm(), 1e-12);
+  // Matches central differences of the interpolated signed distance in a single-face region.
+  const Vector3 q(-0.03, 0.01, 0.037);
+  Vector3 fd;
+  for (int k = 0; k < 3; ++k) {
+    Vector3 e = Vector3::Zero();
+    e[k] = 1e-4;
+    fd[k] = (grid.signed_distance(q + e) - grid.signed_distance(q - e)) / 2e-4;
+  }
+  EXPECT_LT((fd - grid.distance_gradient(q)).norm(), 1e-3);
+}
+
+TEST(GridBackend, ConcurrentQueriesAreIdentical) {
+  GridOptions opt;
+  opt.resolution = 20;
+  const GridBackend grid(make_bottle(24), opt);
+  const auto q = near_surface(grid.exact().mesh(), 2000, 0.08, 29);  // some outside the grid
+  std::vector<ClosestPoint> serial(q.size());
+  grid.closest_batch(q, serial);
+  std::vector<std::vector<ClosestPoint>> out(3, std::vector<ClosestPoint>(q.size()));
+  std::vector<std::thread> threads;
+  for (int t = 0; t < 3; ++t) {
+    threads.emplace_back([&, t] {
+      for (std::size_t k = 0; k < q.size(); ++k) {
+        const std::size_t i = t % 2 ? q.size() - 1 - k : k;  // different orders
+        out[t][i] = grid.closest(q[i]);
+      }
+    });
+  }
+  for (auto& th : threads) th.join();
+  for (const auto& o : out) {
+    for (std::size_t i = 0; i < q.size(); ++i) ASSERT_EQ(o[i].point, serial[i].point);
+  }
 }
 
 TEST(GridBackend, BuildIndependentOfThreadCount) {

@@ -152,6 +152,24 @@ double GridBackend::signed_distance(const Vector3& query) const {
   return v[3];
 }
 
+Vector3 GridBackend::distance_gradient(const Vector3& query) const {
+  float v[4];
+  Vector3 o;  // query -> closest point
+  double s;   // signed (or unsigned) distance
+  if (interpolate(query, v)) {
+    o = Vector3(v[0], v[1], v[2]);
+    s = v[3];
+  } else {
+    std::size_t face = 0;
+    const ClosestPoint c = exact_->closest(query, face);
+    o = c.point - query;
+    s = signed_ ? exact_->side(query, c.point, face) : 1.0;
+  }
+  const double len = o.norm();
+  if (!(len > 0.0)) return Vector3::Zero();
+  return (s < 0.0 ? 1.0 : -1.0) * o / len;
+}
+
 std::unique_ptr<NearestPointBackend> make_grid_backend(const TriangleMesh& mesh,
                                                        const GridOptions& options) {
   return std::make_unique<GridBackend>(mesh, options);

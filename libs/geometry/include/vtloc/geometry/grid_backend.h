@@ -46,6 +46,10 @@ class GridBackend final : public NearestPointBackend {
   /// Interpolated signed distance (exact backend's outside the grid). Needs is_signed().
   double signed_distance(const Vector3& query) const;
   bool is_signed() const { return signed_; }
+  /// Unit gradient of the (signed, or unsigned when !is_signed()) distance: -sign(s~) o~/|o~|
+  /// from the interpolated values, so it is exact wherever the interpolation is; from the exact
+  /// backend outside the grid; zero where undefined (on the surface).
+  Vector3 distance_gradient(const Vector3& query) const;
   /// True when the query is answered from the grid (not by the exact fallback).
   bool in_grid(const Vector3& query) const;
   double cell_size() const { return h_; }
