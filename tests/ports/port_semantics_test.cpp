@@ -268,7 +268,7 @@ TEST(PortSemantics, OversizeMessagesAreRejected) {
   ASSERT_TRUE(w.addOutput(contactOf(r)));
   Bottle big;
   big.addBlob(std::string(5000, 'x'));
-  w.write(big);  // the reader drops the connection
+  EXPECT_FALSE(w.write(big));  // the reader drops the connection
   EXPECT_EQ(w.core().outputCount(), 0u);
   ASSERT_TRUE(w.addOutput(contactOf(r)));  // a new connection works
   ASSERT_TRUE(w.write(numbered(7)));

@@ -48,7 +48,9 @@ class Port {
   bool write(const T& v) {
     std::string bytes;
     writeWire(v, bytes, core_.options().dialect);
-    return core_.write(bytes, nextEnvelope()) > 0 || core_.outputCount() == 0;
+    // True when some output took it, or there was none to take it (as YARP's write).
+    const std::size_t outputs = core_.outputCount();
+    return core_.write(bytes, nextEnvelope()) > 0 || outputs == 0;
   }
   // Writes and waits for a reply (to the first output).
   template <Portable T>
