@@ -33,6 +33,7 @@ mjModel* compile(const std::string& xml) {
   {
     std::lock_guard lock(load_mutex());
     model = mj_loadXML(name, vfs.get(), error, sizeof(error));
+    mj_freeLastXML();  // the parsed XML is not needed once compiled
   }
   mj_deleteVFS(vfs.get());
   if (!model) throw std::runtime_error(std::string("sim: MuJoCo rejected the model: ") + error);
