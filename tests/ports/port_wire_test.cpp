@@ -81,6 +81,9 @@ TEST(PortWire, TextAndTextAckCarriers) {
     EXPECT_EQ(s->readLine(), "Welcome /w");
     s->write("D\r\nhello text\r\nq\r\n");
   }
+  Bottle* b = in.read();  // before the next connection: the two would race
+  ASSERT_NE(b, nullptr);
+  EXPECT_EQ(b->toString(), "hello text");
   {
     auto s = dial(in.core());
     s->write("CONNACK /w\r\n");
@@ -90,9 +93,6 @@ TEST(PortWire, TextAndTextAckCarriers) {
     s->write("q\r\n");
     EXPECT_EQ(s->readLine(), "<ACK>");
   }
-  Bottle* b = in.read();
-  ASSERT_NE(b, nullptr);
-  EXPECT_EQ(b->toString(), "hello text");
   b = in.read();
   ASSERT_NE(b, nullptr);
   EXPECT_EQ(b->toString(), "hello (ack more)");
@@ -141,7 +141,7 @@ TEST(PortWire, TelnetRpcAndAdminOverTextAck) {
   EXPECT_EQ(a->readLine(), "[ver] 1 2 3");
   EXPECT_EQ(a->readLine(), "<ACK>");
   a->write("a\r\n[list] [in] \"/telnet\"\r\n");
-  EXPECT_EQ(a->readLine(), "(from \"/telnet\") (to \"/mod/rpc\") (carrier tcp)");
+  EXPECT_EQ(a->readLine(), "(from \"/telnet\") (to \"/mod/rpc\") (carrier text_ack)");
   EXPECT_EQ(a->readLine(), "<ACK>");
   a->write("a\r\n[add] \"tcp://r\"\r\n");  // RPC servers take no outputs
   EXPECT_EQ(a->readLine(), "-1 \"Outputs not allowed\\r\\n\"");

@@ -1,4 +1,5 @@
 // Admin commands received on a port (YARP PortCore::adminBlock, protocol reference §3).
+#include "input_unit.h"
 #include "output_unit.h"
 #include "vtloc/ports/port_core.h"
 
@@ -55,7 +56,13 @@ Bottle PortCore::adminCommand(const Bottle& cmd) {
     }
     for (auto& n : names) {
       if (n != who) continue;
-      if (in) return connectionInfo(who, name_, "tcp");
+      if (in) {
+        std::string_view carrier = "tcp";
+        std::lock_guard<std::mutex> lk(inputs_mutex_);
+        for (auto& u : inputs_)
+          if (u->ready && !u->done && u->sender == who) carrier = carrierName(u->carrier);
+        return connectionInfo(who, name_, carrier);
+      }
       std::string_view carrier = "tcp";
       {
         std::lock_guard<std::mutex> lk(outputs_mutex_);
