@@ -45,6 +45,10 @@ options:
   --json             print the summary as one JSON object on stdout
   --particles N      particles per filter (default 300)
   --clouds N         clouds used for visual localisation (default 4)
+  --cloud thesis|depth
+                     thesis: 100 points on the faces facing the thesis observer, sigma 5.5 mm
+                     (default); depth: the ray-cast depth camera in the head (160 x 120,
+                     occlusion by the hand, sigma 2 mm, segmented by the geom each ray hits)
   --localize-steps N filter steps of the localiser over the clouds (default 30)
   --perturbation F   scale of the initial pose perturbation, 0 = exact thesis pose (default 1:
                      +-2 cm in x and y, +-10 deg in yaw)
@@ -150,6 +154,12 @@ std::optional<Options> parse_options(int argc, char** argv) {
     } else if (flag == "--clouds") {
       o.clouds = parse_number<int>(flag, value());
       if (o.clouds < 1) throw std::invalid_argument("--clouds: must be >= 1");
+    } else if (flag == "--cloud") {
+      const std::string v = value();
+      if (v != "thesis" && v != "depth") {
+        throw std::invalid_argument("--cloud: expected thesis or depth, got '" + v + "'");
+      }
+      o.depth_camera = v == "depth";
     } else if (flag == "--localize-steps") {
       o.localize_steps = parse_number<int>(flag, value());
       if (o.localize_steps < 1) throw std::invalid_argument("--localize-steps: must be >= 1");

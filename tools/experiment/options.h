@@ -25,9 +25,10 @@ struct Options {
   bool plots = true;
   bool exports = true;
   int particles = 300;
-  int clouds = 4;           // thesis clouds (0.5 s apart) for visual localisation
-  int localize_steps = 30;  // filter steps of the static localiser over the clouds
-  double perturbation = 1;  // scale of the per-trial random initial-pose perturbation
+  int clouds = 4;             // clouds (0.5 s apart) for visual localisation
+  bool depth_camera = false;  // ray-cast depth camera instead of the thesis cloud
+  int localize_steps = 30;    // filter steps of the static localiser over the clouds
+  double perturbation = 1;    // scale of the per-trial random initial-pose perturbation
   bool quiet = false;
   /// Start tracking from particles around the true pose instead of the visual estimate (isolates
   /// tracking from localisation).

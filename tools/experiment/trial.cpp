@@ -11,6 +11,7 @@
 #include "vtloc/geometry/object_library.h"
 #include "vtloc/mupf/localizer.h"
 #include "vtloc/sim/contact_sensor.h"
+#include "vtloc/sim/depth_camera.h"
 #include "vtloc/sim/hand_controller.h"
 #include "vtloc/sim/thesis_cloud.h"
 
@@ -88,7 +89,8 @@ TrialRecord run_trial(const Options& options, const ObjectModel& object, int ind
   sim::ControllerConfig control;
   control.drag_along_face_normal = options.drag_along_normal;
   sim::HandController controller(scenario.hand.geometry, control, object.mesh);
-  sim::ThesisCloud camera({}, record.seed ^ 0x9e3779b97f4a7c15ULL);
+  sim::ThesisCloud thesis_cloud({}, record.seed ^ 0x9e3779b97f4a7c15ULL);
+  sim::DepthCamera depth_camera({}, record.seed ^ 0x5851f42d4c957f2dULL);
   Loop loop{world, sensor, controller, record, 0.0, {}, {}};
 
   auto backend = std::shared_ptr<const geometry::NearestPointBackend>(
@@ -114,7 +116,7 @@ TrialRecord run_trial(const Options& options, const ObjectModel& object, int ind
   mupf::FilterConfig config;
   config.particles = options.particles;
   config.seed = record.seed;
-  config.visual.sigma = 0.0055;
+  config.visual.sigma = options.depth_camera ? 0.002 : 0.0055;
   const std::string main_name = to_string(options.filters.front());
 
   // Settle, then take the clouds with the hand at home and localise from the thesis prior.
@@ -122,7 +124,8 @@ TrialRecord run_trial(const Options& options, const ObjectModel& object, int ind
   std::vector<Vector3> all_points;
   for (int c = 0; c < options.clouds; ++c) {
     while (world.time() < 0.3 + 0.5 * c - 1e-9) loop.period();
-    sim::PointCloud cloud = camera.sample(world);
+    sim::PointCloud cloud = options.depth_camera ? depth_camera.capture(world).object_points
+                                                 : thesis_cloud.sample(world);
     all_points.insert(all_points.end(), cloud.points.begin(), cloud.points.end());
     record.clouds.push_back(std::move(cloud));
   }
