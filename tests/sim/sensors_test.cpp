@@ -75,6 +75,41 @@ bool segment_hits_box(const Vector3& a, const Vector3& b, const Vector3& centre,
   return true;
 }
 
+TEST(DepthCamera, OutliersMoveAlongTheirRayWithinTheRange) {
+  World world(box_scenario());
+  DepthCameraConfig config;
+  config.noise_sigma = 0.0;
+  config.outlier_fraction = 1.0;
+  config.outlier_range = 0.05;
+  DepthCamera camera(config, 5);
+  const DepthFrame frame = camera.capture(world);
+  const auto& points = frame.object_points.points;
+  ASSERT_GT(points.size(), 300u);
+  const CameraIntrinsics& k = config.intrinsics;
+  int far = 0;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const Vector3& p = points[i];
+    const double d = box_surface_distance(world.object_pose(), kThesisBox, p);
+    ASSERT_LT(d, 0.05 + 1e-9);
+    far += d > 0.005;
+    // Still on its pixel's ray.
+    const int u = frame.object_pixels[i] % k.width, v = frame.object_pixels[i] / k.width;
+    const Vector3 ray =
+        (config.pose.orientation * Vector3((u - k.cx) / k.fx, (v - k.cy) / k.fy, 1.0)).normalized();
+    ASSERT_LT((p - config.pose.position).cross(ray).norm(), 1e-9);
+  }
+  EXPECT_GT(far, static_cast<int>(points.size()) / 2);
+}
+
+TEST(DepthCamera, LookAtPointsTheOpticalAxisAtTheTarget) {
+  const Vector3 eye(-0.06, -0.034, 0.33), target(-0.4, 0.0, -0.07);
+  const Pose p = look_at(eye, target);
+  EXPECT_LT((p.orientation * Vector3::UnitZ() - (target - eye).normalized()).norm(), 1e-12);
+  EXPECT_NEAR((p.orientation * Vector3::UnitX()).z(), 0.0, 1e-12);  // image rows horizontal
+  EXPECT_LT((p.orientation * Vector3::UnitY()).z(), 0.0);           // image y points down
+  EXPECT_THROW(look_at(eye, eye), std::invalid_argument);
+}
+
 TEST(DepthCamera, TheHandHidesThePartOfTheObjectBehindIt) {
   DepthCameraConfig config;
   config.noise_sigma = 0.0;
