@@ -22,6 +22,9 @@ TEST(Protocol, CarrierMagic) {
   EXPECT_EQ(carrierFromMagic(hex("59 41 62 1E 00 00 52 50")), std::nullopt);  // mcast
   EXPECT_EQ(carrierFromMagic("GET / HT"), std::nullopt);
   EXPECT_EQ(carrierFromMagic("LOCALITY"), std::nullopt);
+  // Hostile codes at the int32 extremes (found by fuzz_handshake: must not overflow).
+  EXPECT_EQ(carrierFromMagic(hex("59 41 00 00 00 80 52 50")), std::nullopt);
+  EXPECT_EQ(carrierFromMagic(hex("59 41 FF FF FF 7F 52 50")), std::nullopt);
 }
 
 TEST(Protocol, SenderSpecifierAndHeaderReply) {

@@ -48,6 +48,9 @@ TEST(SigTypes, MatrixGolden) {
   readWire(back, bytes, Dialect::yarp4, {});
   EXPECT_EQ(back, m);
   EXPECT_EQ(back(1, 0), 4.0);
+  // rows*cols that would overflow 64 bits is an error, not undefined behaviour.
+  Bottle huge = Bottle::fromString("4611686018427387904 4 (1.0)");
+  EXPECT_THROW(readWire(back, huge.toBinary(), Dialect::yarp4, {}), ParseError);
 }
 
 TEST(SigTypes, StampGoldenAndText) {

@@ -70,7 +70,8 @@ std::optional<Carrier> carrierFromMagic(std::string_view m) {
   if (m == "CONNACK ") return Carrier::text_ack;
   if (m == "NAME_SER") return Carrier::name_server;
   if (!looksYaRp(m)) return std::nullopt;
-  std::int32_t code = getI32(m.data() + 2) - 7777;
+  // In 64 bits: a hostile header near INT32_MIN must not overflow.
+  std::int64_t code = std::int64_t{getI32(m.data() + 2)} - 7777;
   if (code < 0 || code % 16 != 3) return std::nullopt;  // udp (2), mcast (1), ...
   if (code & 128) return Carrier::tcp;
   if (code == 3) return Carrier::fast_tcp;

@@ -1,5 +1,6 @@
 #include "vtloc/ports/sig_types.h"
 
+#include <cstdint>
 #include <cstdio>
 
 #include "vtloc/ports/byte_order.h"
@@ -51,7 +52,8 @@ void readWire(Matrix& m, std::string_view bytes, Dialect d, const BottleLimits& 
     throw ParseError("matrix: expected (rows cols (data...))", 0);
   std::int64_t r = b.get(0).asInt64(), c = b.get(1).asInt64();
   std::vector<double> vals = numbersOf(*b.get(2).asList(), "matrix");
-  if (r < 0 || c < 0 || static_cast<std::size_t>(r * c) != vals.size())
+  if (r < 0 || c < 0 || r > INT32_MAX || c > INT32_MAX ||
+      static_cast<std::uint64_t>(r) * static_cast<std::uint64_t>(c) != vals.size())
     throw ParseError("matrix: " + std::to_string(vals.size()) + " values for " + std::to_string(r) +
                          "x" + std::to_string(c),
                      0);
