@@ -77,7 +77,7 @@ int main(int argc, char** argv) {
     auto parsed = ve::parse_options(argc, argv);
     if (!parsed) return 0;
     options = *parsed;
-    object = ve::load_object(options.object);
+    object = ve::load_object(options.object, options.object_size);
     std::filesystem::create_directories(options.out);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "vtloc-experiment: %s\n", e.what());

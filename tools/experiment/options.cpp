@@ -38,6 +38,8 @@ usage: vtloc-experiment --scenario translation|rotation
                         --filter standard|prediction-only|vision-only|corrected[,more...]
                         --object box|bottle|FILE [options]
 options:
+  --object-size L    rescale the object so that its largest side is L metres (mesh files often
+                     come in other units)
   --mismatch-deg A   kinematic offset of the wrist yaw encoder (deg) (default 0)
   --trials K         number of trials (default 1)
   --seed S           seed of trial 0; trial k uses S + k (default 1)
@@ -135,6 +137,11 @@ std::optional<Options> parse_options(int argc, char** argv) {
     } else if (flag == "--object") {
       o.object = value();
       have_object = true;
+    } else if (flag == "--object-size") {
+      o.object_size = parse_number<double>(flag, value());
+      if (!(o.object_size > 0.01 && o.object_size < 1.0)) {
+        throw std::invalid_argument("--object-size: must be in (0.01, 1) m");
+      }
     } else if (flag == "--mismatch-deg") {
       o.mismatch_deg = parse_number<double>(flag, value());
       if (std::abs(o.mismatch_deg) > 45) throw std::invalid_argument("--mismatch-deg: |A| <= 45");

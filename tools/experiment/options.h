@@ -17,6 +17,7 @@ struct Options {
   ScenarioKind scenario = ScenarioKind::translation;
   std::vector<FilterKind> filters = {FilterKind::standard};  // the first one drives the hand
   std::string object = "box";
+  double object_size = 0.0;   // > 0: rescale the object so its largest side has this length (m)
   double mismatch_deg = 0.0;  // encoder offset of the wrist yaw joint
   int trials = 1;
   std::uint64_t seed = 1;

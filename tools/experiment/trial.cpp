@@ -58,10 +58,11 @@ std::vector<Vector3> measured_points(const sim::Contacts& c) {
 
 }  // namespace
 
-ObjectModel load_object(const std::string& spec) {
+ObjectModel load_object(const std::string& spec, double largest_side) {
   ObjectModel o;
   o.name = spec;
-  o.mesh = geometry::resolve_object(spec);
+  o.mesh = largest_side > 0 ? geometry::resolve_object(spec, largest_side)
+                            : geometry::resolve_object(spec);
   o.box_symmetric = geometry::is_preset(spec) && geometry::is_box_preset(spec);
   o.mass = o.box_symmetric ? 0.8 : 0.5;  // the thesis's box and mustard bottle
   return o;

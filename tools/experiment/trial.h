@@ -48,7 +48,7 @@ struct ObjectModel {
 };
 
 /// The object of --object: a preset ("box", "bottle", ...) or a mesh file.
-ObjectModel load_object(const std::string& spec);
+ObjectModel load_object(const std::string& spec, double largest_side = 0.0);
 
 /// Success thresholds of visual localisation.
 inline constexpr double kSuccessTranslationMm = 10.0;
