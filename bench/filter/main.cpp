@@ -25,13 +25,14 @@ using Clock = std::chrono::steady_clock;
 
 namespace {
 
-const char* kHelp = R"(usage: vtloc-bench [--quick] [--json] [--data-dir DIR] [--budget S]
+const char* kHelp = R"(usage: vtloc-bench [--quick] [--full] [--json] [--data-dir DIR] [--budget S]
 
 Times one visual MUPF step (UKF proposal of every particle with m points, weights, Saha MAP,
 resampling) for N in {50,100,200,500,1000}, m in {10,100,1000}, meshes thesis_box (12 faces),
 elephant (~5k) and bunny00 (~75k) rescaled to 0.2 m, exact and grid backends, 1 and 2 threads,
 and the raw cost of one grid lookup. Prints a table, or one JSON record per line with --json
-(fields N, m, faces, backend, threads, median_ms, ns_per_lookup). --quick runs a small subset.
+(fields N, m, faces, backend, threads, median_ms, ns_per_particle_sigma_point). --quick runs a
+small subset; exact-backend cases with N*m > 100000 are skipped (minutes per step) unless --full.
 Meshes are read from DIR/meshes (default $VTLOC_DATA_DIR or build/data). Progress on stderr.
 )";
 
@@ -50,7 +51,7 @@ double median(std::vector<double> v) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  bool quick = false, json = false;
+  bool quick = false, json = false, full = false;
   double budget = 0.3;
   std::string data = std::getenv("VTLOC_DATA_DIR") ? std::getenv("VTLOC_DATA_DIR") : "build/data";
   for (int i = 1; i < argc; ++i) {
@@ -145,6 +146,7 @@ int main(int argc, char** argv) {
           tbb::global_control limit(tbb::global_control::max_allowed_parallelism, th);
           for (int n : ns) {
             for (int m : ms) {
+              if (backend == "exact" && !full && static_cast<long>(n) * m > 100000) continue;
               std::fprintf(stderr, "\r%s %s thr=%d N=%d m=%d        ", mesh.name.c_str(),
                            backend.c_str(), th, n, m);
               mupf::FilterConfig cfg;

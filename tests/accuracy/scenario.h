@@ -60,6 +60,8 @@ inline const geometry::Vector3 kCamera(0.0, 0.0, 0.3);
 /// the final refinement on the exact backend.
 inline mupf::LocalizerOptions visual_options(const Object& o) {
   mupf::LocalizerOptions opt;
+  opt.steps =
+      24;  // fewer than the CLI's 30 to keep the suite short; VTLOC_ACCURACY_STEPS overrides
   if (const char* s = std::getenv("VTLOC_ACCURACY_STEPS")) opt.steps = std::atoi(s);
   opt.refine_backend = o.exact;
   if (o.grid->is_signed()) {

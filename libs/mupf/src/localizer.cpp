@@ -89,12 +89,16 @@ LocalizationResult localize(const FilterConfig& config,
     // Levenberg-Marquardt-like: the prior covariance is the trust region; a pass that lowers
     // the likelihood is rejected and the region shrinks, an accepted one widens it again.
     geometry::Vector6 d;
-    d << 4e-6, 4e-6, 4e-6, 3e-5, 3e-5, 3e-5;  // about 2 mm and 0.3 degrees
+    d << 2.5e-5, 2.5e-5, 2.5e-5, 2e-4, 2e-4, 2e-4;  // about 5 mm and 0.8 degrees
     UkfWorkspace ws;
+    // A tiny spread (α = 0.01, W₀ᶜ = 0) makes the UKF correction a Gauss-Newton step on the
+    // linearised model, whose fixed point is the maximum-likelihood pose (the wide default spread
+    // would average the surface curvature into ŷ and bias the fixed point).
+    const double a = 0.01;
+    const UnscentedTransform local(6, {a, 1.0 / (a * a) - 2.0 + a * a, 0.0});
     double best = model.log_likelihood_at(result.map);
     for (int it = 0; it < o.refine_iterations; ++it) {
-      const PoseGaussian g =
-          ukf_correct({result.map, d.asDiagonal()}, model, filter.core().unscented(), ws);
+      const PoseGaussian g = ukf_correct({result.map, d.asDiagonal()}, model, local, ws);
       const double ll = model.log_likelihood_at(g.mean);
       if (ll > best) {
         best = ll;

@@ -15,6 +15,7 @@ struct Scratch {
   std::vector<geometry::Vector3> queries;
   std::vector<geometry::ClosestPoint> results;
   std::vector<double> norms;
+  std::vector<double> sorted;
 };
 Scratch& scratch(std::size_t m) {
   thread_local Scratch s;
@@ -22,6 +23,7 @@ Scratch& scratch(std::size_t m) {
     s.queries.resize(m);
     s.results.resize(m);
     s.norms.resize(m);
+    s.sorted.resize(m);
   }
   return s;
 }
@@ -87,9 +89,10 @@ void ProximityModel::update_variances(const Eigen::VectorXd& residual,
     s.norms[i] = residual.segment<3>(3 * static_cast<Eigen::Index>(i)).norm();
   std::vector<double>& tmp = s.norms;
   // Median residual sets the scale, so a far-away particle (all residuals large) still moves.
-  std::vector<double> sorted(tmp.begin(), tmp.begin() + static_cast<std::ptrdiff_t>(m));
+  std::vector<double>& sorted = s.sorted;
+  std::copy(tmp.begin(), tmp.begin() + static_cast<std::ptrdiff_t>(m), sorted.begin());
   std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(m / 2),
-                   sorted.end());
+                   sorted.begin() + static_cast<std::ptrdiff_t>(m));
   const double scale = noise_.robust_update_scale * std::max(noise_.sigma, sorted[m / 2]);
   for (std::size_t i = 0; i < m; ++i) {
     if (tmp[i] > scale) {

@@ -34,7 +34,8 @@ PoseGaussian ukf_correct(const PoseGaussian& predicted, const MeasurementModel& 
   geometry::Vector6 dx;
   geometry::Matrix6 reduction;  // K Pyy Kᵀ = Pxy Kᵀ
   if (solver == UkfSolver::push_through) {
-    const Eigen::VectorXd inv_sd = ws.variances.cwiseSqrt().cwiseInverse();
+    ws.inv_sd = ws.variances.cwiseSqrt().cwiseInverse();
+    const Eigen::VectorXd& inv_sd = ws.inv_sd;
     ws.scaled = inv_sd.asDiagonal() * ws.y;  // V^(−1/2) Ỹ
     Matrix13 g = Matrix13::Zero();
     g.selfadjointView<Eigen::Lower>().rankUpdate(ws.scaled.transpose());

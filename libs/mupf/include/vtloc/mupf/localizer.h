@@ -30,7 +30,7 @@ struct LocalizerOptions {
   /// Final refinement of the MAP: iterated UKF corrections on all points, each from the best
   /// pose so far with a small covariance as trust region (damped Gauss-Newton); a pass is kept
   /// only if it raises the likelihood of all points. 0 disables.
-  int refine_iterations = 12;
+  int refine_iterations = 15;
   int refine_max_points = 600;
   /// Backend for the refinement (e.g. the exact one when the filter runs on a grid); null: the
   /// filter's backend.

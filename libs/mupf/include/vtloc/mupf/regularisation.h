@@ -11,7 +11,7 @@
 namespace vtloc::mupf {
 
 /// `weights` are the normalised pre-resampling weights of `before`; `after` are the resampled
-/// particles, jittered in place. Particle i draws from stream (seed, step, i) offset by `salt`.
+/// particles, jittered in place. Particle i draws from stream (seed, step, 2³² + i).
 void regularise(std::span<const Particle> before, std::span<const double> weights,
                 std::span<Particle> after, std::uint64_t seed, std::uint64_t step);
 
