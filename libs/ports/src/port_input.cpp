@@ -74,7 +74,8 @@ struct InputServer {
         admin(object, false).appendBinary(out, core.opts_.dialect);
         s.write(out);
       } else if (cmd.ch == 'd' || cmd.ch == 'D') {
-        Message msg{std::string(object), cmd.envelope(), unit.sender, carrier, cmd.wantsReply()};
+        payload.erase(0, used);  // the object, without copying 100 kB clouds again
+        Message msg{std::move(payload), cmd.envelope(), unit.sender, carrier, cmd.wantsReply()};
         Bottle reply = deliver(msg);
         if (msg.wantsReply) {
           std::string out;

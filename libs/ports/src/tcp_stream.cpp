@@ -86,15 +86,18 @@ std::size_t TcpStream::fill() {
     rend_ -= rpos_;
     rpos_ = 0;
   }
+  std::size_t n = readSome(buf_.data() + rend_, buf_.size() - rend_);
+  rend_ += n;
+  return n;
+}
+
+std::size_t TcpStream::readSome(char* dst, std::size_t cap) {
   Impl& im = *impl_;
   for (;;) {
     if (close_requested_) throw ConnectionClosed("connection closed locally");
     asio::error_code ec;
-    std::size_t n = im.socket.read_some(asio::buffer(buf_.data() + rend_, buf_.size() - rend_), ec);
-    if (!ec) {
-      rend_ += n;
-      return n;
-    }
+    std::size_t n = im.socket.read_some(asio::buffer(dst, cap), ec);
+    if (!ec) return n;
     if (ec == asio::error::eof) throw ConnectionClosed("peer closed the connection");
     if (ec != asio::error::would_block && ec != asio::error::try_again)
       throw ConnectionClosed("read failed: " + ec.message());
@@ -113,6 +116,12 @@ std::size_t TcpStream::fill() {
 void TcpStream::readExact(char* dst, std::size_t n) {
   while (n > 0) {
     if (rpos_ == rend_) {
+      if (n >= kBufferSize / 2) {  // large payloads go straight to their destination
+        std::size_t k = readSome(dst, n);
+        dst += k;
+        n -= k;
+        continue;
+      }
       fill();
     }
     std::size_t k = std::min(n, rend_ - rpos_);

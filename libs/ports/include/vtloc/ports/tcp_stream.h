@@ -59,6 +59,7 @@ class TcpStream {
   friend class TcpListener;
   struct Impl;
   std::size_t fill();  // reads more into the buffer; returns bytes added (0 never: throws)
+  std::size_t readSome(char* dst, std::size_t cap);  // at least 1 byte, or throws
   std::unique_ptr<Impl> impl_;
   Duration timeout_ = kNoTimeout;
   std::atomic<bool> close_requested_{false};
