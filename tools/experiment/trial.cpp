@@ -141,8 +141,9 @@ TrialRecord run_trial(const Options& options, const ObjectModel& object, int ind
            loc_ms / std::max(1, located.steps));
   record.localization_ms = loc_ms;
   record.localization_error = record.steps.back().error;
-  record.localized = record.localization_error.translation_mm <= kSuccessTranslationMm &&
-                     record.localization_error.rotation_deg <= kSuccessRotationDeg;
+  const PoseError& e = record.localization_error;
+  record.localized = e.translation_mm <= kSuccessTranslationMm &&
+                     (e.rotation_deg <= kSuccessRotationDeg || e.add_s_mm <= kSuccessAddSMm);
 
   // Tracking starts from particles around the visual estimate (or around the truth, to isolate
   // tracking from localisation), each with that spread as its covariance.

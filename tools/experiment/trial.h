@@ -50,9 +50,13 @@ struct ObjectModel {
 /// The object of --object: a preset ("box", "bottle", ...) or a mesh file.
 ObjectModel load_object(const std::string& spec, double largest_side = 0.0);
 
-/// Success thresholds of visual localisation.
+/// Visual localisation succeeds when the translation error is at most 10 mm and either the
+/// rotation error (modulo the object's symmetries) is at most 10 degrees or the ADD-S is at most
+/// half the thesis cloud's noise (2.75 mm): a nearly round object (the bottle) may turn about its
+/// axis by tens of degrees with no change the clouds could show.
 inline constexpr double kSuccessTranslationMm = 10.0;
 inline constexpr double kSuccessRotationDeg = 10.0;
+inline constexpr double kSuccessAddSMm = 2.75;
 
 TrialRecord run_trial(const Options& options, const ObjectModel& object, int index);
 
