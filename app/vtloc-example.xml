@@ -1,39 +1,40 @@
 <application>
-  <!-- A minimal vtloc application for yarpmanager or vtloc's own manager. The modules are
-       placeholders until the vtloc daemons exist; the layout is the real one. -->
+  <!-- A small runnable vtloc application: the localizer, and a reader that prints its
+       estimates (vtloc read, like `yarp read`). With a name server running:
+         VTLOC_CONF_DIR=$PWD/conf vtloc-manager --application app/vtloc-example.xml --run --connect
+       then send a cloud to /vtloc-localizer/cloud:i and `localize` to /vtloc-localizer/rpc. -->
   <name>vtloc example</name>
-  <description>simulated sensor feeding the localizer</description>
-  <version>0.1</version>
+  <description>the localizer and a reader of its estimates</description>
+  <version>0.2</version>
   <authors>
     <author email="vtloc@example.org">vtloc developers</author>
   </authors>
   <var name="conf">$ENV{VTLOC_CONF_DIR}</var>
 
   <module>
-    <name>vtloc-sim</name>
-    <parameters>--from sim.ini --context vtloc</parameters>
+    <name>vtloc-localizer</name>
+    <parameters>--from localizer.ini --context vtloc</parameters>
     <node>localhost</node>
-    <prefix>/demo</prefix>
     <environment>VTLOC_CONF_DIR=${conf}</environment>
   </module>
 
   <module>
-    <name>vtloc-localizer</name>
-    <parameters>--from localizer.ini --context vtloc</parameters>
+    <name>vtloc</name>
+    <parameters>read /demo/estimate:i</parameters>
     <node>localhost</node>
     <dependencies>
-      <port timeout="10.0">/demo/sim/cloud:o</port>
+      <port timeout="20.0">/vtloc-localizer/estimate:o</port>
     </dependencies>
   </module>
 
   <connection>
-    <from>/demo/sim/cloud:o</from>
-    <to>/localizer/cloud:i</to>
+    <from>/demo/sensor/cloud:o</from>
+    <to>/vtloc-localizer/cloud:i</to>
     <protocol>tcp</protocol>
   </connection>
   <connection>
-    <from>/demo/sim/contacts:o</from>
-    <to>/localizer/contacts:i</to>
+    <from>/vtloc-localizer/estimate:o</from>
+    <to>/demo/estimate:i</to>
     <protocol>tcp</protocol>
   </connection>
 </application>

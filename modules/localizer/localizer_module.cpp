@@ -1,0 +1,213 @@
+#include "localizer_module.h"
+
+#include <cstdio>
+#include <thread>
+
+#include "estimate_message.h"
+#include "vtloc/geometry/object_library.h"
+
+namespace vtloc::localizer {
+
+void log_line(const std::string& message) {
+  std::fprintf(stderr, "vtloc-localizer: %s\n", message.c_str());
+  std::fflush(stderr);
+}
+
+void IgnoredInputLog::ignored(const std::string& reason) {
+  ++total_;
+  std::lock_guard<std::mutex> lock(mutex_);
+  const auto now = std::chrono::steady_clock::now();
+  if (last_ != std::chrono::steady_clock::time_point{} && now - last_ < std::chrono::seconds(1)) {
+    ++suppressed_;
+    return;
+  }
+  std::string line = port_ + ": message ignored: " + reason;
+  if (suppressed_ > 0) line += " (and " + std::to_string(suppressed_) + " more in the last second)";
+  log_line(line);
+  suppressed_ = 0;
+  last_ = now;
+}
+
+LocalizerModule::LocalizerModule() { setName(settings_.name); }
+
+LocalizerModule::~LocalizerModule() { close(); }
+
+bool LocalizerModule::configure(ports::ResourceFinder& rf) {
+  settings_ = read_settings(rf);  // throws with the file, group and key
+  setName(settings_.name);
+  particles_ = settings_.filter.particles;
+  buildBackend();
+  openPorts();
+  log_line("ready: " + rpc_.name() + " (and cloud:i, contacts:i, velocity:i, estimate:o), mesh " +
+           settings_.mesh + ", " + std::to_string(particles_) + " particles, " + backend_->name() +
+           " backend");
+  return true;
+}
+
+void LocalizerModule::buildBackend() {
+  const auto t0 = Clock::now();
+  exact_ = std::make_shared<geometry::ExactBackend>(
+      geometry::resolve_object(settings_.mesh, settings_.mesh_size));
+  backend_ = exact_;
+  if (settings_.backend == "grid") {
+    geometry::GridOptions g;
+    g.cell_size = settings_.grid_cell;
+    g.margin = settings_.grid_margin;
+    grid_ = std::make_shared<geometry::GridBackend>(exact_, g);
+    backend_ = grid_;
+  }
+  if (settings_.viewpoint && !(grid_ && grid_->is_signed()) && !exact_->is_closed())
+    throw std::invalid_argument("[localize] viewpoint needs a closed mesh (inside/outside)");
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.2f s",
+                std::chrono::duration<double>(Clock::now() - t0).count());
+  log_line("mesh " + settings_.mesh + " and " + backend_->name() + " backend ready in " + buf);
+}
+
+void LocalizerModule::openPorts() {
+  // Message-size bounds: the port refuses larger messages before allocating. A point as a
+  // nested Bottle list takes at most 44 bytes (tags, count, three float64), as a cloud point 16.
+  ports::PortOptions cloud_opts, contacts_opts, velocity_opts, rpc_opts, out_opts;
+  cloud_opts.maxMessageBytes = settings_.max_cloud_points * 48 + 4096;
+  contacts_opts.maxMessageBytes = settings_.max_contacts * 48 + 4096;
+  velocity_opts.maxMessageBytes = 4096;
+  rpc_opts.maxMessageBytes = 64 * 1024;
+  estimate_out_.setAutoStamp(true);
+  estimate_out_.open(getName("estimate:o"), out_opts);
+  cloud_in_.open(getName("cloud:i"), cloud_opts);
+  cloud_in_.useCallback([this](CloudMessage& m) { onCloud(m); });
+  contacts_in_.open(getName("contacts:i"), contacts_opts);
+  contacts_in_.useCallback([this](ports::Bottle& b) { onContacts(b); });
+  velocity_in_.open(getName("velocity:i"), velocity_opts);
+  velocity_in_.useCallback([this](ports::Vector& v) { onVelocity(v); });
+  attach(rpc_);
+  rpc_.open(getName("rpc"), rpc_opts);  // last: once it exists, everything is ready
+}
+
+void LocalizerModule::onCloud(CloudMessage& m) {
+  Points points = std::move(m.points);
+  const std::size_t received = points.size();
+  if (received > settings_.max_cloud_points) {
+    cloud_log_.ignored(std::to_string(received) + " points, more than max_cloud_points " +
+                       std::to_string(settings_.max_cloud_points));
+    return;
+  }
+  const std::size_t dropped = drop_invalid(points, settings_.max_coordinate);
+  if (points.empty()) {
+    cloud_log_.ignored(received == 0 ? "empty cloud"
+                                     : "no finite point within max_coordinate of the origin");
+    return;
+  }
+  if (dropped > 0) {
+    cloud_log_.ignored(std::to_string(dropped) + " of " + std::to_string(received) +
+                       " points non-finite or too far (the others are kept)");
+  }
+  std::lock_guard<std::mutex> lock(mutex_);
+  cloud_ = std::move(points);
+  cloud_from_point_cloud_ = m.from_point_cloud;
+  cloud_time_ = Clock::now();
+  ++clouds_received_;
+}
+
+void LocalizerModule::onContacts(ports::Bottle& b) {
+  Points points;
+  try {
+    points = points_from_bottle(b, settings_.max_contacts);
+  } catch (const std::exception& e) {
+    contacts_log_.ignored(e.what());
+    return;
+  }
+  if (drop_invalid(points, settings_.max_coordinate) > 0) {
+    contacts_log_.ignored("non-finite or too distant contact points");
+    return;  // one bad contact makes the whole set suspect
+  }
+  std::lock_guard<std::mutex> lock(mutex_);
+  contacts_ = std::move(points);
+  ++contacts_seq_;
+}
+
+void LocalizerModule::onVelocity(ports::Vector& v) {
+  HandVelocity h;
+  try {
+    h = velocity_from_numbers(v.values);
+  } catch (const std::exception& e) {
+    velocity_log_.ignored(e.what());
+    return;
+  }
+  std::lock_guard<std::mutex> lock(mutex_);
+  velocity_ = h;
+  velocity_time_ = Clock::now();
+}
+
+bool LocalizerModule::updateModule() {
+  const auto now = Clock::now();
+  std::optional<Estimate> changed, current;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const double dt = last_cycle_ == Clock::time_point{}
+                          ? 0.0
+                          : std::chrono::duration<double>(now - last_cycle_).count();
+    last_cycle_ = now;
+    if (tracker_) {
+      const bool fresh_velocity =
+          velocity_ && std::chrono::duration<double>(now - velocity_time_).count() <=
+                           settings_.tracking.velocity_timeout;
+      const Points* contacts = contacts_seq_ != contacts_used_seq_ ? &contacts_ : nullptr;
+      contacts_used_seq_ = contacts_seq_;
+      try {
+        if (tracker_->cycle(dt, fresh_velocity ? &*velocity_ : nullptr, contacts) !=
+            TactileTracker::Step::none) {
+          estimate_ = Estimate{tracker_->estimate(), steps_offset_ + tracker_->steps(),
+                               estimate_ ? estimate_->performance_index : -1.0};
+          changed = estimate_;
+        }
+      } catch (const std::exception& e) {
+        log_line(std::string("tactile tracking stopped: ") + e.what());
+        tracker_.reset();
+      }
+    }
+    current = estimate_;
+  }
+  if (changed) {
+    publish(*changed);
+  } else if (current && settings_.publish_period > 0) {
+    bool due = false;
+    {
+      std::lock_guard<std::mutex> lock(publish_mutex_);
+      due = std::chrono::duration<double>(now - last_publish_).count() >= settings_.publish_period;
+    }
+    if (due) publish(*current);
+  }
+  return true;
+}
+
+void LocalizerModule::publish(const Estimate& e) {
+  std::lock_guard<std::mutex> lock(publish_mutex_);
+  ports::Bottle& b = estimate_out_.prepare();
+  b.clear();
+  append_estimate(b, e.pose, e.steps);
+  estimate_out_.write();
+  last_publish_ = Clock::now();
+}
+
+bool LocalizerModule::interruptModule() {
+  cloud_in_.interrupt();
+  contacts_in_.interrupt();
+  velocity_in_.interrupt();
+  rpc_.interrupt();
+  return true;
+}
+
+bool LocalizerModule::close() {
+  cloud_in_.close();
+  contacts_in_.close();
+  velocity_in_.close();
+  estimate_out_.close();
+  // After an RPC quit the [bye] reply is still being written by the connection thread when the
+  // loop ends: give it a moment before the RPC port closes its connections.
+  if (quit_requested_.exchange(false)) std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  rpc_.close();
+  return true;
+}
+
+}  // namespace vtloc::localizer

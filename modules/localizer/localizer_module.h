@@ -1,0 +1,125 @@
+#pragma once
+// vtloc-localizer: the RFModule that wires the ports to vtloc::mupf.
+//
+//   /<name>/cloud:i      yarp::sig::PointCloud<DataXYZ>, or a Bottle of (x y z) points
+//   /<name>/contacts:i   Bottle of (x y z) contact points (root frame)
+//   /<name>/velocity:i   hand (fingertip) velocity: vx vy vz [wx wy wz [px py pz]]
+//   /<name>/estimate:o   x y z qx qy qz qw phi theta psi steps, with an envelope stamp
+//   /<name>/rpc          help, localize, tactile-on, tactile-off, reset, get-estimate,
+//                        set-particles N, status, quit
+//
+// Inputs are decoded in their ports' callback threads and only the newest message of each is
+// kept; a malformed one is logged (rate-limited) and dropped. `localize` runs in the RPC thread
+// that asked (other clients are still answered); tactile tracking steps in updateModule().
+#include <atomic>
+#include <chrono>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+
+#include "localizer_settings.h"
+#include "point_messages.h"
+#include "tactile_tracker.h"
+#include "vtloc/geometry/exact_backend.h"
+#include "vtloc/geometry/grid_backend.h"
+#include "vtloc/ports/buffered_port.h"
+#include "vtloc/ports/rf_module.h"
+#include "vtloc/ports/rpc.h"
+
+namespace vtloc::localizer {
+
+/// Logs "vtloc-localizer: <message>" on stderr.
+void log_line(const std::string& message);
+
+/// At most one log line per second per input, counting what it did not print.
+class IgnoredInputLog {
+ public:
+  explicit IgnoredInputLog(std::string port) : port_(std::move(port)) {}
+  void ignored(const std::string& reason);
+  std::uint64_t total() const { return total_.load(); }
+
+ private:
+  std::string port_;
+  std::mutex mutex_;
+  std::chrono::steady_clock::time_point last_{};
+  std::uint64_t suppressed_ = 0;
+  std::atomic<std::uint64_t> total_{0};
+};
+
+class LocalizerModule : public ports::RFModule {
+ public:
+  LocalizerModule();
+  ~LocalizerModule() override;
+
+  bool configure(ports::ResourceFinder& rf) override;
+  double getPeriod() override { return settings_.period; }
+  bool updateModule() override;
+  bool respond(const ports::Bottle& command, ports::Bottle& reply) override;
+  bool interruptModule() override;
+  bool close() override;
+
+ private:
+  using Clock = std::chrono::steady_clock;
+  struct Estimate {
+    geometry::Pose pose;
+    std::uint64_t steps = 0;
+    double performance_index = -1.0;  // of the last visual localisation (-1: unknown)
+  };
+
+  // Input callbacks (their ports' threads).
+  void onCloud(CloudMessage& m);
+  void onContacts(ports::Bottle& b);
+  void onVelocity(ports::Vector& v);
+
+  // RPC commands (localizer_rpc.cpp), each filling `reply`.
+  void rpcHelp(ports::Bottle& reply) const;
+  void rpcLocalize(ports::Bottle& reply);
+  void rpcTactileOn(ports::Bottle& reply);
+  void rpcTactileOff(ports::Bottle& reply);
+  void rpcReset(ports::Bottle& reply);
+  void rpcGetEstimate(ports::Bottle& reply);
+  void rpcSetParticles(const ports::Bottle& command, ports::Bottle& reply);
+  void rpcStatus(ports::Bottle& reply);
+
+  void publish(const Estimate& e);
+  void buildBackend();
+  void openPorts();
+
+  LocalizerSettings settings_;
+  std::shared_ptr<const geometry::ExactBackend> exact_;
+  std::shared_ptr<const geometry::GridBackend> grid_;
+  std::shared_ptr<const geometry::NearestPointBackend> backend_;
+
+  ports::BufferedPort<CloudMessage> cloud_in_;
+  ports::BufferedPort<ports::Bottle> contacts_in_;
+  ports::BufferedPort<ports::Vector> velocity_in_;
+  ports::BufferedPort<ports::Bottle> estimate_out_;
+  ports::RpcServer rpc_;
+  std::mutex publish_mutex_;
+  Clock::time_point last_publish_{};
+
+  IgnoredInputLog cloud_log_{"cloud:i"};
+  IgnoredInputLog contacts_log_{"contacts:i"};
+  IgnoredInputLog velocity_log_{"velocity:i"};
+
+  std::atomic<bool> localizing_{false};
+  std::atomic<bool> quit_requested_{false};
+  std::mutex mutex_;  // guards everything below
+  Points cloud_;
+  bool cloud_from_point_cloud_ = false;
+  std::uint64_t clouds_received_ = 0;
+  Clock::time_point cloud_time_{};
+  Points contacts_;
+  std::uint64_t contacts_seq_ = 0, contacts_used_seq_ = 0;
+  std::optional<HandVelocity> velocity_;
+  Clock::time_point velocity_time_{};
+  std::optional<Estimate> estimate_;
+  std::uint64_t steps_offset_ = 0;  // steps before the current tracker started
+  std::unique_ptr<TactileTracker> tracker_;
+  Clock::time_point last_cycle_{};
+  int particles_ = 0;
+  std::uint64_t localizations_ = 0, tracking_starts_ = 0;
+};
+
+}  // namespace vtloc::localizer

@@ -1,0 +1,304 @@
+// The RPC commands of vtloc-localizer. Replies start with the vocab [ok] or [fail]; a [fail] is
+// followed by one string saying why.
+#include <cmath>
+#include <cstdio>
+
+#include "estimate_message.h"
+#include "localizer_module.h"
+#include "vtloc/mupf/localizer.h"
+#include "vtloc/mupf/preprocessing.h"
+
+namespace vtloc::localizer {
+
+namespace {
+
+void fail(ports::Bottle& reply, const std::string& why) {
+  reply.clear();
+  reply.addVocab32("fail");
+  reply.addString(why);
+}
+
+void ok(ports::Bottle& reply) {
+  reply.clear();
+  reply.addVocab32("ok");
+}
+
+template <class T>
+void add_pair(ports::Bottle& reply, const std::string& key, T value) {
+  ports::Bottle& l = reply.addList();
+  l.addString(key);
+  if constexpr (std::is_same_v<T, std::string>)
+    l.addString(value);
+  else if constexpr (std::is_floating_point_v<T>)
+    l.addFloat64(static_cast<double>(value));
+  else
+    l.addInt64(static_cast<std::int64_t>(value));
+}
+
+/// Thrown from the progress callback to abandon a localisation when the module stops.
+struct Stopped {};
+
+struct Command {
+  const char* name;
+  const char* text;
+};
+constexpr Command kCommands[] = {
+    {"help", "help: this list"},
+    {"localize", "localize: visual localisation on the latest cloud; replies with the pose"},
+    {"tactile-on", "tactile-on: track with contacts:i and velocity:i from the current estimate"},
+    {"tactile-off", "tactile-off: stop tactile tracking (the estimate is kept)"},
+    {"reset", "reset: stop tracking and forget the estimate"},
+    {"get-estimate", "get-estimate: x y z qx qy qz qw phi theta psi steps"},
+    {"set-particles", "set-particles N: particles of the next localisation and tracking"},
+    {"status", "status: mode, estimate, inputs and counters"},
+    {"quit", "quit: stop the module"},
+};
+
+}  // namespace
+
+bool LocalizerModule::respond(const ports::Bottle& command, ports::Bottle& reply) {
+  if (command.empty()) {
+    fail(reply, "empty command (send help for the list)");
+    return true;
+  }
+  const ports::Value& head = command.get(0);
+  const std::string cmd = head.isString() || head.isVocab() ? head.asString() : "";
+  if (cmd == "bye" || cmd.rfind("quit", 0) == 0 || cmd.rfind("exit", 0) == 0) {
+    quit_requested_ = true;
+    return false;  // basicRespond: [bye] and stop
+  }
+  if (cmd == "help") {
+    rpcHelp(reply);
+  } else if (cmd == "localize") {
+    rpcLocalize(reply);
+  } else if (cmd == "tactile-on") {
+    rpcTactileOn(reply);
+  } else if (cmd == "tactile-off") {
+    rpcTactileOff(reply);
+  } else if (cmd == "reset") {
+    rpcReset(reply);
+  } else if (cmd == "get-estimate") {
+    rpcGetEstimate(reply);
+  } else if (cmd == "set-particles") {
+    rpcSetParticles(command, reply);
+  } else if (cmd == "status") {
+    rpcStatus(reply);
+  } else {
+    std::string shown = head.toString().substr(0, 40);
+    fail(reply, "unknown command '" + shown + "' (send help for the list)");
+  }
+  return true;
+}
+
+void LocalizerModule::rpcHelp(ports::Bottle& reply) const {
+  reply.clear();
+  reply.addVocab32("many");
+  for (const Command& c : kCommands) reply.addString(c.text);
+}
+
+void LocalizerModule::rpcLocalize(ports::Bottle& reply) {
+  if (localizing_.exchange(true)) {
+    fail(reply, "busy: a localisation is already running");
+    return;
+  }
+  struct Clear {
+    std::atomic<bool>& flag;
+    ~Clear() { flag = false; }
+  } clear{localizing_};
+
+  Points cloud;
+  int particles = 0;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (clouds_received_ == 0) {
+      fail(reply, "no cloud received on " + cloud_in_.name() + " yet");
+      return;
+    }
+    if (tracker_) {
+      tracker_.reset();
+      log_line("tactile tracking stopped for the visual localisation");
+    }
+    cloud = cloud_;
+    particles = particles_;
+    ++localizations_;
+  }
+  const CloudPreprocessing& pre = settings_.preprocessing;
+  const std::size_t received = cloud.size();
+  if (pre.voxel > 0) cloud = mupf::voxel_downsample(cloud, pre.voxel);
+  if (pre.outlier_neighbours > 0 && cloud.size() > static_cast<std::size_t>(pre.outlier_neighbours))
+    cloud = mupf::remove_statistical_outliers(cloud, pre.outlier_neighbours, pre.outlier_std_ratio);
+  cloud = mupf::evenly_spaced_subset(cloud, pre.max_points);
+  if (cloud.empty()) {
+    fail(reply, "no points left after preprocessing");
+    return;
+  }
+
+  mupf::FilterConfig config = settings_.filter;
+  config.particles = particles;
+  if (settings_.prior_center_from_cloud) {
+    geometry::Vector3 c = geometry::Vector3::Zero();
+    for (const auto& p : cloud) c += p;
+    config.prior.center = c / static_cast<double>(cloud.size());
+  }
+  mupf::LocalizerOptions options = settings_.localize;
+  options.refine_backend = exact_;
+  if (settings_.viewpoint) {
+    options.free_space.viewpoint = *settings_.viewpoint;
+    if (grid_ && grid_->is_signed()) {
+      auto g = grid_;
+      options.free_space.signed_distance = [g](const geometry::Vector3& q) {
+        return g->signed_distance(q);
+      };
+    } else {
+      auto e = exact_;
+      options.free_space.signed_distance = [e](const geometry::Vector3& q) {
+        return e->signed_distance(q);
+      };
+    }
+  }
+  log_line("localize: " + std::to_string(cloud.size()) + " of " + std::to_string(received) +
+           " points, " + std::to_string(particles) + " particles, " +
+           std::to_string(options.steps) + " steps");
+  const auto t0 = Clock::now();
+  const mupf::ProgressFn progress = [this](int k, int n) {
+    if (isStopping()) throw Stopped{};
+    if (k == n || k % 10 == 0)
+      log_line("localize: step " + std::to_string(k) + "/" + std::to_string(n));
+  };
+  mupf::LocalizationResult result;
+  try {
+    result = mupf::localize(config, backend_, cloud, {}, options, progress);
+  } catch (const Stopped&) {
+    fail(reply, "stopped: the module is shutting down");
+    return;
+  } catch (const std::exception& e) {
+    log_line(std::string("localize failed: ") + e.what());
+    fail(reply, std::string("localisation failed: ") + e.what());
+    return;
+  }
+  const double seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+  Estimate estimate;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    estimate.pose = result.map;
+    estimate.steps = (estimate_ ? estimate_->steps : 0) + static_cast<std::uint64_t>(result.steps);
+    estimate.performance_index = result.performance_index;
+    estimate_ = estimate;
+  }
+  publish(estimate);
+  const auto& p = result.map.position;
+  char buf[160];
+  std::snprintf(buf, sizeof buf,
+                "localize: done in %.2f s, position %.4f %.4f %.4f, performance index %.4f m",
+                seconds, p.x(), p.y(), p.z(), result.performance_index);
+  log_line(buf);
+  ok(reply);
+  append_estimate(reply, estimate.pose, estimate.steps);
+  add_pair(reply, "performance_index", result.performance_index);
+  add_pair(reply, "points", cloud.size());
+  add_pair(reply, "particles", particles);
+  add_pair(reply, "time_s", seconds);
+}
+
+void LocalizerModule::rpcTactileOn(ports::Bottle& reply) {
+  if (localizing_.load()) {
+    fail(reply, "busy: a localisation is running");
+    return;
+  }
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (!estimate_) {
+    fail(reply, "no estimate yet: send localize first");
+    return;
+  }
+  mupf::FilterConfig config = settings_.filter;
+  config.particles = particles_;
+  config.seed = settings_.filter.seed + 1000003ull * ++tracking_starts_;  // distinct, reproducible
+  try {
+    tracker_ =
+        std::make_unique<TactileTracker>(config, settings_.tracking, backend_, estimate_->pose);
+  } catch (const std::exception& e) {
+    fail(reply, std::string("cannot start tracking: ") + e.what());
+    return;
+  }
+  steps_offset_ = estimate_->steps;
+  contacts_used_seq_ = contacts_seq_;  // only contacts that arrive from now on
+  last_cycle_ = Clock::time_point{};
+  log_line("tactile tracking on (" + std::to_string(tracker_->particles()) + " particles)");
+  ok(reply);
+  reply.addString("tactile tracking on");
+  add_pair(reply, "particles", tracker_->particles());
+}
+
+void LocalizerModule::rpcTactileOff(ports::Bottle& reply) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  const bool was_on = tracker_ != nullptr;
+  tracker_.reset();
+  if (was_on) log_line("tactile tracking off");
+  ok(reply);
+  reply.addString(was_on ? "tactile tracking off" : "tactile tracking was not on");
+}
+
+void LocalizerModule::rpcReset(ports::Bottle& reply) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  tracker_.reset();
+  estimate_.reset();
+  steps_offset_ = 0;
+  log_line("reset");
+  ok(reply);
+  reply.addString("filter reset");
+}
+
+void LocalizerModule::rpcGetEstimate(ports::Bottle& reply) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (!estimate_) {
+    fail(reply, "no estimate yet: send localize first");
+    return;
+  }
+  ok(reply);
+  append_estimate(reply, estimate_->pose, estimate_->steps);
+}
+
+void LocalizerModule::rpcSetParticles(const ports::Bottle& command, ports::Bottle& reply) {
+  const ports::Value& v = command.get(1);
+  const double d = v.asFloat64(std::nan(""));
+  const bool integral = v.isNumber() && std::isfinite(d) && d == std::floor(d);
+  if (command.size() != 2 || !integral || d < 1 || d > settings_.max_particles) {
+    fail(reply, "usage: set-particles N with N an integer in [1, " +
+                    std::to_string(settings_.max_particles) + "]");
+    return;
+  }
+  std::lock_guard<std::mutex> lock(mutex_);
+  particles_ = static_cast<int>(d);
+  ok(reply);
+  reply.addInt32(particles_);
+}
+
+void LocalizerModule::rpcStatus(ports::Bottle& reply) {
+  const auto now = Clock::now();
+  auto age = [&](Clock::time_point t) {
+    return t == Clock::time_point{} ? -1.0 : std::chrono::duration<double>(now - t).count();
+  };
+  std::lock_guard<std::mutex> lock(mutex_);
+  ok(reply);
+  add_pair(reply, "mode",
+           std::string(localizing_.load() ? "localizing"
+                       : tracker_         ? "tracking"
+                                          : "idle"));
+  add_pair(reply, "estimate", std::string(estimate_ ? "yes" : "no"));
+  add_pair(reply, "steps", estimate_ ? estimate_->steps : 0);
+  add_pair(reply, "particles", particles_);
+  add_pair(reply, "clouds", clouds_received_);
+  add_pair(reply, "cloud_points", cloud_.size());
+  add_pair(reply, "cloud_format",
+           std::string(clouds_received_ == 0     ? "none"
+                       : cloud_from_point_cloud_ ? "pointcloud"
+                                                 : "bottle"));
+  add_pair(reply, "cloud_age", age(cloud_time_));
+  add_pair(reply, "contacts", contacts_.size());
+  add_pair(reply, "velocity_age", age(velocity_time_));
+  add_pair(reply, "ignored", cloud_log_.total() + contacts_log_.total() + velocity_log_.total());
+  add_pair(reply, "localizations", localizations_);
+  add_pair(reply, "mesh", settings_.mesh);
+}
+
+}  // namespace vtloc::localizer

@@ -1,0 +1,43 @@
+// vtloc-localizer: the object-localisation daemon (memory unscented particle filter) behind
+// YARP-compatible ports. See localizer_module.h for the ports and conf/contexts/vtloc/
+// localizer.ini for every setting.
+#include "localizer_module.h"
+
+namespace {
+
+constexpr const char* kHelp =
+    R"(vtloc-localizer: 6D object localisation from point clouds and contacts.
+
+usage: vtloc-localizer [--from localizer.ini] [--context vtloc] [--key value] [--group::key value]
+
+Configuration (ResourceFinder): --from FILE (default localizer.ini) in --context (default vtloc);
+any key can be overridden on the command line, group keys as --filter::particles 300.
+Unknown keys are errors. Main keys:
+  name NAME           port prefix (default vtloc-localizer)
+  mesh PRESET|FILE    object: thesis_box, rice_box, book, bottle, or a mesh file
+  backend grid|exact  nearest-point backend (grid: grid_cell, grid_margin)
+  period S            module cycle (tactile tracking steps), default 0.02 s
+  [filter]            mupf FilterConfig: particles, seed, visual_sigma, tactile_sigma, ...
+  [localize]          steps, points_per_step, sigma_start, max_points, voxel, viewpoint, ...
+  [tracking]          particles, init_position_sigma, init_rotation_sigma_deg, process_noise, ...
+
+Ports (prefix /<name>):
+  cloud:i     yarp::sig::PointCloud<DataXYZ>, or a Bottle of (x y z) points (m, root frame)
+  contacts:i  Bottle of (x y z) contact points
+  velocity:i  hand velocity: vx vy vz [wx wy wz [px py pz]] (m/s, rad/s, pivot in m)
+  estimate:o  x y z qx qy qz qw phi theta psi steps (envelope: seq, time)
+  rpc         help, localize, tactile-on, tactile-off, reset, get-estimate,
+              set-particles N, status, quit
+
+Needs a running name server (vtloc-server). Stops on quit, SIGINT or SIGTERM.
+)";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  vtloc::ports::ResourceFinder rf;
+  rf.setDefaultContext("vtloc");
+  rf.setDefaultConfigFile("localizer.ini");
+  vtloc::localizer::LocalizerModule module;
+  return vtloc::ports::runModuleMain(module, rf, argc, argv, kHelp);
+}

@@ -1,0 +1,79 @@
+#include "tactile_tracker.h"
+
+#include <algorithm>
+
+#include "vtloc/mupf/random.h"
+
+namespace vtloc::localizer {
+
+mupf::ParticleSet particles_around(const geometry::Pose& center, int count, double sigma_position,
+                                   double sigma_rotation, std::uint64_t seed) {
+  mupf::ParticleSet set(static_cast<std::size_t>(count));
+  geometry::Matrix6 cov = geometry::Matrix6::Zero();
+  for (int i = 0; i < 6; ++i) {
+    const double s = i < 3 ? sigma_position : sigma_rotation;
+    cov(i, i) = s * s;
+  }
+  for (std::size_t i = 0; i < set.size(); ++i) {
+    mupf::Rng rng(mupf::stream_seed(seed, 0, i));
+    geometry::Vector6 d = rng.normal6();
+    d.head<3>() *= sigma_position;
+    d.tail<3>() *= sigma_rotation;
+    set[i].state = center.oplus(d);
+    set[i].covariance = cov;
+    set[i].log_weight = 0.0;
+  }
+  return set;
+}
+
+namespace {
+
+mupf::FilterConfig tracking_config(mupf::FilterConfig c, const TrackingSettings& t) {
+  if (t.particles > 0) c.particles = t.particles;
+  c.process_noise = t.process_noise;
+  c.burn_in_steps = 0;
+  c.resample_min_step = 0;
+  return c;
+}
+
+}  // namespace
+
+TactileTracker::TactileTracker(mupf::FilterConfig config, const TrackingSettings& tracking,
+                               std::shared_ptr<const geometry::NearestPointBackend> backend,
+                               const geometry::Pose& start)
+    : filter_(tracking_config(std::move(config), tracking), std::move(backend)),
+      estimate_(start),
+      max_dt_(tracking.max_dt) {
+  const auto& c = filter_.core().config();
+  filter_.initialise(particles_around(start, c.particles, tracking.init_position_sigma,
+                                      tracking.init_rotation_sigma, c.seed));
+}
+
+TactileTracker::Step TactileTracker::cycle(double dt, const HandVelocity* velocity,
+                                           const Points* contacts) {
+  dt = std::clamp(dt, 0.0, max_dt_);
+  if (velocity != nullptr) {
+    input_.set_velocity(velocity->linear, velocity->angular,
+                        velocity->has_pivot ? velocity->pivot : estimate_.position);
+  } else {
+    input_.set_velocity(geometry::Vector3::Zero());
+  }
+  input_.advance(dt);
+  const bool touching = contacts != nullptr && !contacts->empty();
+  const mupf::MotionInput& pending = input_.pending();
+  const bool moved = pending.displacement.position.squaredNorm() > 0 ||
+                     pending.displacement.orientation.vec().squaredNorm() > 0;
+  if (!touching && !moved) {
+    input_.take();  // a still, untouched object does not diffuse: idle time is not process time
+    return Step::none;
+  }
+  mupf::PointStep step;
+  step.modality = mupf::Modality::tactile;
+  step.input = input_.take();
+  if (touching) step.points = *contacts;
+  filter_.step(step);
+  estimate_ = filter_.map_estimate();
+  return touching ? Step::contacts : Step::prediction;
+}
+
+}  // namespace vtloc::localizer

@@ -1,0 +1,347 @@
+#include "app_runner.h"
+
+#include <signal.h>
+
+#include <chrono>
+#include <cstdio>
+#include <stdexcept>
+#include <thread>
+
+#include "argument_split.h"
+#include "port_probe.h"
+#include "vtloc/ports/admin_client.h"
+#include "vtloc/ports/protocol.h"
+
+namespace vtloc::manager {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double since(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
+
+std::string seconds_text(double s) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.1f s", s);
+  return buf;
+}
+
+bool is_local_node(const std::string& node) {
+  return node.empty() || node == "localhost" || node == "/localhost" || is_loopback_host(node);
+}
+
+std::string where(const ports::Application& app, int line) {
+  return app.file + (line > 0 ? ":" + std::to_string(line) : "");
+}
+
+}  // namespace
+
+void note(const std::string& message) {
+  std::fprintf(stderr, "vtloc-manager: %s\n", message.c_str());
+  std::fflush(stderr);
+}
+
+AppRunner::AppRunner(ports::Application app, RunOptions options,
+                     const volatile std::sig_atomic_t& stop)
+    : app_(std::move(app)), options_(options), stop_(stop) {
+  for (const auto& m : app_.modules) modules_.push_back(ModuleState{&m, nullptr, "pending", ""});
+  for (const auto& c : app_.connections)
+    connections_.push_back(ConnectionState{&c, false, false, ""});
+}
+
+AppRunner::~AppRunner() = default;
+
+void AppRunner::check() const {
+  for (const auto& m : app_.modules) {
+    const std::string who = "module '" + m.name + "' (" + where(app_, m.line) + ")";
+    if (!is_local_node(m.node)) {
+      throw std::runtime_error(who + " runs on node '" + m.node +
+                               "': vtloc-manager starts modules on this machine only "
+                               "(node localhost or 127.0.0.1) and never contacts other hosts");
+    }
+    if (find_executable(m.name).empty())
+      throw std::runtime_error(who + ": executable not found next to vtloc-manager or in $PATH");
+    try {
+      split_arguments(m.parameters);
+    } catch (const std::exception& e) {
+      throw std::runtime_error(who + ": " + e.what());
+    }
+    if (!m.prefix.empty() && m.prefix.front() != '/')
+      throw std::runtime_error(who + ": prefix '" + m.prefix + "' must start with '/'");
+  }
+}
+
+bool AppRunner::sleepFor(double seconds) {
+  const auto end = Clock::now() + std::chrono::duration<double>(seconds);
+  while (Clock::now() < end) {
+    if (stopRequested()) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return !stopRequested();
+}
+
+bool AppRunner::waitFor(const ports::AppPortDependency& d, const std::string& who) {
+  const auto t0 = Clock::now();
+  note(who + ": waiting for " + d.port +
+       (d.timeout > 0 ? " (timeout " + seconds_text(d.timeout) + ")" : " (no timeout)"));
+  std::string why;
+  for (;;) {
+    const bool ok = d.request.empty() ? port_alive(names_, d.port, &why)
+                                      : port_answers(names_, d.port, d.request, d.reply, &why);
+    if (ok) {
+      note(who + ": " + d.port + " is up after " + seconds_text(since(t0)));
+      return true;
+    }
+    if (d.timeout > 0 && since(t0) >= d.timeout) {
+      note(who + ": dependency " + d.port + " not met after " + seconds_text(d.timeout) + ": " +
+           why);
+      return false;
+    }
+    if (!sleepFor(0.1)) return false;
+  }
+}
+
+bool AppRunner::launch(ModuleState& m) {
+  const ports::AppModule& spec = *m.spec;
+  LaunchSpec launch;
+  launch.executable = find_executable(spec.name);
+  launch.args = split_arguments(spec.parameters);
+  launch.environment = spec.environment;
+  if (!spec.prefix.empty()) launch.environment.emplace_back("YARP_PORT_PREFIX", spec.prefix);
+  launch.workdir = spec.workdir;
+  try {
+    m.process = std::make_unique<ChildProcess>(launch);
+  } catch (const std::exception& e) {
+    m.state = "failed";
+    m.detail = e.what();
+    note("module " + spec.name + " failed to start: " + e.what());
+    return false;
+  }
+  m.state = "running";
+  std::string line = "started " + spec.name + " (pid " + std::to_string(m.process->pid()) + ")";
+  if (!spec.parameters.empty()) line += ": " + spec.parameters;
+  if (!spec.prefix.empty()) line += " [prefix " + spec.prefix + "]";
+  note(line);
+  return true;
+}
+
+std::size_t AppRunner::connectPending(bool log_success) {
+  std::size_t missing = 0;
+  for (auto& c : connections_) {
+    if (c.connected || c.rejected) continue;
+    const auto& s = *c.spec;
+    std::string why;
+    if (!port_alive(names_, s.from, &why) || !port_alive(names_, s.to, &why)) {
+      c.detail = why;
+      ++missing;
+      continue;
+    }
+    try {
+      if (auto carrier = ports::connectionCarrier(names_, s.from, s.to)) {
+        c.connected = true;
+        c.detail = "already connected (" + *carrier + ")";
+      } else {
+        const ports::AdminResult r = ports::connectPorts(names_, s.from, s.to, s.protocol);
+        c.connected = r.ok;
+        c.detail = r.message;
+      }
+    } catch (const std::exception& e) {
+      c.detail = e.what();
+    }
+    if (!c.connected) {
+      ++missing;
+    } else if (log_success) {
+      note("connected " + s.from + " -> " + s.to +
+           (s.protocol.empty() ? "" : " (" + s.protocol + ")"));
+    }
+  }
+  return missing;
+}
+
+void AppRunner::connectAll() {
+  for (auto& c : connections_) {
+    const std::string& protocol = c.spec->protocol;
+    if (protocol == "mcast" || protocol == "udp") {
+      c.detail = "protocol " + protocol + " is not supported (loopback tcp only, no multicast)";
+    } else if (!protocol.empty() && !ports::carrierFromName(protocol)) {
+      c.detail = "unknown protocol '" + protocol + "' (tcp, fast_tcp, text, text_ack)";
+    } else {
+      continue;
+    }
+    c.rejected = true;
+    note("not connecting " + c.spec->from + " -> " + c.spec->to + ": " + c.detail);
+  }
+  const auto t0 = Clock::now();
+  while (connectPending(true) > 0 && !stopRequested() && since(t0) < options_.connect_timeout)
+    sleepFor(0.2);
+  for (const auto& c : connections_) {
+    if (!c.connected && !c.rejected) {
+      note("not connected yet " + c.spec->from + " -> " + c.spec->to + ": " + c.detail +
+           (options_.run ? " (retried while running)" : ""));
+    }
+  }
+}
+
+void AppRunner::supervise() {
+  const auto t0 = Clock::now();
+  auto last_retry = t0;
+  if (options_.stop_after >= 0)
+    note("running; stopping after " + seconds_text(options_.stop_after) +
+         " (or on SIGINT/SIGTERM)");
+  else
+    note("running; SIGINT or SIGTERM stops the application");
+  for (;;) {
+    if (stopRequested()) {
+      note("stop requested");
+      return;
+    }
+    if (options_.stop_after >= 0 && since(t0) >= options_.stop_after) {
+      note("--stop-after " + seconds_text(options_.stop_after) + " reached");
+      return;
+    }
+    std::size_t alive = 0;
+    for (auto& m : modules_) {
+      if (!m.process || m.state != "running") continue;
+      if (m.process->poll()) {
+        m.state = "exited";
+        m.detail = m.process->describe();
+        note("module " + m.spec->name + " ended on its own (" + m.detail + ")");
+        if (*m.process->poll() != 0) failed_ = true;
+      } else {
+        ++alive;
+      }
+    }
+    if (alive == 0) {
+      note("no module is running any more");
+      return;
+    }
+    if (options_.connect && since(last_retry) >= 1.0) {
+      connectPending(true);
+      last_retry = Clock::now();
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+}
+
+void AppRunner::stopAll() {
+  std::vector<ModuleState*> running;
+  for (auto it = modules_.rbegin(); it != modules_.rend(); ++it) {
+    if (it->process && it->state == "running" && !it->process->poll()) running.push_back(&*it);
+  }
+  const auto t0 = Clock::now();
+  const int signals_before = stop_;
+  for (ModuleState* m : running) {
+    note("stopping " + m->spec->name + " (SIGTERM)");
+    m->process->signal(SIGTERM);
+  }
+  for (;;) {
+    bool any = false;
+    const bool force = stop_ > signals_before && signals_before > 0;  // a second Ctrl-C
+    for (ModuleState* m : running) {
+      if (m->state != "running") continue;
+      if (m->process->poll()) {
+        m->state = "stopped";
+        m->detail = m->process->describe();
+        note("stopped " + m->spec->name + " (" + m->detail + ") after " + seconds_text(since(t0)));
+        continue;
+      }
+      const double grace = std::max(options_.grace, m->spec->wait_stop);
+      if (force || since(t0) >= grace) {
+        note("killing " + m->spec->name + " (SIGKILL): " +
+             (force ? std::string("second stop request")
+                    : "still running " + seconds_text(grace) + " after SIGTERM"));
+        m->process->signal(SIGKILL);
+        while (!m->process->poll()) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+        m->state = "killed";
+        m->detail = m->process->describe();
+        failed_ = true;
+        continue;
+      }
+      any = true;
+    }
+    if (!any) return;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+}
+
+int AppRunner::execute() {
+  check();
+  if (options_.run || options_.connect) {
+    const ports::NameServerAddress ns = names_.server();  // throws naming the missing file
+    if (!is_loopback_host(ns.host)) {
+      throw std::runtime_error("the name server is at " + ns.host + ":" + std::to_string(ns.port) +
+                               ": vtloc-manager only talks to servers on this machine");
+    }
+    try {
+      names_.list();
+    } catch (const std::exception& e) {
+      throw std::runtime_error("no name server answers at " + ns.host + ":" +
+                               std::to_string(ns.port) +
+                               " (start vtloc-server first): " + e.what());
+    }
+    note("application " + app_.name + " (" + app_.file + "), name server " + ns.host + ":" +
+         std::to_string(ns.port));
+  }
+  if (options_.run) {
+    bool ok = true;
+    for (const auto& d : app_.dependencies) ok = ok && waitFor(d, "application");
+    for (auto& m : modules_) {
+      if (!ok || stopRequested()) break;
+      m.state = "waiting";
+      for (const auto& d : m.spec->dependencies) {
+        if (!(ok = waitFor(d, m.spec->name))) {
+          m.state = "failed";
+          m.detail = "dependency " + d.port + " not met";
+          break;
+        }
+      }
+      if (ok) ok = launch(m);
+      if (ok) sleepFor(0.2 + m.spec->wait_start);
+    }
+    if (!ok) failed_ = true;
+    if (!ok) note("start aborted: stopping what was started");
+  }
+  if (options_.connect && !failed_ && !stopRequested()) connectAll();
+  if (options_.run) {
+    if (!failed_) supervise();
+    stopAll();
+  } else if (options_.connect) {
+    for (const auto& c : connections_)
+      if (!c.connected) failed_ = true;
+  }
+  return failed_ ? 1 : 0;
+}
+
+nlohmann::json AppRunner::report() const {
+  nlohmann::json j;
+  j["application"] = app_.name;
+  j["file"] = app_.file;
+  j["ok"] = !failed_;
+  j["modules"] = nlohmann::json::array();
+  for (const auto& m : modules_) {
+    nlohmann::json e;
+    e["name"] = m.spec->name;
+    e["node"] = m.spec->node;
+    e["prefix"] = m.spec->prefix;
+    e["parameters"] = m.spec->parameters;
+    e["pid"] = m.process ? m.process->pid() : -1;
+    e["state"] = m.state;
+    e["detail"] = m.detail;
+    j["modules"].push_back(e);
+  }
+  j["connections"] = nlohmann::json::array();
+  for (const auto& c : connections_) {
+    nlohmann::json e;
+    e["from"] = c.spec->from;
+    e["to"] = c.spec->to;
+    e["protocol"] = c.spec->protocol;
+    e["connected"] = c.connected;
+    e["detail"] = c.detail;
+    j["connections"].push_back(e);
+  }
+  return j;
+}
+
+}  // namespace vtloc::manager

@@ -1,0 +1,84 @@
+#pragma once
+// Runs a loaded yarpmanager application as yarpmanager's `run` and `connect` do (yarp-protocol
+// reference §7), for modules on this machine only:
+//   1. every module must be on node localhost/127.0.0.1 (else an error before anything starts);
+//   2. the application's external <dependencies> must exist;
+//   3. for each module in order: wait for its <dependencies> ports (each with its timeout;
+//      0 = no limit), start it (parameters, environment, YARP_PORT_PREFIX from <prefix>,
+//      workdir), then wait 0.2 s plus its <ensure><wait when="start">;
+//   4. make the <connection>s (with their protocol), retrying until both ends exist or the
+//      connect timeout passes;
+//   5. supervise until SIGINT/SIGTERM, --stop-after, or every module has ended (connections
+//      still missing are retried every second meanwhile, e.g. a sensor started later); then
+//      stop the modules in reverse order: SIGTERM, and SIGKILL after the grace period.
+// Progress goes to stderr, one line per event; report() is the final state as JSON.
+#include <csignal>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "child_process.h"
+#include "vtloc/ports/application.h"
+#include "vtloc/ports/name_client.h"
+
+namespace vtloc::manager {
+
+struct RunOptions {
+  bool run = false;
+  bool connect = false;
+  double stop_after = -1.0;       // s after the start; < 0: until a signal
+  double grace = 10.0;            // s between SIGTERM and SIGKILL
+  double connect_timeout = 20.0;  // s for all connections together
+};
+
+/// Logs "vtloc-manager: <message>" on stderr.
+void note(const std::string& message);
+
+class AppRunner {
+ public:
+  /// `stop` is set asynchronously (signal handler); every wait checks it.
+  AppRunner(ports::Application app, RunOptions options, const volatile std::sig_atomic_t& stop);
+  ~AppRunner();
+
+  /// Checks that every module can be launched here (node, executable, parameters); throws
+  /// std::runtime_error naming the module and the problem.
+  void check() const;
+  /// The whole run; returns the exit status (0: every module started and ended cleanly).
+  int execute();
+  nlohmann::json report() const;
+
+ private:
+  struct ModuleState {
+    const ports::AppModule* spec = nullptr;
+    std::unique_ptr<ChildProcess> process;
+    std::string state = "pending";  // pending, waiting, running, exited, stopped, killed, failed
+    std::string detail;
+  };
+  struct ConnectionState {
+    const ports::AppConnection* spec = nullptr;
+    bool connected = false;
+    bool rejected = false;  // cannot be made here (protocol)
+    std::string detail;
+  };
+
+  bool stopRequested() const { return stop_ != 0; }
+  bool waitFor(const ports::AppPortDependency& dependency, const std::string& who);
+  bool launch(ModuleState& m);
+  void connectAll();
+  /// One attempt at every connection not made yet; returns how many are still missing.
+  std::size_t connectPending(bool log_success);
+  void supervise();
+  void stopAll();
+  bool sleepFor(double seconds);  // false when interrupted by a stop request
+
+  ports::Application app_;
+  RunOptions options_;
+  const volatile std::sig_atomic_t& stop_;
+  ports::NameClient names_;
+  std::vector<ModuleState> modules_;
+  std::vector<ConnectionState> connections_;
+  bool failed_ = false;
+};
+
+}  // namespace vtloc::manager

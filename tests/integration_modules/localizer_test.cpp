@@ -1,0 +1,266 @@
+// vtloc-localizer as a process: visual localisation of a simulated thesis-box cloud against its
+// ground truth, the estimate port, tactile tracking, hostile input and configuration errors.
+#include <cstring>
+#include <limits>
+
+#include "module_fixture.h"
+
+using namespace vtloc::test;
+using namespace std::chrono_literals;
+
+namespace {
+
+constexpr const char* kRpc = "/vtloc-localizer/rpc";
+
+bool is_fail(const vp::Bottle& r) {
+  return r.get(0).asString() == "fail" && r.get(1).isString() && !r.get(1).asString().empty();
+}
+
+}  // namespace
+
+TEST_F(ModuleEnv, LocalizesTheBoxFromAPointCloudAndPublishesTheEstimate) {
+  auto loc = start({"vtloc-localizer", "--filter::particles", "100"});
+  ASSERT_TRUE(waitRegistered(kRpc));
+  auto rpc = rpcClient(kRpc);
+  EXPECT_TRUE(is_fail(call(*rpc, "localize")));  // no cloud yet
+  EXPECT_TRUE(is_fail(call(*rpc, "get-estimate")));
+
+  const vg::Pose truth = box_truth();
+  const auto cloud = visible_box_cloud(truth, 1000, 0.005, 7);
+  ASSERT_EQ(cloud.size(), 1000u);
+  vp::Port out;
+  out.open("/test/cloud:o", portOptions());
+  ASSERT_TRUE(connect("/test/cloud:o", "/vtloc-localizer/cloud:i"));
+  ASSERT_TRUE(out.write(to_point_cloud(cloud)));
+  ASSERT_TRUE(waitStatus(*rpc, "clouds", 1));
+  vp::Bottle status = call(*rpc, "status");
+  EXPECT_EQ(status.find("cloud_format").asString(), "pointcloud");
+  EXPECT_EQ(status.find("cloud_points").asInt64(), 1000);
+
+  vp::BufferedPort<vp::Bottle> estimates;
+  estimates.open("/test/estimate:i", portOptions());
+  ASSERT_TRUE(connect("/vtloc-localizer/estimate:o", "/test/estimate:i"));
+
+  const vp::Bottle r = call(*rpc, "localize");
+  ASSERT_EQ(r.get(0).asString(), "ok") << r.toString();
+  const auto pose = pose_from(r, 1);
+  ASSERT_TRUE(pose) << r.toString();
+  const PoseError e = pose_error(*pose, truth);
+  std::printf("localize over RPC: %.2f mm, %.2f deg, %s\n", 1000 * e.translation_m, e.rotation_deg,
+              r.toString().c_str());
+  EXPECT_LT(e.translation_m, 0.01);
+  EXPECT_LT(e.rotation_deg, 5.0);
+  EXPECT_GT(r.get(11).asInt64(), 0);  // steps
+
+  // The estimate port carries the same pose, stamped.
+  vp::Bottle* published = readWithin(estimates);
+  ASSERT_NE(published, nullptr);
+  const auto p2 = pose_from(*published, 0);
+  ASSERT_TRUE(p2) << published->toString();
+  EXPECT_LT(pose_error(*p2, truth).translation_m, 0.01);
+  EXPECT_LT(pose_error(*p2, truth).rotation_deg, 5.0);
+  EXPECT_EQ(published->get(10).asInt64(), r.get(11).asInt64());
+  vp::Stamp stamp;
+  EXPECT_TRUE(estimates.getEnvelope(stamp));
+  EXPECT_GT(stamp.time, 0.0);
+
+  const vp::Bottle g = call(*rpc, "get-estimate");
+  ASSERT_EQ(g.get(0).asString(), "ok");
+  EXPECT_LT(pose_error(*pose_from(g, 1), *pose).translation_m, 1e-9);
+
+  EXPECT_EQ(call(*rpc, "quit").toString(), "[bye]");
+  EXPECT_EQ(loc->wait(), 0);
+  EXPECT_TRUE(waitUnregistered(kRpc));
+}
+
+TEST_F(ModuleEnv, MalformedInputAndUnknownCommandsLeaveTheModuleRunning) {
+  auto loc = start({"vtloc-localizer", "--max_cloud_points", "2000", "--max_contacts", "8"});
+  ASSERT_TRUE(waitRegistered(kRpc));
+  auto rpc = rpcClient(kRpc);
+  vp::Port cloud_out, contacts_out, velocity_out;
+  cloud_out.open("/test/cloud:o", portOptions());
+  contacts_out.open("/test/contacts:o", portOptions());
+  velocity_out.open("/test/velocity:o", portOptions());
+  ASSERT_TRUE(connect("/test/cloud:o", "/vtloc-localizer/cloud:i"));
+  ASSERT_TRUE(connect("/test/contacts:o", "/vtloc-localizer/contacts:i"));
+  ASSERT_TRUE(connect("/test/velocity:o", "/vtloc-localizer/velocity:i"));
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+
+  // Clouds: all NaN, empty, wrong types, wrong arity, too deep, too many points, a lying header.
+  cloud_out.write(to_point_cloud(std::vector<vg::Vector3>(50, vg::Vector3(nan, 0, 0))));
+  cloud_out.write(vp::PointCloudXYZ{});
+  cloud_out.write(vp::Bottle::fromString("hello world 1 2"));
+  cloud_out.write(vp::Bottle::fromString("(1 2) (3 4 5)"));
+  cloud_out.write(vp::Bottle::fromString("1 2 3 4"));
+  cloud_out.write(vp::Bottle::fromString("((((((((1 2 3))))))))"));
+  cloud_out.write(to_point_cloud(visible_box_cloud(box_truth(), 3000, 0.0, 1)));  // > 2000
+  {
+    std::string lie(21, '\0');
+    const std::int32_t header[] = {1000000000, 1, 2};
+    std::memcpy(lie.data(), header, sizeof header);
+    lie[12] = 1;
+    const std::int32_t tag_count[] = {256 + 10, 1000000000};
+    std::memcpy(lie.data() + 13, tag_count, sizeof tag_count);
+    cloud_out.write(RawBytes{lie});
+    cloud_out.write(RawBytes{std::string("\x07\x01", 2)});
+  }
+  // Contacts and velocities: wrong types, NaN, too many, wrong sizes.
+  contacts_out.write(vp::Bottle::fromString("a b c"));
+  {
+    vp::Bottle b;
+    vp::Bottle& l = b.addList();
+    l.addFloat64(0.1);
+    l.addFloat64(nan);
+    l.addFloat64(0.2);
+    contacts_out.write(b);
+  }
+  contacts_out.write(to_bottle(std::vector<vg::Vector3>(9, vg::Vector3(0.3, 0, 0))));  // > 8
+  velocity_out.write(vp::Bottle::fromString("1 2"));
+  velocity_out.write(vp::Bottle::fromString("1 2 3 4"));
+  velocity_out.write(vp::Bottle::fromString("fast"));
+  {
+    vp::Bottle b;
+    for (double v : {0.0, nan, 0.0}) b.addFloat64(v);
+    velocity_out.write(b);
+  }
+
+  // RPC: unknown, empty, wrong arguments, commands that need an estimate or a cloud.
+  const vp::Bottle unknown = call(*rpc, "fly-away 3");
+  EXPECT_TRUE(is_fail(unknown));
+  EXPECT_NE(unknown.get(1).asString().find("fly-away"), std::string::npos);
+  for (const char* bad : {"", "42", "(nested list)", "set-particles", "set-particles abc",
+                          "set-particles 0", "set-particles 2.5", "set-particles 1000000000",
+                          "tactile-on", "get-estimate", "localize"}) {
+    EXPECT_TRUE(is_fail(call(*rpc, bad))) << "'" << bad << "'";
+  }
+  const vp::Bottle help = call(*rpc, "help");
+  EXPECT_EQ(help.get(0).asString(), "many");
+  EXPECT_GE(help.size(), 9u);
+  // An oversize request drops the connection; the client reconnects and is answered again.
+  {
+    vp::Bottle huge;
+    huge.addString(std::string(200000, 'x'));
+    vp::Bottle reply;
+    EXPECT_FALSE(rpc->write(huge, reply));
+  }
+
+  // Still alive and answering; nothing malformed was taken.
+  vp::Bottle status = call(*rpc, "status");
+  ASSERT_EQ(status.get(0).asString(), "ok") << status.toString();
+  EXPECT_EQ(status.find("clouds").asInt64(), 0);
+  EXPECT_EQ(status.find("contacts").asInt64(), 0);
+  EXPECT_LT(status.find("velocity_age").asFloat64(), 0.0);  // no velocity accepted
+  EXPECT_GE(status.find("ignored").asInt64(), 1);  // newest-only ports may drop some unread
+
+  // A partly invalid Bottle cloud keeps its valid points.
+  auto cloud = visible_box_cloud(box_truth(), 300, 0.005, 3);
+  cloud.push_back(vg::Vector3(nan, 0, 0));
+  cloud.push_back(vg::Vector3(1e6, 0, 0));  // beyond max_coordinate
+  ASSERT_TRUE(cloud_out.write(to_bottle(cloud)));
+  ASSERT_TRUE(waitStatus(*rpc, "clouds", 1));
+  status = call(*rpc, "status");
+  EXPECT_EQ(status.find("cloud_format").asString(), "bottle");
+  EXPECT_EQ(status.find("cloud_points").asInt64(), 300);
+
+  // A message larger than the port's bound is refused before it is read; later ones still work.
+  cloud_out.write(to_point_cloud(visible_box_cloud(box_truth(), 20000, 0.0, 2)));
+  vp::Port again;
+  again.open("/test/cloud2:o", portOptions());
+  ASSERT_TRUE(connect("/test/cloud2:o", "/vtloc-localizer/cloud:i"));
+  ASSERT_TRUE(again.write(to_point_cloud(visible_box_cloud(box_truth(), 200, 0.005, 4))));
+  ASSERT_TRUE(waitStatus(*rpc, "clouds", 2));
+  EXPECT_EQ(call(*rpc, "status").find("cloud_points").asInt64(), 200);
+  EXPECT_EQ(call(*rpc, "set-particles 50").toString(), "[ok] 50");
+
+  EXPECT_EQ(call(*rpc, "quit").toString(), "[bye]");
+  EXPECT_EQ(loc->wait(), 0);
+}
+
+TEST_F(ModuleEnv, TactileTrackingFollowsContactsAndHandVelocity) {
+  auto loc = start(
+      {"vtloc-localizer", "--filter::particles", "100", "--tracking::velocity_timeout", "0.2"});
+  ASSERT_TRUE(waitRegistered(kRpc));
+  auto rpc = rpcClient(kRpc);
+  EXPECT_TRUE(is_fail(call(*rpc, "tactile-on")));  // no estimate yet
+  const vg::Pose truth = box_truth();
+  vp::Port cloud_out, contacts_out, velocity_out;
+  cloud_out.open("/test/cloud:o", portOptions());
+  contacts_out.open("/test/contacts:o", portOptions());
+  velocity_out.open("/test/velocity:o", portOptions());
+  ASSERT_TRUE(connect("/test/cloud:o", "/vtloc-localizer/cloud:i"));
+  ASSERT_TRUE(connect("/test/contacts:o", "/vtloc-localizer/contacts:i"));
+  ASSERT_TRUE(connect("/test/velocity:o", "/vtloc-localizer/velocity:i"));
+  ASSERT_TRUE(cloud_out.write(to_point_cloud(visible_box_cloud(truth, 800, 0.005, 11))));
+  ASSERT_TRUE(waitStatus(*rpc, "clouds", 1));
+  const vp::Bottle located = call(*rpc, "localize");
+  ASSERT_EQ(located.get(0).asString(), "ok") << located.toString();
+  const std::int64_t visual_steps = located.get(11).asInt64();
+
+  ASSERT_EQ(call(*rpc, "tactile-on").get(0).asString(), "ok");
+  EXPECT_EQ(call(*rpc, "status").find("mode").asString(), "tracking");
+  // Contacts on the true surface (object still): the estimate stays on the truth.
+  const vg::TriangleMesh mesh = vg::make_preset("thesis_box");
+  for (int k = 0; k < 10; ++k) {
+    std::vector<vg::Vector3> contacts;
+    for (const auto& s : vg::sample_surface(mesh, 4, static_cast<std::uint64_t>(100 + k)))
+      contacts.push_back(truth.transform(s.point));
+    ASSERT_TRUE(contacts_out.write(to_bottle(contacts)));
+    std::this_thread::sleep_for(40ms);
+  }
+  ASSERT_TRUE(waitStatus(*rpc, "steps", static_cast<double>(visual_steps + 3)));
+  vp::Bottle g = call(*rpc, "get-estimate");
+  const vg::Pose touched = *pose_from(g, 1);
+  EXPECT_LT(pose_error(touched, truth).translation_m, 0.01);
+  EXPECT_LT(pose_error(touched, truth).rotation_deg, 5.0);
+
+  // The hand pushes along x at 2 cm/s for 1 s, without contacts: the estimate moves with it
+  // (about v·(1 s + the 0.2 s velocity timeout)).
+  vp::Bottle v;
+  for (double x : {0.02, 0.0, 0.0}) v.addFloat64(x);
+  for (int k = 0; k < 20; ++k) {
+    ASSERT_TRUE(velocity_out.write(v));
+    std::this_thread::sleep_for(50ms);
+  }
+  std::this_thread::sleep_for(600ms);  // the velocity goes stale: the hand is still
+  g = call(*rpc, "get-estimate");
+  const vg::Pose pushed = *pose_from(g, 1);
+  const vg::Vector3 d = pushed.position - touched.position;
+  std::printf("pushed: displacement %.4f %.4f %.4f m\n", d.x(), d.y(), d.z());
+  EXPECT_GT(d.x(), 0.012);
+  EXPECT_LT(d.x(), 0.045);
+  EXPECT_LT(std::abs(d.y()), 0.006);
+  EXPECT_LT(std::abs(d.z()), 0.006);
+
+  EXPECT_EQ(call(*rpc, "tactile-off").get(0).asString(), "ok");
+  EXPECT_EQ(call(*rpc, "status").find("mode").asString(), "idle");
+  EXPECT_EQ(call(*rpc, "reset").get(0).asString(), "ok");
+  EXPECT_TRUE(is_fail(call(*rpc, "get-estimate")));
+  loc->signal(SIGTERM);  // an RFModule stops cleanly on SIGTERM
+  EXPECT_EQ(loc->wait(), 0);
+}
+
+TEST_F(ModuleEnv, ConfigurationErrorsExitNonZeroNamingTheKey) {
+  const std::string bin = (bin_ / "vtloc-localizer").string();
+  const auto ini = writeFile("bad.ini", "mesh thesis_box\n[filter]\nparticels 100\n");
+  auto [rc, out] = runCaptured(bin + " --from " + ini.string());
+  EXPECT_NE(rc, 0);
+  EXPECT_NE(out.find("particels"), std::string::npos) << out;
+  EXPECT_NE(out.find("bad.ini:3"), std::string::npos) << out;
+  EXPECT_NE(out.find("did you mean 'particles'"), std::string::npos) << out;
+
+  std::tie(rc, out) = runCaptured(bin + " --tracking::velocity_timeot 1");
+  EXPECT_NE(rc, 0);
+  EXPECT_NE(out.find("velocity_timeot"), std::string::npos) << out;
+
+  std::tie(rc, out) = runCaptured(bin + " --filter::particles -5");
+  EXPECT_NE(rc, 0);
+  EXPECT_NE(out.find("particles"), std::string::npos) << out;
+
+  std::tie(rc, out) = runCaptured(bin + " --mesh no_such_mesh.off");
+  EXPECT_NE(rc, 0);
+  EXPECT_NE(out.find("no_such_mesh"), std::string::npos) << out;
+
+  std::tie(rc, out) = runCaptured(bin + " --help");
+  EXPECT_EQ(rc, 0);
+  EXPECT_NE(out.find("estimate:o"), std::string::npos) << out;
+}

@@ -1,0 +1,197 @@
+// vtloc-manager as a process: it starts the localizer from an application file (dependency
+// wait, prefix, connections with their protocols), the localizer localises a simulated cloud
+// sent through a managed connection, and SIGINT stops everything. Also: remote nodes and
+// unmet dependencies are refused, environment/workdir reach the child, a module that ignores
+// SIGTERM is killed after the grace period, and the committed application files load and run.
+#include <nlohmann/json.hpp>
+
+#include "module_fixture.h"
+
+using namespace vtloc::test;
+using namespace std::chrono_literals;
+
+namespace {
+
+// The last line of `out` that parses as a JSON object.
+nlohmann::json last_json(const std::string& out) {
+  nlohmann::json j;
+  std::size_t start = 0;
+  while (start < out.size()) {
+    const std::size_t end = std::min(out.find('\n', start), out.size());
+    const std::string line = out.substr(start, end - start);
+    if (!line.empty() && line.front() == '{') {
+      try {
+        j = nlohmann::json::parse(line);
+      } catch (const std::exception&) {
+      }
+    }
+    start = end + 1;
+  }
+  return j;
+}
+
+bool wait_connected(const vp::NameServerAddress& addr, const std::string& from,
+                    const std::string& to) {
+  for (int i = 0; i < 600; ++i) {
+    if (vp::connectionCarrier(vp::NameClient(addr), from, to)) return true;
+    std::this_thread::sleep_for(50ms);
+  }
+  return false;
+}
+
+}  // namespace
+
+TEST_F(ModuleEnv, ManagerRunsTheLocalizerThatLocalizesThroughManagedConnections) {
+  const auto app = writeFile("localization.xml", R"(<application>
+  <name>modules test</name>
+  <module>
+    <name>vtloc-localizer</name>
+    <parameters>--filter::particles 100 --name tloc</parameters>
+    <node>localhost</node>
+    <prefix>/lab</prefix>
+    <environment>VTLOC_PORTS_LOG=warn</environment>
+    <dependencies><port timeout="30">/sensor/cloud:o</port></dependencies>
+  </module>
+  <connection><from>/sensor/cloud:o</from><to>/lab/tloc/cloud:i</to><protocol>tcp</protocol></connection>
+  <connection><from>/lab/tloc/estimate:o</from><to>/viewer/estimate:i</to><protocol>fast_tcp</protocol></connection>
+  <connection><from>/sensor/cloud:o</from><to>/lab/tloc/cloud:i</to><protocol>mcast</protocol></connection>
+</application>
+)");
+  auto manager = start({"vtloc-manager", "--application", app.string(), "--run", "--connect",
+                        "--stop-after", "150", "--grace", "10", "--json"});
+  // The localizer waits for its dependency.
+  std::this_thread::sleep_for(500ms);
+  EXPECT_FALSE(vp::NameClient(addr_).query("/lab/tloc/rpc"));
+  vp::Port sensor;
+  sensor.open("/sensor/cloud:o", portOptions());
+  vp::BufferedPort<vp::Bottle> viewer;
+  viewer.open("/viewer/estimate:i", portOptions());
+  ASSERT_TRUE(waitRegistered("/lab/tloc/rpc"));
+  ASSERT_TRUE(wait_connected(addr_, "/sensor/cloud:o", "/lab/tloc/cloud:i"));
+  ASSERT_TRUE(wait_connected(addr_, "/lab/tloc/estimate:o", "/viewer/estimate:i"));
+
+  const vg::Pose truth = box_truth();
+  ASSERT_TRUE(sensor.write(to_point_cloud(visible_box_cloud(truth, 1000, 0.005, 21))));
+  auto rpc = rpcClient("/lab/tloc/rpc");
+  ASSERT_TRUE(waitStatus(*rpc, "clouds", 1));
+  const vp::Bottle r = call(*rpc, "localize");
+  ASSERT_EQ(r.get(0).asString(), "ok") << r.toString();
+  const PoseError e = pose_error(*pose_from(r, 1), truth);
+  std::printf("localize via the manager: %.2f mm, %.2f deg\n", 1000 * e.translation_m,
+              e.rotation_deg);
+  EXPECT_LT(e.translation_m, 0.01);
+  EXPECT_LT(e.rotation_deg, 5.0);
+  vp::Bottle* published = readWithin(viewer);
+  ASSERT_NE(published, nullptr);
+  EXPECT_LT(pose_error(*pose_from(*published, 0), truth).translation_m, 0.01);
+
+  manager->signal(SIGINT);
+  std::string out, line;
+  while (!(line = manager->readLine(60000)).empty()) out += line + "\n";
+  EXPECT_EQ(manager->wait(), 0) << out;
+  EXPECT_TRUE(waitUnregistered("/lab/tloc/rpc"));
+  const nlohmann::json j = last_json(out);
+  ASSERT_TRUE(j.is_object()) << out;
+  EXPECT_EQ(j["modules"][0]["state"], "stopped");
+  EXPECT_EQ(j["modules"][0]["detail"], "exit 0");
+  EXPECT_TRUE(j["connections"][0]["connected"].get<bool>());
+  EXPECT_TRUE(j["connections"][1]["connected"].get<bool>());
+  EXPECT_FALSE(j["connections"][2]["connected"].get<bool>());
+  EXPECT_NE(j["connections"][2]["detail"].get<std::string>().find("not supported"),
+            std::string::npos);
+}
+
+TEST_F(ModuleEnv, ManagerRefusesRemoteNodesAndUnmetDependencies) {
+  const std::string manager = (bin_ / "vtloc-manager").string();
+  const auto remote = writeFile("remote.xml", R"(<application><name>remote</name>
+  <module><name>vtloc-localizer</name><node>icub-gpu</node></module>
+</application>)");
+  auto [rc, out] = runCaptured(manager + " --application " + remote.string() + " --run");
+  EXPECT_EQ(rc, 1);
+  EXPECT_NE(out.find("icub-gpu"), std::string::npos) << out;
+  EXPECT_EQ(out.find("started"), std::string::npos) << out;
+
+  const auto marker = home_ / "started.txt";
+  const auto unmet = writeFile("unmet.xml", R"(<application><name>unmet</name>
+  <module><name>sh</name><parameters>-c "touch )" +
+                                                marker.string() + R"("</parameters>
+    <node>localhost</node>
+    <dependencies><port timeout="0.5">/never/there</port></dependencies>
+  </module>
+</application>)");
+  std::tie(rc, out) = runCaptured(manager + " --application " + unmet.string() + " --run --json");
+  EXPECT_EQ(rc, 1);
+  EXPECT_NE(out.find("/never/there"), std::string::npos) << out;
+  EXPECT_EQ(last_json(out)["modules"][0]["state"], "failed") << out;
+  EXPECT_FALSE(std::filesystem::exists(marker));
+
+  std::tie(rc, out) = runCaptured(manager + " --bogus");
+  EXPECT_EQ(rc, 2);
+  std::tie(rc, out) = runCaptured(manager + " --application " + (home_ / "none.xml").string());
+  EXPECT_EQ(rc, 1);
+  EXPECT_NE(out.find("none.xml"), std::string::npos) << out;
+}
+
+TEST_F(ModuleEnv, ManagerPassesEnvironmentWorkdirAndPrefixAndKillsAfterGrace) {
+  const std::string manager = (bin_ / "vtloc-manager").string();
+  std::filesystem::create_directories(home_ / "work");
+  const auto env = writeFile("env.xml", R"(<application><name>env</name>
+  <var name="greeting">hello there</var>
+  <module><name>sh</name>
+    <parameters>-c "pwd > seen.txt; echo \"$FOO\" >> seen.txt; echo $YARP_PORT_PREFIX >> seen.txt"</parameters>
+    <node>127.0.0.1</node>
+    <prefix>/pre</prefix>
+    <environment>FOO=${greeting};BAR=2</environment>
+    <workdir>)" + (home_ / "work").string() +
+                                            R"(</workdir>
+  </module>
+</application>)");
+  auto [rc, out] = runCaptured(manager + " --application " + env.string() + " --run --json");
+  EXPECT_EQ(rc, 0) << out;
+  EXPECT_EQ(last_json(out)["modules"][0]["state"], "exited") << out;
+  std::ifstream seen(home_ / "work" / "seen.txt");
+  std::string cwd, foo, prefix;
+  std::getline(seen, cwd);
+  std::getline(seen, foo);
+  std::getline(seen, prefix);
+  EXPECT_EQ(std::filesystem::path(cwd), home_ / "work");
+  EXPECT_EQ(foo, "hello there");
+  EXPECT_EQ(prefix, "/pre");
+
+  // A module that ignores SIGTERM is killed after the grace period.
+  const auto stubborn = writeFile("stubborn.xml", R"(<application><name>stubborn</name>
+  <module><name>sh</name><parameters>-c "trap '' TERM; sleep 60"</parameters>
+    <node>localhost</node></module>
+</application>)");
+  std::tie(rc, out) = runCaptured(manager + " --application " + stubborn.string() +
+                                  " --run --stop-after 0.5 --grace 0.5 --json");
+  EXPECT_EQ(rc, 1) << out;
+  EXPECT_EQ(last_json(out)["modules"][0]["state"], "killed") << out;
+  EXPECT_NE(out.find("SIGKILL"), std::string::npos) << out;
+}
+
+TEST_F(ModuleEnv, CommittedApplicationsLoadAndTheLocalizationOneRuns) {
+  const std::string manager = (bin_ / "vtloc-manager").string();
+  const char* source_dir = std::getenv("VTLOC_SOURCE_DIR");
+  ASSERT_NE(source_dir, nullptr);
+  const std::filesystem::path source = source_dir;
+  ::setenv("VTLOC_CONF_DIR", (source / "conf").c_str(), 1);
+  for (const char* file : {"vtloc-localization.xml", "vtloc-example.xml"}) {
+    auto [rc, out] = runCaptured(manager + " --application " + (source / "app" / file).string());
+    EXPECT_EQ(rc, 0) << file << ": " << out;
+    EXPECT_NE(out.find("vtloc-localizer"), std::string::npos) << out;
+  }
+  // The localization application comes up, accepts its sensor connection and stops on SIGTERM.
+  vp::Port camera;
+  camera.open("/depthCamera/cloud:o", portOptions());
+  auto m =
+      start({"vtloc-manager", "--application", (source / "app" / "vtloc-localization.xml").string(),
+             "--run", "--connect", "--connect-timeout", "3", "--stop-after", "150"});
+  ASSERT_TRUE(waitRegistered("/vtloc-localizer/rpc"));
+  ASSERT_TRUE(wait_connected(addr_, "/depthCamera/cloud:o", "/vtloc-localizer/cloud:i"));
+  auto rpc = rpcClient("/vtloc-localizer/rpc");
+  EXPECT_EQ(call(*rpc, "status").get(0).asString(), "ok");
+  m->signal(SIGTERM);
+  EXPECT_EQ(m->wait(), 0);
+  EXPECT_TRUE(waitUnregistered("/vtloc-localizer/rpc"));
+}
