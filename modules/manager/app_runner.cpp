@@ -68,6 +68,9 @@ void AppRunner::check() const {
     } catch (const std::exception& e) {
       throw std::runtime_error(who + ": " + e.what());
     }
+    if (!m.deployer.empty() || !m.display.empty() || !m.stdio.empty())
+      note(who +
+           ": <deployer>, <display> and <stdio> are ignored (local launch, output inherited)");
     if (!m.prefix.empty() && m.prefix.front() != '/')
       throw std::runtime_error(who + ": prefix '" + m.prefix + "' must start with '/'");
   }

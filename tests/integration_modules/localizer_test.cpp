@@ -1,5 +1,6 @@
 // vtloc-localizer as a process: visual localisation of a simulated thesis-box cloud against its
 // ground truth, the estimate port, tactile tracking, hostile input and configuration errors.
+#include <algorithm>
 #include <cstring>
 #include <limits>
 
@@ -213,21 +214,25 @@ TEST_F(ModuleEnv, TactileTrackingFollowsContactsAndHandVelocity) {
   EXPECT_LT(pose_error(touched, truth).translation_m, 0.01);
   EXPECT_LT(pose_error(touched, truth).rotation_deg, 5.0);
 
-  // The hand pushes along x at 2 cm/s for 1 s, without contacts: the estimate moves with it
-  // (about v·(1 s + the 0.2 s velocity timeout)).
+  // The hand pushes along x at 2 cm/s for about 1 s, without contacts: the estimate moves with
+  // it, by v times the time the velocity was fresh (the sending span plus the 0.2 s timeout;
+  // the span is measured because a loaded machine stretches the sleeps).
+  const double speed = 0.02;
   vp::Bottle v;
-  for (double x : {0.02, 0.0, 0.0}) v.addFloat64(x);
+  for (double x : {speed, 0.0, 0.0}) v.addFloat64(x);
+  const auto t0 = std::chrono::steady_clock::now();
   for (int k = 0; k < 20; ++k) {
     ASSERT_TRUE(velocity_out.write(v));
     std::this_thread::sleep_for(50ms);
   }
+  const double span = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::this_thread::sleep_for(600ms);  // the velocity goes stale: the hand is still
   g = call(*rpc, "get-estimate");
   const vg::Pose pushed = *pose_from(g, 1);
   const vg::Vector3 d = pushed.position - touched.position;
-  std::printf("pushed: displacement %.4f %.4f %.4f m\n", d.x(), d.y(), d.z());
-  EXPECT_GT(d.x(), 0.012);
-  EXPECT_LT(d.x(), 0.045);
+  std::printf("pushed for %.2f s: displacement %.4f %.4f %.4f m\n", span, d.x(), d.y(), d.z());
+  EXPECT_GT(d.x(), 0.5 * speed * span);
+  EXPECT_LT(d.x(), speed * (span + 0.2) + 0.008);
   EXPECT_LT(std::abs(d.y()), 0.006);
   EXPECT_LT(std::abs(d.z()), 0.006);
 
@@ -248,17 +253,20 @@ TEST_F(ModuleEnv, ConfigurationErrorsExitNonZeroNamingTheKey) {
   EXPECT_NE(out.find("bad.ini:3"), std::string::npos) << out;
   EXPECT_NE(out.find("did you mean 'particles'"), std::string::npos) << out;
 
-  std::tie(rc, out) = runCaptured(bin + " --tracking::velocity_timeot 1");
-  EXPECT_NE(rc, 0);
-  EXPECT_NE(out.find("velocity_timeot"), std::string::npos) << out;
-
-  std::tie(rc, out) = runCaptured(bin + " --filter::particles -5");
-  EXPECT_NE(rc, 0);
-  EXPECT_NE(out.find("particles"), std::string::npos) << out;
-
-  std::tie(rc, out) = runCaptured(bin + " --mesh no_such_mesh.off");
-  EXPECT_NE(rc, 0);
-  EXPECT_NE(out.find("no_such_mesh"), std::string::npos) << out;
+  // Command-line keys and values are checked the same way: (arguments, text the message names).
+  const std::pair<const char*, const char*> cases[] = {
+      {"--tracking::velocity_timeot 1", "velocity_timeot"},
+      {"--filter::particles -5", "[filter] particles"},
+      {"--filter::memory sometimes", "memory"},
+      {"--period fast", "period"},
+      {"--mesh no_such_mesh.off", "no_such_mesh"},
+  };
+  for (const auto& [args, named] : cases) {
+    std::tie(rc, out) = runCaptured(bin + " " + args);
+    EXPECT_NE(rc, 0) << args;
+    EXPECT_NE(out.find(named), std::string::npos) << args << ": " << out;
+    EXPECT_EQ(std::count(out.begin(), out.end(), '\n'), 1) << args << ": " << out;  // one line
+  }
 
   std::tie(rc, out) = runCaptured(bin + " --help");
   EXPECT_EQ(rc, 0);
