@@ -195,3 +195,35 @@ TEST_F(ModuleEnv, CommittedApplicationsLoadAndTheLocalizationOneRuns) {
   EXPECT_EQ(m->wait(), 0);
   EXPECT_TRUE(waitUnregistered("/vtloc-localizer/rpc"));
 }
+
+TEST_F(ModuleEnv, TheExampleApplicationPrintsEstimatesThroughItsReader) {
+  const char* source_dir = std::getenv("VTLOC_SOURCE_DIR");
+  ASSERT_NE(source_dir, nullptr);
+  const std::filesystem::path source = source_dir;
+  ::setenv("VTLOC_CONF_DIR", (source / "conf").c_str(), 1);
+  vp::Port sensor;
+  sensor.open("/demo/sensor/cloud:o", portOptions());
+  // The reader (`vtloc read`) inherits the manager's stdout: its lines come out here.
+  auto m = start({"vtloc-manager", "--application", (source / "app" / "vtloc-example.xml").string(),
+                  "--run", "--connect", "--stop-after", "150"});
+  ASSERT_TRUE(waitRegistered("/vtloc-localizer/rpc"));
+  ASSERT_TRUE(wait_connected(addr_, "/demo/sensor/cloud:o", "/vtloc-localizer/cloud:i"));
+  ASSERT_TRUE(wait_connected(addr_, "/vtloc-localizer/estimate:o", "/demo/estimate:i"));
+  const vg::Pose truth = box_truth();
+  ASSERT_TRUE(sensor.write(to_point_cloud(visible_box_cloud(truth, 1000, 0.005, 5))));
+  auto rpc = rpcClient("/vtloc-localizer/rpc");
+  ASSERT_TRUE(waitStatus(*rpc, "clouds", 1));
+  ASSERT_EQ(call(*rpc, "localize").get(0).asString(), "ok");
+  const std::string line = m->readLine(30000);
+  const auto printed = pose_from(vp::Bottle::fromString(line), 0);
+  ASSERT_TRUE(printed) << "'" << line << "'";
+  const PoseError e = pose_error(*printed, truth);
+  std::printf("example application, printed estimate: %.2f mm, %.2f deg\n", 1000 * e.translation_m,
+              e.rotation_deg);
+  EXPECT_LT(e.translation_m, 0.01);
+  EXPECT_LT(e.rotation_deg, 5.0);
+  m->signal(SIGINT);
+  EXPECT_EQ(m->wait(), 0);
+  EXPECT_TRUE(waitUnregistered("/vtloc-localizer/rpc"));
+  EXPECT_TRUE(waitUnregistered("/demo/estimate:i"));
+}
