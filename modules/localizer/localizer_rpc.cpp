@@ -169,6 +169,7 @@ void LocalizerModule::rpcLocalize(ports::Bottle& reply) {
   try {
     result = mupf::localize(config, backend_, cloud, {}, options, progress);
   } catch (const Stopped&) {
+    log_line("localize: abandoned, the module is stopping");
     fail(reply, "stopped: the module is shutting down");
     return;
   } catch (const std::exception& e) {

@@ -173,8 +173,25 @@ TEST_F(ModuleEnv, MalformedInputAndUnknownCommandsLeaveTheModuleRunning) {
   EXPECT_EQ(call(*rpc, "status").find("cloud_points").asInt64(), 200);
   EXPECT_EQ(call(*rpc, "set-particles 50").toString(), "[ok] 50");
 
-  EXPECT_EQ(call(*rpc, "quit").toString(), "[bye]");
+  // SIGTERM during a long localisation: the module abandons it and exits cleanly; the caller
+  // gets a [fail] or loses the connection.
+  EXPECT_EQ(call(*rpc, "set-particles 4000").toString(), "[ok] 4000");
+  vp::Bottle interrupted;
+  std::thread caller([&] {
+    auto other = rpcClient(kRpc);
+    other->write(vp::Bottle::fromString("localize"), interrupted);  // may lose the connection
+  });
+  bool localizing = false;
+  for (int i = 0; i < 400 && !localizing; ++i) {
+    localizing = call(*rpc, "status").find("mode").asString() == "localizing";
+    if (!localizing) std::this_thread::sleep_for(10ms);
+  }
+  EXPECT_TRUE(localizing);
+  EXPECT_TRUE(is_fail(call(*rpc, "localize")));  // busy
+  loc->signal(SIGTERM);
   EXPECT_EQ(loc->wait(), 0);
+  caller.join();
+  EXPECT_TRUE(interrupted.empty() || is_fail(interrupted)) << interrupted.toString();
 }
 
 TEST_F(ModuleEnv, TactileTrackingFollowsContactsAndHandVelocity) {
