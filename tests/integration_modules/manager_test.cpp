@@ -227,3 +227,44 @@ TEST_F(ModuleEnv, TheExampleApplicationPrintsEstimatesThroughItsReader) {
   EXPECT_TRUE(waitUnregistered("/vtloc-localizer/rpc"));
   EXPECT_TRUE(waitUnregistered("/demo/estimate:i"));
 }
+
+TEST_F(ModuleEnv, ManagerFlattensNestedApplicationsAndChecksRpcDependencies) {
+  const std::string manager = (bin_ / "vtloc-manager").string();
+  vp::RpcServer service;
+  service.setHandler([](const vp::Bottle& request, vp::Bottle& reply) {
+    reply.addVocab32(request.get(0).asString() == "ping" ? "ok" : "no");
+  });
+  service.open("/svc/rpc", portOptions());
+  const auto seen = home_ / "prefix.txt";
+  writeFile("inner.xml", R"(<application><name>inner</name>
+  <module><name>sh</name><parameters>-c "echo $YARP_PORT_PREFIX > )" +
+                             seen.string() +
+                             R"("</parameters>
+    <node>localhost</node><prefix>/cam</prefix>
+    <dependencies><port timeout="10" request="ping" reply="ok">/svc/rpc</port></dependencies>
+  </module>
+</application>)");
+  const auto outer = writeFile("outer.xml", R"(<application><name>outer</name>
+  <application><name>inner</name><prefix>/left</prefix></application>
+</application>)");
+  auto [rc, out] = runCaptured(manager + " --application " + outer.string() + " --run --json");
+  EXPECT_EQ(rc, 0) << out;
+  std::ifstream in(seen);
+  std::string prefix;
+  std::getline(in, prefix);
+  EXPECT_EQ(prefix, "/left/cam");  // the include's prefix goes before the module's
+
+  // The same dependency with a reply the service never gives: not met, nothing started.
+  std::filesystem::remove(seen);
+  const auto wrong = writeFile("wrong.xml", R"(<application><name>wrong</name>
+  <module><name>sh</name><parameters>-c "touch )" +
+                                                seen.string() + R"("</parameters>
+    <node>localhost</node>
+    <dependencies><port timeout="0.5" request="ping" reply="ready">/svc/rpc</port></dependencies>
+  </module>
+</application>)");
+  std::tie(rc, out) = runCaptured(manager + " --application " + wrong.string() + " --run");
+  EXPECT_EQ(rc, 1) << out;
+  EXPECT_NE(out.find("expected 'ready'"), std::string::npos) << out;
+  EXPECT_FALSE(std::filesystem::exists(seen));
+}
