@@ -1,0 +1,60 @@
+#pragma once
+// vtloc-simulator: the RFModule that steps a Simulation in simulated time and publishes it.
+//
+//   /<name>/cloud:o         yarp::sig::PointCloud<DataXYZ>, object points (root frame, m)
+//   /<name>/contacts:o      Bottle of (x y z) fingertip contact points, written when non-empty
+//   /<name>/velocity:o      yarp::sig::Vector vx vy vz: commanded velocity of the pushing
+//                           fingertip (root frame, m/s), every control period
+//   /<name>/ground_truth:o  Bottle x y z qx qy qz qw: object frame -> root frame
+//   /<name>/rpc             help, reset, phase NAME, set-estimate x y z qx qy qz qw, status, quit
+// Every message carries an envelope stamp whose time is the simulated time of the data.
+#include <chrono>
+#include <memory>
+#include <mutex>
+
+#include "simulation.h"
+#include "vtloc/ports/buffered_port.h"
+#include "vtloc/ports/point_cloud.h"
+#include "vtloc/ports/rf_module.h"
+#include "vtloc/ports/rpc.h"
+#include "vtloc/ports/sig_types.h"
+
+namespace vtloc::simulator {
+
+/// Logs "vtloc-simulator: <message>" on stderr.
+void log_line(const std::string& message);
+
+class SimulatorModule : public ports::RFModule {
+ public:
+  SimulatorModule();
+  ~SimulatorModule() override;
+
+  bool configure(ports::ResourceFinder& rf) override;
+  double getPeriod() override;
+  bool updateModule() override;
+  bool respond(const ports::Bottle& command, ports::Bottle& reply) override;
+  bool close() override;
+
+ private:
+  using Clock = std::chrono::steady_clock;
+  void publish(const TickOutput& out);
+  void reset();  // with mutex_ held
+  ports::Bottle status() const;
+
+  SimulatorSettings settings_;
+  mutable std::mutex mutex_;  // the simulation and the clock (RPC thread vs updateModule)
+  std::unique_ptr<Simulation> sim_;
+  Clock::time_point wall_start_;
+  double sim_start_ = 0.0;
+  std::string last_phase_;
+  std::uint64_t clouds_ = 0, ground_truths_ = 0, contact_messages_ = 0;
+  std::int32_t seq_ = 0;
+
+  ports::BufferedPort<ports::PointCloudXYZ> cloud_port_;
+  ports::BufferedPort<ports::Bottle> contacts_port_;
+  ports::BufferedPort<ports::Vector> velocity_port_;
+  ports::BufferedPort<ports::Bottle> ground_truth_port_;
+  ports::RpcServer rpc_;
+};
+
+}  // namespace vtloc::simulator

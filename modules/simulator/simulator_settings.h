@@ -1,0 +1,36 @@
+#pragma once
+// What conf/simulator.ini (and the command line) may say, validated once into a plain struct.
+#include <cstdint>
+#include <string>
+
+#include "vtloc/ports/resource_finder.h"
+#include "vtloc/sim/depth_camera.h"
+#include "vtloc/sim/thesis_cloud.h"
+
+namespace vtloc::simulator {
+
+enum class CloudMode { thesis, camera, off };
+
+struct SimulatorSettings {
+  std::string name = "vtloc-simulator";  // port prefix
+  std::string object = "thesis_box";     // preset or mesh file
+  double mass = 0.8;                     // kg
+  std::uint64_t seed = 1;                // every sensor's generator derives from it
+  double period = 0.01;                  // module cycle, wall-clock s
+  /// Simulated seconds per wall-clock second; 0 runs as fast as possible (fast_step simulated
+  /// seconds per cycle).
+  double real_time_factor = 1.0;
+  double fast_step = 0.1;
+  double control_period = 0.01;       // simulated s between controller updates and contacts
+  double ground_truth_period = 0.01;  // simulated s between ground-truth messages
+  double localize_duration = 3.0;     // default of `phase localize`
+  CloudMode cloud_mode = CloudMode::thesis;
+  sim::ThesisCloudConfig thesis;  // [cloud]
+  sim::DepthCameraConfig camera;  // [camera]
+  double camera_period = 0.5;
+};
+
+/// Throws ports::ConfigError (file, line, key, "did you mean") on unknown keys or bad values.
+SimulatorSettings read_settings(const ports::ResourceFinder& rf);
+
+}  // namespace vtloc::simulator

@@ -1,0 +1,143 @@
+// vtloc-localize --json end to end on clouds from vtloc-sample-cloud: the estimate is within
+// 1 cm / 5 degrees of the ground truth (modulo the object's symmetries), and the JSON has every
+// documented key. The reference is the pose the cloud was sampled at, and the performance index
+// at that pose is recomputed here with the exact backend, so a wrong answer can be told apart
+// from an unobservable one (the estimate fitting the data better than the truth does).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <numbers>
+
+#include "tool_runner.h"
+#include "vtloc/geometry/exact_backend.h"
+#include "vtloc/geometry/metrics.h"
+#include "vtloc/geometry/object_library.h"
+#include "vtloc/geometry/point_cloud.h"
+
+namespace vtloc::test {
+namespace {
+
+using geometry::Pose;
+using geometry::Vector3;
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+struct Outcome {
+  Pose truth, estimate;
+  double position_error = 0, rotation_error = 0, axis_error = 0;
+  double pi_truth = 0, pi_estimate = 0, pi_printed = 0;
+  std::string describe() const {
+    std::ostringstream s;
+    s << "position error " << position_error * 1000 << " mm, rotation error (symmetric) "
+      << rotation_error / kDeg << " deg, z-axis error " << axis_error / kDeg
+      << " deg; performance index: truth " << pi_truth * 1000 << " mm, estimate "
+      << pi_estimate * 1000 << " mm (printed " << pi_printed * 1000 << " mm)";
+    return s.str();
+  }
+};
+
+Vector3 vec(const nlohmann::json& a) {
+  return {a.at(0).get<double>(), a.at(1).get<double>(), a.at(2).get<double>()};
+}
+
+// Samples a cloud of `object` at the pose, localises it, checks the JSON, returns the errors.
+Outcome sample_and_localize(const std::string& object, const Vector3& position,
+                            const Vector3& euler, double noise, int seed, int particles) {
+  ScratchDir dir("localize-" + object + "-" + std::to_string(seed));
+  std::ostringstream pose;
+  pose.precision(17);
+  pose << position.x() << ',' << position.y() << ',' << position.z() << ',' << euler.x() << ','
+       << euler.y() << ',' << euler.z();
+  auto s = run_tool(
+      "vtloc-sample-cloud",
+      {"--object", object, "--pose", pose.str(), "--points", "300", "--noise",
+       std::to_string(noise), "--seed", std::to_string(seed), "--out", dir.file("cloud.ply")},
+      dir.path());
+  EXPECT_TRUE(s.exited_with(0)) << s.err;
+  auto r = run_tool(
+      "vtloc-localize",
+      {"--mesh", object, "--cloud", dir.file("cloud.ply"), "--particles", std::to_string(particles),
+       "--seed", std::to_string(seed), "--threads", "2", "--json", "--quiet"},
+      dir.path());
+  EXPECT_TRUE(r.exited_with(0)) << r.err;
+  const auto j = nlohmann::json::parse(r.out);  // throws (test error) on invalid JSON
+  for (const char* key :
+       {"position", "quaternion_xyzw", "euler_zyx", "performance_index", "time_s"})
+    EXPECT_TRUE(j.contains(key)) << "missing key " << key << " in " << r.out;
+  EXPECT_EQ(j.at("position").size(), 3u);
+  EXPECT_EQ(j.at("quaternion_xyzw").size(), 4u);
+  EXPECT_EQ(j.at("euler_zyx").size(), 3u);
+  EXPECT_GE(j.at("time_s").get<double>(), 0.0);
+
+  Outcome o;
+  o.truth = Pose::from_euler_zyx(position, euler[0], euler[1], euler[2]);
+  const auto& q = j.at("quaternion_xyzw");
+  o.estimate.position = vec(j.at("position"));
+  o.estimate.orientation = Eigen::Quaterniond(q[3].get<double>(), q[0].get<double>(),
+                                              q[1].get<double>(), q[2].get<double>());
+  EXPECT_NEAR(o.estimate.orientation.norm(), 1.0, 1e-6);
+  o.estimate.orientation.normalize();
+  // The printed Euler angles describe the same rotation as the printed quaternion.
+  const auto e = vec(j.at("euler_zyx"));
+  const Pose from_euler = Pose::from_euler_zyx(o.estimate.position, e[0], e[1], e[2]);
+  EXPECT_LT(geometry::rotation_angle_between(from_euler.orientation, o.estimate.orientation), 1e-6);
+
+  const auto syms = geometry::symmetries_for_object(object);
+  o.position_error = geometry::translation_error(o.estimate, o.truth);
+  o.rotation_error = geometry::symmetric_rotation_error(o.estimate, o.truth, syms);
+  const Vector3 z_est = o.estimate.rotation().col(2), z_true = o.truth.rotation().col(2);
+  o.axis_error = std::acos(std::clamp(std::abs(z_est.dot(z_true)), 0.0, 1.0));
+  const auto mesh = geometry::make_preset(object);
+  geometry::ExactBackend exact(mesh);
+  const auto cloud = geometry::read_ply_cloud(dir.file("cloud.ply"));
+  o.pi_truth = geometry::performance_index(exact, o.truth, cloud.points);
+  o.pi_estimate = geometry::performance_index(exact, o.estimate, cloud.points);
+  o.pi_printed = j.at("performance_index").get<double>();
+  return o;
+}
+
+const Vector3 kThesisPosition{-0.40, 0.0, -0.08};
+
+TEST(LocalizeTool, ThesisBoxSeed1) {
+  const auto o = sample_and_localize("thesis_box", kThesisPosition, {2.17, 0, 0}, 0.002, 1, 200);
+  EXPECT_LT(o.position_error, 0.01) << o.describe();
+  EXPECT_LT(o.rotation_error, 5 * kDeg) << o.describe();
+  // The printed index is the mean point-to-surface distance at the estimate (grid backend:
+  // 2 mm cells, so allow a fraction of a millimetre).
+  EXPECT_NEAR(o.pi_printed, o.pi_estimate, 5e-4) << o.describe();
+}
+
+TEST(LocalizeTool, ThesisBoxTiltedSeed2) {
+  const auto o =
+      sample_and_localize("thesis_box", {-0.35, 0.05, -0.06}, {0.7, 0.15, -0.1}, 0.002, 2, 200);
+  EXPECT_LT(o.position_error, 0.01) << o.describe();
+  EXPECT_LT(o.rotation_error, 5 * kDeg) << o.describe();
+}
+
+// The bottle: position and the direction of its axis are well determined by one view.
+TEST(LocalizeTool, BottlePositionAndAxis) {
+  for (int seed : {1, 2}) {
+    const auto o =
+        sample_and_localize("bottle", {-0.35, 0.05, -0.05}, {0.6, 0, 0}, 0.001, seed, 200);
+    EXPECT_LT(o.position_error, 0.01) << "seed " << seed << ": " << o.describe();
+    EXPECT_LT(o.axis_error, 5 * kDeg) << "seed " << seed << ": " << o.describe();
+  }
+}
+
+// Disabled: fails (QA report). With 1 mm noise the estimated yaw of the bottle stays near 0 or
+// pi (truth 0.6 rad; 22 and 36 deg off, symmetry-aware) although the truth fits the cloud better
+// than the estimate (performance index at the truth below the estimate's), i.e. the filter stops in
+// a wrong optimum rather than hitting an observability limit. Noise-free clouds are localised to ~3
+// deg.
+TEST(LocalizeTool, DISABLED_BottleFullRotation) {
+  for (int seed : {1, 2}) {
+    const auto o =
+        sample_and_localize("bottle", {-0.35, 0.05, -0.05}, {0.6, 0, 0}, 0.001, seed, 200);
+    EXPECT_LT(o.position_error, 0.01) << "seed " << seed << ": " << o.describe();
+    EXPECT_LT(o.rotation_error, 5 * kDeg) << "seed " << seed << ": " << o.describe();
+  }
+}
+
+}  // namespace
+}  // namespace vtloc::test

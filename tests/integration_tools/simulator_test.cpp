@@ -1,0 +1,215 @@
+// vtloc-simulator end to end: started with vtloc-server in a private YARP environment, its
+// clouds (read with the ports library) lie on the object at the published ground-truth pose
+// within the configured noise, the ground truth is the thesis scene (box resting on the shelf at
+// yaw 2.17 rad, spec §8), the RPC answers, and a wrong configuration key stops it with one line.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <numbers>
+#include <thread>
+
+#include "daemon_process.h"
+#include "tool_runner.h"
+#include "vtloc/geometry/exact_backend.h"
+#include "vtloc/geometry/metrics.h"
+#include "vtloc/geometry/object_library.h"
+#include "vtloc/ports/admin_client.h"
+#include "vtloc/ports/buffered_port.h"
+#include "vtloc/ports/name_client.h"
+#include "vtloc/ports/point_cloud.h"
+#include "vtloc/ports/rpc.h"
+
+namespace vtloc::test {
+namespace {
+
+using geometry::Pose;
+using geometry::Vector3;
+using Clock = std::chrono::steady_clock;
+
+class SimulatorTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    ::setenv("YARP_CONFIG_HOME", dir_.path().c_str(), 1);
+    ::setenv("VTLOC_PORTS_LOG", "warn", 1);
+    ::unsetenv("YARP_NAMESPACE");
+    server_ =
+        std::make_unique<Daemon>(std::vector<std::string>{tool_path("vtloc-server").string(),
+                                                          "--socket", "0", "--write", "--json"},
+                                 dir_.file("server.err"));
+    const auto j = nlohmann::json::parse(server_->readLine());
+    addr_ = {j.at("host").get<std::string>(), j.at("port").get<int>(), "yarp"};
+    options_.nameServer = addr_;
+  }
+  void TearDown() override {
+    server_->signal(SIGTERM);
+    server_->wait();
+  }
+  void startSimulator(std::vector<std::string> args) {
+    args.insert(args.begin(), tool_path("vtloc-simulator").string());
+    sim_ = std::make_unique<Daemon>(args, dir_.file("simulator.err"));
+    ports::NameClient nc(addr_);
+    for (int i = 0; i < 800 && !nc.query("/vtloc-simulator/rpc"); ++i)
+      std::this_thread::sleep_for(std::chrono::milliseconds(25));
+    ASSERT_TRUE(nc.query("/vtloc-simulator/rpc")) << slurp(dir_.file("simulator.err"));
+  }
+  void connect(const std::string& from, const std::string& to) {
+    const auto r = ports::connectPorts(ports::NameClient(addr_), from, to);
+    ASSERT_TRUE(r.ok) << from << " -> " << to << ": " << r.message;
+  }
+  ports::Bottle rpc(ports::RpcClient& client, const std::string& text) {
+    ports::Bottle reply;
+    std::string why;
+    EXPECT_TRUE(client.write(ports::Bottle(text), reply, &why)) << text << ": " << why;
+    return reply;
+  }
+
+  ScratchDir dir_{"simulator-" +
+                  std::string(::testing::UnitTest::GetInstance()->current_test_info()->name())};
+  std::unique_ptr<Daemon> server_, sim_;
+  ports::NameServerAddress addr_;
+  ports::PortOptions options_;
+};
+
+struct StampedPose {
+  double time;
+  Pose pose;
+};
+
+TEST_F(SimulatorTest, CloudsLieOnTheObjectAtTheGroundTruthPose) {
+  const double sigma = 0.003;
+  ASSERT_NO_FATAL_FAILURE(
+      startSimulator({"--real_time_factor", "4", "--seed", "7", "--cloud::noise",
+                      std::to_string(sigma), "--cloud::points", "100"}));
+  ports::BufferedPort<ports::PointCloudXYZ> clouds;
+  ports::BufferedPort<ports::Bottle> truths;
+  clouds.setStrict();
+  truths.setStrict();
+  clouds.open("/qa/cloud:i", options_);
+  truths.open("/qa/ground_truth:i", options_);
+  ASSERT_NO_FATAL_FAILURE(connect("/vtloc-simulator/cloud:o", "/qa/cloud:i"));
+  ASSERT_NO_FATAL_FAILURE(connect("/vtloc-simulator/ground_truth:o", "/qa/ground_truth:i"));
+
+  std::vector<std::pair<double, std::vector<Vector3>>> got_clouds;
+  std::vector<StampedPose> got_truths;
+  const auto deadline = Clock::now() + std::chrono::seconds(30);
+  // Clouds covered by ground-truth messages (the two connections start at different times).
+  auto covered = [&] {
+    std::size_t k = 0;
+    for (const auto& c : got_clouds)
+      k += !got_truths.empty() && c.first >= got_truths.front().time &&
+           c.first <= got_truths.back().time;
+    return k;
+  };
+  while (covered() < 4 && Clock::now() < deadline) {
+    while (auto* b = truths.read(false)) {
+      ports::Stamp s;
+      ASSERT_TRUE(truths.getEnvelope(s));
+      ASSERT_EQ(b->size(), 7u) << b->toString();
+      StampedPose p{s.time, {}};
+      p.pose.position = {b->get(0).asFloat64(), b->get(1).asFloat64(), b->get(2).asFloat64()};
+      p.pose.orientation = Eigen::Quaterniond(b->get(6).asFloat64(), b->get(3).asFloat64(),
+                                              b->get(4).asFloat64(), b->get(5).asFloat64());
+      EXPECT_NEAR(p.pose.orientation.norm(), 1.0, 1e-9);
+      got_truths.push_back(p);
+    }
+    while (auto* c = clouds.read(false)) {
+      ports::Stamp s;
+      ASSERT_TRUE(clouds.getEnvelope(s));
+      EXPECT_EQ(c->width * c->height, static_cast<int>(c->points.size()));
+      std::vector<Vector3> pts;
+      for (const auto& p : c->points) pts.emplace_back(p.x, p.y, p.z);
+      got_clouds.emplace_back(s.time, std::move(pts));
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  ASSERT_GE(covered(), 4u) << slurp(dir_.file("simulator.err"));
+
+  const auto mesh = geometry::make_preset("thesis_box");
+  geometry::ExactBackend exact(mesh);
+  // Thesis scene (spec §8.1, root frame): shelf top 0.50 m in the world, root at 0.6 m, so the
+  // 0.055 m box rests with its centre at z = -0.0725, yaw 2.17 rad, about 0.40 m in front.
+  const Pose thesis = Pose::from_euler_zyx({-0.40, 0.0, -0.0725}, 2.17, 0, 0);
+  double sum_sq = 0.0, worst = 0.0;
+  std::size_t n = 0;
+  for (const auto& [t, pts] : got_clouds) {
+    EXPECT_EQ(pts.size(), 100u) << "cloud at t=" << t;
+    // The ground truth of the same tick (or, if a message was dropped, the nearest one).
+    const StampedPose* best = &got_truths.front();
+    for (const auto& g : got_truths)
+      if (std::abs(g.time - t) < std::abs(best->time - t)) best = &g;
+    if (std::abs(best->time - t) > 0.011) continue;  // none close enough to compare with
+    EXPECT_NEAR(best->pose.position.z(), thesis.position.z(), 0.002);
+    EXPECT_LT((best->pose.position - thesis.position).head<2>().norm(), 0.01);
+    EXPECT_LT(geometry::symmetric_rotation_error(best->pose, thesis, geometry::box_symmetries()),
+              std::numbers::pi / 180);
+    for (const auto& p : pts) {
+      const double d2 = exact.closest(best->pose.inverse_transform(p)).squared_distance;
+      sum_sq += d2;
+      worst = std::max(worst, std::sqrt(d2));
+      ++n;
+    }
+  }
+  std::ostringstream times;
+  for (const auto& c : got_clouds) times << " " << c.first;
+  times << "; ground truth " << got_truths.size() << " messages, t=" << got_truths.front().time
+        << " .. " << got_truths.back().time;
+  ASSERT_GE(n, 300u) << "too few clouds with a ground truth of the same time: clouds at"
+                     << times.str();
+  const double rms = std::sqrt(sum_sq / static_cast<double>(n));
+  EXPECT_LT(worst, 5.5 * sigma);
+  EXPECT_GT(rms, 0.75 * sigma);  // the noise is there ...
+  EXPECT_LT(rms, 1.15 * sigma);  // ... and nothing else
+  // Clouds come every 0.5 s of simulated time.
+  ASSERT_GE(got_clouds.size(), 4u);
+  for (std::size_t i = 1; i < got_clouds.size(); ++i)
+    EXPECT_NEAR(got_clouds[i].first - got_clouds[i - 1].first, 0.5, 0.011);
+}
+
+TEST_F(SimulatorTest, RpcAnswersAndQuitStops) {
+  ASSERT_NO_FATAL_FAILURE(startSimulator({"--real_time_factor", "0", "--cloud::mode", "off"}));
+  ports::RpcClient client;
+  client.open("/qa/rpc", options_);
+  client.setTimeout(std::chrono::milliseconds(10000));
+  ASSERT_TRUE(client.connect("/vtloc-simulator/rpc"));
+
+  EXPECT_GT(rpc(client, "help").size(), 3u);
+  auto status = rpc(client, "status");
+  ASSERT_GT(status.size(), 0u);
+  EXPECT_EQ(status.get(0).asString(), "ok") << status.toString();
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  const double t1 = rpc(client, "status").findGroup("time").get(1).asFloat64();
+  EXPECT_GT(t1, 0.0);
+
+  for (const char* bad : {"frobnicate", "phase", "phase bogus", "phase approach",
+                          "set-estimate 1 2 3", "set-estimate 0 0 0 0 0 0 0"}) {
+    const auto r = rpc(client, bad);
+    ASSERT_GE(r.size(), 2u) << bad;
+    EXPECT_EQ(r.get(0).asString(), "fail") << bad << " -> " << r.toString();
+    EXPECT_FALSE(r.get(1).asString().empty()) << bad;
+  }
+  EXPECT_EQ(rpc(client, "set-estimate -0.4 0 -0.0725 0 0 0.884 0.467").get(0).asString(), "ok");
+  EXPECT_EQ(rpc(client, "phase approach").get(0).asString(), "ok");
+  EXPECT_EQ(rpc(client, "reset").get(0).asString(), "ok");
+  const double t2 = rpc(client, "status").findGroup("time").get(1).asFloat64();
+  EXPECT_LT(t2, t1 + 1.0);  // time restarted (it runs on at once, as fast as possible)
+  rpc(client, "quit");
+  EXPECT_EQ(sim_->wait(), 0) << slurp(dir_.file("simulator.err"));
+}
+
+TEST(SimulatorConfig, WrongKeyInTheFileIsOneLineErrorAndNonZeroExit) {
+  ScratchDir dir("simulator-config");
+  dir.write("sim.ini", "object thesis_box\nsedd 3\n");
+  const auto r = run_tool("vtloc-simulator", {"--from", dir.file("sim.ini")}, dir.path(), 30.0);
+  ASSERT_FALSE(r.signaled);
+  EXPECT_EQ(r.exit_code, 1);
+  const auto lines = r.err_lines();
+  ASSERT_EQ(lines.size(), 1u) << r.err;
+  EXPECT_NE(lines[0].find("sedd"), std::string::npos) << lines[0];
+  EXPECT_NE(lines[0].find("sim.ini"), std::string::npos) << lines[0];
+}
+
+}  // namespace
+}  // namespace vtloc::test
