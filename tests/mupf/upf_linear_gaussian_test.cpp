@@ -45,7 +45,12 @@ void run_case(std::uint64_t seed, bool resample) {
   const geometry::Matrix6 q = qd.asDiagonal();
 
   mupf::FilterConfig cfg;
+  // Fewer particles under the sanitizers (10-50x slower); the tolerances follow N_eff.
+#if defined(__SANITIZE_ADDRESS__)
+  cfg.particles = 4000;
+#else
   cfg.particles = 20000;
+#endif
   cfg.seed = seed;
   cfg.process_noise = qd;  // per second, dt = 1
   cfg.resample_threshold = resample ? 0.5 : 0.0;
@@ -87,7 +92,7 @@ void run_case(std::uint64_t seed, bool resample) {
     mupf::MotionInput u;
     u.dt = 1.0;
     const mupf::StepResult res = filter.step(&model, models, u);
-    EXPECT_GT(res.effective_sample_size, 100.0);
+    EXPECT_GT(res.effective_sample_size, cfg.particles / 200.0);
     // Monte Carlo tolerances from the effective sample size: E‖mean error‖²_P⁻¹ ≈ 6/N_eff and the
     // whitened covariance entries have standard deviation about √(2/N_eff).
     const double neff = res.effective_sample_size;
