@@ -270,7 +270,7 @@ void AppRunner::stopAll() {
 }
 
 int AppRunner::execute() {
-  check();
+  if (options_.run) check();  // --connect alone launches nothing: the modules are not checked
   if (options_.run || options_.connect) {
     const ports::NameServerAddress ns = names_.server();  // throws naming the missing file
     if (!is_loopback_host(ns.host)) {

@@ -111,6 +111,20 @@ TEST_F(ModuleEnv, ManagerRefusesRemoteNodesAndUnmetDependencies) {
   EXPECT_NE(out.find("icub-gpu"), std::string::npos) << out;
   EXPECT_EQ(out.find("started"), std::string::npos) << out;
 
+  // --connect alone starts nothing (a remote module is then irrelevant) and makes connections.
+  vp::Port a;
+  a.open("/a:o", portOptions());
+  vp::BufferedPort<vp::Bottle> b;
+  b.open("/b:i", portOptions());
+  const auto wiring = writeFile("wiring.xml", R"(<application><name>wiring</name>
+  <module><name>vtloc-localizer</name><node>icub-gpu</node></module>
+  <connection><from>/a:o</from><to>/b:i</to><protocol>text_ack</protocol></connection>
+</application>)");
+  std::tie(rc, out) = runCaptured(manager + " --application " + wiring.string() + " --connect");
+  EXPECT_EQ(rc, 0) << out;
+  EXPECT_EQ(vp::connectionCarrier(vp::NameClient(addr_), "/a:o", "/b:i").value_or(""), "text_ack");
+  EXPECT_EQ(out.find("started"), std::string::npos) << out;
+
   const auto marker = home_ / "started.txt";
   const auto unmet = writeFile("unmet.xml", R"(<application><name>unmet</name>
   <module><name>sh</name><parameters>-c "touch )" +
