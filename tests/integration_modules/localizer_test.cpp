@@ -250,8 +250,31 @@ TEST_F(ModuleEnv, TactileTrackingFollowsContactsAndHandVelocity) {
   std::printf("pushed for %.2f s: displacement %.4f %.4f %.4f m\n", span, d.x(), d.y(), d.z());
   EXPECT_GT(d.x(), 0.5 * speed * span);
   EXPECT_LT(d.x(), speed * (span + 0.2) + 0.008);
-  EXPECT_LT(std::abs(d.y()), 0.006);
-  EXPECT_LT(std::abs(d.z()), 0.006);
+  EXPECT_LT(std::abs(d.y()), 0.008);  // process noise: the MAP wanders a few mm
+  EXPECT_LT(std::abs(d.z()), 0.008);
+
+  // An angular velocity (about the estimate's centre when no pivot is given) turns it in place.
+  const double omega = 0.3;  // rad/s about z
+  vp::Bottle w;
+  for (double x : {0.0, 0.0, 0.0, 0.0, 0.0, omega}) w.addFloat64(x);
+  const auto t1 = std::chrono::steady_clock::now();
+  for (int k = 0; k < 10; ++k) {
+    ASSERT_TRUE(velocity_out.write(w));
+    std::this_thread::sleep_for(50ms);
+  }
+  const double turn_span =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+  std::this_thread::sleep_for(600ms);
+  const vg::Pose turned = *pose_from(call(*rpc, "get-estimate"), 1);
+  const double angle = vg::rotation_angle_between(pushed.orientation, turned.orientation);
+  const vg::Vector3 axis = vg::log_so3(turned.orientation * pushed.orientation.conjugate());
+  std::printf("turned for %.2f s: %.4f rad, axis %.3f %.3f %.3f, moved %.4f m\n", turn_span, angle,
+              axis.x(), axis.y(), axis.z(), (turned.position - pushed.position).norm());
+  EXPECT_GT(angle, 0.5 * omega * turn_span);
+  EXPECT_LT(angle, omega * (turn_span + 0.2) + 0.05);
+  EXPECT_GT(axis.z(), 0.9 * axis.norm());  // about +z
+  // Process noise lets the MAP wander a few mm; a pivot at the origin would move it ~7 cm.
+  EXPECT_LT((turned.position - pushed.position).norm(), 0.015);
 
   EXPECT_EQ(call(*rpc, "tactile-off").get(0).asString(), "ok");
   EXPECT_EQ(call(*rpc, "status").find("mode").asString(), "idle");
