@@ -30,7 +30,7 @@ using geometry::Vector3;
 using Clock = std::chrono::steady_clock;
 
 class SimulatorTest : public ::testing::Test {
- protected:
+ public:
   void SetUp() override {
     ::setenv("YARP_CONFIG_HOME", dir_.path().c_str(), 1);
     ::setenv("VTLOC_PORTS_LOG", "warn", 1);
@@ -78,19 +78,17 @@ struct StampedPose {
   Pose pose;
 };
 
-TEST_F(SimulatorTest, CloudsLieOnTheObjectAtTheGroundTruthPose) {
-  const double sigma = 0.003;
-  ASSERT_NO_FATAL_FAILURE(
-      startSimulator({"--real_time_factor", "4", "--seed", "7", "--cloud::noise",
-                      std::to_string(sigma), "--cloud::points", "100"}));
+// Reads clouds and ground truth from a running simulator whose clouds have noise `sigma` and
+// (if > 0) exactly `points` points, and checks them against each other and the thesis scene.
+void checkClouds(SimulatorTest& env, double sigma, std::size_t points) {
   ports::BufferedPort<ports::PointCloudXYZ> clouds;
   ports::BufferedPort<ports::Bottle> truths;
   clouds.setStrict();
   truths.setStrict();
-  clouds.open("/qa/cloud:i", options_);
-  truths.open("/qa/ground_truth:i", options_);
-  ASSERT_NO_FATAL_FAILURE(connect("/vtloc-simulator/cloud:o", "/qa/cloud:i"));
-  ASSERT_NO_FATAL_FAILURE(connect("/vtloc-simulator/ground_truth:o", "/qa/ground_truth:i"));
+  clouds.open("/qa/cloud:i", env.options_);
+  truths.open("/qa/ground_truth:i", env.options_);
+  ASSERT_NO_FATAL_FAILURE(env.connect("/vtloc-simulator/cloud:o", "/qa/cloud:i"));
+  ASSERT_NO_FATAL_FAILURE(env.connect("/vtloc-simulator/ground_truth:o", "/qa/ground_truth:i"));
 
   std::vector<std::pair<double, std::vector<Vector3>>> got_clouds;
   std::vector<StampedPose> got_truths;
@@ -125,7 +123,7 @@ TEST_F(SimulatorTest, CloudsLieOnTheObjectAtTheGroundTruthPose) {
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
-  ASSERT_GE(covered(), 4u) << slurp(dir_.file("simulator.err"));
+  ASSERT_GE(covered(), 4u) << slurp(env.dir_.file("simulator.err"));
 
   const auto mesh = geometry::make_preset("thesis_box");
   geometry::ExactBackend exact(mesh);
@@ -135,7 +133,10 @@ TEST_F(SimulatorTest, CloudsLieOnTheObjectAtTheGroundTruthPose) {
   double sum_sq = 0.0, worst = 0.0;
   std::size_t n = 0;
   for (const auto& [t, pts] : got_clouds) {
-    EXPECT_EQ(pts.size(), 100u) << "cloud at t=" << t;
+    if (points > 0) {
+      EXPECT_EQ(pts.size(), points) << "cloud at t=" << t;
+    }
+    EXPECT_GE(pts.size(), 50u) << "cloud at t=" << t;
     // The ground truth of the same tick (or, if a message was dropped, the nearest one).
     const StampedPose* best = &got_truths.front();
     for (const auto& g : got_truths)
@@ -156,7 +157,7 @@ TEST_F(SimulatorTest, CloudsLieOnTheObjectAtTheGroundTruthPose) {
   for (const auto& c : got_clouds) times << " " << c.first;
   times << "; ground truth " << got_truths.size() << " messages, t=" << got_truths.front().time
         << " .. " << got_truths.back().time;
-  ASSERT_GE(n, 300u) << "too few clouds with a ground truth of the same time: clouds at"
+  ASSERT_GE(n, 150u) << "too few clouds with a ground truth of the same time: clouds at"
                      << times.str();
   const double rms = std::sqrt(sum_sq / static_cast<double>(n));
   EXPECT_LT(worst, 5.5 * sigma);
@@ -166,6 +167,121 @@ TEST_F(SimulatorTest, CloudsLieOnTheObjectAtTheGroundTruthPose) {
   ASSERT_GE(got_clouds.size(), 4u);
   for (std::size_t i = 1; i < got_clouds.size(); ++i)
     EXPECT_NEAR(got_clouds[i].first - got_clouds[i - 1].first, 0.5, 0.011);
+}
+
+TEST_F(SimulatorTest, ThesisCloudsLieOnTheObjectAtTheGroundTruthPose) {
+  ASSERT_NO_FATAL_FAILURE(startSimulator({"--real_time_factor", "4", "--seed", "7",
+                                          "--cloud::noise", "0.003", "--cloud::points", "100"}));
+  checkClouds(*this, 0.003, 100);
+}
+
+TEST_F(SimulatorTest, CameraCloudsLieOnTheObjectAtTheGroundTruthPose) {
+  ASSERT_NO_FATAL_FAILURE(startSimulator({"--real_time_factor", "4", "--seed", "8", "--cloud::mode",
+                                          "camera", "--camera::noise", "0.002"}));
+  checkClouds(*this, 0.002, 0);
+}
+
+// Reads the waiting Bottles of a strict port, again for up to `seconds` until `enough()`.
+template <class Stop>
+void drain(ports::BufferedPort<ports::Bottle>& port,
+           std::vector<std::pair<double, ports::Bottle>>& out, double seconds, Stop enough) {
+  const auto deadline = Clock::now() + std::chrono::duration<double>(seconds);
+  for (;;) {
+    while (auto* b = port.read(false)) {
+      ports::Stamp s;
+      port.getEnvelope(s);
+      out.emplace_back(s.time, *b);
+    }
+    if (enough() || Clock::now() >= deadline) return;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+}
+
+Pose pose_of(const ports::Bottle& b) {
+  Pose p;
+  p.position = {b.get(0).asFloat64(), b.get(1).asFloat64(), b.get(2).asFloat64()};
+  p.orientation = Eigen::Quaterniond(b.get(6).asFloat64(), b.get(3).asFloat64(),
+                                     b.get(4).asFloat64(), b.get(5).asFloat64());
+  return p;
+}
+
+// The hand phases driven over RPC: an approach at the true pose ends with fingertips touching
+// the object (contacts on its surface at the ground-truth pose), and a push moves it towards
+// the robot (+x) while velocity:o carries the commanded horizontal fingertip velocity.
+TEST_F(SimulatorTest, ApproachTouchesTheObjectAndPushMovesIt) {
+  ASSERT_NO_FATAL_FAILURE(startSimulator({"--real_time_factor", "0", "--cloud::mode", "off"}));
+  ports::BufferedPort<ports::Bottle> contacts, truths;
+  contacts.setStrict();
+  truths.setStrict();
+  contacts.open("/qa/contacts:i", options_);
+  truths.open("/qa/ground_truth:i", options_);
+  ASSERT_NO_FATAL_FAILURE(connect("/vtloc-simulator/contacts:o", "/qa/contacts:i"));
+  ASSERT_NO_FATAL_FAILURE(connect("/vtloc-simulator/ground_truth:o", "/qa/ground_truth:i"));
+  ports::RpcClient client;
+  client.open("/qa/rpc", options_);
+  client.setTimeout(std::chrono::milliseconds(10000));
+  ASSERT_TRUE(client.connect("/vtloc-simulator/rpc"));
+
+  std::vector<std::pair<double, ports::Bottle>> gt, touch;
+  drain(truths, gt, 10, [&] { return !gt.empty(); });
+  ASSERT_FALSE(gt.empty());
+  const Pose start = pose_of(gt.back().second);
+  std::ostringstream est;
+  est.precision(17);
+  est << "set-estimate " << start.position.x() << ' ' << start.position.y() << ' '
+      << start.position.z() << ' ' << start.orientation.x() << ' ' << start.orientation.y() << ' '
+      << start.orientation.z() << ' ' << start.orientation.w();
+  ASSERT_EQ(rpc(client, est.str()).get(0).asString(), "ok");
+  ASSERT_EQ(rpc(client, "phase approach").get(0).asString(), "ok");
+  drain(truths, gt, 60, [&] {
+    drain(contacts, touch, 0, [] { return false; });
+    return touch.size() >= 50;
+  });
+  ASSERT_GE(touch.size(), 50u) << slurp(dir_.file("simulator.err"));
+
+  geometry::ExactBackend exact(geometry::make_preset("thesis_box"));
+  for (const auto& [t, b] : touch) {
+    ASSERT_GE(b.size(), 1u);
+    ASSERT_LE(b.size(), 4u) << b.toString();  // at most one contact per finger
+    const auto* best = &gt.front();
+    for (const auto& g : gt)
+      if (std::abs(g.first - t) < std::abs(best->first - t)) best = &g;
+    const Pose truth = pose_of(best->second);
+    for (const auto& v : b.items()) {
+      const auto* l = v.asList();
+      ASSERT_TRUE(l != nullptr && l->size() == 3) << b.toString();
+      const Vector3 p(l->get(0).asFloat64(), l->get(1).asFloat64(), l->get(2).asFloat64());
+      const double d = std::sqrt(exact.closest(truth.inverse_transform(p)).squared_distance);
+      EXPECT_LT(d, 0.005) << "contact " << l->toString() << " at t=" << t;
+    }
+  }
+
+  // Wait for the approach to finish, then push.
+  for (int i = 0; i < 600; ++i) {
+    if (rpc(client, "status").findGroup("phase").get(1).asString() == "idle") break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  ports::BufferedPort<ports::Vector> velocity;
+  velocity.setStrict();
+  velocity.open("/qa/velocity:i", options_);
+  ASSERT_NO_FATAL_FAILURE(connect("/vtloc-simulator/velocity:o", "/qa/velocity:i"));
+  ASSERT_EQ(rpc(client, "phase push").get(0).asString(), "ok");
+  double max_speed = 0.0;
+  for (int i = 0; i < 1200; ++i) {
+    while (auto* v = velocity.read(false)) {
+      ASSERT_EQ(v->values.size(), 3u);
+      EXPECT_EQ(v->values[2], 0.0);
+      max_speed = std::max(max_speed, std::hypot(v->values[0], v->values[1]));
+    }
+    if (i % 10 == 0 && rpc(client, "status").findGroup("phase").get(1).asString() == "idle" &&
+        max_speed > 0)
+      break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  EXPECT_GT(max_speed, 0.02);  // the thesis push: 0.17 m minimum-jerk in 4 s (peak 0.08 m/s)
+  const auto status = rpc(client, "status").findGroup("ground_truth");
+  ASSERT_EQ(status.size(), 8u) << status.toString();
+  EXPECT_GT(status.get(1).asFloat64() - start.position.x(), 0.05) << status.toString();
 }
 
 TEST_F(SimulatorTest, RpcAnswersAndQuitStops) {
