@@ -282,3 +282,41 @@ TEST_F(ModuleEnv, ManagerFlattensNestedApplicationsAndChecksRpcDependencies) {
   EXPECT_NE(out.find("expected 'ready'"), std::string::npos) << out;
   EXPECT_FALSE(std::filesystem::exists(seen));
 }
+
+TEST_F(ModuleEnv, TheSimulationApplicationLocalizesTheSimulatedBox) {
+  if (!std::filesystem::exists(bin_ / "vtloc-simulator")) GTEST_SKIP() << "no vtloc-simulator";
+  const char* source_dir = std::getenv("VTLOC_SOURCE_DIR");
+  ASSERT_NE(source_dir, nullptr);
+  const std::filesystem::path source = source_dir;
+  auto m =
+      start({"vtloc-manager", "--application", (source / "app" / "vtloc-simulation.xml").string(),
+             "--run", "--connect", "--stop-after", "150"});
+  ASSERT_TRUE(waitRegistered("/vtloc-simulator/rpc"));
+  ASSERT_TRUE(waitRegistered("/vtloc-localizer/rpc"));
+  ASSERT_TRUE(wait_connected(addr_, "/vtloc-simulator/cloud:o", "/vtloc-localizer/cloud:i"));
+  auto sim = rpcClient("/vtloc-simulator/rpc");
+  auto loc = rpcClient("/vtloc-localizer/rpc");
+  ASSERT_EQ(call(*sim, "phase localize 3").get(0).asString(), "ok");
+  ASSERT_TRUE(waitStatus(*loc, "clouds", 2));
+  // The simulator's ground truth (the object rests on the table during the localisation).
+  const vp::Bottle truth_group = call(*sim, "status").findGroup("ground_truth");
+  ASSERT_EQ(truth_group.size(), 8u) << truth_group.toString();
+  vg::Pose truth;
+  truth.position = {truth_group.get(1).asFloat64(), truth_group.get(2).asFloat64(),
+                    truth_group.get(3).asFloat64()};
+  truth.orientation =
+      Eigen::Quaterniond(truth_group.get(7).asFloat64(), truth_group.get(4).asFloat64(),
+                         truth_group.get(5).asFloat64(), truth_group.get(6).asFloat64())
+          .normalized();
+  const vp::Bottle r = call(*loc, "localize");
+  ASSERT_EQ(r.get(0).asString(), "ok") << r.toString();
+  const PoseError e = pose_error(*pose_from(r, 1), truth);
+  std::printf("simulation application: %.2f mm, %.2f deg (%s)\n", 1000 * e.translation_m,
+              e.rotation_deg, r.toString().c_str());
+  EXPECT_LT(e.translation_m, 0.01);
+  EXPECT_LT(e.rotation_deg, 5.0);
+  m->signal(SIGINT);
+  EXPECT_EQ(m->wait(), 0);
+  EXPECT_TRUE(waitUnregistered("/vtloc-simulator/rpc"));
+  EXPECT_TRUE(waitUnregistered("/vtloc-localizer/rpc"));
+}
