@@ -284,6 +284,44 @@ TEST_F(SimulatorTest, ApproachTouchesTheObjectAndPushMovesIt) {
   EXPECT_GT(status.get(1).asFloat64() - start.position.x(), 0.05) << status.toString();
 }
 
+// The two daemons together, as in the thesis set-up: the simulator's thesis clouds feed
+// vtloc-localizer, whose `localize` answer is within 1 cm / 5 degrees (box symmetries) of the
+// simulator's ground truth.
+TEST_F(SimulatorTest, LocalizerOnSimulatedCloudsFindsTheGroundTruth) {
+  ASSERT_NO_FATAL_FAILURE(startSimulator({"--real_time_factor", "4", "--seed", "3"}));
+  Daemon localizer({tool_path("vtloc-localizer").string()}, dir_.file("localizer.err"));
+  ports::NameClient nc(addr_);
+  for (int i = 0; i < 1200 && !nc.query("/vtloc-localizer/rpc"); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(25));
+  ASSERT_TRUE(nc.query("/vtloc-localizer/rpc")) << slurp(dir_.file("localizer.err"));
+  ASSERT_NO_FATAL_FAILURE(connect("/vtloc-simulator/cloud:o", "/vtloc-localizer/cloud:i"));
+  std::this_thread::sleep_for(std::chrono::milliseconds(800));  // a few clouds (0.125 s apart)
+
+  ports::RpcClient loc, sim;
+  loc.open("/qa/localizer-rpc", options_);
+  sim.open("/qa/simulator-rpc", options_);
+  loc.setTimeout(std::chrono::milliseconds(120000));
+  sim.setTimeout(std::chrono::milliseconds(10000));
+  ASSERT_TRUE(loc.connect("/vtloc-localizer/rpc"));
+  ASSERT_TRUE(sim.connect("/vtloc-simulator/rpc"));
+  const auto r = rpc(loc, "localize");
+  ASSERT_GE(r.size(), 8u) << r.toString() << slurp(dir_.file("localizer.err"));
+  ASSERT_EQ(r.get(0).asString(), "ok") << r.toString();
+  ports::Bottle values;
+  for (std::size_t i = 1; i < 8; ++i) values.addFloat64(r.get(i).asFloat64());
+  Pose estimate = pose_of(values);
+  estimate.orientation.normalize();
+  const auto g = rpc(sim, "status").findGroup("ground_truth");
+  ASSERT_EQ(g.size(), 8u) << g.toString();
+  const Pose truth = pose_of(g.tail());
+  EXPECT_LT(geometry::translation_error(estimate, truth), 0.01);
+  EXPECT_LT(geometry::symmetric_rotation_error(estimate, truth, geometry::box_symmetries()),
+            5 * std::numbers::pi / 180)
+      << r.toString() << " vs " << g.toString();
+  localizer.signal(SIGTERM);
+  EXPECT_EQ(localizer.wait(), 0) << slurp(dir_.file("localizer.err"));
+}
+
 TEST_F(SimulatorTest, RpcAnswersAndQuitStops) {
   ASSERT_NO_FATAL_FAILURE(startSimulator({"--real_time_factor", "0", "--cloud::mode", "off"}));
   ports::RpcClient client;
