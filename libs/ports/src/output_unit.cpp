@@ -6,6 +6,16 @@
 
 namespace vtloc::ports {
 
+namespace {
+std::string commandHeader(char cmd, const std::string& envelope) {
+  if (envelope.empty()) return encodePortCommand(cmd);
+  std::string text(1, cmd);
+  text.push_back(' ');
+  text += envelope;
+  return encodePortCommandText(text);
+}
+}  // namespace
+
 OutputUnit::OutputUnit(std::string target, Contact contact, Carrier carrier,
                        const PortOptions& opts)
     : target_(std::move(target)), contact_(std::move(contact)), carrier_(carrier), opts_(opts) {}
@@ -53,6 +63,7 @@ void OutputUnit::send(std::string_view object, const std::string& envelope, Bott
 
 void OutputUnit::sendLocked(std::string_view object, const std::string& envelope, Bottle* reply) {
   if (!stream_) throw ConnectionClosed("output to " + target_ + " is not open");
+  finishPrevious();
   const char cmd = reply ? 'd' : 'D';
   if (carrierIsText(carrier_)) {
     // Text carriers carry Bottle text; other objects cannot go this way.
@@ -82,22 +93,36 @@ void OutputUnit::sendLocked(std::string_view object, const std::string& envelope
     }
     return;
   }
-  std::string header;
-  if (envelope.empty()) {
-    header = encodePortCommand(cmd);
-  } else {
-    std::string text(1, cmd);
-    text.push_back(' ');
-    text += envelope;
-    header = encodePortCommandText(text);
-  }
-  FramedMessage m = frameMessage(header, object);
+  FramedMessage m = frameMessage(commandHeader(cmd, envelope), object);
   stream_->write(m.head, m.body);
   if (reply) *reply = readBinaryReply();
   if (carrier_ == Carrier::tcp) readAck();
 }
 
+void OutputUnit::fail(const std::exception& e) {
+  if (failed_) return;
+  failure_ = e.what();
+  failed_ = true;
+}
+
+void OutputUnit::writeRest() {
+  if (!rest_object_) return;
+  stream_->write(rest_head_, rest_body_);
+  rest_head_.clear();
+  rest_body_ = {};
+  rest_object_.reset();
+}
+
+void OutputUnit::finishPrevious() {
+  writeRest();
+  if (ack_owed_) {
+    ack_owed_ = false;
+    readAck();
+  }
+}
+
 bool OutputUnit::post(std::shared_ptr<const std::string> object, const std::string& envelope) {
+  if (!carrierIsText(carrier_)) return postDirect(std::move(object), envelope);
   std::lock_guard<std::mutex> lk(m_);
   if (busy_ || stopping_ || failed_) return false;
   if (!thread_.joinable()) thread_ = std::thread([this] { backgroundLoop(); });
@@ -108,24 +133,76 @@ bool OutputUnit::post(std::shared_ptr<const std::string> object, const std::stri
   return true;
 }
 
+bool OutputUnit::postDirect(std::shared_ptr<const std::string> object,
+                            const std::string& envelope) {
+  // Busy (skip) when another thread uses the connection, the previous message is not fully
+  // written, or its ack has not arrived: nothing here waits for the reader.
+  std::unique_lock<std::timed_mutex> io(send_mutex_, std::try_to_lock);
+  if (!io.owns_lock() || failed_ || !stream_ || rest_object_) return false;
+  {
+    std::lock_guard<std::mutex> lk(m_);
+    if (stopping_) return false;
+  }
+  try {
+    if (ack_owed_) {
+      if (!stream_->readableNow(kAckSize)) return false;
+      ack_owed_ = false;
+      readAck();
+    }
+    FramedMessage m = frameMessage(commandHeader('D', envelope), *object);
+    const std::size_t n = stream_->writeNow(m.head, m.body);
+    ack_owed_ = carrier_ == Carrier::tcp;
+    if (n == m.head.size() + m.body.size()) return true;
+    const std::size_t kh = std::min(n, m.head.size());
+    rest_head_ = m.head.substr(kh);
+    rest_body_ = m.body.substr(n - kh);  // a view into *object, kept alive below
+    rest_object_ = std::move(object);
+  } catch (const std::exception& e) {
+    fail(e);
+    return false;
+  }
+  std::lock_guard<std::mutex> lk(m_);
+  if (stopping_) return true;  // stop() finishes the remainder
+  if (!thread_.joinable()) thread_ = std::thread([this] { backgroundLoop(); });
+  flush_requested_ = true;
+  cv_.notify_all();
+  return true;
+}
+
 void OutputUnit::waitIdle() {
-  std::unique_lock<std::mutex> lk(m_);
-  cv_.wait(lk, [&] { return !busy_ || stopping_ || failed_; });
+  {
+    std::unique_lock<std::mutex> lk(m_);
+    cv_.wait(lk, [&] { return !busy_ || stopping_ || failed_; });
+  }
+  std::lock_guard<std::timed_mutex> io(send_mutex_);
+  if (failed_ || !stream_ || stream_->closeRequested()) return;
+  try {
+    finishPrevious();
+  } catch (const std::exception& e) {
+    fail(e);
+  }
 }
 
 void OutputUnit::backgroundLoop() {
   std::unique_lock<std::mutex> lk(m_);
   for (;;) {
-    cv_.wait(lk, [&] { return pending_ != nullptr || stopping_; });
-    if (stopping_ && pending_ == nullptr) return;
+    cv_.wait(lk, [&] { return pending_ != nullptr || flush_requested_ || stopping_; });
+    if (stopping_ && pending_ == nullptr) return;  // stop() finishes a binary remainder
     auto object = std::move(pending_);
     std::string envelope = pending_envelope_;
+    flush_requested_ = false;
     lk.unlock();
-    try {
-      send(*object, envelope, nullptr);
-    } catch (const std::exception& e) {
-      failure_ = e.what();
-      failed_ = true;
+    {
+      std::lock_guard<std::timed_mutex> io(send_mutex_);
+      try {
+        if (object) {
+          sendLocked(*object, envelope, nullptr);
+        } else if (!failed_) {
+          writeRest();  // its ack is read by the next user of the connection
+        }
+      } catch (const std::exception& e) {
+        fail(e);
+      }
     }
     lk.lock();
     busy_ = false;
@@ -150,6 +227,7 @@ void OutputUnit::stop() {
   if (stream_ && !failed_ && !stream_->closeRequested()) {
     try {
       stream_->setTimeout(std::chrono::milliseconds(500));
+      finishPrevious();
       if (carrierIsText(carrier_)) {
         stream_->write("q\r\n");
         if (carrier_ == Carrier::text_ack) stream_->readLine(1000);
@@ -162,6 +240,9 @@ void OutputUnit::stop() {
     }
   }
   if (stream_) stream_->close();
+  rest_object_.reset();
+  rest_body_ = {};
+  ack_owed_ = false;
   lk.unlock();
   if (thread_.joinable()) thread_.join();
 }

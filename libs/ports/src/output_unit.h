@@ -1,7 +1,11 @@
 #pragma once
 // One outgoing connection of a port (YARP's PortCoreOutputUnit): the sender side of the
 // tcp / fast_tcp / text / text_ack carriers, used in the caller's thread (lockstep writes,
-// requests) or from its own background thread (BufferedPort writes, skip-if-busy).
+// requests) or posted (BufferedPort writes, skip-if-busy). A posted binary message is written
+// at once from the caller's thread as far as the socket takes it without waiting; only a
+// remainder goes to the background thread, and its ack is read by the next user of the
+// connection (without waiting, or else the output counts as busy), so a message costs no
+// thread hop. Text carriers are sent from the background thread.
 
 #include <condition_variable>
 #include <memory>
@@ -39,6 +43,11 @@ class OutputUnit {
  private:
   void backgroundLoop();
   void sendLocked(std::string_view object, const std::string& envelope, Bottle* reply);
+  bool postDirect(std::shared_ptr<const std::string> object, const std::string& envelope);
+  // Under send_mutex_: finish the previous posted message (its remainder, its owed ack).
+  void finishPrevious();
+  void writeRest();
+  void fail(const std::exception& e);  // under send_mutex_ or in the background thread
   void readAck();
   Bottle readBinaryReply();
 
@@ -48,13 +57,19 @@ class OutputUnit {
   PortOptions opts_;
   std::timed_mutex send_mutex_;
   std::unique_ptr<TcpStream> stream_;
+  // under send_mutex_: the unsent tail of a posted message, and whether its ack is owed
+  std::string rest_head_;
+  std::shared_ptr<const std::string> rest_object_;
+  std::string_view rest_body_;
+  bool ack_owed_ = false;
   // background sender state
   std::mutex m_;
   std::condition_variable cv_;
   std::thread thread_;
   std::shared_ptr<const std::string> pending_;
   std::string pending_envelope_;
-  bool busy_ = false;
+  bool flush_requested_ = false;  // binary: the background thread should write the remainder
+  bool busy_ = false;             // text: the background thread has a message
   bool stopping_ = false;
   std::atomic<bool> failed_{false};
   std::string failure_;

@@ -206,6 +206,39 @@ void TcpStream::write(std::string_view a, std::string_view b) {
   }
 }
 
+std::size_t TcpStream::writeNow(std::string_view a, std::string_view b) {
+  if (close_requested_) throw ConnectionClosed("connection closed locally");
+  std::array<asio::const_buffer, 2> bufs{asio::buffer(a.data(), a.size()),
+                                         asio::buffer(b.data(), b.size())};
+  asio::error_code ec;
+  std::size_t n = impl_->socket.write_some(bufs, ec);
+  if (!ec) return n;
+  if (ec != asio::error::would_block && ec != asio::error::try_again)
+    throw ConnectionClosed("write failed: " + ec.message());
+  return 0;
+}
+
+bool TcpStream::readableNow(std::size_t n) {
+  if (n > kBufferSize) throw std::invalid_argument("readableNow: more bytes than the buffer");
+  while (rend_ - rpos_ < n) {
+    if (close_requested_) throw ConnectionClosed("connection closed locally");
+    if (buf_.size() < kBufferSize) buf_.resize(kBufferSize);
+    if (buf_.size() - rpos_ < n || rpos_ == rend_) {  // room for n bytes after rpos_
+      std::memmove(buf_.data(), buf_.data() + rpos_, rend_ - rpos_);
+      rend_ -= rpos_;
+      rpos_ = 0;
+    }
+    asio::error_code ec;
+    std::size_t k =
+        impl_->socket.read_some(asio::buffer(buf_.data() + rend_, buf_.size() - rend_), ec);
+    if (ec == asio::error::would_block || ec == asio::error::try_again) return false;
+    if (ec == asio::error::eof) throw ConnectionClosed("peer closed the connection");
+    if (ec) throw ConnectionClosed("read failed: " + ec.message());
+    rend_ += k;
+  }
+  return true;
+}
+
 void TcpStream::requestClose() {
   close_requested_ = true;
   Impl* im = impl_.get();

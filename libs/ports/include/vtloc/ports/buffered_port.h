@@ -4,6 +4,7 @@
 // reader acks at once and keeps only the newest message unless strict, in which case it
 // queues up to PortOptions::maxPending messages (then the connection waits: no loss).
 
+#include <atomic>
 #include <condition_variable>
 #include <deque>
 #include <functional>
@@ -62,9 +63,12 @@ class BufferedPort {
   void setAutoStamp(bool on) { auto_stamp_ = on; }
   // Returns at once; strict first waits for the previous write on every output.
   void write(bool strict = false) {
-    auto bytes = std::make_shared<std::string>();
-    writeWire(prepared_, *bytes, core_.options().dialect);
-    core_.writeBackground(std::move(bytes), nextEnvelope(), strict);
+    // The wire buffer is reused once no output still holds it (no allocation per message).
+    if (!wire_ || wire_.use_count() != 1) wire_ = std::make_shared<std::string>();
+    std::atomic_thread_fence(std::memory_order_acquire);  // after the last holder's release
+    wire_->clear();
+    writeWire(prepared_, *wire_, core_.options().dialect);
+    core_.writeBackground(wire_, nextEnvelope(), strict);
   }
   void writeStrict() { write(true); }
   void waitForWrite() { core_.waitForWrites(); }
@@ -161,6 +165,7 @@ class BufferedPort {
 
   PortCore core_;
   T prepared_{};
+  std::shared_ptr<std::string> wire_;
   std::optional<Stamp> envelope_;
   bool auto_stamp_ = false;
   std::mutex m_;

@@ -46,6 +46,12 @@ class TcpStream {
 
   void write(std::string_view data);
   void write(std::string_view a, std::string_view b);  // gathered, one syscall when possible
+  // Without waiting: writes what the socket takes now and returns how many bytes of a then b
+  // went out (0 when it would block). Throws ConnectionClosed on failure.
+  std::size_t writeNow(std::string_view a, std::string_view b);
+  // Without waiting: true when at least n bytes can be read at once (reads what has arrived
+  // into the buffer). Throws ConnectionClosed at EOF or on failure.
+  bool readableNow(std::size_t n);
 
   // Thread-safe: marks the stream closed and wakes any blocked operation.
   void requestClose();
