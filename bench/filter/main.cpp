@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
@@ -63,11 +64,21 @@ int main(int argc, char** argv) {
       quick = true;
     else if (a == "--json")
       json = true;
+    else if (a == "--full")
+      full = true;
     else if (a == "--data-dir" && i + 1 < argc)
       data = argv[++i];
-    else if (a == "--budget" && i + 1 < argc)
-      budget = std::atof(argv[++i]);
-    else {
+    else if (a == "--budget" && i + 1 < argc) {
+      // A typo must not silently become 0 and start the full sweep.
+      const char* text = argv[++i];
+      char* end = nullptr;
+      budget = std::strtod(text, &end);
+      if (end == text || *end != '\0' || !std::isfinite(budget) || budget <= 0.0) {
+        std::fprintf(stderr, "vtloc-bench: --budget needs a positive number of seconds, got '%s'\n",
+                     text);
+        return 2;
+      }
+    } else {
       std::fprintf(stderr, "vtloc-bench: unknown option '%s' (see --help)\n", a.c_str());
       return 2;
     }

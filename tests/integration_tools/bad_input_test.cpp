@@ -141,9 +141,8 @@ INSTANTIATE_TEST_SUITE_P(
                  "no_such_object"}),
     [](const auto& info) { return info.param.name; });
 
-// Disabled: fails (QA report). vtloc-bench parses --budget with atof, so "--budget soon" is
-// taken as 0 s and the full default sweep runs (minutes) instead of a one-line error.
-TEST(ToolBadInputBench, DISABLED_BadBudgetIsRejected) {
+// "--budget soon" used to be read with atof as 0 s and start the full sweep (minutes).
+TEST(ToolBadInputBench, BadBudgetIsRejected) {
   ScratchDir dir("bad-bench-budget");
   const auto r = run_tool("vtloc-bench", {"--budget", "soon"}, dir.path(), 20.0);
   ASSERT_FALSE(r.signaled) << "still running after 20 s (killed)";
