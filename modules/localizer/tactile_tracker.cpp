@@ -33,6 +33,7 @@ mupf::FilterConfig tracking_config(mupf::FilterConfig c, const TrackingSettings&
   c.process_noise = t.process_noise;
   c.burn_in_steps = 0;
   c.resample_min_step = 0;
+  c.carry_covariance = false;  // particles are point samples while tracking
   return c;
 }
 

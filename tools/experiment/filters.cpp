@@ -7,6 +7,8 @@ namespace vtloc::experiment {
 namespace {
 
 mupf::PointFilter make_filter(const TrackingStart& start, mupf::FilterConfig config) {
+  // Tracking: particles are point samples (see FilterConfig::carry_covariance).
+  config.carry_covariance = false;
   mupf::PointFilter f(std::move(config), start.backend);
   f.initialise(start.particles);
   return f;

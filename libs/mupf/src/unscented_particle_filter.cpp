@@ -84,7 +84,8 @@ StepResult UnscentedParticleFilter::step(const MeasurementModel* update,
       Rng rng(stream_seed(config_.seed, step_, i));
       const Particle& prev = particles_[i];
       Particle& out = next[i];
-      const PoseGaussian prior{predicted[i], prev.covariance + q};
+      const PoseGaussian prior{
+          predicted[i], config_.carry_covariance ? geometry::Matrix6(prev.covariance + q) : q};
       if (!correct) {
         out.state = prior.mean.oplus(transition.factor() * rng.normal6());
         out.covariance = prior.covariance;

@@ -50,6 +50,12 @@ struct FilterConfig {
   /// scaled by (residual / that)². 0 disables.
   double robust_update_scale = 2.5;
   bool correction = true;  // false: prediction only (no UKF update, no likelihood)
+  /// true: each particle's UKF proposal starts from its own carried covariance P + QΔt (van der
+  /// Merwe's UPF). false: from QΔt only — the particle is a point sample, so the UKF approximates
+  /// the optimal proposal p(x_k | x_{k-1}, y_k). Carried covariances grow without bound along
+  /// unobservable directions (e.g. a few contacts on one face), which makes the proposal much
+  /// wider than the transition and collapses the weights at every step; use false for tracking.
+  bool carry_covariance = true;
   /// Resample when N_eff < resample_threshold · N (and the step count >= resample_min_step).
   double resample_threshold = 0.5;
   int resample_min_step = 0;
