@@ -26,7 +26,8 @@ using Clock = std::chrono::steady_clock;
 
 namespace {
 
-const char* kHelp = R"(usage: vtloc-bench [--quick] [--full] [--json] [--data-dir DIR] [--budget S]
+const char* kHelp =
+    R"(usage: vtloc-bench [--quick] [--full] [--json] [--data-dir DIR] [--budget S] [--grid-cell M]
 
 Times one visual MUPF step (UKF proposal of every particle with m points, weights, Saha MAP,
 resampling) for N in {50,100,200,500,1000}, m in {10,100,1000}, meshes thesis_box (12 faces),
@@ -34,7 +35,8 @@ elephant (~5k) and bunny00 (~75k) rescaled to 0.2 m, exact and grid backends, 1 
 and the raw cost of one grid lookup. Prints a table, or one JSON record per line with --json
 (fields N, m, faces, backend, threads, median_ms, ns_per_particle_sigma_point). --quick runs a
 small subset; exact-backend cases with N*m > 100000 are skipped (minutes per step) unless --full.
-Meshes are read from DIR/meshes (default $VTLOC_DATA_DIR or build/data). Progress on stderr.
+Meshes are read from DIR/meshes (default $VTLOC_DATA_DIR or build/data). The grid backend has
+cells of M metres (default 0.002) and a 3 cm margin. Progress on stderr.
 )";
 
 struct Mesh {
@@ -54,6 +56,7 @@ double median(std::vector<double> v) {
 int main(int argc, char** argv) {
   bool quick = false, json = false, full = false;
   double budget = 0.3;
+  double grid_cell = 0.002;
   std::string data = std::getenv("VTLOC_DATA_DIR") ? std::getenv("VTLOC_DATA_DIR") : "build/data";
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -68,7 +71,16 @@ int main(int argc, char** argv) {
       full = true;
     else if (a == "--data-dir" && i + 1 < argc)
       data = argv[++i];
-    else if (a == "--budget" && i + 1 < argc) {
+    else if (a == "--grid-cell" && i + 1 < argc) {
+      const char* text = argv[++i];
+      char* end = nullptr;
+      grid_cell = std::strtod(text, &end);
+      if (end == text || *end != '\0' || !std::isfinite(grid_cell) || grid_cell <= 0.0) {
+        std::fprintf(stderr, "vtloc-bench: --grid-cell needs a positive size in metres, got '%s'\n",
+                     text);
+        return 2;
+      }
+    } else if (a == "--budget" && i + 1 < argc) {
       // A typo must not silently become 0 and start the full sweep.
       const char* text = argv[++i];
       char* end = nullptr;
@@ -102,7 +114,7 @@ int main(int argc, char** argv) {
                    : geometry::resolve_object(data + "/meshes/" + n + ".off", 0.2);
       m.exact = std::make_shared<geometry::ExactBackend>(m.mesh);
       geometry::GridOptions g;
-      g.cell_size = 0.002;
+      g.cell_size = grid_cell;
       g.margin = 0.03;
       m.grid = std::make_shared<geometry::GridBackend>(m.exact, g);
       meshes.push_back(std::move(m));
