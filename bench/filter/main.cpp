@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -20,6 +21,7 @@
 #include "vtloc/geometry/sampling.h"
 #include "vtloc/mupf/point_filter.h"
 #include "vtloc/mupf/prior.h"
+#include "vtloc/mupf/proximity_model.h"
 
 using namespace vtloc;
 using Clock = std::chrono::steady_clock;
@@ -28,16 +30,54 @@ namespace {
 
 const char* kHelp =
     R"(usage: vtloc-bench [--quick] [--full] [--json] [--data-dir DIR] [--budget S] [--grid-cell M]
+                   [--grid-margin M] [--lookup-order point|sigma|both] [--mesh LIST]
+                   [--particles LIST] [--points LIST] [--backend LIST] [--threads LIST]
 
 Times one visual MUPF step (UKF proposal of every particle with m points, weights, Saha MAP,
 resampling) for N in {50,100,200,500,1000}, m in {10,100,1000}, meshes thesis_box (12 faces),
 elephant (~5k) and bunny00 (~75k) rescaled to 0.2 m, exact and grid backends, 1 and 2 threads,
 and the raw cost of one grid lookup. Prints a table, or one JSON record per line with --json
-(fields N, m, faces, backend, threads, median_ms, ns_per_particle_sigma_point). --quick runs a
-small subset; exact-backend cases with N*m > 100000 are skipped (minutes per step) unless --full.
-Meshes are read from DIR/meshes (default $VTLOC_DATA_DIR or build/data). The grid backend has
-cells of M metres (default 0.002) and a 3 cm margin. Progress on stderr.
+(fields N, m, faces, mesh, backend, threads, lookup_order, steps, median_ms, cpu_ms,
+ns_per_particle_sigma_point; median_ms is wall time, cpu_ms the median CPU time of the process
+per step, which a loaded machine inflates less). --quick runs a small subset; exact-backend cases with N*m > 100000
+are skipped (minutes per step) unless --full. Meshes are read from DIR/meshes (default
+$VTLOC_DATA_DIR or build/data). The grid backend has cells of M metres (default 0.003) and a
+margin of M metres (default 0.12), the localizer's and tools' defaults.
+
+--lookup-order: point (default) predicts the 13 sigma points of a particle point by point
+(MeasurementModel::predict_batch of the proximity model: the 13 queries of one point hit
+neighbouring grid cells); sigma is the former order, one pass over all m points per sigma
+point; both times the two orders alternately in the same run (two filters with the same seed,
+whose estimates are checked to be identical) and prints one record for each.
+--mesh, --particles, --points, --backend, --threads take comma-separated lists that replace
+the sweep's values (e.g. --mesh thesis_box,elephant --particles 100 --points 500 --backend grid
+--threads 1,2). Progress on stderr.
 )";
+
+// The proximity model with the pose-by-pose prediction of the base class (13 passes over the
+// points per particle, one per sigma point) instead of its point-major predict_batch: the
+// --lookup-order sigma baseline. Everything else forwards to the wrapped model.
+class SigmaMajor final : public mupf::MeasurementModel {
+ public:
+  explicit SigmaMajor(const mupf::ProximityModel& inner) : inner_(inner) {}
+  Eigen::Index size() const override { return inner_.size(); }
+  const Eigen::VectorXd& measurement() const override { return inner_.measurement(); }
+  void predict(const geometry::Pose& x, Eigen::Ref<Eigen::VectorXd> out) const override {
+    inner_.predict(x, out);
+  }
+  void update_variances(const Eigen::VectorXd& r, Eigen::Ref<Eigen::VectorXd> out) const override {
+    inner_.update_variances(r, out);
+  }
+  double log_likelihood(const Eigen::VectorXd& r) const override {
+    return inner_.log_likelihood(r);
+  }
+  double log_likelihood_at(const geometry::Pose& x) const override {
+    return inner_.log_likelihood_at(x);
+  }
+
+ private:
+  const mupf::ProximityModel& inner_;
+};
 
 struct Mesh {
   std::string name;
@@ -46,64 +86,131 @@ struct Mesh {
   std::shared_ptr<const geometry::GridBackend> grid;
 };
 
+// CPU time of the whole process (all threads), in ms. On a shared, loaded machine the wall time
+// of a step includes the time the scheduler gave to others; the CPU time does not.
+double process_cpu_ms() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) * 1e3 + static_cast<double>(t.tv_nsec) * 1e-6;
+}
+
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   return v[v.size() / 2];
 }
+
+bool parse_positive(const char* text, double& value) {
+  char* end = nullptr;
+  value = std::strtod(text, &end);
+  return end != text && *end == '\0' && std::isfinite(value) && value > 0.0;
+}
+
+std::vector<std::string> split(const std::string& text) {
+  std::vector<std::string> out;
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    const std::size_t comma = std::min(text.find(',', start), text.size());
+    out.push_back(text.substr(start, comma - start));
+    start = comma + 1;
+  }
+  return out;
+}
+
+// Comma-separated positive integers; false on anything else.
+bool parse_int_list(const std::string& text, std::vector<int>& out) {
+  out.clear();
+  for (const std::string& item : split(text)) {
+    char* end = nullptr;
+    const long v = std::strtol(item.c_str(), &end, 10);
+    if (item.empty() || *end != '\0' || v < 1 || v > 1000000) return false;
+    out.push_back(static_cast<int>(v));
+  }
+  return !out.empty();
+}
+
+enum class Order { point, sigma };
+const char* order_name(Order o) { return o == Order::point ? "point" : "sigma"; }
 
 }  // namespace
 
 int main(int argc, char** argv) {
   bool quick = false, json = false, full = false;
   double budget = 0.3;
-  double grid_cell = 0.002;
+  double grid_cell = 0.003, grid_margin = 0.12;
+  std::vector<Order> orders = {Order::point};
+  std::vector<std::string> names = {"thesis_box", "elephant", "bunny00"};
+  std::vector<int> ns = {50, 100, 200, 500, 1000}, ms = {10, 100, 1000}, threads = {1, 2};
+  std::vector<std::string> backends = {"exact", "grid"};
+  bool names_set = false, ns_set = false, ms_set = false, threads_set = false;
   std::string data = std::getenv("VTLOC_DATA_DIR") ? std::getenv("VTLOC_DATA_DIR") : "build/data";
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
+    const bool has_value = i + 1 < argc;
+    const auto bad = [&](const char* what) {
+      std::fprintf(stderr, "vtloc-bench: %s needs %s, got '%s'\n", a.c_str(), what, argv[i]);
+      return 2;
+    };
     if (a == "--help" || a == "-h") {
       std::fputs(kHelp, stdout);
       return 0;
-    } else if (a == "--quick")
+    } else if (a == "--quick") {
       quick = true;
-    else if (a == "--json")
+    } else if (a == "--json") {
       json = true;
-    else if (a == "--full")
+    } else if (a == "--full") {
       full = true;
-    else if (a == "--data-dir" && i + 1 < argc)
+    } else if (a == "--data-dir" && has_value) {
       data = argv[++i];
-    else if (a == "--grid-cell" && i + 1 < argc) {
-      const char* text = argv[++i];
+    } else if (a == "--grid-cell" && has_value) {
+      if (!parse_positive(argv[++i], grid_cell)) return bad("a positive size in metres");
+    } else if (a == "--grid-margin" && has_value) {
+      ++i;
       char* end = nullptr;
-      grid_cell = std::strtod(text, &end);
-      if (end == text || *end != '\0' || !std::isfinite(grid_cell) || grid_cell <= 0.0) {
-        std::fprintf(stderr, "vtloc-bench: --grid-cell needs a positive size in metres, got '%s'\n",
-                     text);
-        return 2;
-      }
-    } else if (a == "--budget" && i + 1 < argc) {
+      grid_margin = std::strtod(argv[i], &end);
+      if (end == argv[i] || *end != '\0' || !std::isfinite(grid_margin) || grid_margin < 0.0)
+        return bad("a size >= 0 in metres");
+    } else if (a == "--budget" && has_value) {
       // A typo must not silently become 0 and start the full sweep.
-      const char* text = argv[++i];
-      char* end = nullptr;
-      budget = std::strtod(text, &end);
-      if (end == text || *end != '\0' || !std::isfinite(budget) || budget <= 0.0) {
-        std::fprintf(stderr, "vtloc-bench: --budget needs a positive number of seconds, got '%s'\n",
-                     text);
-        return 2;
-      }
+      if (!parse_positive(argv[++i], budget)) return bad("a positive number of seconds");
+    } else if (a == "--lookup-order" && has_value) {
+      const std::string v = argv[++i];
+      if (v == "point")
+        orders = {Order::point};
+      else if (v == "sigma")
+        orders = {Order::sigma};
+      else if (v == "both")
+        orders = {Order::point, Order::sigma};
+      else
+        return bad("point, sigma or both");
+    } else if (a == "--mesh" && has_value) {
+      names = split(argv[++i]);
+      names_set = true;
+      for (const auto& n : names)
+        if (n.empty()) return bad("a comma-separated list of mesh names");
+    } else if (a == "--backend" && has_value) {
+      backends = split(argv[++i]);
+      for (const auto& b : backends)
+        if (b != "exact" && b != "grid") return bad("a comma-separated list of exact, grid");
+    } else if (a == "--particles" && has_value) {
+      ns_set = true;
+      if (!parse_int_list(argv[++i], ns)) return bad("a comma-separated list of counts >= 1");
+    } else if (a == "--points" && has_value) {
+      ms_set = true;
+      if (!parse_int_list(argv[++i], ms)) return bad("a comma-separated list of counts >= 1");
+    } else if (a == "--threads" && has_value) {
+      threads_set = true;
+      if (!parse_int_list(argv[++i], threads)) return bad("a comma-separated list of counts >= 1");
     } else {
       std::fprintf(stderr, "vtloc-bench: unknown option '%s' (see --help)\n", a.c_str());
       return 2;
     }
   }
   try {
-    std::vector<std::string> names = {"thesis_box", "elephant", "bunny00"};
-    std::vector<int> ns = {50, 100, 200, 500, 1000}, ms = {10, 100, 1000}, threads = {1, 2};
-    std::vector<std::string> backends = {"exact", "grid"};
     if (quick) {
-      names = {"thesis_box", "elephant"};
-      ns = {100};
-      ms = {100, 500};
-      threads = {1};
+      if (!names_set) names = {"thesis_box", "elephant"};
+      if (!ns_set) ns = {100};
+      if (!ms_set) ms = {100, 500};
+      if (!threads_set) threads = {1};
     }
     std::vector<Mesh> meshes;
     for (const auto& n : names) {
@@ -115,13 +222,13 @@ int main(int argc, char** argv) {
       m.exact = std::make_shared<geometry::ExactBackend>(m.mesh);
       geometry::GridOptions g;
       g.cell_size = grid_cell;
-      g.margin = 0.03;
+      g.margin = grid_margin;
       m.grid = std::make_shared<geometry::GridBackend>(m.exact, g);
       meshes.push_back(std::move(m));
     }
     if (!json)
-      std::printf("%-10s %7s %6s %5s %7s %4s %12s %16s\n", "mesh", "faces", "N", "m", "backend",
-                  "thr", "median_ms", "ns/(N*13*m)");
+      std::printf("%-10s %7s %6s %5s %7s %4s %6s %12s %16s %10s\n", "mesh", "faces", "N", "m",
+                  "backend", "thr", "order", "median_ms", "ns/(N*13*m)", "cpu_ms");
     for (const Mesh& mesh : meshes) {
       geometry::RayCaster caster(*mesh.exact);
       std::mt19937_64 rng(3);
@@ -140,25 +247,28 @@ int main(int argc, char** argv) {
           for (const auto& s : samples)
             q.push_back(s.point + geometry::Vector3(noise(rng), noise(rng), noise(rng)));
         std::vector<geometry::ClosestPoint> out(q.size());
-        std::vector<double> times;
+        std::vector<double> times, cpu_times;
         for (int rep = 0; rep < 5; ++rep) {
+          const double c0 = process_cpu_ms();
           const auto t0 = Clock::now();
           mesh.grid->closest_batch(q, out);
           times.push_back(std::chrono::duration<double>(Clock::now() - t0).count() * 1e9 /
                           q.size());
+          cpu_times.push_back((process_cpu_ms() - c0) * 1e6 / q.size());
         }
-        const double ns = median(times);
+        const double ns_lookup = median(times), cpu_ns_lookup = median(cpu_times);
         if (json) {
           std::cout << nlohmann::json{{"kind", "raw_lookup"},
                                       {"faces", mesh.mesh.face_count()},
                                       {"mesh", mesh.name},
                                       {"backend", "grid"},
-                                      {"ns_per_lookup", ns}}
+                                      {"ns_per_lookup", ns_lookup},
+                                      {"cpu_ns_per_lookup", cpu_ns_lookup}}
                            .dump()
                     << "\n";
         } else {
-          std::printf("%-10s %7zu raw grid lookup: %.1f ns\n", mesh.name.c_str(),
-                      mesh.mesh.face_count(), ns);
+          std::printf("%-10s %7zu raw grid lookup: %.1f ns (cpu %.1f ns)\n", mesh.name.c_str(),
+                      mesh.mesh.face_count(), ns_lookup, cpu_ns_lookup);
         }
       }
       for (const std::string& backend : backends) {
@@ -176,39 +286,84 @@ int main(int argc, char** argv) {
               cfg.particles = n;
               cfg.prior.center = truth.position;
               cfg.prior.radius = 0.02;
-              mupf::PointFilter filter(cfg, b);
-              filter.initialise();
-              mupf::PointStep step;
-              step.points.assign(cloud.begin(),
-                                 cloud.begin() + std::min<std::size_t>(m, cloud.size()));
-              while (static_cast<int>(step.points.size()) < m)
-                step.points.push_back(cloud[step.points.size() % cloud.size()]);
-              step.input.dt = 0.01;
-              std::vector<double> times;
+              if (cfg.memory != mupf::MemoryMode::off)
+                throw std::logic_error("the step below assumes memory off");
+              std::vector<geometry::Vector3> points(
+                  cloud.begin(), cloud.begin() + std::min<std::size_t>(m, cloud.size()));
+              while (static_cast<int>(points.size()) < m)
+                points.push_back(cloud[points.size() % cloud.size()]);
+              mupf::MotionInput input;
+              input.dt = 0.01;
+              // One filter per lookup order, same seed: they must stay bitwise identical.
+              std::vector<std::unique_ptr<mupf::PointFilter>> filters;
+              for (std::size_t k = 0; k < orders.size(); ++k) {
+                filters.push_back(std::make_unique<mupf::PointFilter>(cfg, b));
+                filters.back()->initialise();
+              }
+              // With memory off this is PointFilter::step: the current set drives the UKF
+              // proposal and is the only weight model.
+              const auto step = [&](mupf::PointFilter& filter, Order order) {
+                const mupf::ProximityModel model(filter.backend(), points,
+                                                 filter.noise(mupf::Modality::visual));
+                const SigmaMajor sigma_major(model);
+                const mupf::MeasurementModel* update =
+                    order == Order::point ? static_cast<const mupf::MeasurementModel*>(&model)
+                                          : &sigma_major;
+                filter.core().step(update, {&update, 1}, input);
+              };
+              std::vector<std::vector<double>> times(orders.size()), cpu(orders.size());
               const auto start = Clock::now();
               do {
-                const auto t0 = Clock::now();
-                filter.step(step);
-                times.push_back(std::chrono::duration<double>(Clock::now() - t0).count() * 1e3);
-              } while (times.size() < 3 ||
+                // Alternate which order goes first, so neither always runs on a warm cache.
+                const std::size_t iteration = times[0].size();
+                for (std::size_t r = 0; r < orders.size(); ++r) {
+                  const std::size_t k = (iteration + r) % orders.size();
+                  const double c0 = process_cpu_ms();
+                  const auto t0 = Clock::now();
+                  step(*filters[k], orders[k]);
+                  times[k].push_back(std::chrono::duration<double>(Clock::now() - t0).count() *
+                                     1e3);
+                  cpu[k].push_back(process_cpu_ms() - c0);
+                }
+              } while (times[0].size() < 3 ||
                        (std::chrono::duration<double>(Clock::now() - start).count() < budget &&
-                        times.size() < 50));
-              const double ms_med = median(times);
-              const double per = ms_med * 1e6 / (static_cast<double>(n) * 13.0 * m);
-              if (json) {
-                std::cout << nlohmann::json{{"N", n},
-                                            {"m", m},
-                                            {"faces", mesh.mesh.face_count()},
-                                            {"mesh", mesh.name},
-                                            {"backend", backend},
-                                            {"threads", th},
-                                            {"median_ms", ms_med},
-                                            {"ns_per_particle_sigma_point", per}}
-                                 .dump()
-                          << "\n";
-              } else {
-                std::printf("%-10s %7zu %6d %5d %7s %4d %12.3f %16.1f\n", mesh.name.c_str(),
-                            mesh.mesh.face_count(), n, m, backend.c_str(), th, ms_med, per);
+                        times[0].size() < 50));
+              for (std::size_t k = 1; k < filters.size(); ++k) {
+                const auto& a = filters[0]->core().particles();
+                const auto& c = filters[k]->core().particles();
+                for (std::size_t i = 0; i < a.size(); ++i)
+                  if (a[i].state.position != c[i].state.position ||
+                      a[i].state.orientation.coeffs() != c[i].state.orientation.coeffs() ||
+                      a[i].log_weight != c[i].log_weight)
+                    throw std::logic_error(
+                        "lookup orders gave different particles after " +
+                        std::to_string(times[0].size()) + " steps (particle " + std::to_string(i) +
+                        ", position difference " +
+                        std::to_string((a[i].state.position - c[i].state.position).norm()) + ")");
+              }
+              for (std::size_t k = 0; k < orders.size(); ++k) {
+                const double ms_med = median(times[k]);
+                const double cpu_med = median(cpu[k]);
+                const double per = ms_med * 1e6 / (static_cast<double>(n) * 13.0 * m);
+                if (json) {
+                  std::cout << nlohmann::json{{"N", n},
+                                              {"m", m},
+                                              {"faces", mesh.mesh.face_count()},
+                                              {"mesh", mesh.name},
+                                              {"backend", backend},
+                                              {"threads", th},
+                                              {"lookup_order", order_name(orders[k])},
+                                              {"steps", times[k].size()},
+                                              {"median_ms", ms_med},
+                                              {"cpu_ms", cpu_med},
+                                              {"ns_per_particle_sigma_point", per}}
+                                   .dump()
+                            << "\n";
+                } else {
+                  std::printf("%-10s %7zu %6d %5d %7s %4d %6s %12.3f %16.1f %10.3f\n",
+                              mesh.name.c_str(), mesh.mesh.face_count(), n, m, backend.c_str(), th,
+                              order_name(orders[k]), ms_med, per, cpu_med);
+                }
               }
               std::fflush(stdout);
             }

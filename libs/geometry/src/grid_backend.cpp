@@ -95,24 +95,23 @@ inline bool GridBackend::interpolate(const Vector3& q, float out[4]) const {
   const float tz = static_cast<float>(gz - iz);
   const std::size_t sx = 1, sy = static_cast<std::size_t>(nx_), sz = sy * ny_;
   const Node* n = nodes_.data() + (iz * sz + iy * sy + ix);
-  const Node* c[8] = {n,      n + sx,      n + sy,      n + sy + sx,
-                      n + sz, n + sz + sx, n + sz + sy, n + sz + sy + sx};
-  float v[8][4];
-  for (int k = 0; k < 8; ++k) {
-    v[k][0] = c[k]->ox;
-    v[k][1] = c[k]->oy;
-    v[k][2] = c[k]->oz;
-    v[k][3] = c[k]->s;
-  }
-  for (int j = 0; j < 4; ++j) {
-    const float x00 = v[0][j] + tx * (v[1][j] - v[0][j]);
-    const float x10 = v[2][j] + tx * (v[3][j] - v[2][j]);
-    const float x01 = v[4][j] + tx * (v[5][j] - v[4][j]);
-    const float x11 = v[6][j] + tx * (v[7][j] - v[6][j]);
-    const float y0 = x00 + ty * (x10 - x00);
-    const float y1 = x01 + ty * (x11 - x01);
-    out[j] = y0 + tz * (y1 - y0);
-  }
+  // A node is one aligned 4-float packet (ox, oy, oz, s): the trilinear blend runs on all four
+  // channels at once (SSE/NEON), with the same per-channel operations as a scalar blend.
+  using Packet = Eigen::Array4f;
+  const auto load = [](const Node* p) {
+    return Eigen::Map<const Packet, Eigen::Aligned16>(&p->ox);
+  };
+  const auto lerp = [](const Packet& a, const Packet& b, float t) -> Packet {
+    return a + t * (b - a);
+  };
+  const Packet x00 = lerp(load(n), load(n + sx), tx);
+  const Packet x10 = lerp(load(n + sy), load(n + sy + sx), tx);
+  const Packet x01 = lerp(load(n + sz), load(n + sz + sx), tx);
+  const Packet x11 = lerp(load(n + sz + sy), load(n + sz + sy + sx), tx);
+  const Packet y0 = lerp(x00, x10, ty);
+  const Packet y1 = lerp(x01, x11, ty);
+  Eigen::Map<Packet> result(out);
+  result = lerp(y0, y1, tz);
   return true;
 }
 

@@ -16,6 +16,8 @@ struct Scratch {
   std::vector<geometry::ClosestPoint> results;
   std::vector<double> norms;
   std::vector<double> sorted;
+  std::vector<geometry::Matrix3> rotations;  // predict_batch: R and Rᵀ of every pose
+  std::vector<geometry::Matrix3> transposed;
 };
 Scratch& scratch(std::size_t m) {
   thread_local Scratch s;
@@ -76,6 +78,41 @@ void ProximityModel::predict(const geometry::Pose& x, Eigen::Ref<Eigen::VectorXd
   backend_->closest_batch({s.queries.data(), m}, {s.results.data(), m});
   for (std::size_t i = 0; i < m; ++i)
     out.segment<3>(3 * static_cast<Eigen::Index>(i)) = r * s.results[i].point + x.position;
+}
+
+void ProximityModel::predict_batch(std::span<const geometry::Pose> poses,
+                                   Eigen::Ref<Eigen::MatrixXd> out) const {
+  check_batch_shape(poses.size(), out);
+  const std::size_t m = points_.size(), k = poses.size();
+  if (k == 0) return;
+  // Point-major: the k queries of one point are adjacent, so at nearby poses (sigma points) they
+  // fall into the same or neighbouring grid cells and are answered from cache. Blocks of points
+  // keep the query and result buffers small. Every value is computed by the same expressions as
+  // in predict(), so the results are bitwise equal to k calls of predict().
+  constexpr std::size_t kBlockQueries = 416;  // 32 points × 13 sigma points
+  const std::size_t block = std::max<std::size_t>(1, kBlockQueries / k);
+  Scratch& s = scratch(std::max(m, block * k));
+  s.rotations.resize(k);
+  s.transposed.resize(k);
+  for (std::size_t j = 0; j < k; ++j) {
+    s.rotations[j] = poses[j].rotation();
+    s.transposed[j] = s.rotations[j].transpose();
+  }
+  for (std::size_t first = 0; first < m; first += block) {
+    const std::size_t count = std::min(block, m - first);
+    for (std::size_t i = 0; i < count; ++i) {
+      const geometry::Vector3& p = points_[first + i];
+      for (std::size_t j = 0; j < k; ++j)
+        s.queries[i * k + j] = s.transposed[j] * (p - poses[j].position);
+    }
+    backend_->closest_batch({s.queries.data(), count * k}, {s.results.data(), count * k});
+    for (std::size_t i = 0; i < count; ++i) {
+      const Eigen::Index row = 3 * static_cast<Eigen::Index>(first + i);
+      for (std::size_t j = 0; j < k; ++j)
+        out.col(static_cast<Eigen::Index>(j)).segment<3>(row) =
+            s.rotations[j] * s.results[i * k + j].point + poses[j].position;
+    }
+  }
 }
 
 void ProximityModel::update_variances(const Eigen::VectorXd& residual,

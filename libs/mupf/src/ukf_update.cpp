@@ -2,6 +2,7 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
+#include <array>
 #include <stdexcept>
 
 #include "vtloc/mupf/matrix_sqrt.h"
@@ -20,8 +21,10 @@ PoseGaussian ukf_correct(const PoseGaussian& predicted, const MeasurementModel& 
   if (ut.dimension() != 6) throw std::logic_error("ukf_correct: the pose state needs n = 6");
   const Eigen::Index p = model.size();
   const Offsets x_dev = ut.pose_offsets(predicted.covariance);  // X̃ (sigma offsets have mean 0)
+  std::array<geometry::Pose, 13> sigma;
+  for (int j = 0; j < 13; ++j) sigma[j] = predicted.mean.oplus(x_dev.col(j));
   ws.y.resize(p, 13);
-  for (int j = 0; j < 13; ++j) model.predict(predicted.mean.oplus(x_dev.col(j)), ws.y.col(j));
+  model.predict_batch(sigma, ws.y);  // column j = h(χⱼ)
   const Eigen::Map<const Vector13> wm(ut.mean_weights().data());
   const Eigen::Map<const Vector13> wc(ut.cov_weights().data());
   const Eigen::VectorXd& y = model.measurement();

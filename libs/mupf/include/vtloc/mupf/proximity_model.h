@@ -41,6 +41,9 @@ class ProximityModel final : public MeasurementModel {
   Eigen::Index size() const override { return y_.size(); }
   const Eigen::VectorXd& measurement() const override { return y_; }
   void predict(const geometry::Pose& x, Eigen::Ref<Eigen::VectorXd> out) const override;
+  /// Point-major: all poses of one point, then the next point (same values as predict()).
+  void predict_batch(std::span<const geometry::Pose> poses,
+                     Eigen::Ref<Eigen::MatrixXd> out) const override;
   void update_variances(const Eigen::VectorXd& residual_at_mean,
                         Eigen::Ref<Eigen::VectorXd> out) const override;
   double log_likelihood(const Eigen::VectorXd& residual) const override;
