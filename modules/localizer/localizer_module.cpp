@@ -203,9 +203,6 @@ bool LocalizerModule::close() {
   contacts_in_.close();
   velocity_in_.close();
   estimate_out_.close();
-  // After an RPC quit the [bye] reply is still being written by the connection thread when the
-  // loop ends: give it a moment before the RPC port closes its connections.
-  if (quit_requested_.exchange(false)) std::this_thread::sleep_for(std::chrono::milliseconds(200));
   rpc_.close();
   return true;
 }

@@ -104,7 +104,6 @@ class LocalizerModule : public ports::RFModule {
   IgnoredInputLog velocity_log_{"velocity:i"};
 
   std::atomic<bool> localizing_{false};
-  std::atomic<bool> quit_requested_{false};
   std::mutex mutex_;  // guards everything below
   Points cloud_;
   bool cloud_from_point_cloud_ = false;

@@ -63,10 +63,8 @@ bool LocalizerModule::respond(const ports::Bottle& command, ports::Bottle& reply
   }
   const ports::Value& head = command.get(0);
   const std::string cmd = head.isString() || head.isVocab() ? head.asString() : "";
-  if (cmd == "bye" || cmd.rfind("quit", 0) == 0 || cmd.rfind("exit", 0) == 0) {
-    quit_requested_ = true;
+  if (cmd == "bye" || cmd.rfind("quit", 0) == 0 || cmd.rfind("exit", 0) == 0)
     return false;  // basicRespond: [bye] and stop
-  }
   if (cmd == "help") {
     rpcHelp(reply);
   } else if (cmd == "localize") {

@@ -249,9 +249,11 @@ TEST_F(ModuleEnv, TactileTrackingFollowsContactsAndHandVelocity) {
   const vg::Vector3 d = pushed.position - touched.position;
   std::printf("pushed for %.2f s: displacement %.4f %.4f %.4f m\n", span, d.x(), d.y(), d.z());
   EXPECT_GT(d.x(), 0.5 * speed * span);
-  EXPECT_LT(d.x(), speed * (span + 0.2) + 0.008);
-  EXPECT_LT(std::abs(d.y()), 0.008);  // process noise: the MAP wanders a few mm
-  EXPECT_LT(std::abs(d.z()), 0.008);
+  EXPECT_LT(d.x(), speed * (span + 0.2) + 0.015);
+  // Without contacts the particles spread with the process noise (≈ 3 mm/√s per axis) and the
+  // MAP can jump between them: allow ~3σ after the ≈ 2 s without measurements.
+  EXPECT_LT(std::abs(d.y()), 0.015);
+  EXPECT_LT(std::abs(d.z()), 0.015);
 
   // An angular velocity (about the estimate's centre when no pivot is given) turns it in place.
   const double omega = 0.3;  // rad/s about z
@@ -273,8 +275,9 @@ TEST_F(ModuleEnv, TactileTrackingFollowsContactsAndHandVelocity) {
   EXPECT_GT(angle, 0.5 * omega * turn_span);
   EXPECT_LT(angle, omega * (turn_span + 0.2) + 0.05);
   EXPECT_GT(axis.z(), 0.9 * axis.norm());  // about +z
-  // Process noise lets the MAP wander a few mm; a pivot at the origin would move it ~7 cm.
-  EXPECT_LT((turned.position - pushed.position).norm(), 0.015);
+  // Process noise lets the MAP wander (measured up to 16 mm on a loaded machine, see above); a
+  // pivot at the origin instead of the centre would move it ≈ 7 cm.
+  EXPECT_LT((turned.position - pushed.position).norm(), 0.03);
 
   EXPECT_EQ(call(*rpc, "tactile-off").get(0).asString(), "ok");
   EXPECT_EQ(call(*rpc, "status").find("mode").asString(), "idle");

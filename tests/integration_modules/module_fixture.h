@@ -150,7 +150,7 @@ class ModuleEnv : public YarpEnv {
   /// Runs `command` through /bin/sh, stdout and stderr into one file; (status, output).
   std::pair<int, std::string> runCaptured(const std::string& command) {
     const auto log = home_ / ("captured" + std::to_string(++captures_) + ".txt");
-    Process p({"/bin/sh", "-c", "exec " + command + " >" + log.string() + " 2>&1"}, {});
+    ChildProcess p({"/bin/sh", "-c", "exec " + command + " >" + log.string() + " 2>&1"});
     const int rc = p.wait();
     std::ifstream in(log);
     return {rc, std::string(std::istreambuf_iterator<char>(in), {})};

@@ -9,7 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
-#include "process.h"
+#include "../support/child_process.h"
 #include "vtloc/ports/name_client.h"
 #include "vtloc/ports/port_core.h"
 
@@ -37,11 +37,11 @@ class YarpEnv : public ::testing::Test {
     server_->wait();
     std::filesystem::remove_all(home_);
   }
-  std::unique_ptr<Process> start(std::vector<std::string> argv) {
+  std::unique_ptr<ChildProcess> start(std::vector<std::string> argv) {
     argv[0] = (bin_ / argv[0]).string();
-    return std::make_unique<Process>(
-        argv, std::map<std::string, std::string>{{"YARP_CONFIG_HOME", home_.string()},
-                                                 {"VTLOC_PORTS_LOG", "warn"}});
+    ChildOptions options;
+    options.env = {{"YARP_CONFIG_HOME", home_.string()}, {"VTLOC_PORTS_LOG", "warn"}};
+    return std::make_unique<ChildProcess>(argv, options);
   }
   // Waits (bounded) until `name` is registered.
   bool waitRegistered(const std::string& name) {
@@ -67,7 +67,7 @@ class YarpEnv : public ::testing::Test {
   }
 
   std::filesystem::path bin_, home_;
-  std::unique_ptr<Process> server_;
+  std::unique_ptr<ChildProcess> server_;
   ports::NameServerAddress addr_;
 };
 

@@ -11,7 +11,7 @@
 #include <numbers>
 #include <thread>
 
-#include "daemon_process.h"
+#include "../support/child_process.h"
 #include "tool_runner.h"
 #include "vtloc/geometry/exact_backend.h"
 #include "vtloc/geometry/metrics.h"
@@ -35,21 +35,21 @@ class SimulatorTest : public ::testing::Test {
     ::setenv("YARP_CONFIG_HOME", dir_.path().c_str(), 1);
     ::setenv("VTLOC_PORTS_LOG", "warn", 1);
     ::unsetenv("YARP_NAMESPACE");
-    server_ =
-        std::make_unique<Daemon>(std::vector<std::string>{tool_path("vtloc-server").string(),
-                                                          "--socket", "0", "--write", "--json"},
-                                 dir_.file("server.err"));
+    server_ = std::make_unique<ChildProcess>(
+        std::vector<std::string>{tool_path("vtloc-server").string(), "--socket", "0", "--write",
+                                 "--json"},
+        daemonOptions("server.err"));
     const auto j = nlohmann::json::parse(server_->readLine());
     addr_ = {j.at("host").get<std::string>(), j.at("port").get<int>(), "yarp"};
     options_.nameServer = addr_;
   }
   void TearDown() override {
     server_->signal(SIGTERM);
-    server_->wait();
+    server_->wait(20000);
   }
   void startSimulator(std::vector<std::string> args) {
     args.insert(args.begin(), tool_path("vtloc-simulator").string());
-    sim_ = std::make_unique<Daemon>(args, dir_.file("simulator.err"));
+    sim_ = std::make_unique<ChildProcess>(args, daemonOptions("simulator.err"));
     ports::NameClient nc(addr_);
     for (int i = 0; i < 800 && !nc.query("/vtloc-simulator/rpc"); ++i)
       std::this_thread::sleep_for(std::chrono::milliseconds(25));
@@ -58,6 +58,12 @@ class SimulatorTest : public ::testing::Test {
   void connect(const std::string& from, const std::string& to) {
     const auto r = ports::connectPorts(ports::NameClient(addr_), from, to);
     ASSERT_TRUE(r.ok) << from << " -> " << to << ": " << r.message;
+  }
+  ChildOptions daemonOptions(const std::string& stderr_name) {
+    ChildOptions o;
+    o.stderr_path = dir_.file(stderr_name);
+    o.pipe_stdin = false;
+    return o;
   }
   ports::Bottle rpc(ports::RpcClient& client, const std::string& text) {
     ports::Bottle reply;
@@ -68,7 +74,7 @@ class SimulatorTest : public ::testing::Test {
 
   ScratchDir dir_{"simulator-" +
                   std::string(::testing::UnitTest::GetInstance()->current_test_info()->name())};
-  std::unique_ptr<Daemon> server_, sim_;
+  std::unique_ptr<ChildProcess> server_, sim_;
   ports::NameServerAddress addr_;
   ports::PortOptions options_;
 };
@@ -289,7 +295,7 @@ TEST_F(SimulatorTest, ApproachTouchesTheObjectAndPushMovesIt) {
 // simulator's ground truth.
 TEST_F(SimulatorTest, LocalizerOnSimulatedCloudsFindsTheGroundTruth) {
   ASSERT_NO_FATAL_FAILURE(startSimulator({"--real_time_factor", "4", "--seed", "3"}));
-  Daemon localizer({tool_path("vtloc-localizer").string()}, dir_.file("localizer.err"));
+  ChildProcess localizer({tool_path("vtloc-localizer").string()}, daemonOptions("localizer.err"));
   ports::NameClient nc(addr_);
   for (int i = 0; i < 1200 && !nc.query("/vtloc-localizer/rpc"); ++i)
     std::this_thread::sleep_for(std::chrono::milliseconds(25));
@@ -319,7 +325,7 @@ TEST_F(SimulatorTest, LocalizerOnSimulatedCloudsFindsTheGroundTruth) {
             5 * std::numbers::pi / 180)
       << r.toString() << " vs " << g.toString();
   localizer.signal(SIGTERM);
-  EXPECT_EQ(localizer.wait(), 0) << slurp(dir_.file("localizer.err"));
+  EXPECT_EQ(localizer.wait(20000), 0) << slurp(dir_.file("localizer.err"));
 }
 
 TEST_F(SimulatorTest, RpcAnswersAndQuitStops) {
@@ -350,7 +356,7 @@ TEST_F(SimulatorTest, RpcAnswersAndQuitStops) {
   const double t2 = rpc(client, "status").findGroup("time").get(1).asFloat64();
   EXPECT_LT(t2, t1 + 1.0);  // time restarted (it runs on at once, as fast as possible)
   rpc(client, "quit");
-  EXPECT_EQ(sim_->wait(), 0) << slurp(dir_.file("simulator.err"));
+  EXPECT_EQ(sim_->wait(20000), 0) << slurp(dir_.file("simulator.err"));
 }
 
 TEST(SimulatorConfig, WrongKeyInTheFileIsOneLineErrorAndNonZeroExit) {

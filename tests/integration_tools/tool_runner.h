@@ -1,12 +1,6 @@
 #pragma once
 // Runs a vtloc executable from <build>/bin to completion, capturing stdout, stderr and how it
 // ended (exit code or signal), plus a per-test scratch directory.
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
-#include <chrono>
 #include <csignal>
 #include <cstdlib>
 #include <filesystem>
@@ -14,10 +8,9 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
-#include <thread>
 #include <vector>
 
-extern char** environ;
+#include "../support/child_process.h"
 
 namespace vtloc::test {
 
@@ -86,32 +79,19 @@ inline ToolResult run_tool(const std::string& name, const std::vector<std::strin
   const auto err_path = scratch / (name + ".stderr");
   std::vector<std::string> argv{tool_path(name).string()};
   argv.insert(argv.end(), args.begin(), args.end());
-  std::vector<char*> cargv;
-  for (auto& s : argv) cargv.push_back(s.data());
-  cargv.push_back(nullptr);
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_addopen(&fa, 0, "/dev/null", O_RDONLY, 0);
-  posix_spawn_file_actions_addopen(&fa, 1, out_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_addopen(&fa, 2, err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  pid_t pid = -1;
-  const int rc = posix_spawn(&pid, argv[0].c_str(), &fa, nullptr, cargv.data(), environ);
-  posix_spawn_file_actions_destroy(&fa);
-  if (rc != 0) throw std::runtime_error("cannot start " + argv[0]);
-  int status = 0;
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
-  while (::waitpid(pid, &status, WNOHANG) == 0) {
-    if (std::chrono::steady_clock::now() > deadline) {
-      ::kill(pid, SIGKILL);
-      ::waitpid(pid, &status, 0);
-      break;
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  ChildOptions options;
+  options.stdout_path = out_path.string();
+  options.stderr_path = err_path.string();
+  options.pipe_stdin = false;
+  ChildProcess child(argv, options);
+  if (child.wait(static_cast<int>(timeout_s * 1000.0)) == -1) {
+    child.signal(SIGKILL);
+    child.wait();
   }
   ToolResult r;
-  r.signaled = WIFSIGNALED(status);
-  r.signal = r.signaled ? WTERMSIG(status) : 0;
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.signaled = child.signaled();
+  r.signal = child.term_signal();
+  r.exit_code = child.exit_code();
   r.out = slurp(out_path);
   r.err = slurp(err_path);
   return r;

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <chrono>
+#include <string>
 #include <thread>
 
 #include "vtloc/ports/rf_module.h"
@@ -72,4 +74,54 @@ TEST(RFModuleRpc, QuitOverRpcStopsTheRunningModule) {
   EXPECT_EQ(module.closes.load(), 1);
   client.close();
   server.close();
+}
+
+namespace {
+
+// Closes its own RPC server in close(), as real modules do, and answers `quit` slowly: the loop
+// ends and close() runs while the reply is still to be written.
+class ClosesItsServer : public vp::RFModule {
+ public:
+  vp::RpcServer server;
+  std::atomic<int> updates{0};
+  double getPeriod() override { return 3600.0; }
+  bool updateModule() override {
+    ++updates;
+    return true;
+  }
+  bool respond(const vp::Bottle& command, vp::Bottle& reply) override {
+    if (command.get(0).asString() != "quit") return false;
+    stopModule(false);
+    std::this_thread::sleep_for(std::chrono::milliseconds(150));
+    reply.addVocab32("bye");
+    return true;
+  }
+  bool close() override {
+    server.close();
+    return true;
+  }
+};
+
+}  // namespace
+
+TEST(RFModuleRpc, CloseWaitsForTheReplyOfTheRequestThatStoppedTheModule) {
+  ClosesItsServer module;
+  module.attach(module.server);
+  module.server.open("/cfgtest/rpc2", loopback());
+  vp::RpcClient client;
+  client.open("/cfgtest/client2", loopback());
+  ASSERT_TRUE(client.connect(module.server.port().core().contact()));
+  std::atomic<int> rc{-1};
+  std::thread runner([&] {
+    vp::ResourceFinder rf;
+    rc = module.runModule(rf);
+  });
+  while (module.updates.load() == 0) std::this_thread::yield();
+  vp::Bottle reply;
+  std::string why;
+  EXPECT_TRUE(client.write(vp::Bottle::fromString("quit"), reply, &why)) << why;
+  EXPECT_EQ(reply.toString(), "[bye]");
+  runner.join();
+  EXPECT_EQ(rc.load(), 0);
+  client.close();
 }

@@ -17,6 +17,22 @@ struct InputUnit {
   Carrier carrier = Carrier::tcp;
   std::atomic<bool> ready{false};  // handshake done: listed as an input
   std::atomic<bool> done{false};
+  // A whole message has been read and its reply/ack is not yet written: closing the port waits
+  // (bounded) for this to clear so that e.g. the [bye] of an RPC quit reaches the client.
+  std::atomic<bool> busy{false};
+  std::thread::id thread_id;  // of `thread`, so close() from a handler does not wait on itself
+};
+
+// Marks an InputUnit busy for the lifetime of the guard.
+class BusyGuard {
+ public:
+  explicit BusyGuard(InputUnit& unit) : unit_(unit) { unit_.busy = true; }
+  ~BusyGuard() { unit_.busy = false; }
+  BusyGuard(const BusyGuard&) = delete;
+  BusyGuard& operator=(const BusyGuard&) = delete;
+
+ private:
+  InputUnit& unit_;
 };
 
 }  // namespace vtloc::ports

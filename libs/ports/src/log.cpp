@@ -3,7 +3,10 @@
 #include <atomic>
 #include <cstdio>
 #include <cstdlib>
+#include <mutex>
 #include <string>
+
+#include "vtloc/ports/log_rate_limiter.h"
 
 namespace vtloc::ports {
 namespace {
@@ -30,7 +33,22 @@ void emit(std::string_view msg) {
 void setLogLevel(LogLevel l) { level() = l; }
 LogLevel logLevel() { return level(); }
 void logWarn(std::string_view msg) {
-  if (level() >= LogLevel::warn) emit(msg);
+  if (level() < LogLevel::warn) return;
+  // Warnings are mostly about what peers send; a flood of garbage must not flood stderr.
+  static std::mutex mutex;
+  static LogRateLimiter limiter(/*per_second=*/20.0, /*burst=*/50.0);
+  std::uint64_t suppressed = 0;
+  {
+    const std::lock_guard<std::mutex> lock(mutex);
+    if (!limiter.allow(LogRateLimiter::Clock::now())) return;
+    suppressed = limiter.takeSuppressed();
+  }
+  if (suppressed > 0) {
+    std::string note = std::to_string(suppressed);  // appended, not "(" + ...: GCC 12 -Wrestrict
+    note.append(" warnings suppressed (more than 20 per second)");
+    emit(note);
+  }
+  emit(msg);
 }
 void logDebug(std::string_view msg) {
   if (level() >= LogLevel::debug) emit(msg);

@@ -88,12 +88,27 @@ void PortCore::close() {
     outs.swap(outputs_);
   }
   for (auto& u : outs) u->stop();
+  waitForRepliesInFlight(std::chrono::seconds(2));
   {
     std::lock_guard<std::mutex> lk(inputs_mutex_);
     for (auto& in : inputs_) in->stream->requestClose();
   }
   reapInputs(true);
   listener_.reset();
+}
+
+void PortCore::waitForRepliesInFlight(std::chrono::milliseconds limit) {
+  const auto deadline = std::chrono::steady_clock::now() + limit;
+  const auto self = std::this_thread::get_id();
+  for (;;) {
+    bool busy = false;
+    {
+      std::lock_guard<std::mutex> lk(inputs_mutex_);
+      for (const auto& in : inputs_) busy = busy || (in->busy && in->thread_id != self);
+    }
+    if (!busy || std::chrono::steady_clock::now() >= deadline) return;
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
 }
 
 Contact PortCore::contact() const { return contact_; }
@@ -112,6 +127,7 @@ void PortCore::acceptLoop() {
     }
     inputs_.push_back(unit);
     unit->thread = std::thread([this, unit] { serve(unit); });
+    unit->thread_id = unit->thread.get_id();
   }
 }
 

@@ -55,6 +55,7 @@ struct InputServer {
       std::size_t total =
           parseIndexLengths(s.readExact(ip.lengthsBytes()), core.opts_.maxMessageBytes);
       std::string payload = s.readExact(total);  // consumed whole, even if it will not parse
+      const BusyGuard busy(unit);
       PortCommand cmd;
       std::size_t used = 0;
       try {
@@ -111,6 +112,7 @@ struct InputServer {
       if (!s.waitReadable()) return;
       std::string line = s.readLine(1000);
       if (line.empty()) continue;
+      const BusyGuard busy(unit);
       const char ch = line[0];
       if (ch == 'q') {
         if (acks) s.write("<ACK>\r\n");

@@ -113,6 +113,8 @@ class PortCore {
   void acceptLoop();
   void serve(std::shared_ptr<InputUnit> unit);
   void reapInputs(bool all);
+  // Lets connections that are handling a message write their reply before close() cuts them.
+  void waitForRepliesInFlight(std::chrono::milliseconds limit);
   std::vector<std::shared_ptr<OutputUnit>> snapshotOutputs();
   void dropOutput(const std::shared_ptr<OutputUnit>& u, const std::string& reason);
 
