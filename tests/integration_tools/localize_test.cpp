@@ -125,12 +125,11 @@ TEST(LocalizeTool, BottlePositionAndAxis) {
   }
 }
 
-// Disabled: fails (QA report). With 1 mm noise the estimated yaw of the bottle stays near 0 or
-// pi (truth 0.6 rad; 22 and 36 deg off, symmetry-aware) although the truth fits the cloud better
-// than the estimate (performance index at the truth below the estimate's), i.e. the filter stops in
-// a wrong optimum rather than hitting an observability limit. Noise-free clouds are localised to ~3
-// deg.
-TEST(LocalizeTool, DISABLED_BottleFullRotation) {
+// The bottle's yaw about its (almost round) axis: with 1 mm noise the filter alone stopped in a
+// wrong basin (yaw near 0 or pi, 22 and 36 deg off, truth 0.6 rad) although the truth fits the
+// cloud better; the localizer's rotation hypotheses (LocalizerOptions::rotation_hypotheses)
+// find it. The symmetric error allows the bottle's own symmetries only.
+TEST(LocalizeTool, BottleFullRotation) {
   for (int seed : {1, 2}) {
     const auto o =
         sample_and_localize("bottle", {-0.35, 0.05, -0.05}, {0.6, 0, 0}, 0.001, seed, 200);

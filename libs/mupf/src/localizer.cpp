@@ -1,9 +1,12 @@
 #include "vtloc/mupf/localizer.h"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <numeric>
 #include <stdexcept>
+#include <utility>
 
 #include "vtloc/mupf/preprocessing.h"
 #include "vtloc/mupf/random.h"
@@ -82,31 +85,59 @@ LocalizationResult localize(const FilterConfig& config,
   all.insert(all.end(), contacts.begin(), contacts.end());
   if (o.refine_iterations > 0) {
     const Modality m = cloud.empty() ? Modality::tactile : Modality::visual;
-    const ProximityModel model(
-        backend,
-        evenly_spaced_subset(all, static_cast<std::size_t>(std::max(o.refine_max_points, 1))),
-        filter.noise(m));
-    // Levenberg-Marquardt-like: the prior covariance is the trust region; a pass that lowers
-    // the likelihood is rejected and the region shrinks, an accepted one widens it again.
-    geometry::Vector6 d;
-    d << 2.5e-5, 2.5e-5, 2.5e-5, 2e-4, 2e-4, 2e-4;  // about 5 mm and 0.8 degrees
+    const std::vector<geometry::Vector3> points =
+        evenly_spaced_subset(all, static_cast<std::size_t>(std::max(o.refine_max_points, 1)));
+    const FreeSpace free_space = m == Modality::visual ? o.free_space : FreeSpace{};
+    const ProximityModel model(backend, points, filter.noise(m), free_space);
     UkfWorkspace ws;
     // A tiny spread (α = 0.01, W₀ᶜ = 0) makes the UKF correction a Gauss-Newton step on the
     // linearised model, whose fixed point is the maximum-likelihood pose (the wide default spread
     // would average the surface curvature into ŷ and bias the fixed point).
     const double a = 0.01;
     const UnscentedTransform local(6, {a, 1.0 / (a * a) - 2.0 + a * a, 0.0});
-    double best = model.log_likelihood_at(result.map);
-    for (int it = 0; it < o.refine_iterations; ++it) {
-      const PoseGaussian g = ukf_correct({result.map, d.asDiagonal()}, model, local, ws);
-      const double ll = model.log_likelihood_at(g.mean);
-      if (ll > best) {
-        best = ll;
-        result.map = g.mean;
-        d *= 2.0;
-      } else {
-        d *= 0.25;
+    // Levenberg-Marquardt-like: the prior covariance is the trust region; a pass that lowers
+    // the likelihood is rejected and the region shrinks, an accepted one widens it again.
+    auto refine = [&](const ProximityModel& with, geometry::Pose pose) {
+      geometry::Vector6 d;
+      d << 2.5e-5, 2.5e-5, 2.5e-5, 2e-4, 2e-4, 2e-4;  // about 5 mm and 0.8 degrees
+      double best = with.log_likelihood_at(pose);
+      for (int it = 0; it < o.refine_iterations; ++it) {
+        const PoseGaussian g = ukf_correct({pose, d.asDiagonal()}, with, local, ws);
+        const double ll = with.log_likelihood_at(g.mean);
+        if (ll > best) {
+          best = ll;
+          pose = g.mean;
+          d *= 2.0;
+        } else {
+          d *= 0.25;
+        }
       }
+      return std::pair{pose, best};
+    };
+    const auto [refined, refined_ll] = refine(model, result.map);
+    result.map = refined;
+    double best = refined_ll;
+    // Nearly symmetric objects (a bottle's yaw about its axis) can leave every particle in a
+    // wrong basin that a rotation about one of the object's axes escapes: refine the estimate
+    // turned about each axis by every multiple of 360°/k and keep the best fit, if better.
+    for (int axis = 0; axis < 3 && o.rotation_hypotheses > 1; ++axis) {
+      for (int i = 1; i < o.rotation_hypotheses; ++i) {
+        const double angle = 2.0 * std::numbers::pi * i / o.rotation_hypotheses;
+        geometry::Pose start = refined;
+        start.orientation = (refined.orientation * Eigen::Quaterniond(Eigen::AngleAxisd(
+                                                       angle, geometry::Vector3::Unit(axis))))
+                                .normalized();
+        const auto [candidate, ll] = refine(model, start);
+        if (ll > best + o.hypothesis_margin) {
+          best = ll;
+          result.map = candidate;
+        }
+      }
+    }
+    // The last polish on the accurate backend, when one is given.
+    if (o.refine_backend && o.refine_backend != backend) {
+      const ProximityModel accurate(o.refine_backend, points, filter.noise(m), free_space);
+      result.map = refine(accurate, result.map).first;
     }
   }
   result.performance_index = filter.performance_index(all, result.map);

@@ -32,8 +32,14 @@ struct LocalizerOptions {
   /// only if it raises the likelihood of all points. 0 disables.
   int refine_iterations = 15;
   int refine_max_points = 600;
-  /// Backend for the refinement (e.g. the exact one when the filter runs on a grid); null: the
-  /// filter's backend.
+  /// After the refinement, the estimate turned about each of its three axes by every multiple
+  /// of 360°/rotation_hypotheses is refined too, and the best fit wins if its log-likelihood
+  /// beats the estimate's by more than hypothesis_margin (escapes wrong basins of nearly
+  /// symmetric objects). 0 or 1 disables.
+  int rotation_hypotheses = 12;
+  double hypothesis_margin = 1.0;
+  /// Backend of a last refinement pass after the hypotheses (e.g. the exact one when the filter
+  /// runs on a grid); null: none beyond the filter's backend.
   std::shared_ptr<const geometry::NearestPointBackend> refine_backend;
   /// Optional free-space term for the visual points (camera position and signed distance).
   FreeSpace free_space;
