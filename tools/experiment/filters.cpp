@@ -14,6 +14,12 @@ mupf::PointFilter make_filter(const TrackingStart& start, mupf::FilterConfig con
   return f;
 }
 
+/// The reported estimate: the weighted mean (the MMSE estimate; along directions the contacts do
+/// not observe it stays at the centre of the particle cloud) or the Saha MAP particle.
+const Pose& estimate_of(const mupf::PointFilter& f, bool mean) {
+  return mean ? f.mean_estimate() : f.map_estimate();
+}
+
 mupf::PointStep tactile_step(const std::vector<Vector3>& points, const mupf::MotionInput& input) {
   mupf::PointStep s;
   s.points = points;
@@ -28,17 +34,19 @@ class StandardFilter final : public TrackingFilter {
   explicit StandardFilter(const TrackingStart& start)
       : TrackingFilter(FilterKind::standard),
         filter_(make_filter(start, start.config)),
-        estimate_(start.visual_estimate) {}
+        estimate_(start.visual_estimate),
+        mean_(start.mean_estimate) {}
   void track(const std::vector<Vector3>& points, const mupf::MotionInput& input) override {
     last_points_ = points;
     filter_.step(tactile_step(points, input));
-    estimate_ = filter_.map_estimate();
+    estimate_ = estimate_of(filter_, mean_);
   }
   Pose estimate() const override { return estimate_; }
 
  private:
   mupf::PointFilter filter_;
   Pose estimate_;
+  bool mean_;
 };
 
 /// Same input, no correction: the particles are dead-reckoned with the fingertip displacement.
@@ -52,17 +60,19 @@ class PredictionOnlyFilter final : public TrackingFilter {
                               c.correction = false;
                               return c;
                             }())),
-        estimate_(start.visual_estimate) {}
+        estimate_(start.visual_estimate),
+        mean_(start.mean_estimate) {}
   void track(const std::vector<Vector3>&, const mupf::MotionInput& input) override {
     last_points_.clear();
     filter_.step(tactile_step({}, input));  // no points: prediction only
-    estimate_ = filter_.map_estimate();
+    estimate_ = estimate_of(filter_, mean_);
   }
   Pose estimate() const override { return estimate_; }
 
  private:
   mupf::PointFilter filter_;
   Pose estimate_;
+  bool mean_;
 };
 
 /// The estimate of the visual localisation, frozen during touch (the lower bound).
@@ -89,30 +99,32 @@ class CorrectedFilter final : public TrackingFilter {
         main_(make_filter(start, start.config)),
         aux_(make_filter(start, start.config)),
         visual_(start.visual_estimate),
-        estimate_(start.visual_estimate) {}
+        estimate_(start.visual_estimate),
+        mean_(start.mean_estimate) {}
 
   void match(const std::vector<Vector3>& points) override {
     mupf::MotionInput still;
     still.dt = 0.01;
     aux_.step(tactile_step(points, still));
-    correction_ = mupf::MismatchCorrection(aux_.map_estimate(), visual_);
+    correction_ = mupf::MismatchCorrection(estimate_of(aux_, mean_), visual_);
   }
 
   void track(const std::vector<Vector3>& points, const mupf::MotionInput& input) override {
     if (correction_.known()) {
       aux_.step(tactile_step(points, input));
-      last_points_ = correction_.correct(points, aux_.map_estimate());
+      last_points_ = correction_.correct(points, estimate_of(aux_, mean_));
     } else {
       last_points_ = points;
     }
     main_.step(tactile_step(last_points_, input));
-    estimate_ = main_.map_estimate();
+    estimate_ = estimate_of(main_, mean_);
   }
   Pose estimate() const override { return estimate_; }
 
  private:
   mupf::PointFilter main_, aux_;
   Pose visual_, estimate_;
+  bool mean_;
   mupf::MismatchCorrection correction_;
 };
 

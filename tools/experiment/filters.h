@@ -39,6 +39,7 @@ struct TrackingStart {
   Pose visual_estimate;
   std::shared_ptr<const geometry::NearestPointBackend> backend;
   mupf::FilterConfig config;  // tactile settings of the tracking filters
+  bool mean_estimate = true;  // report the weighted mean (true) or the Saha MAP (false)
 };
 
 std::unique_ptr<TrackingFilter> make_tracking_filter(FilterKind kind, const TrackingStart& start);

@@ -57,15 +57,21 @@ options:
   --start vision|truth
                      start the approach and tracking from the visual estimate (default) or
                      from particles around the true pose (isolates tracking)
-  --angular-input    feed the commanded yaw rate about the estimated centre as input too
-                     (the thesis fed only the linear fingertip velocity)
+  --linear-input     rotation: feed only the commanded linear fingertip velocity as input, as
+                     the thesis did; by default the input is the hand's commanded rotation about
+                     the vertical through the estimated centre (--angular-input)
+  --estimate mean|map
+                     tracking estimate: weighted mean of the particles (default) or the Saha
+                     MAP particle (the thesis)
   --drag-x           drag along root +x as the thesis did; by default the push drags along the
                      far face's inward normal, because at the thesis yaw +x is 34 deg off the
                      normal and the "translation" turns the box by about 20 deg
-  --q-xy V           tracking process noise of x and y, m^2/s (default 1e-5)
-  --q-yaw V          tracking process noise of the yaw, rad^2/s (default 1e-3)
-  --planar           z, roll and pitch nearly constant in the motion model (the object slides
-                     on the table); default: the same noise on every axis, as in the thesis
+  --q-xy V           tracking process noise of x and y, m^2/s (default 1e-4)
+  --q-yaw V          tracking process noise of the yaw, rad^2/s (default 1e-2)
+  --planar           z, roll and pitch nearly constant in the motion model: the object slides on
+                     the table (default)
+  --no-planar        the same process noise on every position and every rotation axis, as in
+                     the thesis
   --no-plots         do not render PNG plots
   --no-exports       do not write clouds, contacts and ground truth
   --quiet            no progress on stderr
@@ -193,6 +199,16 @@ std::optional<Options> parse_options(int argc, char** argv) {
       o.drag_along_normal = false;
     } else if (flag == "--angular-input") {
       o.angular_input = true;
+    } else if (flag == "--linear-input") {
+      o.angular_input = false;
+    } else if (flag == "--no-planar") {
+      o.planar = false;
+    } else if (flag == "--estimate") {
+      const std::string v = value();
+      if (v != "mean" && v != "map") {
+        throw std::invalid_argument("--estimate: expected mean or map, got '" + v + "'");
+      }
+      o.mean_estimate = v == "mean";
     } else if (flag == "--no-plots") {
       o.plots = false;
     } else if (flag == "--no-exports") {

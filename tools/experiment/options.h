@@ -34,16 +34,20 @@ struct Options {
   /// Start tracking from particles around the true pose instead of the visual estimate (isolates
   /// tracking from localisation).
   bool start_from_truth = false;
-  /// Also feed the commanded rotation (about the estimated centre) as input; the thesis did not.
-  bool angular_input = false;
+  /// Feed the commanded rotation of the hand (about the vertical through the estimated centre)
+  /// as input during a rotation (default); false: only the linear fingertip velocity, as the
+  /// thesis did, so the filter predicts a translation along the fingertip's circle.
+  bool angular_input = true;
+  /// Report the weighted mean of the tracking particles (default) or the Saha MAP particle.
+  bool mean_estimate = true;
   /// Drag along the far face's inward normal (default), or along root +x as the thesis did.
   bool drag_along_normal = true;
   /// Tracking process noise per second: x and y (m^2/s), z, roll and pitch (tiny when planar:
   /// the object slides on the table), yaw (rad^2/s). planar = false (the thesis) uses q_xy for
   /// every position axis and q_yaw for every rotation axis.
-  bool planar = false;
-  double q_xy = 1e-5;
-  double q_yaw = 1e-3;
+  bool planar = true;
+  double q_xy = 1e-4;
+  double q_yaw = 1e-2;
 };
 
 /// Throws std::invalid_argument with a one-line reason on bad input. Returns nullopt for --help

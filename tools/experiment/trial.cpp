@@ -152,6 +152,7 @@ TrialRecord run_trial(const Options& options, const ObjectModel& object, int ind
   start.visual_estimate = estimate;
   start.backend = backend;
   start.config = config;
+  start.mean_estimate = options.mean_estimate;
   {
     const double small = 1e-9;  // planar: height, roll and pitch barely diffuse
     const double q_z = options.planar ? small : options.q_xy;
@@ -215,8 +216,11 @@ TrialRecord run_trial(const Options& options, const ObjectModel& object, int ind
     mupf::InputAccumulator input;
     do {
       loop.period();
-      if (options.angular_input) {
-        input.set_velocity(loop.out.fingertip_velocity, loop.out.angular_velocity, loop.out.pivot);
+      if (options.angular_input && loop.out.angular_velocity.squaredNorm() > 0.0) {
+        // The hand turns about a fixed vertical through the pivot: the rigid motion is that
+        // rotation alone (the fingertip's own velocity is a consequence of it, not an extra
+        // translation on top of it).
+        input.set_velocity(Vector3::Zero(), loop.out.angular_velocity, loop.out.pivot);
       } else {
         input.set_velocity(loop.out.fingertip_velocity);
       }
