@@ -2,6 +2,7 @@
 #include <tbb/global_control.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -22,6 +23,7 @@
 #include "vtloc/mupf/point_filter.h"
 #include "vtloc/mupf/prior.h"
 #include "vtloc/mupf/proximity_model.h"
+#include "vtloc/mupf/ukf_update.h"
 
 using namespace vtloc;
 using Clock = std::chrono::steady_clock;
@@ -30,14 +32,15 @@ namespace {
 
 const char* kHelp =
     R"(usage: vtloc-bench [--quick] [--full] [--json] [--data-dir DIR] [--budget S] [--grid-cell M]
-                   [--grid-margin M] [--lookup-order point|sigma|both] [--mesh LIST]
+                   [--grid-margin M] [--lookup-order point|sigma|both]
+                   [--grid-path fused|generic|both] [--mesh LIST]
                    [--particles LIST] [--points LIST] [--backend LIST] [--threads LIST]
 
 Times one visual MUPF step (UKF proposal of every particle with m points, weights, Saha MAP,
 resampling) for N in {50,100,200,500,1000}, m in {10,100,1000}, meshes thesis_box (12 faces),
 elephant (~5k) and bunny00 (~75k) rescaled to 0.2 m, exact and grid backends, 1 and 2 threads,
 and the raw cost of one grid lookup. Prints a table, or one JSON record per line with --json
-(fields N, m, faces, mesh, backend, threads, lookup_order, steps, median_ms, cpu_ms,
+(fields N, m, faces, mesh, backend, threads, lookup_order, grid_path, steps, median_ms, cpu_ms,
 ns_per_particle_sigma_point; median_ms is wall time, cpu_ms the median CPU time of the process
 per step, which a loaded machine inflates less). --quick runs a small subset; exact-backend cases with N*m > 100000
 are skipped (minutes per step) unless --full. Meshes are read from DIR/meshes (default
@@ -49,6 +52,12 @@ margin of M metres (default 0.12), the localizer's and tools' defaults.
 neighbouring grid cells); sigma is the former order, one pass over all m points per sigma
 point; both times the two orders alternately in the same run (two filters with the same seed,
 whose estimates are checked to be identical) and prints one record for each.
+--grid-path: fused (default) lets the proximity model use the grid's fused pose kernel
+(GridBackend::closest_from_poses: transform, lookup and transform back in one SIMD loop);
+generic hides the grid behind a plain NearestPointBackend (queries transformed to the object
+frame, closest_batch, results transformed back: the path before the kernel); both alternates
+them like --lookup-order both (their estimates differ by float rounding, so they are not
+compared). With both options at "both", all four variants alternate.
 --mesh, --particles, --points, --backend, --threads take comma-separated lists that replace
 the sweep's values (e.g. --mesh thesis_box,elephant --particles 100 --points 500 --backend grid
 --threads 1,2). Progress on stderr.
@@ -77,6 +86,26 @@ class SigmaMajor final : public mupf::MeasurementModel {
 
  private:
   const mupf::ProximityModel& inner_;
+};
+
+// Hides that a backend is a grid, so the proximity model takes its generic path (queries
+// transformed to the object frame, closest_batch, results transformed back) instead of the
+// grid's fused pose kernel: the --grid-path generic baseline.
+class Opaque final : public geometry::NearestPointBackend {
+ public:
+  explicit Opaque(std::shared_ptr<const geometry::NearestPointBackend> inner)
+      : inner_(std::move(inner)) {}
+  geometry::ClosestPoint closest(const geometry::Vector3& q) const override {
+    return inner_->closest(q);
+  }
+  void closest_batch(std::span<const geometry::Vector3> q,
+                     std::span<geometry::ClosestPoint> out) const override {
+    inner_->closest_batch(q, out);
+  }
+  std::string name() const override { return inner_->name(); }
+
+ private:
+  std::shared_ptr<const geometry::NearestPointBackend> inner_;
 };
 
 struct Mesh {
@@ -130,14 +159,19 @@ bool parse_int_list(const std::string& text, std::vector<int>& out) {
 
 enum class Order { point, sigma };
 const char* order_name(Order o) { return o == Order::point ? "point" : "sigma"; }
+struct Variant {
+  Order order;
+  bool fused;  // grid: the proximity model uses GridBackend::closest_from_poses
+};
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  bool quick = false, json = false, full = false;
+  bool quick = false, json = false, full = false, breakdown = false;
   double budget = 0.3;
   double grid_cell = 0.003, grid_margin = 0.12;
   std::vector<Order> orders = {Order::point};
+  std::vector<bool> paths = {true};
   std::vector<std::string> names = {"thesis_box", "elephant", "bunny00"};
   std::vector<int> ns = {50, 100, 200, 500, 1000}, ms = {10, 100, 1000}, threads = {1, 2};
   std::vector<std::string> backends = {"exact", "grid"};
@@ -157,6 +191,8 @@ int main(int argc, char** argv) {
       quick = true;
     } else if (a == "--json") {
       json = true;
+    } else if (a == "--breakdown") {
+      breakdown = true;
     } else if (a == "--full") {
       full = true;
     } else if (a == "--data-dir" && has_value) {
@@ -182,6 +218,16 @@ int main(int argc, char** argv) {
         orders = {Order::point, Order::sigma};
       else
         return bad("point, sigma or both");
+    } else if (a == "--grid-path" && has_value) {
+      const std::string v = argv[++i];
+      if (v == "fused")
+        paths = {true};
+      else if (v == "generic")
+        paths = {false};
+      else if (v == "both")
+        paths = {true, false};
+      else
+        return bad("fused, generic or both");
     } else if (a == "--mesh" && has_value) {
       names = split(argv[++i]);
       names_set = true;
@@ -227,8 +273,8 @@ int main(int argc, char** argv) {
       meshes.push_back(std::move(m));
     }
     if (!json)
-      std::printf("%-10s %7s %6s %5s %7s %4s %6s %12s %16s %10s\n", "mesh", "faces", "N", "m",
-                  "backend", "thr", "order", "median_ms", "ns/(N*13*m)", "cpu_ms");
+      std::printf("%-10s %7s %6s %5s %7s %4s %6s %7s %12s %16s %10s\n", "mesh", "faces", "N", "m",
+                  "backend", "thr", "order", "path", "median_ms", "ns/(N*13*m)", "cpu_ms");
     for (const Mesh& mesh : meshes) {
       geometry::RayCaster caster(*mesh.exact);
       std::mt19937_64 rng(3);
@@ -294,10 +340,19 @@ int main(int argc, char** argv) {
                 points.push_back(cloud[points.size() % cloud.size()]);
               mupf::MotionInput input;
               input.dt = 0.01;
-              // One filter per lookup order, same seed: they must stay bitwise identical.
+              // One filter per variant, same seed: variants on the same grid path must stay
+              // bitwise identical (the lookup order does not change any value).
+              std::vector<Variant> variants;
+              for (bool fused : paths) {
+                if (!fused && backend != "grid") continue;
+                for (Order o : orders) variants.push_back({o, fused});
+              }
+              const auto opaque = std::make_shared<Opaque>(b);
               std::vector<std::unique_ptr<mupf::PointFilter>> filters;
-              for (std::size_t k = 0; k < orders.size(); ++k) {
-                filters.push_back(std::make_unique<mupf::PointFilter>(cfg, b));
+              for (const Variant& v : variants) {
+                filters.push_back(std::make_unique<mupf::PointFilter>(
+                    cfg,
+                    v.fused ? b : std::shared_ptr<const geometry::NearestPointBackend>(opaque)));
                 filters.back()->initialise();
               }
               // With memory off this is PointFilter::step: the current set drives the UKF
@@ -311,16 +366,17 @@ int main(int argc, char** argv) {
                                           : &sigma_major;
                 filter.core().step(update, {&update, 1}, input);
               };
-              std::vector<std::vector<double>> times(orders.size()), cpu(orders.size());
+              const std::size_t nv = variants.size();
+              std::vector<std::vector<double>> times(nv), cpu(nv);
               const auto start = Clock::now();
               do {
-                // Alternate which order goes first, so neither always runs on a warm cache.
+                // Rotate which variant goes first, so none always runs on a warm cache.
                 const std::size_t iteration = times[0].size();
-                for (std::size_t r = 0; r < orders.size(); ++r) {
-                  const std::size_t k = (iteration + r) % orders.size();
+                for (std::size_t r = 0; r < nv; ++r) {
+                  const std::size_t k = (iteration + r) % nv;
                   const double c0 = process_cpu_ms();
                   const auto t0 = Clock::now();
-                  step(*filters[k], orders[k]);
+                  step(*filters[k], variants[k].order);
                   times[k].push_back(std::chrono::duration<double>(Clock::now() - t0).count() *
                                      1e3);
                   cpu[k].push_back(process_cpu_ms() - c0);
@@ -328,23 +384,26 @@ int main(int argc, char** argv) {
               } while (times[0].size() < 3 ||
                        (std::chrono::duration<double>(Clock::now() - start).count() < budget &&
                         times[0].size() < 50));
-              for (std::size_t k = 1; k < filters.size(); ++k) {
-                const auto& a = filters[0]->core().particles();
-                const auto& c = filters[k]->core().particles();
-                for (std::size_t i = 0; i < a.size(); ++i)
-                  if (a[i].state.position != c[i].state.position ||
-                      a[i].state.orientation.coeffs() != c[i].state.orientation.coeffs() ||
-                      a[i].log_weight != c[i].log_weight)
-                    throw std::logic_error(
-                        "lookup orders gave different particles after " +
-                        std::to_string(times[0].size()) + " steps (particle " + std::to_string(i) +
-                        ", position difference " +
-                        std::to_string((a[i].state.position - c[i].state.position).norm()) + ")");
+              for (std::size_t k = 0; k < nv; ++k) {
+                for (std::size_t k2 = k + 1; k2 < nv; ++k2) {
+                  if (variants[k].fused != variants[k2].fused) continue;
+                  const auto& a = filters[k]->core().particles();
+                  const auto& c = filters[k2]->core().particles();
+                  for (std::size_t i = 0; i < a.size(); ++i)
+                    if (a[i].state.position != c[i].state.position ||
+                        a[i].state.orientation.coeffs() != c[i].state.orientation.coeffs() ||
+                        a[i].log_weight != c[i].log_weight)
+                      throw std::logic_error("lookup orders gave different particles (particle " +
+                                             std::to_string(i) + ")");
+                }
               }
-              for (std::size_t k = 0; k < orders.size(); ++k) {
+              for (std::size_t k = 0; k < nv; ++k) {
                 const double ms_med = median(times[k]);
                 const double cpu_med = median(cpu[k]);
                 const double per = ms_med * 1e6 / (static_cast<double>(n) * 13.0 * m);
+                const char* path = backend != "grid"   ? "-"
+                                   : variants[k].fused ? "fused"
+                                                       : "generic";
                 if (json) {
                   std::cout << nlohmann::json{{"N", n},
                                               {"m", m},
@@ -352,7 +411,8 @@ int main(int argc, char** argv) {
                                               {"mesh", mesh.name},
                                               {"backend", backend},
                                               {"threads", th},
-                                              {"lookup_order", order_name(orders[k])},
+                                              {"lookup_order", order_name(variants[k].order)},
+                                              {"grid_path", path},
                                               {"steps", times[k].size()},
                                               {"median_ms", ms_med},
                                               {"cpu_ms", cpu_med},
@@ -360,10 +420,74 @@ int main(int argc, char** argv) {
                                    .dump()
                             << "\n";
                 } else {
-                  std::printf("%-10s %7zu %6d %5d %7s %4d %6s %12.3f %16.1f %10.3f\n",
+                  std::printf("%-10s %7zu %6d %5d %7s %4d %6s %7s %12.3f %16.1f %10.3f\n",
                               mesh.name.c_str(), mesh.mesh.face_count(), n, m, backend.c_str(), th,
-                              order_name(orders[k]), ms_med, per, cpu_med);
+                              order_name(variants[k].order), path, ms_med, per, cpu_med);
                 }
+              }
+              if (breakdown) {
+                // Where the step's time goes, on the first variant's particles after the run:
+                // CPU time of the 13-pose predictions of every particle, of the whole UKF
+                // corrections (predictions + algebra), and of the weights' likelihoods.
+                const auto& filter = *filters[0];
+                const auto& parts = filter.core().particles();
+                const mupf::ProximityModel model(filter.backend(), points,
+                                                 filter.noise(mupf::Modality::visual));
+                const SigmaMajor sigma_major(model);
+                const mupf::MeasurementModel& update =
+                    variants[0].order == Order::point
+                        ? static_cast<const mupf::MeasurementModel&>(model)
+                        : sigma_major;
+                const mupf::UnscentedTransform& ut = filter.core().unscented();
+                const geometry::Matrix6 q =
+                    (cfg.process_noise * input.dt).cwiseMax(cfg.covariance_floor).asDiagonal();
+                mupf::UkfWorkspace ws;
+                Eigen::MatrixXd y(model.size(), 13);
+                std::vector<double> t_pred, t_ukf, t_ll;
+                double sink = 0.0;
+                for (int rep = 0; rep < 5; ++rep) {
+                  double c0 = process_cpu_ms();
+                  for (const auto& p : parts) {
+                    const Eigen::Matrix<double, 6, 13> d = ut.pose_offsets(p.covariance + q);
+                    std::array<geometry::Pose, 13> sigma;
+                    for (int j = 0; j < 13; ++j) sigma[j] = p.state.oplus(d.col(j));
+                    update.predict_batch(sigma, y);
+                    sink += y(0, 0);
+                  }
+                  t_pred.push_back(process_cpu_ms() - c0);
+                  c0 = process_cpu_ms();
+                  for (const auto& p : parts) {
+                    const auto post =
+                        mupf::ukf_correct({p.state, p.covariance + q}, update, ut, ws,
+                                          mupf::UkfSolver::push_through, cfg.covariance_floor);
+                    sink += post.mean.position.x();
+                  }
+                  t_ukf.push_back(process_cpu_ms() - c0);
+                  c0 = process_cpu_ms();
+                  for (const auto& p : parts) sink += update.log_likelihood_at(p.state);
+                  t_ll.push_back(process_cpu_ms() - c0);
+                }
+                // The same predictions with a warm cache: particle 0's sigma points, N times.
+                std::vector<double> t_warm;
+                for (int rep = 0; rep < 5; ++rep) {
+                  const double c0 = process_cpu_ms();
+                  const auto& p = parts[0];
+                  const Eigen::Matrix<double, 6, 13> d = ut.pose_offsets(p.covariance + q);
+                  std::array<geometry::Pose, 13> sigma;
+                  for (int j = 0; j < 13; ++j) sigma[j] = p.state.oplus(d.col(j));
+                  for (std::size_t r = 0; r < parts.size(); ++r) {
+                    update.predict_batch(sigma, y);
+                    sink += y(0, 0);
+                  }
+                  t_warm.push_back(process_cpu_ms() - c0);
+                }
+                std::printf("  warm-cache predictions: %.2f ms\n", median(t_warm));
+                const double pred = median(t_pred), ukf = median(t_ukf), ll = median(t_ll);
+                std::printf(
+                    "  breakdown (cpu ms, %s/%s): 13-pose predictions %.2f, UKF algebra %.2f, "
+                    "weight likelihoods %.2f, rest of the step %.2f (checksum %g)\n",
+                    order_name(variants[0].order), variants[0].fused ? "fused" : "generic", pred,
+                    ukf - pred, ll, median(cpu[0]) - ukf - ll, sink);
               }
               std::fflush(stdout);
             }

@@ -4,7 +4,12 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
 #include <cmath>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#include <xmmintrin.h>
+#endif
 #include <stdexcept>
 
 #include "vtloc/geometry/mesh_ops.h"
@@ -87,6 +92,11 @@ inline bool GridBackend::interpolate(const Vector3& q, float out[4]) const {
   if (!(gx >= 0.0 && gy >= 0.0 && gz >= 0.0 && gx <= nx_ - 1 && gy <= ny_ - 1 && gz <= nz_ - 1)) {
     return false;
   }
+  blend(gx, gy, gz, out);
+  return true;
+}
+
+inline void GridBackend::blend(double gx, double gy, double gz, float out[4]) const {
   const int ix = std::min(static_cast<int>(gx), nx_ - 2);
   const int iy = std::min(static_cast<int>(gy), ny_ - 2);
   const int iz = std::min(static_cast<int>(gz), nz_ - 2);
@@ -112,7 +122,6 @@ inline bool GridBackend::interpolate(const Vector3& q, float out[4]) const {
   const Packet y1 = lerp(x01, x11, ty);
   Eigen::Map<Packet> result(out);
   result = lerp(y0, y1, tz);
-  return true;
 }
 
 inline ClosestPoint GridBackend::lookup(const Vector3& q) const {
@@ -142,6 +151,175 @@ void GridBackend::closest_batch(std::span<const Vector3> queries,
                                 std::span<ClosestPoint> out) const {
   if (out.size() != queries.size()) throw std::invalid_argument("closest_batch: size mismatch");
   for (std::size_t i = 0; i < queries.size(); ++i) out[i] = lookup(queries[i]);
+}
+
+namespace {
+
+// Four points at a time through one pose. Two implementations with the same IEEE operations in
+// the same order (SSE2 packets on x86-64, plain loops elsewhere), so they give the same bits.
+constexpr std::size_t kLanes = 4;
+
+struct PoseMap {
+  Matrix3 r, a;  // rotation R; A = Rᵀ / h
+  Vector3 t, b;  // translation t; b = −(Rᵀ t + origin) / h, so that g = A p + b
+};
+
+// Grid coordinates g = A p + b of four points; bit l of the result is set when point l is inside
+// [0, gmax] (NaN counts as outside).
+inline unsigned grid_coordinates(const PoseMap& pm, const double* x, const double* y,
+                                 const double* z, const double gmax[3], double* gx, double* gy,
+                                 double* gz) {
+#if defined(__SSE2__)
+  unsigned inside = 0;
+  for (std::size_t h = 0; h < kLanes; h += 2) {
+    const __m128d px = _mm_load_pd(x + h), py = _mm_load_pd(y + h), pz = _mm_load_pd(z + h);
+    __m128d ok = _mm_castsi128_pd(_mm_set1_epi32(-1));
+    double* out[3] = {gx, gy, gz};
+    for (int c = 0; c < 3; ++c) {
+      const __m128d g = _mm_add_pd(_mm_add_pd(_mm_add_pd(_mm_mul_pd(_mm_set1_pd(pm.a(c, 0)), px),
+                                                         _mm_mul_pd(_mm_set1_pd(pm.a(c, 1)), py)),
+                                              _mm_mul_pd(_mm_set1_pd(pm.a(c, 2)), pz)),
+                                   _mm_set1_pd(pm.b[c]));
+      _mm_store_pd(out[c] + h, g);
+      ok = _mm_and_pd(
+          ok, _mm_and_pd(_mm_cmpge_pd(g, _mm_setzero_pd()), _mm_cmple_pd(g, _mm_set1_pd(gmax[c]))));
+    }
+    inside |= static_cast<unsigned>(_mm_movemask_pd(ok)) << h;
+  }
+  return inside;
+#else
+  unsigned inside = 0;
+  for (std::size_t l = 0; l < kLanes; ++l) {
+    bool ok = true;
+    double* out[3] = {gx, gy, gz};
+    for (int c = 0; c < 3; ++c) {
+      const double g = ((pm.a(c, 0) * x[l] + pm.a(c, 1) * y[l]) + pm.a(c, 2) * z[l]) + pm.b[c];
+      out[c][l] = g;
+      ok = ok && g >= 0.0 && g <= gmax[c];
+    }
+    inside |= static_cast<unsigned>(ok) << l;
+  }
+  return inside;
+#endif
+}
+
+// From the blended (ox, oy, oz, s) of four points: h = p + R u with u = (|s| / |o|) o (u = o
+// where |o| vanishes), and the squared distance (|s|² or |o|²).
+inline void finish(const PoseMap& pm, const float v[kLanes][4], const double* x, const double* y,
+                   const double* z, double* hx, double* hy, double* hz, double* sq) {
+#if defined(__SSE2__)
+  __m128 ox = _mm_load_ps(v[0]), oy = _mm_load_ps(v[1]), oz = _mm_load_ps(v[2]),
+         s = _mm_load_ps(v[3]);
+  _MM_TRANSPOSE4_PS(ox, oy, oz, s);
+  const __m128 len2 =
+      _mm_add_ps(_mm_add_ps(_mm_mul_ps(ox, ox), _mm_mul_ps(oy, oy)), _mm_mul_ps(oz, oz));
+  const __m128 len = _mm_sqrt_ps(len2);
+  const __m128 d = _mm_andnot_ps(_mm_set1_ps(-0.0f), s);
+  const __m128 regular = _mm_cmpgt_ps(len, _mm_set1_ps(1e-15f));
+  const __m128 ratio = _mm_div_ps(d, len);  // inf/NaN where not regular: not selected
+  const __m128 scale =
+      _mm_or_ps(_mm_and_ps(regular, ratio), _mm_andnot_ps(regular, _mm_set1_ps(1.0f)));
+  const __m128 dist = _mm_or_ps(_mm_and_ps(regular, d), _mm_andnot_ps(regular, len));
+  const __m128 u[3] = {_mm_mul_ps(scale, ox), _mm_mul_ps(scale, oy), _mm_mul_ps(scale, oz)};
+  const double* p[3] = {x, y, z};
+  double* out[3] = {hx, hy, hz};
+  for (std::size_t h = 0; h < kLanes; h += 2) {
+    const auto half = [h](__m128 f) { return _mm_cvtps_pd(h == 0 ? f : _mm_movehl_ps(f, f)); };
+    const __m128d dd = half(dist);
+    _mm_store_pd(sq + h, _mm_mul_pd(dd, dd));
+    const __m128d ux = half(u[0]), uy = half(u[1]), uz = half(u[2]);
+    for (int c = 0; c < 3; ++c) {
+      const __m128d ru = _mm_add_pd(_mm_add_pd(_mm_mul_pd(_mm_set1_pd(pm.r(c, 0)), ux),
+                                               _mm_mul_pd(_mm_set1_pd(pm.r(c, 1)), uy)),
+                                    _mm_mul_pd(_mm_set1_pd(pm.r(c, 2)), uz));
+      _mm_store_pd(out[c] + h, _mm_add_pd(_mm_load_pd(p[c] + h), ru));
+    }
+  }
+#else
+  for (std::size_t l = 0; l < kLanes; ++l) {
+    const float ox = v[l][0], oy = v[l][1], oz = v[l][2];
+    const float len = std::sqrt((ox * ox + oy * oy) + oz * oz);
+    const float d = std::abs(v[l][3]);
+    const bool regular = len > 1e-15f;
+    const float scale = regular ? d / len : 1.0f;
+    const double dd = regular ? d : len;
+    sq[l] = dd * dd;
+    const double u[3] = {scale * ox, scale * oy, scale * oz};
+    const double p[3] = {x[l], y[l], z[l]};
+    double* out[3] = {hx, hy, hz};
+    for (int c = 0; c < 3; ++c)
+      out[c][l] = p[c] + ((pm.r(c, 0) * u[0] + pm.r(c, 1) * u[1]) + pm.r(c, 2) * u[2]);
+  }
+#endif
+}
+
+}  // namespace
+
+void GridBackend::closest_from_poses(std::span<const Pose> poses, std::span<const Vector3> points,
+                                     double* points_out, std::size_t ld, double* squared_out,
+                                     std::size_t squared_ld) const {
+  constexpr std::size_t kBlock = 32;  // points per block, run through all poses
+  const std::size_t m = points.size(), k = poses.size();
+  if (m == 0 || k == 0) return;
+  thread_local std::vector<PoseMap> maps;
+  maps.resize(k);
+  for (std::size_t j = 0; j < k; ++j) {
+    PoseMap& pm = maps[j];
+    pm.r = poses[j].rotation();
+    pm.t = poses[j].position;
+    pm.a = inv_h_ * pm.r.transpose();
+    pm.b = -inv_h_ * (pm.r.transpose() * pm.t + origin_);
+  }
+  const double gmax[3] = {nx_ - 1.0, ny_ - 1.0, nz_ - 1.0};
+  alignas(16) double px[kBlock], py[kBlock], pz[kBlock];
+  alignas(16) double gx[kLanes], gy[kLanes], gz[kLanes], hx[kLanes], hy[kLanes], hz[kLanes],
+      sq[kLanes];
+  alignas(16) float v[kLanes][4];
+  for (std::size_t first = 0; first < m; first += kBlock) {
+    const std::size_t count = std::min(kBlock, m - first);
+    const std::size_t padded = (count + kLanes - 1) / kLanes * kLanes;
+    for (std::size_t i = 0; i < padded; ++i) {
+      const Vector3& p = points[first + std::min(i, count - 1)];  // pad with the last point
+      px[i] = p.x();
+      py[i] = p.y();
+      pz[i] = p.z();
+    }
+    for (std::size_t j = 0; j < k; ++j) {
+      const PoseMap& pm = maps[j];
+      double* hout = points_out ? points_out + j * ld + 3 * first : nullptr;
+      double* sqout = squared_out ? squared_out + j * squared_ld + first : nullptr;
+      for (std::size_t g0 = 0; g0 < padded; g0 += kLanes) {
+        const unsigned inside = grid_coordinates(pm, px + g0, py + g0, pz + g0, gmax, gx, gy, gz);
+        for (std::size_t l = 0; l < kLanes; ++l) {
+          if (inside >> l & 1u) {
+            blend(gx[l], gy[l], gz[l], v[l]);
+          } else {
+            v[l][0] = v[l][1] = v[l][2] = v[l][3] = 0.0f;
+          }
+        }
+        finish(pm, v, px + g0, py + g0, pz + g0, hx, hy, hz, sq);
+        const std::size_t lanes = std::min(kLanes, count - g0);
+        for (std::size_t l = 0; l < lanes; ++l) {
+          const std::size_t i = g0 + l;
+          if (!(inside >> l & 1u)) {  // outside the grid: the exact backend
+            const Vector3 q = pm.r.transpose() * (Vector3(px[i], py[i], pz[i]) - pm.t);
+            const ClosestPoint c = exact_->closest(q);
+            const Vector3 h = pm.r * c.point + pm.t;
+            hx[l] = h.x();
+            hy[l] = h.y();
+            hz[l] = h.z();
+            sq[l] = c.squared_distance;
+          }
+          if (hout) {
+            hout[3 * i] = hx[l];
+            hout[3 * i + 1] = hy[l];
+            hout[3 * i + 2] = hz[l];
+          }
+          if (sqout) sqout[i] = sq[l];
+        }
+      }
+    }
+  }
 }
 
 double GridBackend::signed_distance(const Vector3& query) const {

@@ -7,6 +7,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "vtloc/geometry/grid_backend.h"
+
 namespace vtloc::mupf {
 namespace {
 
@@ -40,6 +42,7 @@ ProximityModel::ProximityModel(std::shared_ptr<const geometry::NearestPointBacke
       noise_(noise),
       free_space_(std::move(free_space)) {
   if (!backend_) throw std::invalid_argument("proximity model: no nearest-point backend");
+  grid_ = dynamic_cast<const geometry::GridBackend*>(backend_.get());
   if (points_.empty()) throw std::invalid_argument("proximity model: needs at least one point");
   if (!(noise_.sigma > 0.0) || !std::isfinite(noise_.sigma))
     throw std::invalid_argument("proximity model: sigma must be > 0, got " +
@@ -70,6 +73,11 @@ ProximityModel::ProximityModel(std::shared_ptr<const geometry::NearestPointBacke
 }
 
 void ProximityModel::predict(const geometry::Pose& x, Eigen::Ref<Eigen::VectorXd> out) const {
+  if (grid_) {
+    grid_->closest_from_poses({&x, 1}, points_, out.data(), static_cast<std::size_t>(size()),
+                              nullptr, 0);
+    return;
+  }
   const std::size_t m = points_.size();
   Scratch& s = scratch(m);
   const geometry::Matrix3 r = x.rotation();
@@ -85,6 +93,11 @@ void ProximityModel::predict_batch(std::span<const geometry::Pose> poses,
   check_batch_shape(poses.size(), out);
   const std::size_t m = points_.size(), k = poses.size();
   if (k == 0) return;
+  if (grid_) {  // the same kernel as predict(), so the same values
+    grid_->closest_from_poses(poses, points_, out.data(),
+                              static_cast<std::size_t>(out.outerStride()), nullptr, 0);
+    return;
+  }
   // Point-major: the k queries of one point are adjacent, so at nearby poses (sigma points) they
   // fall into the same or neighbouring grid cells and are answered from cache. Blocks of points
   // keep the query and result buffers small. Every value is computed by the same expressions as
@@ -167,9 +180,13 @@ double ProximityModel::log_likelihood_at(const geometry::Pose& x) const {
   const std::size_t m = points_.size();
   Scratch& s = scratch(m);
   const geometry::Matrix3 rt = x.rotation().transpose();
-  for (std::size_t i = 0; i < m; ++i) s.queries[i] = rt * (points_[i] - x.position);
-  backend_->closest_batch({s.queries.data(), m}, {s.results.data(), m});
-  for (std::size_t i = 0; i < m; ++i) s.norms[i] = s.results[i].squared_distance;
+  if (grid_) {
+    grid_->closest_from_poses({&x, 1}, points_, nullptr, 0, s.norms.data(), m);
+  } else {
+    for (std::size_t i = 0; i < m; ++i) s.queries[i] = rt * (points_[i] - x.position);
+    backend_->closest_batch({s.queries.data(), m}, {s.results.data(), m});
+    for (std::size_t i = 0; i < m; ++i) s.norms[i] = s.results[i].squared_distance;
+  }
   double ll = log_likelihood_from_squared(s.norms.data(), m);
   if (free_space_) {
     // Capped at 3σ so that the probe of a stray (outlier) point cannot dominate the weight.
@@ -186,10 +203,15 @@ double ProximityModel::log_likelihood_at(const geometry::Pose& x) const {
 double ProximityModel::mean_distance(const geometry::Pose& x) const {
   const std::size_t m = points_.size();
   Scratch& s = scratch(m);
-  for (std::size_t i = 0; i < m; ++i) s.queries[i] = x.inverse_transform(points_[i]);
-  backend_->closest_batch({s.queries.data(), m}, {s.results.data(), m});
+  if (grid_) {
+    grid_->closest_from_poses({&x, 1}, points_, nullptr, 0, s.norms.data(), m);
+  } else {
+    for (std::size_t i = 0; i < m; ++i) s.queries[i] = x.inverse_transform(points_[i]);
+    backend_->closest_batch({s.queries.data(), m}, {s.results.data(), m});
+    for (std::size_t i = 0; i < m; ++i) s.norms[i] = s.results[i].squared_distance;
+  }
   double sum = 0.0;
-  for (std::size_t i = 0; i < m; ++i) sum += std::sqrt(s.results[i].squared_distance);
+  for (std::size_t i = 0; i < m; ++i) sum += std::sqrt(s.norms[i]);
   return sum / static_cast<double>(m);
 }
 

@@ -43,6 +43,19 @@ class GridBackend final : public NearestPointBackend {
   void closest_batch(std::span<const Vector3> queries, std::span<ClosestPoint> out) const override;
   std::string name() const override { return "grid"; }
 
+  /// Closest points of root-frame points seen from several object poses, in the root frame: for
+  /// point i and pose j = (R, t), the query is q = Rᵀ(pᵢ − t) and, when `points_out` is not null,
+  ///   points_out[j·ld + 3i + c] = (R · closest(q) + t)_c   (c = 0, 1, 2),
+  /// and when `squared_out` is not null, squared_out[j·squared_ld + i] = |closest(q) − q|².
+  /// The filter's hot loop: points go in blocks, each block through all poses, four points at a
+  /// time, with the grid coordinates of q formed in double straight from pᵢ and the blend,
+  /// normalisation and offset in single precision; so it agrees with closest() up to float
+  /// rounding (≈ 1e-7 relative to the offset) inside the grid, and exactly (the exact backend)
+  /// outside it. Every value depends only on its (point, pose), not on the batch.
+  void closest_from_poses(std::span<const Pose> poses, std::span<const Vector3> points,
+                          double* points_out, std::size_t ld, double* squared_out,
+                          std::size_t squared_ld) const;
+
   /// Interpolated signed distance (exact backend's outside the grid). Needs is_signed().
   double signed_distance(const Vector3& query) const;
   bool is_signed() const { return signed_; }
@@ -65,6 +78,8 @@ class GridBackend final : public NearestPointBackend {
   };
   // Returns false when q is outside the grid; otherwise fills the interpolated values.
   bool interpolate(const Vector3& q, float out[4]) const;
+  // The blend at grid coordinates g (inside the grid, checked by the caller).
+  void blend(double gx, double gy, double gz, float out[4]) const;
   ClosestPoint lookup(const Vector3& q) const;
 
   std::shared_ptr<const ExactBackend> exact_;

@@ -7,6 +7,7 @@
 #include <memory>
 #include <vector>
 
+#include "vtloc/geometry/grid_backend.h"
 #include "vtloc/geometry/nearest_point.h"
 #include "vtloc/mupf/measurement_model.h"
 
@@ -59,6 +60,9 @@ class ProximityModel final : public MeasurementModel {
 
  private:
   std::shared_ptr<const geometry::NearestPointBackend> backend_;
+  // Set when backend_ is a grid: predictions then go through its fused pose kernel
+  // (GridBackend::closest_from_poses), in predict() and predict_batch() alike.
+  const geometry::GridBackend* grid_ = nullptr;
   std::vector<geometry::Vector3> points_;
   Eigen::VectorXd y_;
   ProximityNoise noise_;
