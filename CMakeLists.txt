@@ -59,11 +59,13 @@ elseif(NOT EXISTS ${VTLOC_CGAL_DATA_ARCHIVE})
   message(WARNING "libcgal-demo is not installed: tests that need its meshes will fail (run scripts/install-deps)")
 endif()
 
-# Libraries, in dependency order (see docs in README: ports, geometry, mupf, sim).
+# Libraries, in dependency order (see docs in README: ports, geometry, mupf, sim; render: the
+# off-screen display for VTK).
 add_subdirectory(libs/ports)
 add_subdirectory(libs/geometry)
 add_subdirectory(libs/mupf)
 add_subdirectory(libs/sim)
+add_subdirectory(libs/render)
 
 # Tests, tools, benchmarks, modules and fuzz targets: every sub-folder with a CMakeLists.txt.
 # tests/<lib> hold unit tests; tests/integration and tests/accuracy need the tools.

@@ -1,0 +1,70 @@
+#include "vtloc/render/offscreen_display.h"
+
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
+
+namespace vtloc::render {
+
+OffscreenDisplay::OffscreenDisplay() {
+  const char* display = std::getenv("DISPLAY");
+  if (display && *display) {
+    available_ = true;
+    return;
+  }
+  int fds[2];
+  if (pipe(fds) != 0) {
+    reason_ = std::string("pipe failed: ") + std::strerror(errno);
+    return;
+  }
+  const std::string fd = std::to_string(fds[1]);  // before fork: the child only execs
+  const pid_t pid = fork();
+  if (pid < 0) {
+    reason_ = std::string("fork failed: ") + std::strerror(errno);
+    close(fds[0]);
+    close(fds[1]);
+    return;
+  }
+  if (pid == 0) {
+    close(fds[0]);
+    // Quiet child: Xvfb writes the display number to fds[1] when it is ready.
+    const int null = ::open("/dev/null", 0);
+    if (null >= 0) {
+      dup2(null, 1);
+      dup2(null, 2);
+    }
+    execlp("Xvfb", "Xvfb", "-displayfd", fd.c_str(), "-nolisten", "tcp", "-screen", "0",
+           "1280x1024x24", static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  close(fds[1]);
+  pid_ = pid;
+  std::string number;
+  char c;
+  while (read(fds[0], &c, 1) == 1 && c != '\n') number += c;
+  close(fds[0]);
+  if (number.empty()) {
+    reason_ = "no DISPLAY and Xvfb could not be started (install the xvfb package)";
+    kill(pid_, SIGTERM);
+    waitpid(pid_, nullptr, 0);
+    pid_ = -1;
+    return;
+  }
+  setenv("DISPLAY", (":" + number).c_str(), 1);
+  available_ = true;
+}
+
+OffscreenDisplay::~OffscreenDisplay() {
+  if (pid_ > 0) {
+    kill(pid_, SIGTERM);
+    waitpid(pid_, nullptr, 0);
+    unsetenv("DISPLAY");
+  }
+}
+
+}  // namespace vtloc::render
