@@ -41,6 +41,9 @@ Localises a static object with the memory unscented particle filter and prints i
                            full: rotation uniform on SO(3)
   --particles N            number of particles (default 400)
   --steps K                localisation steps over the data (default 30)
+  --rotation-hypotheses K  after refining, also refine the estimate turned about each of its
+                           axes by multiples of 360/K degrees and keep a clearly better fit
+                           (default 12; 0 disables)
   --sigma-visual S         visual noise (default 0.005 m); --sigma-tactile S (default 0.003 m)
   --backend grid|exact     nearest-point backend (default grid, 3 mm cells, 0.12 m margin); the
                            final refinement always uses the exact backend
@@ -91,7 +94,7 @@ int main(int argc, char** argv) {
   std::optional<double> mesh_size;
   std::optional<geometry::Vector3> prior_center, viewpoint;
   double prior_radius = 0.4;
-  long particles = 400, steps = 30, threads = 0;
+  long particles = 400, steps = 30, threads = 0, hypotheses = 12;
   unsigned long long seed = 1;
   bool json = false, quiet = false;
   mupf::FilterConfig cfg;
@@ -136,6 +139,8 @@ int main(int argc, char** argv) {
       particles = integer(1);
     else if (a == "--steps")
       steps = integer(1);
+    else if (a == "--rotation-hypotheses")
+      hypotheses = integer(0);
     else if (a == "--seed")
       seed = static_cast<unsigned long long>(integer(0));
     else if (a == "--threads")
@@ -192,6 +197,7 @@ int main(int argc, char** argv) {
     cfg.validate();
     mupf::LocalizerOptions opt;
     opt.steps = static_cast<int>(steps);
+    opt.rotation_hypotheses = static_cast<int>(hypotheses);
     opt.refine_backend = exact;
     if (viewpoint) {
       if (grid && grid->is_signed()) {
