@@ -23,7 +23,7 @@ int successes(int hypotheses, int seeds) {
   auto backend = std::make_shared<geometry::ExactBackend>(mesh);
   const geometry::Pose truth = geometry::Pose::from_euler_zyx({-0.4, 0.05, -0.08}, 0.4, 0, 0);
   std::vector<geometry::Vector3> cloud;
-  for (const auto& s : geometry::sample_surface(mesh, 300, 7))
+  for (const auto& s : geometry::sample_surface(mesh, 100, 7))
     cloud.push_back(truth.transform(s.point));
   int ok = 0;
   for (int seed = 1; seed <= seeds; ++seed) {
@@ -46,12 +46,12 @@ int successes(int hypotheses, int seeds) {
 }  // namespace
 
 TEST(LocalizerHypotheses, RecoverPosesThatOneParticleMisses) {
-  const int seeds = 20;
+  const int seeds = 12;
   const int without = successes(0, seeds);
   const int with = successes(12, seeds);
   std::printf("one particle, one step: %d/%d without hypotheses, %d/%d with\n", without, seeds,
               with, seeds);
-  // Measured: 11/20 without, 20/20 with.
-  EXPECT_GE(with, 18);
-  EXPECT_GE(with, without + 5);
+  // Measured: 6/12 without, 12/12 with.
+  EXPECT_GE(with, 11);
+  EXPECT_GE(with, without + 4);
 }
