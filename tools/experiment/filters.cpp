@@ -109,6 +109,11 @@ class CorrectedFilter final : public TrackingFilter {
     correction_ = mupf::MismatchCorrection(estimate_of(aux_, mean_), visual_);
   }
 
+  std::optional<Pose> matched_correction() const override {
+    if (!correction_.known()) return std::nullopt;
+    return visual_ * estimate_of(aux_, mean_).inverse();
+  }
+
   void track(const std::vector<Vector3>& points, const mupf::MotionInput& input) override {
     if (correction_.known()) {
       aux_.step(tactile_step(points, input));

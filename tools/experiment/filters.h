@@ -3,6 +3,7 @@
 // filter starts from the same particle set, drawn around the visual estimate, as the thesis's
 // companion filters started from copies of the main one.
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "options.h"
@@ -23,6 +24,9 @@ class TrackingFilter {
   /// Visuo-tactile matching cycle (hand still, touching); only the corrected filter uses it.
   virtual void match(const std::vector<Vector3>& points) { (void)points; }
   virtual Pose estimate() const = 0;
+  /// Root-frame correction of the raw contacts found by the matching phase (corrected filter
+  /// only): T_vis · T_tac⁻¹ at the end of matching.
+  virtual std::optional<Pose> matched_correction() const { return std::nullopt; }
   /// Points handed to the filter in the last step (after any correction).
   const std::vector<Vector3>& last_points() const { return last_points_; }
 

@@ -82,6 +82,17 @@ RunSummary summarise(const Options& options, const std::vector<TrialRecord>& tri
       if (s.phase == "visual") last = &s;
     }
     if (last) last_visual.push_back(last);
+    if (t.matched) {
+      ++r.matched_trials;
+      r.matched_yaw_deg += t.matched_yaw_deg;
+      r.kinematic_yaw_deg += t.kinematic_yaw_deg;
+      r.matched_residual_mm += t.matched_residual_mm;
+    }
+  }
+  if (r.matched_trials > 0) {
+    r.matched_yaw_deg /= r.matched_trials;
+    r.kinematic_yaw_deg /= r.matched_trials;
+    r.matched_residual_mm /= r.matched_trials;
   }
   if (!trials.empty()) {
     r.localization_success_rate = static_cast<double>(localized) / trials.size();
@@ -132,6 +143,13 @@ std::string format_table(const RunSummary& s) {
                   e.rotation_max_deg, e.add_s_median_mm, e.step_median_ms);
     out += line;
   };
+  if (s.matched_trials > 0) {
+    std::snprintf(line, sizeof line,
+                  "visuo-tactile matching (%d trials): correction yaw %.2f deg (exact %.2f deg), "
+                  "mean residual on the contacts %.2f mm\n",
+                  s.matched_trials, s.matched_yaw_deg, s.kinematic_yaw_deg, s.matched_residual_mm);
+    out += line;
+  }
   if (!s.filters.empty()) row("(shared)", "localisation", s.filters.front().localization);
   for (const FilterSummary& f : s.filters) row(f.name, "tracking", f.tracking);
   return out;
@@ -159,6 +177,12 @@ nlohmann::json to_json(const RunSummary& s) {
   j["approach_success_rate"] = s.approach_success_rate;
   j["physics_real_time_factor"] = s.real_time_factor;
   j["localization"] = stats_json(s.filters.front().localization);
+  if (s.matched_trials > 0) {
+    j["matching"] = {{"trials", s.matched_trials},
+                     {"correction_yaw_deg", s.matched_yaw_deg},
+                     {"exact_yaw_deg", s.kinematic_yaw_deg},
+                     {"residual_mm", s.matched_residual_mm}};
+  }
   j["filters"] = nlohmann::json::object();
   for (const FilterSummary& f : s.filters) j["filters"][f.name] = stats_json(f.tracking);
   return j;

@@ -30,6 +30,10 @@ struct RunSummary {
   double median_step_ms = 0;    // every step of the main filter
   double real_time_factor = 0;  // simulated time / wall time of physics and sensors
   std::vector<FilterSummary> filters;
+  // Visuo-tactile matching over the trials that had it: mean yaw of the matched correction and
+  // of the exact one (deg), mean residual between the two on the contacts (mm).
+  int matched_trials = 0;
+  double matched_yaw_deg = 0, kinematic_yaw_deg = 0, matched_residual_mm = 0;
 };
 
 RunSummary summarise(const Options& options, const std::vector<TrialRecord>& trials);

@@ -206,6 +206,23 @@ TrialRecord run_trial(const Options& options, const ObjectModel& object, int ind
         }
         ++step;
       }
+      for (const auto& f : filters) {
+        const auto c = f->matched_correction();
+        if (!c) continue;
+        // The encoder offset turns the kinematic hand about the vertical through the wrist; its
+        // exact inverse maps the kinematic contacts back onto the true ones.
+        const double offset = options.mismatch_deg * std::numbers::pi / 180.0;
+        const Vector3 wrist = world.hand_joints().wrist;
+        const Pose undo = mupf::rigid_motion(Vector3::Zero(), Vector3(0, 0, -offset), wrist);
+        const Vector3 axis = geometry::log_so3(c->orientation);
+        record.matched = true;
+        record.matched_yaw_deg = axis.z() * 180.0 / std::numbers::pi;
+        record.kinematic_yaw_deg = -options.mismatch_deg;
+        double sum = 0.0;
+        const auto points = measured_points(loop.contacts);
+        for (const Vector3& p : points) sum += (c->transform(p) - undo.transform(p)).norm();
+        record.matched_residual_mm = points.empty() ? 0.0 : 1000.0 * sum / points.size();
+      }
     }
     // Push or rotation with tactile tracking; the input is the commanded fingertip velocity.
     if (rotation) {

@@ -38,6 +38,13 @@ struct TrialRecord {
   double wall_s = 0.0;
   double physics_wall_s = 0.0;  // wall time spent in the physics and sensors only
   double localization_ms = 0.0;
+  /// Visuo-tactile matching (corrected filter only): yaw of the correction it found (deg, about
+  /// root z), the yaw that undoes the simulated encoder offset, and the mean distance between
+  /// the contacts corrected by the matched correction and by the exact inverse of the offset.
+  bool matched = false;
+  double matched_yaw_deg = 0.0;
+  double kinematic_yaw_deg = 0.0;
+  double matched_residual_mm = 0.0;
 };
 
 struct ObjectModel {
