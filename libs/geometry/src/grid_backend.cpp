@@ -103,8 +103,13 @@ inline void GridBackend::blend(double gx, double gy, double gz, float out[4]) co
   const float tx = static_cast<float>(gx - ix);
   const float ty = static_cast<float>(gy - iy);
   const float tz = static_cast<float>(gz - iz);
+  blend_cell((static_cast<std::size_t>(iz) * ny_ + iy) * nx_ + ix, tx, ty, tz, out);
+}
+
+inline void GridBackend::blend_cell(std::size_t index, float tx, float ty, float tz,
+                                    float out[4]) const {
   const std::size_t sx = 1, sy = static_cast<std::size_t>(nx_), sz = sy * ny_;
-  const Node* n = nodes_.data() + (iz * sz + iy * sy + ix);
+  const Node* n = nodes_.data() + index;
   // A node is one aligned 4-float packet (ox, oy, oz, s): the trilinear blend runs on all four
   // channels at once (SSE/NEON), with the same per-channel operations as a scalar blend.
   using Packet = Eigen::Array4f;
@@ -164,38 +169,61 @@ struct PoseMap {
   Vector3 t, b;  // translation t; b = −(Rᵀ t + origin) / h, so that g = A p + b
 };
 
-// Grid coordinates g = A p + b of four points; bit l of the result is set when point l is inside
-// [0, gmax] (NaN counts as outside).
+// Grid coordinates g = A p + b of four points, their cells c = min(trunc g, lim) and fractions
+// t = float(g − c) per axis; bit l of the result is set when point l is inside [0, gmax] (NaN
+// counts as outside; the cells and fractions of outside points are meaningless).
+struct Cells {
+  alignas(16) double g[3][kLanes];
+  alignas(16) int cell[3][kLanes];
+  alignas(16) float t[3][kLanes];
+};
+
 inline unsigned grid_coordinates(const PoseMap& pm, const double* x, const double* y,
-                                 const double* z, const double gmax[3], double* gx, double* gy,
-                                 double* gz) {
+                                 const double* z, const double gmax[3], const int lim[3],
+                                 Cells& out) {
 #if defined(__SSE2__)
   unsigned inside = 0;
-  for (std::size_t h = 0; h < kLanes; h += 2) {
-    const __m128d px = _mm_load_pd(x + h), py = _mm_load_pd(y + h), pz = _mm_load_pd(z + h);
+  __m128d g[3][2];
+  for (std::size_t h = 0; h < 2; ++h) {
+    const __m128d px = _mm_load_pd(x + 2 * h), py = _mm_load_pd(y + 2 * h),
+                  pz = _mm_load_pd(z + 2 * h);
     __m128d ok = _mm_castsi128_pd(_mm_set1_epi32(-1));
-    double* out[3] = {gx, gy, gz};
     for (int c = 0; c < 3; ++c) {
-      const __m128d g = _mm_add_pd(_mm_add_pd(_mm_add_pd(_mm_mul_pd(_mm_set1_pd(pm.a(c, 0)), px),
-                                                         _mm_mul_pd(_mm_set1_pd(pm.a(c, 1)), py)),
-                                              _mm_mul_pd(_mm_set1_pd(pm.a(c, 2)), pz)),
-                                   _mm_set1_pd(pm.b[c]));
-      _mm_store_pd(out[c] + h, g);
-      ok = _mm_and_pd(
-          ok, _mm_and_pd(_mm_cmpge_pd(g, _mm_setzero_pd()), _mm_cmple_pd(g, _mm_set1_pd(gmax[c]))));
+      g[c][h] = _mm_add_pd(_mm_add_pd(_mm_add_pd(_mm_mul_pd(_mm_set1_pd(pm.a(c, 0)), px),
+                                                 _mm_mul_pd(_mm_set1_pd(pm.a(c, 1)), py)),
+                                      _mm_mul_pd(_mm_set1_pd(pm.a(c, 2)), pz)),
+                           _mm_set1_pd(pm.b[c]));
+      _mm_store_pd(out.g[c] + 2 * h, g[c][h]);
+      ok = _mm_and_pd(ok, _mm_and_pd(_mm_cmpge_pd(g[c][h], _mm_setzero_pd()),
+                                     _mm_cmple_pd(g[c][h], _mm_set1_pd(gmax[c]))));
     }
-    inside |= static_cast<unsigned>(_mm_movemask_pd(ok)) << h;
+    inside |= static_cast<unsigned>(_mm_movemask_pd(ok)) << (2 * h);
+  }
+  for (int c = 0; c < 3; ++c) {
+    __m128i i = _mm_unpacklo_epi64(_mm_cvttpd_epi32(g[c][0]), _mm_cvttpd_epi32(g[c][1]));
+    const __m128i l = _mm_set1_epi32(lim[c]);
+    const __m128i over = _mm_cmpgt_epi32(i, l);
+    i = _mm_or_si128(_mm_and_si128(over, l), _mm_andnot_si128(over, i));
+    _mm_store_si128(reinterpret_cast<__m128i*>(out.cell[c]), i);
+    const __m128 t0 = _mm_cvtpd_ps(_mm_sub_pd(g[c][0], _mm_cvtepi32_pd(i)));
+    const __m128 t1 =
+        _mm_cvtpd_ps(_mm_sub_pd(g[c][1], _mm_cvtepi32_pd(_mm_shuffle_epi32(i, 0x0E))));
+    _mm_store_ps(out.t[c], _mm_movelh_ps(t0, t1));
   }
   return inside;
 #else
   unsigned inside = 0;
   for (std::size_t l = 0; l < kLanes; ++l) {
     bool ok = true;
-    double* out[3] = {gx, gy, gz};
+    const double p[3] = {x[l], y[l], z[l]};
     for (int c = 0; c < 3; ++c) {
-      const double g = ((pm.a(c, 0) * x[l] + pm.a(c, 1) * y[l]) + pm.a(c, 2) * z[l]) + pm.b[c];
-      out[c][l] = g;
+      const double g = ((pm.a(c, 0) * p[0] + pm.a(c, 1) * p[1]) + pm.a(c, 2) * p[2]) + pm.b[c];
+      out.g[c][l] = g;
       ok = ok && g >= 0.0 && g <= gmax[c];
+      if (ok) {  // (the cell of an outside point is not used)
+        out.cell[c][l] = std::min(static_cast<int>(g), lim[c]);
+        out.t[c][l] = static_cast<float>(g - out.cell[c][l]);
+      }
     }
     inside |= static_cast<unsigned>(ok) << l;
   }
@@ -271,9 +299,10 @@ void GridBackend::closest_from_poses(std::span<const Pose> poses, std::span<cons
     pm.b = -inv_h_ * (pm.r.transpose() * pm.t + origin_);
   }
   const double gmax[3] = {nx_ - 1.0, ny_ - 1.0, nz_ - 1.0};
+  const int lim[3] = {nx_ - 2, ny_ - 2, nz_ - 2};
+  Cells cells;
   alignas(16) double px[kBlock], py[kBlock], pz[kBlock];
-  alignas(16) double gx[kLanes], gy[kLanes], gz[kLanes], hx[kLanes], hy[kLanes], hz[kLanes],
-      sq[kLanes];
+  alignas(16) double hx[kLanes], hy[kLanes], hz[kLanes], sq[kLanes];
   alignas(16) float v[kLanes][4];
   for (std::size_t first = 0; first < m; first += kBlock) {
     const std::size_t count = std::min(kBlock, m - first);
@@ -289,10 +318,13 @@ void GridBackend::closest_from_poses(std::span<const Pose> poses, std::span<cons
       double* hout = points_out ? points_out + j * ld + 3 * first : nullptr;
       double* sqout = squared_out ? squared_out + j * squared_ld + first : nullptr;
       for (std::size_t g0 = 0; g0 < padded; g0 += kLanes) {
-        const unsigned inside = grid_coordinates(pm, px + g0, py + g0, pz + g0, gmax, gx, gy, gz);
+        const unsigned inside = grid_coordinates(pm, px + g0, py + g0, pz + g0, gmax, lim, cells);
         for (std::size_t l = 0; l < kLanes; ++l) {
           if (inside >> l & 1u) {
-            blend(gx[l], gy[l], gz[l], v[l]);
+            const std::size_t index =
+                (static_cast<std::size_t>(cells.cell[2][l]) * ny_ + cells.cell[1][l]) * nx_ +
+                cells.cell[0][l];
+            blend_cell(index, cells.t[0][l], cells.t[1][l], cells.t[2][l], v[l]);
           } else {
             v[l][0] = v[l][1] = v[l][2] = v[l][3] = 0.0f;
           }

@@ -2,6 +2,7 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
+#include <algorithm>
 #include <array>
 #include <stdexcept>
 
@@ -31,26 +32,38 @@ PoseGaussian ukf_correct(const PoseGaussian& predicted, const MeasurementModel& 
   ws.residual = y - ws.y.col(0);
   ws.variances.resize(p);
   model.update_variances(ws.residual, ws.variances);
-  ws.y_mean.noalias() = ws.y * wm;
-  ws.y.colwise() -= ws.y_mean;  // Ỹ
-  ws.residual = y - ws.y_mean;  // innovation
   geometry::Vector6 dx;
   geometry::Matrix6 reduction;  // K Pyy Kᵀ = Pxy Kᵀ
   if (solver == UkfSolver::push_through) {
-    ws.inv_sd = ws.variances.cwiseSqrt().cwiseInverse();
-    const Eigen::VectorXd& inv_sd = ws.inv_sd;
-    ws.scaled = inv_sd.asDiagonal() * ws.y;  // V^(−1/2) Ỹ
+    // One pass over blocks of rows that stay in cache: ŷ, the innovation e = y − ŷ, the scaled
+    // deviations V^(−1/2) Ỹ = V^(−1/2) (Y − ŷ 1ᵀ) and b = Ỹᵀ V⁻¹ e.
+    constexpr Eigen::Index kRows = 96;
+    using Block = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kRows, 1>;  // no heap
+    ws.scaled.resize(p, 13);
+    Vector13 b = Vector13::Zero();
+    for (Eigen::Index r0 = 0; r0 < p; r0 += kRows) {
+      const Eigen::Index nr = std::min(kRows, p - r0);
+      const auto yb = ws.y.middleRows(r0, nr);
+      const Block mean = yb * wm;
+      const Block inv_sd = ws.variances.segment(r0, nr).cwiseSqrt().cwiseInverse();
+      auto sb = ws.scaled.middleRows(r0, nr);
+      sb.noalias() = inv_sd.asDiagonal() * (yb.colwise() - mean);
+      const Block scaled_e = inv_sd.cwiseProduct(y.segment(r0, nr) - mean);
+      b.noalias() += sb.transpose() * scaled_e;
+    }
     Matrix13 g = Matrix13::Zero();
     g.selfadjointView<Eigen::Lower>().rankUpdate(ws.scaled.transpose());
-    g = g.selfadjointView<Eigen::Lower>();  // G = Ỹᵀ V⁻¹ Ỹ
-    const Vector13 b = ws.scaled.transpose() * inv_sd.cwiseProduct(ws.residual);  // Ỹᵀ V⁻¹ e
-    const Matrix13 m = Matrix13::Identity() + g * wc.asDiagonal();                // I + G D
+    g = g.selfadjointView<Eigen::Lower>();                          // G = Ỹᵀ V⁻¹ Ỹ
+    const Matrix13 m = Matrix13::Identity() + g * wc.asDiagonal();  // I + G D
     const Eigen::PartialPivLU<Matrix13> lu(m);
     const Offsets xd = x_dev * wc.asDiagonal();  // X̃ D
     dx = xd * lu.solve(b);
     // Pxy Kᵀ = X̃ D (I + G D)⁻¹ G D X̃ᵀ.
     reduction = xd * lu.solve(g * xd.transpose());
   } else {
+    ws.y_mean.noalias() = ws.y * wm;
+    ws.y.colwise() -= ws.y_mean;  // Ỹ
+    ws.residual = y - ws.y_mean;  // innovation
     Eigen::MatrixXd pyy = ws.y * wc.asDiagonal() * ws.y.transpose();
     pyy.diagonal() += ws.variances;
     const Eigen::MatrixXd pxy = x_dev * wc.asDiagonal() * ws.y.transpose();

@@ -80,6 +80,8 @@ class GridBackend final : public NearestPointBackend {
   bool interpolate(const Vector3& q, float out[4]) const;
   // The blend at grid coordinates g (inside the grid, checked by the caller).
   void blend(double gx, double gy, double gz, float out[4]) const;
+  // The blend in cell `index` (of its lowest node) at fractions t.
+  void blend_cell(std::size_t index, float tx, float ty, float tz, float out[4]) const;
   ClosestPoint lookup(const Vector3& q) const;
 
   std::shared_ptr<const ExactBackend> exact_;
