@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <signal.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -23,6 +24,7 @@ OffscreenDisplay::OffscreenDisplay() {
     return;
   }
   const std::string fd = std::to_string(fds[1]);  // before fork: the child only execs
+  const pid_t parent = getpid();
   const pid_t pid = fork();
   if (pid < 0) {
     reason_ = std::string("fork failed: ") + std::strerror(errno);
@@ -32,6 +34,13 @@ OffscreenDisplay::OffscreenDisplay() {
   }
   if (pid == 0) {
     close(fds[0]);
+    // Its own process group: a signal sent to our group (Ctrl-C in a terminal, vtloc-manager
+    // stopping a module) must not stop the X server under our window before we close it (Xlib
+    // would exit the process on the broken connection). It still dies with us: SIGTERM when
+    // the thread that forked (the constructor's) ends.
+    setpgid(0, 0);
+    prctl(PR_SET_PDEATHSIG, SIGTERM);
+    if (getppid() != parent) _exit(127);  // we already died before prctl
     // Quiet child: Xvfb writes the display number to fds[1] when it is ready.
     const int null = ::open("/dev/null", 0);
     if (null >= 0) {

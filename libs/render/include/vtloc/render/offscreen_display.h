@@ -1,7 +1,10 @@
 #pragma once
 // A display for off-screen rendering. Debian's VTK 9.1 renders only through X, so without a
 // DISPLAY a private Xvfb (no TCP, started with -displayfd) runs for the object's lifetime and
-// DISPLAY points at it; the destructor stops it and unsets DISPLAY again.
+// DISPLAY points at it; the destructor stops it and unsets DISPLAY again. The Xvfb runs in its
+// own process group (signals to ours do not reach it, so it outlives our window until we close
+// it) and gets SIGTERM if we die first (PR_SET_PDEATHSIG: construct it in a thread that lives
+// at least as long as the object, e.g. main()).
 #include <string>
 
 namespace vtloc::render {

@@ -1,0 +1,168 @@
+#include "viewer_module.h"
+
+#include <cstdio>
+#include <stdexcept>
+
+#include "output_path.h"
+#include "pose_message.h"
+#include "vtloc/geometry/object_library.h"
+
+namespace vtloc::viewer {
+
+void log_line(const std::string& message) {
+  std::fprintf(stderr, "vtloc-viewer: %s\n", message.c_str());
+  std::fflush(stderr);
+}
+
+void IgnoredInputLog::ignored(const std::string& reason) {
+  ++total_;
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (!limiter_.allow(std::chrono::steady_clock::now())) return;
+  std::string line = port_ + ": message ignored: " + reason;
+  if (const std::uint64_t n = limiter_.takeSuppressed(); n > 0)
+    line += " (and " + std::to_string(n) + " more since the last report)";
+  log_line(line);
+}
+
+ViewerModule::ViewerModule() { setName(settings_.name); }
+
+ViewerModule::~ViewerModule() { close(); }
+
+bool ViewerModule::configure(ports::ResourceFinder& rf) {
+  settings_ = read_settings(rf);  // throws with the file, group and key
+  setName(settings_.name);
+  geometry::TriangleMesh mesh = geometry::resolve_object(settings_.mesh, settings_.mesh_size);
+  display_ = std::make_unique<render::OffscreenDisplay>();
+  if (!display_->available()) throw std::runtime_error("no display for VTK: " + display_->reason());
+  renderer_ = std::make_unique<SceneRenderer>(std::move(mesh), settings_.camera, settings_.style);
+
+  ports::PortOptions pose_opts, cloud_opts, contacts_opts, rpc_opts;
+  pose_opts.maxMessageBytes = 4096;
+  cloud_opts.maxMessageBytes = settings_.max_cloud_points * 48 + 4096;  // as the localizer's
+  contacts_opts.maxMessageBytes = settings_.max_contacts * 48 + 4096;
+  rpc_opts.maxMessageBytes = 64 * 1024;
+  estimate_in_.open(getName("estimate:i"), pose_opts);
+  estimate_in_.useCallback([this](ports::Bottle& b) { onPose(b, false); });
+  truth_in_.open(getName("truth:i"), pose_opts);
+  truth_in_.useCallback([this](ports::Bottle& b) { onPose(b, true); });
+  cloud_in_.open(getName("cloud:i"), cloud_opts);
+  cloud_in_.useCallback([this](localizer::CloudMessage& m) { onCloud(m); });
+  contacts_in_.open(getName("contacts:i"), contacts_opts);
+  contacts_in_.useCallback([this](ports::Bottle& b) { onContacts(b); });
+  attach(rpc_);
+  rpc_.open(getName("rpc"), rpc_opts);  // last: once it exists, everything is ready
+  log_line("ready: " + rpc_.name() + " (and estimate:i, truth:i, cloud:i, contacts:i), mesh " +
+           settings_.mesh + ", output " + settings_.output_dir.string() +
+           (display_->started_xvfb() ? ", private Xvfb" : ", DISPLAY") +
+           (settings_.period > 0 ? ", recording every " + std::to_string(settings_.period) + " s"
+                                 : std::string()));
+  return true;
+}
+
+void ViewerModule::onPose(ports::Bottle& b, bool truth) {
+  geometry::Pose pose;
+  try {
+    pose = pose_from_bottle(b, settings_.max_coordinate);
+  } catch (const std::exception& e) {
+    (truth ? truth_log_ : estimate_log_).ignored(e.what());
+    return;
+  }
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (truth) {
+    scene_.truth = pose;
+    ++truths_;
+  } else {
+    scene_.estimate = pose;
+    ++estimates_;
+  }
+}
+
+void ViewerModule::onCloud(localizer::CloudMessage& m) {
+  localizer::Points points = std::move(m.points);
+  const std::size_t received = points.size();
+  if (received > settings_.max_cloud_points) {
+    cloud_log_.ignored(std::to_string(received) + " points, more than max_cloud_points " +
+                       std::to_string(settings_.max_cloud_points));
+    return;
+  }
+  const std::size_t dropped = localizer::drop_invalid(points, settings_.max_coordinate);
+  if (dropped > 0) {
+    cloud_log_.ignored(std::to_string(dropped) + " of " + std::to_string(received) +
+                       " points non-finite or too far (the others are kept)");
+  }
+  std::lock_guard<std::mutex> lock(mutex_);
+  scene_.cloud = std::move(points);  // an empty cloud clears the drawing
+  ++clouds_;
+}
+
+void ViewerModule::onContacts(ports::Bottle& b) {
+  localizer::Points points;
+  try {
+    points = localizer::points_from_bottle(b, settings_.max_contacts);
+  } catch (const std::exception& e) {
+    contacts_log_.ignored(e.what());
+    return;
+  }
+  if (localizer::drop_invalid(points, settings_.max_coordinate) > 0)
+    contacts_log_.ignored("non-finite or too distant contact points (the others are kept)");
+  std::lock_guard<std::mutex> lock(mutex_);
+  scene_.contacts = std::move(points);
+  ++contact_messages_;
+}
+
+Scene ViewerModule::currentScene() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return scene_;
+}
+
+bool ViewerModule::updateModule() {
+  if (settings_.period <= 0 || !renderer_) return true;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (recording_stopped_) return true;
+    if (estimates_ + truths_ + clouds_ + contact_messages_ == 0) return true;  // nothing yet
+    if (frames_ >= settings_.max_frames) {
+      recording_stopped_ = true;
+      log_line("recording stopped: max_frames " + std::to_string(settings_.max_frames) +
+               " frames written");
+      return true;
+    }
+  }
+  char name[32];
+  std::snprintf(name, sizeof name, "/frame-%06llu.png", static_cast<unsigned long long>(frames_));
+  try {
+    const auto path = resolve_output_path(settings_.output_dir, settings_.record_dir + name, true);
+    renderer_->render(currentScene(), path);
+    std::lock_guard<std::mutex> lock(mutex_);
+    ++frames_;
+    last_file_ = path.string();
+  } catch (const std::exception& e) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (++render_failures_ <= 3 || render_failures_ % 100 == 0)
+      log_line("frame not written (" + std::to_string(render_failures_) +
+               " failures): " + e.what());
+  }
+  return true;
+}
+
+bool ViewerModule::interruptModule() {
+  estimate_in_.interrupt();
+  truth_in_.interrupt();
+  cloud_in_.interrupt();
+  contacts_in_.interrupt();
+  rpc_.interrupt();
+  return true;
+}
+
+bool ViewerModule::close() {
+  rpc_.close();
+  estimate_in_.close();
+  truth_in_.close();
+  cloud_in_.close();
+  contacts_in_.close();
+  renderer_.reset();  // joins the render thread before the display goes away
+  display_.reset();
+  return true;
+}
+
+}  // namespace vtloc::viewer

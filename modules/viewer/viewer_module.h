@@ -1,0 +1,94 @@
+#pragma once
+// vtloc-viewer: the RFModule that draws what the other daemons publish.
+//
+//   /<name>/estimate:i   pose: the localizer's estimate (x y z qx qy qz qw phi theta psi steps)
+//                        or x y z qx qy qz qw
+//   /<name>/truth:i      pose, the same two layouts (the simulator's ground_truth:o sends 7)
+//   /<name>/cloud:i      yarp::sig::PointCloud<DataXYZ>, or a Bottle of (x y z) points
+//   /<name>/contacts:i   Bottle of (x y z) contact points
+//   /<name>/rpc          help, snapshot [FILE.png], clear, status, quit
+//
+// Only the newest message of each input is kept; a malformed one is logged (at most one line
+// per port per second) and dropped. Snapshots and recorded frames are rendered off-screen by
+// SceneRenderer (its own thread) and written only inside output_dir.
+#include <atomic>
+#include <chrono>
+#include <cstdint>
+#include <memory>
+#include <mutex>
+#include <string>
+
+#include "point_messages.h"
+#include "scene_renderer.h"
+#include "viewer_settings.h"
+#include "vtloc/ports/buffered_port.h"
+#include "vtloc/ports/log_rate_limiter.h"
+#include "vtloc/ports/rf_module.h"
+#include "vtloc/ports/rpc.h"
+#include "vtloc/render/offscreen_display.h"
+
+namespace vtloc::viewer {
+
+/// Logs "vtloc-viewer: <message>" on stderr.
+void log_line(const std::string& message);
+
+/// Ignored input of one port: counted, logged at most once per second (with how many lines
+/// were suppressed meanwhile).
+class IgnoredInputLog {
+ public:
+  explicit IgnoredInputLog(std::string port) : port_(std::move(port)) {}
+  void ignored(const std::string& reason);
+  std::uint64_t total() const { return total_.load(); }
+
+ private:
+  std::string port_;
+  std::mutex mutex_;
+  ports::LogRateLimiter limiter_{1.0, 1.0};
+  std::atomic<std::uint64_t> total_{0};
+};
+
+class ViewerModule : public ports::RFModule {
+ public:
+  ViewerModule();
+  ~ViewerModule() override;
+
+  bool configure(ports::ResourceFinder& rf) override;
+  double getPeriod() override { return settings_.period > 0 ? settings_.period : 0.2; }
+  bool updateModule() override;
+  bool respond(const ports::Bottle& command, ports::Bottle& reply) override;
+  bool interruptModule() override;
+  bool close() override;
+
+ private:
+  void onPose(ports::Bottle& b, bool truth);
+  void onCloud(localizer::CloudMessage& m);
+  void onContacts(ports::Bottle& b);
+
+  void rpcSnapshot(const ports::Bottle& command, ports::Bottle& reply);
+  void rpcStatus(ports::Bottle& reply);
+  Scene currentScene();
+
+  ViewerSettings settings_;
+  std::unique_ptr<render::OffscreenDisplay> display_;  // outlives renderer_
+  std::unique_ptr<SceneRenderer> renderer_;
+
+  ports::BufferedPort<ports::Bottle> estimate_in_;
+  ports::BufferedPort<ports::Bottle> truth_in_;
+  ports::BufferedPort<localizer::CloudMessage> cloud_in_;
+  ports::BufferedPort<ports::Bottle> contacts_in_;
+  ports::RpcServer rpc_;
+
+  IgnoredInputLog estimate_log_{"estimate:i"};
+  IgnoredInputLog truth_log_{"truth:i"};
+  IgnoredInputLog cloud_log_{"cloud:i"};
+  IgnoredInputLog contacts_log_{"contacts:i"};
+
+  std::mutex mutex_;  // guards the scene and the counters below
+  Scene scene_;
+  std::uint64_t estimates_ = 0, truths_ = 0, clouds_ = 0, contact_messages_ = 0;
+  std::uint64_t snapshots_ = 0, snapshot_names_ = 0, frames_ = 0, render_failures_ = 0;
+  std::string last_file_;
+  bool recording_stopped_ = false;
+};
+
+}  // namespace vtloc::viewer

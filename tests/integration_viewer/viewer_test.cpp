@@ -1,0 +1,372 @@
+// vtloc-viewer as a process: a pose on estimate:i (the localizer's 11 fields), a pose on
+// truth:i (the simulator's 7), a cloud and a contact, then `snapshot`; the PNG is decoded with
+// VTK's reader and each thing must appear, in its colour, at the pixel where the camera's
+// pinhole projection (computed here, independently of VTK) puts it, while the image corners
+// stay background. Also: paths outside the output directory are refused, bad input is ignored,
+// recording stops at max_frames, configuration errors.
+#include <vtkImageData.h>
+#include <vtkNew.h>
+#include <vtkPNGReader.h>
+
+#include <array>
+#include <cmath>
+#include <numbers>
+
+#include "../integration_modules/module_fixture.h"
+
+using namespace vtloc::test;
+
+namespace {
+
+constexpr const char* kRpc = "/vtloc-viewer/rpc";
+
+// The test's camera and colours, given on the command line (independent of viewer.ini).
+const vg::Vector3 kEye(0.90, 0.0, 0.60), kTarget(0.30, 0.0, 0.05), kUp(0, 0, 1);
+constexpr double kFovDeg = 45.0;
+constexpr int kWidth = 320, kHeight = 240;
+
+std::vector<std::string> viewer_args(const std::filesystem::path& out) {
+  return {"vtloc-viewer",
+          "--output_dir",
+          out.string(),
+          "--camera::eye",
+          "(0.90 0.0 0.60)",
+          "--camera::target",
+          "(0.30 0.0 0.05)",
+          "--camera::up",
+          "(0 0 1)",
+          "--camera::fov_deg",
+          "45",
+          "--camera::width",
+          "320",
+          "--camera::height",
+          "240",
+          "--style::background",
+          "(1 1 1)",
+          "--style::estimate_color",
+          "(0.9 0.5 0.1)",
+          "--style::truth_color",
+          "(0.1 0.7 0.2)",
+          "--style::truth_opacity",
+          "0.5",
+          "--style::cloud_color",
+          "(0.1 0.2 0.9)",
+          "--style::point_size",
+          "4",
+          "--style::contact_color",
+          "(0.9 0.1 0.1)",
+          "--style::contact_radius",
+          "0.012"};
+}
+
+/// Pixel (column from the left, row from the bottom, as VTK's image data) of a root-frame point
+/// through a pinhole camera with vertical view angle kFovDeg.
+std::array<int, 2> project(const vg::Vector3& p) {
+  const vg::Vector3 f = (kTarget - kEye).normalized();
+  const vg::Vector3 r = f.cross(kUp).normalized();
+  const vg::Vector3 u = r.cross(f);
+  const vg::Vector3 d = p - kEye;
+  const double t = std::tan(kFovDeg * std::numbers::pi / 360.0);
+  const double aspect = static_cast<double>(kWidth) / kHeight;
+  const double nx = d.dot(r) / (d.dot(f) * t * aspect), ny = d.dot(u) / (d.dot(f) * t);
+  return {static_cast<int>(std::floor((nx + 1) / 2 * kWidth)),
+          static_cast<int>(std::floor((ny + 1) / 2 * kHeight))};
+}
+
+struct Image {
+  int width = 0, height = 0, components = 0;
+  std::vector<std::array<int, 3>> rgb;  // row-major from the bottom row
+  std::array<int, 3> at(std::array<int, 2> px) const {
+    EXPECT_TRUE(px[0] >= 0 && px[0] < width && px[1] >= 0 && px[1] < height)
+        << px[0] << "," << px[1];
+    if (!(px[0] >= 0 && px[0] < width && px[1] >= 0 && px[1] < height)) return {-1, -1, -1};
+    return rgb[static_cast<std::size_t>(px[1] * width + px[0])];
+  }
+};
+
+std::optional<Image> read_png(const std::filesystem::path& path) {
+  vtkNew<vtkPNGReader> reader;
+  if (!reader->CanReadFile(path.c_str())) return std::nullopt;
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  vtkImageData* data = reader->GetOutput();
+  Image im;
+  int dims[3];
+  data->GetDimensions(dims);
+  im.width = dims[0];
+  im.height = dims[1];
+  im.components = data->GetNumberOfScalarComponents();
+  for (int j = 0; j < im.height; ++j)
+    for (int i = 0; i < im.width; ++i) {
+      std::array<int, 3> c{};
+      for (int k = 0; k < 3 && k < im.components; ++k)
+        c[static_cast<std::size_t>(k)] =
+            static_cast<int>(data->GetScalarComponentAsDouble(i, j, 0, k));
+      im.rgb.push_back(c);
+    }
+  return im;
+}
+
+int distance(const std::array<int, 3>& a, const std::array<int, 3>& b) {
+  return std::abs(a[0] - b[0]) + std::abs(a[1] - b[1]) + std::abs(a[2] - b[2]);
+}
+
+std::string str(const std::array<int, 3>& c) {
+  return std::to_string(c[0]) + " " + std::to_string(c[1]) + " " + std::to_string(c[2]);
+}
+
+vp::Bottle estimate_bottle(const vg::Pose& p) {
+  vp::Bottle b;
+  const vg::Vector3 e = p.euler_zyx();
+  for (double v : {p.position.x(), p.position.y(), p.position.z(), p.orientation.x(),
+                   p.orientation.y(), p.orientation.z(), p.orientation.w(), e[0], e[1], e[2]})
+    b.addFloat64(v);
+  b.addInt64(30);
+  return b;
+}
+
+vp::Bottle truth_bottle(const vg::Pose& p) {
+  vp::Bottle b;
+  for (double v : {p.position.x(), p.position.y(), p.position.z(), p.orientation.x(),
+                   p.orientation.y(), p.orientation.z(), p.orientation.w()})
+    b.addFloat64(v);
+  return b;
+}
+
+bool is_fail(const vp::Bottle& r) {
+  return r.get(0).asString() == "fail" && r.get(1).isString() && !r.get(1).asString().empty();
+}
+
+class ViewerEnv : public ModuleEnv {
+ protected:
+  /// Starts the viewer; stopped with SIGTERM (not SIGKILL) at the end so that its private Xvfb
+  /// is stopped too, even when a test fails half-way.
+  void startViewer(std::vector<std::string> extra = {}) {
+    out_ = home_ / "out";
+    auto args = viewer_args(out_);
+    args.insert(args.end(), extra.begin(), extra.end());
+    viewer_ = start(args);
+    ASSERT_TRUE(waitRegistered(kRpc));
+    rpc_ = rpcClient(kRpc);
+  }
+  void TearDown() override {
+    if (viewer_) {
+      viewer_->signal(SIGTERM);
+      viewer_->wait(10000);
+    }
+    viewer_.reset();
+    rpc_.reset();
+    ModuleEnv::TearDown();
+  }
+  void quit() {
+    EXPECT_EQ(call(*rpc_, "quit").toString(), "[bye]");
+    EXPECT_EQ(viewer_->wait(10000), 0);
+    EXPECT_TRUE(waitUnregistered(kRpc));
+  }
+  std::unique_ptr<vp::Port> sender(const std::string& name, const std::string& to) {
+    auto p = std::make_unique<vp::Port>();
+    p->open("/test/" + name, portOptions());
+    EXPECT_TRUE(connect("/test/" + name, to));
+    return p;
+  }
+
+  std::filesystem::path out_;
+  std::unique_ptr<ChildProcess> viewer_;
+  std::unique_ptr<vp::RpcClient> rpc_;
+};
+
+const vg::Pose kEstimate = vg::Pose::from_euler_zyx(vg::Vector3(0.30, -0.17, 0.03), 0.3, 0.0, 0.0);
+const vg::Pose kTruth = vg::Pose::from_euler_zyx(vg::Vector3(0.30, 0.17, 0.03), -0.4, 0.0, 0.0);
+const vg::Vector3 kCloudCentre(0.30, 0.0, 0.25);
+const vg::Vector3 kContact(0.45, 0.0, -0.02);
+
+/// A 4 cm square of points (1 mm apart) around kCloudCentre, facing the camera roughly.
+std::vector<vg::Vector3> cloud_patch() {
+  std::vector<vg::Vector3> pts;
+  for (int i = -20; i <= 20; ++i)
+    for (int j = -20; j <= 20; ++j)
+      pts.push_back(kCloudCentre + vg::Vector3(0, 0.001 * i, 0.001 * j));
+  return pts;
+}
+
+}  // namespace
+
+TEST_F(ViewerEnv, SnapshotDrawsEachInputWhereTheCameraProjectsIt) {
+  startViewer();
+  auto est = sender("estimate:o", "/vtloc-viewer/estimate:i");
+  auto truth = sender("truth:o", "/vtloc-viewer/truth:i");
+  auto cloud = sender("cloud:o", "/vtloc-viewer/cloud:i");
+  auto contacts = sender("contacts:o", "/vtloc-viewer/contacts:i");
+  ASSERT_TRUE(est->write(estimate_bottle(kEstimate)));
+  ASSERT_TRUE(truth->write(truth_bottle(kTruth)));
+  ASSERT_TRUE(cloud->write(to_point_cloud(cloud_patch())));
+  ASSERT_TRUE(contacts->write(to_bottle({kContact})));
+  ASSERT_TRUE(waitStatus(*rpc_, "estimates", 1));
+  ASSERT_TRUE(waitStatus(*rpc_, "truths", 1));
+  ASSERT_TRUE(waitStatus(*rpc_, "clouds", 1));
+  ASSERT_TRUE(waitStatus(*rpc_, "contact_messages", 1));
+
+  const vp::Bottle r = call(*rpc_, "snapshot scene.png");
+  ASSERT_EQ(r.get(0).asString(), "ok") << r.toString();
+  EXPECT_EQ(r.get(1).asString(), (std::filesystem::canonical(out_) / "scene.png").string());
+  EXPECT_EQ(r.find("cloud_points").asInt64(), 41 * 41);
+  EXPECT_EQ(r.find("contacts").asInt64(), 1);
+  const auto im = read_png(out_ / "scene.png");
+  ASSERT_TRUE(im) << "not a PNG";
+  EXPECT_EQ(im->width, kWidth);
+  EXPECT_EQ(im->height, kHeight);
+  ASSERT_GE(im->components, 3);
+
+  const std::array<int, 3> white{255, 255, 255};
+  for (std::array<int, 2> corner :
+       {std::array<int, 2>{1, 1}, {kWidth - 2, 1}, {1, kHeight - 2}, {kWidth - 2, kHeight - 2}})
+    EXPECT_LE(distance(im->at(corner), white), 3) << "corner " << str(im->at(corner));
+
+  // The estimate: opaque orange, red > green > blue whatever the shading.
+  const auto e = im->at(project(kEstimate.position));
+  EXPECT_GT(distance(e, white), 120) << str(e);
+  EXPECT_GT(e[0], e[1] + 20) << str(e);
+  EXPECT_GT(e[1], e[2] + 20) << str(e);
+  // The ground truth: translucent green over the background.
+  const auto t = im->at(project(kTruth.position));
+  EXPECT_GT(distance(t, white), 60) << str(t);
+  EXPECT_GT(t[1], t[0] + 20) << str(t);
+  EXPECT_GT(t[1], t[2] + 20) << str(t);
+  // The cloud (unlit points): its colour exactly, give or take rounding.
+  const auto c = im->at(project(kCloudCentre));
+  EXPECT_LE(distance(c, {26, 51, 230}), 6) << str(c);
+  // The contact: a red sphere.
+  const auto k = im->at(project(kContact));
+  EXPECT_GT(k[0], k[1] + 40) << str(k);
+  EXPECT_GT(k[0], k[2] + 40) << str(k);
+  // Between the two boxes on the table, nothing is drawn.
+  const auto gap = im->at(project(vg::Vector3(0.30, 0.0, 0.03)));
+  EXPECT_LE(distance(gap, white), 3) << str(gap);
+
+  // `clear` forgets everything: the same view is background at the estimate's pixel.
+  EXPECT_EQ(call(*rpc_, "clear").get(0).asString(), "ok");
+  const vp::Bottle r2 = call(*rpc_, "snapshot");  // default name
+  ASSERT_EQ(r2.get(0).asString(), "ok") << r2.toString();
+  const std::filesystem::path auto_name = r2.get(1).asString();
+  EXPECT_EQ(auto_name.parent_path(), std::filesystem::canonical(out_));
+  const auto empty = read_png(auto_name);
+  ASSERT_TRUE(empty);
+  EXPECT_LE(distance(empty->at(project(kEstimate.position)), white), 3);
+  quit();
+}
+
+TEST_F(ViewerEnv, PathsOutsideTheOutputDirectoryAreRefused) {
+  startViewer();
+  namespace fs = std::filesystem;
+  const fs::path outside = home_ / "outside";
+  fs::create_directories(outside);
+  fs::create_directories(out_);
+  fs::create_directory_symlink(outside, out_ / "link");
+  for (const std::string& request : std::vector<std::string>{
+           "../evil.png", "sub/../../evil.png", (outside / "evil.png").string(), "link/evil.png",
+           "link/sub/evil.png", "evil.txt", "evil", "sub/"}) {
+    const vp::Bottle r = call(*rpc_, "snapshot \"" + request + "\"");
+    EXPECT_TRUE(is_fail(r)) << request << ": " << r.toString();
+  }
+  EXPECT_TRUE(fs::is_empty(outside)) << "something was written outside";
+  EXPECT_FALSE(fs::exists(home_ / "evil.png"));
+  // Inside: a subdirectory (created) and an absolute path inside are fine.
+  EXPECT_EQ(call(*rpc_, "snapshot sub/a.png").get(0).asString(), "ok");
+  EXPECT_TRUE(read_png(out_ / "sub" / "a.png"));
+  const vp::Bottle abs = call(*rpc_, "snapshot \"" + (out_ / "b.png").string() + "\"");
+  EXPECT_EQ(abs.get(0).asString(), "ok") << abs.toString();
+  EXPECT_TRUE(read_png(out_ / "b.png"));
+  EXPECT_TRUE(is_fail(call(*rpc_, "snapshot a.png b.png")));
+  EXPECT_TRUE(is_fail(call(*rpc_, "snapshot 3")));
+  EXPECT_EQ(call(*rpc_, "status").find("snapshots").asInt64(), 2);
+  quit();
+}
+
+TEST_F(ViewerEnv, MalformedInputIsIgnoredAndCounted) {
+  startViewer();
+  auto truth = sender("truth:o", "/vtloc-viewer/truth:i");
+  auto est = sender("estimate:o", "/vtloc-viewer/estimate:i");
+  auto cloud = sender("cloud:o", "/vtloc-viewer/cloud:i");
+  auto contacts = sender("contacts:o", "/vtloc-viewer/contacts:i");
+  ASSERT_TRUE(truth->write(truth_bottle(kTruth)));
+  ASSERT_TRUE(waitStatus(*rpc_, "truths", 1));
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  vp::Bottle short_pose = vp::Bottle::fromString("0.1 0.2 0.3");
+  vp::Bottle nan_pose;
+  for (double v : {nan, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0}) nan_pose.addFloat64(v);
+  vp::Bottle zero_quaternion = vp::Bottle::fromString("0.1 0.2 0.3 0 0 0 0");
+  vp::Bottle far_pose = vp::Bottle::fromString("100 0 0 0 0 0 1");
+  vp::Bottle text_pose = vp::Bottle::fromString("a b c d e f g");
+  // An input port keeps only its newest message, so each bad one is awaited before the next.
+  std::int64_t ignored = 0;
+  auto send_bad = [&](vp::Port& port, const auto& message) {
+    ASSERT_TRUE(port.write(message));
+    ASSERT_TRUE(waitStatus(*rpc_, "ignored", static_cast<double>(++ignored)))
+        << ignored << ": " << call(*rpc_, "status").toString();
+  };
+  for (const vp::Bottle* b : {&short_pose, &nan_pose, &zero_quaternion, &far_pose, &text_pose}) {
+    send_bad(*truth, *b);
+    send_bad(*est, *b);
+  }
+  send_bad(*contacts, vp::Bottle::fromString("hello"));
+  send_bad(*cloud, to_point_cloud({vg::Vector3(nan, 0, 0), kCloudCentre}));  // 1 point kept
+  // Bytes that are neither a point cloud nor a Bottle of points, and a Bottle that is not
+  // points, are refused by the port layer (logged there, never reach the module).
+  ASSERT_TRUE(cloud->write(RawBytes{std::string("\x01\x02\x03\x04garbage", 11)}));
+  ASSERT_TRUE(cloud->write(vp::Bottle::fromString("(1 2) (3 4)")));
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  const vp::Bottle s = call(*rpc_, "status");
+  EXPECT_EQ(s.find("ignored").asInt64(), 12);
+  EXPECT_EQ(s.find("truths").asInt64(), 1);
+  EXPECT_EQ(s.find("estimates").asInt64(), 0);
+  EXPECT_EQ(s.find("clouds").asInt64(), 1);
+  EXPECT_EQ(s.find("cloud_points").asInt64(), 1);
+  EXPECT_EQ(s.find("contact_messages").asInt64(), 0);
+  // The last good truth is kept.
+  const vp::Value& t = s.find("truth");
+  ASSERT_TRUE(t.isNumber()) << s.toString();
+  EXPECT_NEAR(t.asFloat64(), kTruth.position.x(), 1e-12);
+  EXPECT_EQ(call(*rpc_, "snapshot after.png").get(0).asString(), "ok");
+  EXPECT_TRUE(is_fail(call(*rpc_, "no-such-command")));
+  quit();
+}
+
+TEST_F(ViewerEnv, RecordsFramesUntilMaxFrames) {
+  startViewer({"--period", "0.05", "--record_dir", "seq", "--max_frames", "3"});
+  // Nothing is recorded before an input arrives.
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  EXPECT_EQ(call(*rpc_, "status").find("frames").asInt64(), 0);
+  auto est = sender("estimate:o", "/vtloc-viewer/estimate:i");
+  ASSERT_TRUE(est->write(estimate_bottle(kEstimate)));
+  ASSERT_TRUE(waitStatus(*rpc_, "frames", 3));
+  for (int i = 0; i < 400 && call(*rpc_, "status").find("recording").asInt64() != 0; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(25));
+  const vp::Bottle s = call(*rpc_, "status");
+  EXPECT_EQ(s.find("recording").asInt64(), 0);
+  EXPECT_EQ(s.find("frames").asInt64(), 3);
+  for (const char* f : {"frame-000000.png", "frame-000001.png", "frame-000002.png"}) {
+    const auto im = read_png(out_ / "seq" / f);
+    ASSERT_TRUE(im) << f;
+    EXPECT_GT(distance(im->at(project(kEstimate.position)), {255, 255, 255}), 120) << f;
+  }
+  EXPECT_FALSE(std::filesystem::exists(out_ / "seq" / "frame-000003.png"));
+  quit();
+}
+
+TEST_F(ViewerEnv, HelpAndConfigurationErrors) {
+  auto [rc, text] = runCaptured((bin_ / "vtloc-viewer").string() + " --help");
+  EXPECT_EQ(rc, 0);
+  EXPECT_NE(text.find("snapshot [FILE.png]"), std::string::npos) << text;
+  std::tie(rc, text) = runCaptured((bin_ / "vtloc-viewer").string() + " --camera::fov 30");
+  EXPECT_EQ(rc, 1);
+  EXPECT_NE(text.find("fov"), std::string::npos) << text;
+  std::tie(rc, text) = runCaptured((bin_ / "vtloc-viewer").string() + " --style::truth_opacity 2");
+  EXPECT_EQ(rc, 1);
+  EXPECT_NE(text.find("truth_opacity must be in [0, 1]"), std::string::npos) << text;
+  std::tie(rc, text) = runCaptured((bin_ / "vtloc-viewer").string() + " --mesh no_such_mesh");
+  EXPECT_EQ(rc, 1);
+  EXPECT_NE(text.find("no_such_mesh"), std::string::npos) << text;
+  std::tie(rc, text) = runCaptured((bin_ / "vtloc-viewer").string() + " --record_dir ../up");
+  EXPECT_EQ(rc, 1);
+  EXPECT_NE(text.find("'..' is not allowed"), std::string::npos) << text;
+}
