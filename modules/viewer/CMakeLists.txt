@@ -3,8 +3,8 @@
 # localizer's message decoders (point_messages.cpp) instead of repeating them.
 # Debian's VTK config references MPI::MPI_C, so MPI is looked up first.
 find_package(MPI COMPONENTS C QUIET)
-find_package(VTK COMPONENTS RenderingOpenGL2 RenderingCore FiltersCore FiltersSources IOImage
-  CommonCore CommonDataModel QUIET)
+find_package(VTK COMPONENTS RenderingOpenGL2 RenderingCore RenderingFreeType FiltersCore
+  FiltersSources IOImage CommonCore CommonDataModel QUIET)
 if(NOT VTK_FOUND)
   message(WARNING "VTK not found: vtloc-viewer is not built")
   return()

@@ -24,7 +24,8 @@ keys as --camera::width 800. Unknown keys are errors.
   max_cloud_points N, max_contacts N, max_coordinate M   input bounds (larger: ignored)
   [camera]  eye x y z, target x y z, up x y z (root frame, m), fov_deg (vertical), width, height
   [style]   background, estimate_color, truth_color (r g b in [0, 1]), truth_opacity,
-            truth_edges, cloud_color, point_size (px), contact_color, contact_radius (m)
+            truth_edges, cloud_color, point_size (px), contact_color, contact_radius (m),
+            legend (names of what is drawn, top left)
 
 Ports (prefix /<name>):
   estimate:i  pose: x y z qx qy qz qw [phi theta psi steps] (the localizer's estimate:o)

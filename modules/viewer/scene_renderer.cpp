@@ -16,6 +16,8 @@
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 #include <vtkSphereSource.h>
+#include <vtkTextActor.h>
+#include <vtkTextProperty.h>
 #include <vtkWindowToImageFilter.h>
 
 #include <stdexcept>
@@ -104,6 +106,22 @@ class SceneRenderer::Vtk {
     contacts_actor_->SetMapper(contacts_mapper_);
     set_color(contacts_actor_->GetProperty(), style.contact_color);
 
+    // Legend, top left: one line per kind drawn, in its colour.
+    const geometry::Vector3* colors[4] = {&style.estimate_color, &style.truth_color,
+                                          &style.cloud_color, &style.contact_color};
+    const char* labels[4] = {"estimate", "ground truth", "cloud", "contacts"};
+    for (int i = 0; i < 4; ++i) {
+      legend_[i]->SetInput(labels[i]);
+      vtkTextProperty* t = legend_[i]->GetTextProperty();
+      t->SetFontSize(14);
+      t->SetColor(colors[i]->x(), colors[i]->y(), colors[i]->z());
+      t->BoldOn();
+      legend_[i]->SetVisibility(0);
+      renderer_->AddActor2D(legend_[i]);
+    }
+    legend_on_ = style.legend;
+    height_ = cam.height;
+
     renderer_->SetBackground(style.background.x(), style.background.y(), style.background.z());
     renderer_->AddActor(estimate_);
     renderer_->AddActor(cloud_actor_);
@@ -129,6 +147,13 @@ class SceneRenderer::Vtk {
     cloud_actor_->SetVisibility(!scene.cloud.empty());
     set_points(contacts_, scene.contacts, false);
     contacts_actor_->SetVisibility(!scene.contacts.empty());
+    const bool shown[4] = {scene.estimate.has_value(), scene.truth.has_value(),
+                           !scene.cloud.empty(), !scene.contacts.empty()};
+    int line = 0;
+    for (int i = 0; i < 4; ++i) {
+      legend_[i]->SetVisibility(legend_on_ && shown[i]);
+      if (legend_on_ && shown[i]) legend_[i]->SetDisplayPosition(8, height_ - 22 - 18 * line++);
+    }
     renderer_->ResetCameraClippingRange();  // near/far planes around what is visible
     window_->Render();
 
@@ -171,6 +196,9 @@ class SceneRenderer::Vtk {
   vtkNew<vtkGlyph3D> glyphs_;
   vtkNew<vtkPolyDataMapper> contacts_mapper_;
   vtkNew<vtkActor> contacts_actor_;
+  vtkNew<vtkTextActor> legend_[4];
+  bool legend_on_ = true;
+  int height_ = 0;
   vtkNew<vtkRenderer> renderer_;
   vtkNew<vtkRenderWindow> window_;
 };

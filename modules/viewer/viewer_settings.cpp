@@ -102,6 +102,7 @@ void read_style(const Reader& g, StyleSettings& s) {
   s.point_size = g.in_range("point_size", s.point_size, 1.0, 50.0);
   s.contact_color = g.color("contact_color", s.contact_color);
   s.contact_radius = g.positive("contact_radius", s.contact_radius);
+  s.legend = g.rf.getBool("legend", s.legend);
 }
 
 }  // namespace
@@ -118,9 +119,9 @@ const std::vector<std::string>& camera_keys() {
   return k;
 }
 const std::vector<std::string>& style_keys() {
-  static const std::vector<std::string> k = {"background",    "estimate_color", "truth_color",
-                                             "truth_opacity", "truth_edges",    "cloud_color",
-                                             "point_size",    "contact_color",  "contact_radius"};
+  static const std::vector<std::string> k = {
+      "background",  "estimate_color", "truth_color",   "truth_opacity",  "truth_edges",
+      "cloud_color", "point_size",     "contact_color", "contact_radius", "legend"};
   return k;
 }
 

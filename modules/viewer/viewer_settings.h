@@ -34,6 +34,7 @@ struct StyleSettings {
   double point_size = 3.0;  // pixels
   geometry::Vector3 contact_color{0.85, 0.10, 0.10};
   double contact_radius = 0.006;  // m, contacts are drawn as spheres
+  bool legend = true;             // top left: the name of each kind drawn, in its colour
 };
 
 struct ViewerSettings {

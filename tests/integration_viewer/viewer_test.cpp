@@ -243,6 +243,15 @@ TEST_F(ViewerEnv, SnapshotDrawsEachInputWhereTheCameraProjectsIt) {
   const auto gap = im->at(project(vg::Vector3(0.30, 0.0, 0.03)));
   EXPECT_LE(distance(gap, white), 3) << str(gap);
 
+  // The legend (top left, on by default) names what is drawn: orange text on the first line.
+  int legend_pixels = 0;
+  for (int x = 8; x < 100; ++x)
+    for (int y = kHeight - 24; y < kHeight - 8; ++y) {
+      const auto p = im->at({x, y});
+      legend_pixels += p[0] > p[2] + 60 && distance(p, white) > 60;
+    }
+  EXPECT_GT(legend_pixels, 20);
+
   // `clear` forgets everything: the same view is background at the estimate's pixel.
   EXPECT_EQ(call(*rpc_, "clear").get(0).asString(), "ok");
   const vp::Bottle r2 = call(*rpc_, "snapshot");  // default name
