@@ -68,11 +68,11 @@ add_subdirectory(libs/sim)
 add_subdirectory(libs/render)
 
 # Tests, tools, benchmarks, modules and fuzz targets: every sub-folder with a CMakeLists.txt.
-# tests/<lib> hold unit tests; tests/integration and tests/accuracy need the tools.
+# tests/<lib> hold unit tests; tests/integration_* and tests/accuracy need the tools.
 if(VTLOC_BUILD_TOOLS)
   vtloc_add_child_dirs(tests)
 else()
-  vtloc_add_child_dirs(tests EXCLUDE integration accuracy)
+  vtloc_add_child_dirs(tests EXCLUDE "integration_.*" accuracy)
 endif()
 if(VTLOC_BUILD_TOOLS)
   vtloc_add_child_dirs(tools)

@@ -1,12 +1,19 @@
 # Small helpers shared by every CMakeLists.txt of the project.
 
-# add_subdirectory() for every direct child of DIR that has a CMakeLists.txt, in sorted order.
+# add_subdirectory() for every direct child of DIR that has a CMakeLists.txt, in sorted order,
+# except those whose name matches one of the EXCLUDE regular expressions (whole name).
 function(vtloc_add_child_dirs dir)
   cmake_parse_arguments(ARG "" "" "EXCLUDE" ${ARGN})
   file(GLOB children LIST_DIRECTORIES true RELATIVE ${CMAKE_SOURCE_DIR}/${dir} ${CMAKE_SOURCE_DIR}/${dir}/*)
   list(SORT children)
   foreach(child IN LISTS children)
-    if(child IN_LIST ARG_EXCLUDE)
+    set(excluded FALSE)
+    foreach(pattern IN LISTS ARG_EXCLUDE)
+      if(child MATCHES "^(${pattern})$")
+        set(excluded TRUE)
+      endif()
+    endforeach()
+    if(excluded)
       continue()
     endif()
     if(EXISTS ${CMAKE_SOURCE_DIR}/${dir}/${child}/CMakeLists.txt)
