@@ -4,3 +4,5 @@ vtloc_add_gtests(LABEL unit LIBS vtloc_sim TIMEOUT 120)
 if(integration_sources)
   add_subdirectory(integration)
 endif()
+# The slab test checks the MJCF builder's internal convex decomposition.
+target_include_directories(test_sim_collision_slabs_test PRIVATE ${PROJECT_SOURCE_DIR}/libs/sim/src)

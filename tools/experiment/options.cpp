@@ -72,6 +72,10 @@ options:
                      the table (default)
   --no-planar        the same process noise on every position and every rotation axis, as in
                      the thesis
+  --layered-collision
+                     simulate the object's collisions with the convex slabs of its mesh (exact
+                     for solids of revolution such as the bottle) instead of its convex hull,
+                     which fills in the bottle's neck where the fingertips hook it
   --no-plots         do not render PNG plots
   --no-exports       do not write clouds, contacts and ground truth
   --quiet            no progress on stderr
@@ -201,6 +205,8 @@ std::optional<Options> parse_options(int argc, char** argv) {
       o.angular_input = true;
     } else if (flag == "--linear-input") {
       o.angular_input = false;
+    } else if (flag == "--layered-collision") {
+      o.layered_collision = true;
     } else if (flag == "--no-planar") {
       o.planar = false;
     } else if (flag == "--estimate") {

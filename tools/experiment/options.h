@@ -40,6 +40,9 @@ struct Options {
   bool angular_input = true;
   /// Report the weighted mean of the tracking particles (default) or the Saha MAP particle.
   bool mean_estimate = true;
+  /// Simulate the object's collisions with its convex slabs (exact for the bottle) instead of
+  /// its convex hull (sim::ObjectConfig::layered_collision).
+  bool layered_collision = false;
   /// Drag along the far face's inward normal (default), or along root +x as the thesis did.
   bool drag_along_normal = true;
   /// Tracking process noise per second: x and y (m^2/s), z, roll and pitch (tiny when planar:

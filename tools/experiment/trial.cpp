@@ -78,6 +78,7 @@ TrialRecord run_trial(const Options& options, const ObjectModel& object, int ind
 
   // The world: the thesis pose, perturbed per trial.
   sim::Scenario scenario = sim::thesis_scenario(object.mesh, object.mass);
+  scenario.object.layered_collision = options.layered_collision;
   const double p = options.perturbation;
   scenario.object.initial_pose.position += Vector3(0.02 * p * unit(rng), 0.02 * p * unit(rng), 0);
   scenario.object.initial_pose.orientation =

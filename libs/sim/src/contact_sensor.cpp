@@ -73,8 +73,8 @@ Contacts ContactSensor::read(const World& world) {
     const mjContact& c = d->contact[i];
     if (c.dist > config_.distance_threshold) continue;
     int other = -1;
-    if (c.geom1 == w.object_geom) other = c.geom2;
-    if (c.geom2 == w.object_geom) other = c.geom1;
+    if (w.is_object_collision_geom(c.geom1)) other = c.geom2;
+    if (w.is_object_collision_geom(c.geom2)) other = c.geom1;
     if (other < 0) continue;
     for (std::size_t f = 0; f < kFingerCount; ++f) {
       if (w.tip_geom[f] != other) continue;
@@ -95,7 +95,8 @@ Contacts ContactSensor::read(const World& world) {
     const mjContact& c = d->contact[best[f]];
     // The contact frame's first row is the normal, pointing from geom1 to geom2.
     Vector3 normal = w.direction_to_root(c.frame);
-    if (c.geom1 != w.object_geom) normal = -normal;  // make it point from the object to the tip
+    if (!w.is_object_collision_geom(c.geom1))
+      normal = -normal;  // make it point from the object to the tip
     const int g = w.tip_geom[f];
     const Eigen::Matrix3d r_true =
         w.world_in_root.orientation.toRotationMatrix() * rotation_of(d->geom_xmat + 9 * g);

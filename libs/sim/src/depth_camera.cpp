@@ -76,7 +76,7 @@ DepthFrame DepthCamera::capture(const World& world) {
       const Vector3 dir = (cam_to_world * ray_cam).normalized();
       const mjtNum vec[3] = {dir.x(), dir.y(), dir.z()};
       int geom = -1;
-      const mjtNum dist = mj_ray(m, d, eye, vec, nullptr, 1, -1, &geom);
+      const mjtNum dist = mj_ray(m, d, eye, vec, w.ray_groups.data(), 1, -1, &geom);
       if (dist < 0 || dist > config_.max_range || geom < 0) continue;
       const int pixel = v * k.width + u;
       // Depth along the optical axis: the ray's length times the cosine to the axis.

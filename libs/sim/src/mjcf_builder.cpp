@@ -1,7 +1,10 @@
 #include "mjcf_builder.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
+#include <map>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 
@@ -47,6 +50,15 @@ void write_mesh_asset(std::ostringstream& x, const geometry::TriangleMesh& mesh)
   x << "\"/>\n";
 }
 
+void write_piece_assets(std::ostringstream& x, const geometry::TriangleMesh& mesh,
+                        const std::vector<std::vector<std::size_t>>& pieces) {
+  for (std::size_t k = 0; k < pieces.size(); ++k) {
+    x << "    <mesh name=\"" << kObjectPiece << k << "\" vertex=\"";
+    for (std::size_t i : pieces[k]) x << vec(mesh.vertices[i]) << ' ';
+    x << "\"/>\n";
+  }
+}
+
 void write_finger(std::ostringstream& x, const Scenario& s, Finger f) {
   const HandGeometry& h = s.hand.geometry;
   const HandConfig& c = s.hand;
@@ -79,6 +91,42 @@ void write_finger(std::ostringstream& x, const Scenario& s, Finger f) {
 
 }  // namespace
 
+std::vector<std::vector<std::size_t>> convex_slabs(const geometry::TriangleMesh& mesh) {
+  constexpr std::size_t kMaxLayers = 64;
+  constexpr double kTolerance = 1e-9;  // m: vertex heights closer than this are one layer
+  std::vector<double> heights;
+  for (const auto& v : mesh.vertices) heights.push_back(v.z());
+  std::sort(heights.begin(), heights.end());
+  std::vector<double> layers;
+  for (double z : heights) {
+    if (layers.empty() || z - layers.back() > kTolerance) layers.push_back(z);
+    if (layers.size() > kMaxLayers) return {};
+  }
+  if (layers.size() < 3) return {};
+  auto layer_of = [&](double z) {
+    const auto it = std::lower_bound(layers.begin(), layers.end(), z - kTolerance);
+    return static_cast<std::size_t>(it - layers.begin());
+  };
+  std::vector<std::set<std::size_t>> slabs(layers.size() - 1);
+  for (const auto& f : mesh.faces) {
+    std::size_t lo = layers.size(), hi = 0;
+    for (auto i : f) {
+      const std::size_t l = layer_of(mesh.vertices[i].z());
+      lo = std::min(lo, l);
+      hi = std::max(hi, l);
+    }
+    if (lo == hi) continue;       // horizontal: covered by the slabs above or below
+    if (hi != lo + 1) return {};  // spans several heights: not layered
+    slabs[lo].insert(f.begin(), f.end());
+  }
+  std::vector<std::vector<std::size_t>> out;
+  for (const auto& s : slabs) {
+    if (s.size() < 4) return {};  // MuJoCo needs a solid hull per piece
+    out.emplace_back(s.begin(), s.end());
+  }
+  return out;
+}
+
 std::string tip_geom_name(Finger finger) { return std::string(finger_name(finger)) + "_tip"; }
 
 std::string joint_name(Finger finger, int link) {
@@ -109,6 +157,9 @@ std::string build_mjcf(const Scenario& s) {
     << "  <size njmax=\"2000\" nconmax=\"400\"/>\n"
     << "  <asset>\n";
   write_mesh_asset(x, s.object.mesh);
+  const auto pieces = s.object.layered_collision ? convex_slabs(s.object.mesh)
+                                                 : std::vector<std::vector<std::size_t>>{};
+  write_piece_assets(x, s.object.mesh, pieces);
   x << "  </asset>\n  <worldbody>\n";
   x << "    <geom name=\"floor\" type=\"plane\" size=\"3 3 0.1\" contype=\"0\" conaffinity=\"0\" "
        "rgba=\"0.5 0.5 0.5 1\"/>\n";
@@ -121,9 +172,16 @@ std::string build_mjcf(const Scenario& s) {
     << quat(obj.orientation) << "\">\n"
     << "      <freejoint name=\"object_free\"/>\n"
     << "      <geom name=\"" << kObjectGeom << "\" type=\"mesh\" mesh=\"object_mesh\" mass=\""
-    << s.object.mass << "\" friction=\"" << s.object.friction
-    << " 0.005 0.0001\" contype=\"0\" conaffinity=\"2\" rgba=\"0.9 0.6 0.2 1\"/>\n"
-    << "    </body>\n";
+    << s.object.mass << "\" friction=\"" << s.object.friction << " 0.005 0.0001\" contype=\"0\" "
+    << "conaffinity=\"" << (pieces.empty() ? kHandContype : 0) << "\" rgba=\"0.9 0.6 0.2 1\"/>\n";
+  // The pieces collide instead of the hull; the mesh geom above keeps the mass and inertia.
+  for (std::size_t k = 0; k < pieces.size(); ++k) {
+    x << "      <geom name=\"" << kObjectPiece << k << "\" type=\"mesh\" mesh=\"" << kObjectPiece
+      << k << "\" mass=\"1e-6\" friction=\"" << s.object.friction
+      << " 0.005 0.0001\" contype=\"0\" conaffinity=\"" << kHandContype << "\" group=\""
+      << kPieceGroup << "\" rgba=\"0.9 0.6 0.2 0\"/>\n";
+  }
+  x << "    </body>\n";
   x << "    <body name=\"root\" pos=\"" << vec(s.root_in_world.position) << "\" quat=\""
     << quat(s.root_in_world.orientation) << "\">\n"
     << "      <body name=\"" << kWristBody << "\">\n";
@@ -140,9 +198,15 @@ std::string build_mjcf(const Scenario& s) {
     << "\" contype=\"" << kHandContype << "\" conaffinity=\"0\" rgba=\"0.8 0.7 0.6 1\"/>\n";
   for (Finger f : kAllFingers) write_finger(x, s, f);
   x << "      </body>\n    </body>\n  </worldbody>\n";
-  x << "  <contact>\n    <pair geom1=\"" << kTableGeom << "\" geom2=\"" << kObjectGeom
-    << "\" condim=\"3\" friction=\"" << t.friction << ' ' << t.friction
-    << " 0.005 0.0001 0.0001\"/>\n  </contact>\n";
+  x << "  <contact>\n";
+  auto table_pair = [&](const std::string& geom) {
+    x << "    <pair geom1=\"" << kTableGeom << "\" geom2=\"" << geom
+      << "\" condim=\"3\" friction=\"" << t.friction << ' ' << t.friction
+      << " 0.005 0.0001 0.0001\"/>\n";
+  };
+  if (pieces.empty()) table_pair(kObjectGeom);
+  for (std::size_t k = 0; k < pieces.size(); ++k) table_pair(kObjectPiece + std::to_string(k));
+  x << "  </contact>\n";
   x << "  <actuator>\n";
   for (int i = 0; i < 3; ++i) {
     x << "    <position name=\"" << slide_names[i] << "_pos\" joint=\"" << slide_names[i]

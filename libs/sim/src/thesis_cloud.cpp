@@ -61,7 +61,7 @@ PointCloud ThesisCloud::sample(const World& world) {
       const Vector3 dir = (target - eye_world).normalized();
       const mjtNum vec[3] = {dir.x(), dir.y(), dir.z()};
       int geom = -1;
-      const mjtNum dist = mj_ray(w.model, w.data, eye, vec, nullptr, 1, -1, &geom);
+      const mjtNum dist = mj_ray(w.model, w.data, eye, vec, w.ray_groups.data(), 1, -1, &geom);
       if (dist >= 0 && geom != w.object_geom && dist < (target - eye_world).norm() - 1e-4) continue;
     }
     cloud.points.push_back(p + Vector3(noise(rng_), noise(rng_), noise(rng_)));

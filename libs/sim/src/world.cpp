@@ -92,6 +92,15 @@ World::World(Scenario scenario) : impl_(std::make_unique<Impl>()) {
 
   w.object_body = require_id(m, mjOBJ_BODY, detail::kObjectBody);
   w.object_geom = require_id(m, mjOBJ_GEOM, detail::kObjectGeom);
+  for (int k = 0;; ++k) {
+    const int g = mj_name2id(m, mjOBJ_GEOM, (detail::kObjectPiece + std::to_string(k)).c_str());
+    if (g < 0) break;
+    w.object_collision_geoms.push_back(g);
+  }
+  if (w.object_collision_geoms.empty()) w.object_collision_geoms.push_back(w.object_geom);
+  static_assert(detail::kPieceGroup < mjNGROUP);
+  w.ray_groups.fill(1);
+  w.ray_groups[detail::kPieceGroup] = 0;
   const int free_joint = require_id(m, mjOBJ_JOINT, "object_free");
   w.object_qpos = m->jnt_qposadr[free_joint];
   w.object_dof = m->jnt_dofadr[free_joint];

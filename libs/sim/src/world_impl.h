@@ -19,6 +19,16 @@ struct World::Impl {
   Pose world_in_root;
   int object_body = -1;
   int object_geom = -1;
+  /// Geoms of the object that collide: object_geom itself, or its convex pieces.
+  std::vector<int> object_collision_geoms;
+  bool is_object_collision_geom(int geom) const {
+    for (int g : object_collision_geoms) {
+      if (g == geom) return true;
+    }
+    return false;
+  }
+  /// mj_ray geom groups of the cameras: every group but that of the collision pieces.
+  std::array<mjtByte, mjNGROUP> ray_groups{1, 1, 1, 0, 1, 1};
   int object_qpos = -1;             // freejoint: position (3) then quaternion w x y z (4)
   int object_dof = -1;              // linear (3) then angular (3, body frame)
   std::array<int, 4> wrist_qpos{};  // x, y, z, yaw

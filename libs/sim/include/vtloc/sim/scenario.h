@@ -24,6 +24,11 @@ struct ObjectConfig {
   /// depth camera) hit the actual triangles.
   geometry::TriangleMesh mesh;
   double mass = 0.8;  // kg; inertia follows from the mesh volume at uniform density
+  /// Collide with the convex slabs of a layered mesh (solids of revolution, prisms: exact) instead
+  /// of the convex hull of the whole mesh, which fills in concavities such as a bottle's neck (the
+  /// fingertips then rest a few mm off the true surface). Off by default: the hook approach's
+  /// fingers can pass beside a narrow neck that the hull made wide.
+  bool layered_collision = false;
   /// Friction of the fingertips on the object (MuJoCo takes the larger of the two geoms' values).
   double friction = 1.0;
   /// Initial pose in the root frame. Its height is adjusted so that the lowest vertex rests on
