@@ -4,7 +4,7 @@
 #include <numbers>
 #include <stdexcept>
 
-#include "vtloc/ports/ini_error.h"
+#include "vtloc/ports/settings_reader.h"
 
 namespace vtloc::localizer {
 
@@ -12,83 +12,22 @@ namespace {
 
 using ports::ResourceFinder;
 
-// ConfigError "<file>:<line>: [group] key <problem>", located where the key was written (the
-// file or the command line).
-[[noreturn]] void bad(const ResourceFinder& rf, const std::string& group, const std::string& key,
-                      const std::string& problem) {
-  std::string file = rf.configFile().empty() ? "<command line>" : rf.configFile();
-  int line = 0;
-  if (const ports::IniEntry* e = key.empty() ? nullptr : rf.property().lookup(key)) {
-    file = e->origin.file;
-    line = e->origin.line;
-  }
-  std::string where = group.empty() ? key : "[" + group + "]";
-  if (!group.empty() && !key.empty()) where += " " + key;
-  throw ports::ConfigError(file, line, where + " " + problem);
-}
-
-struct Group {
+// The localizer's reads: ports::SettingsReader plus Eigen vectors; `top` locates errors that
+// concern a whole group (FilterConfig::validate()).
+struct Group : ports::SettingsReader {
+  Group(const ResourceFinder& top_rf, ResourceFinder group_rf, std::string group_name)
+      : SettingsReader(std::move(group_rf), std::move(group_name)), top(top_rf) {}
   const ResourceFinder& top;
-  ResourceFinder rf;
-  std::string name;
+  const ResourceFinder& rf = finder();
 
-  double positive(const std::string& key, double fallback) const {
-    const double v = rf.getDouble(key, fallback);
-    if (!(v > 0) || !std::isfinite(v)) bad(rf, name, key, "must be > 0, got " + num(v));
-    return v;
-  }
-  double non_negative(const std::string& key, double fallback) const {
-    const double v = rf.getDouble(key, fallback);
-    if (!(v >= 0) || !std::isfinite(v)) bad(rf, name, key, "must be >= 0, got " + num(v));
-    return v;
-  }
-  double fraction(const std::string& key, double fallback) const {
-    const double v = rf.getDouble(key, fallback);
-    if (!(v >= 0 && v <= 1)) bad(rf, name, key, "must be in [0, 1], got " + num(v));
-    return v;
-  }
-  std::int64_t integer(const std::string& key, std::int64_t fallback, std::int64_t lo,
-                       std::int64_t hi) const {
-    const std::int64_t v = rf.getInt(key, fallback);
-    if (v < lo || v > hi) {
-      bad(rf, name, key,
-          "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " +
-              std::to_string(v));
-    }
-    return v;
-  }
   geometry::Vector3 vec3(const std::string& key, const geometry::Vector3& fallback) const {
-    const auto v = rf.getDoubles(key, {fallback.x(), fallback.y(), fallback.z()}, 3);
-    for (double x : v)
-      if (!std::isfinite(x)) bad(rf, name, key, "must be finite");
+    const auto v = finiteNumbers(key, {fallback.x(), fallback.y(), fallback.z()});
     return {v[0], v[1], v[2]};
   }
   geometry::Vector6 vec6_non_negative(const std::string& key,
                                       const geometry::Vector6& fallback) const {
-    std::vector<double> d(fallback.data(), fallback.data() + 6);
-    d = rf.getDoubles(key, d, 6);
-    geometry::Vector6 out;
-    for (int i = 0; i < 6; ++i) {
-      if (!(d[static_cast<std::size_t>(i)] >= 0) || !std::isfinite(d[static_cast<std::size_t>(i)]))
-        bad(rf, name, key, "must be 6 numbers >= 0");
-      out[i] = d[static_cast<std::size_t>(i)];
-    }
-    return out;
-  }
-  std::string choice(const std::string& key, const std::string& fallback,
-                     const std::vector<std::string>& options) const {
-    const std::string v = rf.getString(key, fallback);
-    std::string list;
-    for (const auto& o : options) {
-      if (o == v) return v;
-      list += (list.empty() ? "" : ", ") + o;
-    }
-    bad(rf, name, key, "must be one of " + list + ", got '" + v + "'");
-  }
-  static std::string num(double v) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%g", v);
-    return buf;
+    const auto v = nonNegativeNumbers(key, {fallback.data(), fallback.data() + 6});
+    return Eigen::Map<const geometry::Vector6>(v.data());
   }
 };
 
@@ -108,7 +47,7 @@ void read_filter(const Group& g, LocalizerSettings& s) {
   f.process_noise = g.vec6_non_negative("process_noise", f.process_noise);
   read_noise(g, "visual", f.visual);
   read_noise(g, "tactile", f.tactile);
-  f.robust_update_scale = g.non_negative("robust_update_scale", f.robust_update_scale);
+  f.robust_update_scale = g.nonNegative("robust_update_scale", f.robust_update_scale);
   f.correction = g.rf.getBool("correction", f.correction);
   f.resample_threshold = g.fraction("resample_threshold", f.resample_threshold);
   f.resample_min_step = static_cast<int>(g.integer("resample_min_step", 0, 0, 1000000));
@@ -131,7 +70,7 @@ void read_filter(const Group& g, LocalizerSettings& s) {
   try {
     f.validate();
   } catch (const std::invalid_argument& e) {
-    bad(g.top, g.name, "", e.what());
+    ports::throwSettingError(g.top, g.group(), "", e.what());
   }
 }
 
@@ -153,7 +92,7 @@ void read_localize(const Group& g, LocalizerSettings& s) {
       static_cast<int>(g.integer("refine_max_points", o.refine_max_points, 1, 100000));
   if (g.rf.check("viewpoint")) s.viewpoint = g.vec3("viewpoint", geometry::Vector3::Zero());
   CloudPreprocessing& p = s.preprocessing;
-  p.voxel = g.non_negative("voxel", p.voxel);
+  p.voxel = g.nonNegative("voxel", p.voxel);
   p.outlier_neighbours = static_cast<int>(g.integer("outlier_neighbours", 0, 0, 100));
   p.outlier_std_ratio = g.positive("outlier_std_ratio", p.outlier_std_ratio);
   p.max_points = static_cast<std::size_t>(
@@ -236,12 +175,12 @@ LocalizerSettings read_settings(const ResourceFinder& rf) {
   s.name = rf.getString("name", s.name);
   while (!s.name.empty() && s.name.front() == '/') s.name.erase(s.name.begin());
   if (s.name.empty() || s.name.find_first_of(" \t\n") != std::string::npos)
-    bad(rf, "", "name", "must be a non-empty port name without spaces");
+    ports::throwSettingError(rf, "", "name", "must be a non-empty port name without spaces");
   s.mesh = rf.getString("mesh", s.mesh);
   if (rf.check("mesh_size")) s.mesh_size = top.positive("mesh_size", 1.0);
   s.backend = top.choice("backend", s.backend, {"grid", "exact"});
   s.grid_cell = top.positive("grid_cell", s.grid_cell);
-  s.grid_margin = top.non_negative("grid_margin", s.grid_margin);
+  s.grid_margin = top.nonNegative("grid_margin", s.grid_margin);
   s.period = top.positive("period", s.period);
   s.max_cloud_points = static_cast<std::size_t>(
       top.integer("max_cloud_points", static_cast<std::int64_t>(s.max_cloud_points), 1, 4000000));
@@ -249,7 +188,7 @@ LocalizerSettings read_settings(const ResourceFinder& rf) {
       top.integer("max_contacts", static_cast<std::int64_t>(s.max_contacts), 1, 10000));
   s.max_particles = static_cast<int>(top.integer("max_particles", s.max_particles, 1, 1000000));
   s.max_coordinate = top.positive("max_coordinate", s.max_coordinate);
-  s.publish_period = top.non_negative("publish_period", s.publish_period);
+  s.publish_period = top.nonNegative("publish_period", s.publish_period);
 
   read_filter(Group{rf, rf.findNestedResourceFinder("filter"), "filter"}, s);
   read_localize(Group{rf, rf.findNestedResourceFinder("localize"), "localize"}, s);

@@ -1,0 +1,73 @@
+// SettingsReader: typed, range-checked reads, each error located at the key's file and line
+// (or the command line), with the group named.
+#include "vtloc/ports/settings_reader.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdint>
+
+#include "temp_dir.h"
+#include "vtloc/ports/ini_error.h"
+
+namespace vp = vtloc::ports;
+
+namespace {
+
+template <class F>
+std::string errorOf(F&& f) {
+  try {
+    f();
+  } catch (const vp::ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST(SettingsReader, ValuesWithinTheirRangesPass) {
+  TempDir dir;
+  dir.write("s.ini", "rate 2.5\nzero 0\nn 7\nmode fast\nv (1 2 3)\n[g]\nq 0 0.5 1\n");
+  vp::ResourceFinder rf;
+  ASSERT_TRUE(rf.configure({"--from", (dir.path() / "s.ini").string()}));
+  const vp::SettingsReader top(rf);
+  EXPECT_DOUBLE_EQ(top.positive("rate", 1.0), 2.5);
+  EXPECT_DOUBLE_EQ(top.positive("absent", 1.5), 1.5);
+  EXPECT_DOUBLE_EQ(top.nonNegative("zero", 1.0), 0.0);
+  EXPECT_DOUBLE_EQ(top.inRange("rate", 0, 2.5, 3.0), 2.5);  // bounds are inclusive
+  EXPECT_EQ(top.integer("n", 0, 7, 7), 7);
+  EXPECT_EQ(top.choice("mode", "slow", {"slow", "fast"}), "fast");
+  EXPECT_EQ(top.finiteNumbers("v", {0, 0, 0}), (std::vector<double>{1, 2, 3}));
+  const vp::SettingsReader g(rf.findNestedResourceFinder("g"), "g");
+  EXPECT_EQ(g.nonNegativeNumbers("q", {1, 1, 1}), (std::vector<double>{0, 0.5, 1}));
+  EXPECT_EQ(g.fraction("absent", 0.25), 0.25);
+}
+
+TEST(SettingsReader, ErrorsNameFileLineGroupAndValue) {
+  TempDir dir;
+  dir.write("s.ini", "rate -1\nn 12\nmode medium\nv (1 nan 3)\n[g]\nq 0 -0.5 1\nf 1.5\n");
+  vp::ResourceFinder rf;
+  const std::string file = (dir.path() / "s.ini").string();
+  ASSERT_TRUE(rf.configure({"--from", file, "--cli", "0"}));
+  const vp::SettingsReader top(rf);
+  const vp::SettingsReader g(rf.findNestedResourceFinder("g"), "g");
+  EXPECT_EQ(errorOf([&] { top.positive("rate", 1); }), file + ":1: rate must be > 0, got -1");
+  EXPECT_EQ(errorOf([&] { top.nonNegative("rate", 1); }), file + ":1: rate must be >= 0, got -1");
+  EXPECT_EQ(errorOf([&] { top.positive("cli", 1); }), "<command line>: cli must be > 0, got 0");
+  EXPECT_EQ(errorOf([&] { top.integer("n", 0, 1, 10); }),
+            file + ":2: n must be in [1, 10], got 12");
+  EXPECT_EQ(errorOf([&] {
+              top.choice("mode", "slow", {"slow", "fast"});
+            }),
+            file + ":3: mode must be one of slow, fast, got 'medium'");
+  EXPECT_EQ(errorOf([&] {
+              top.finiteNumbers("v", {0, 0, 0});
+            }),
+            file + ":4: v must be 3 finite numbers");
+  EXPECT_EQ(errorOf([&] {
+              g.nonNegativeNumbers("q", {0, 0, 0});
+            }),
+            file + ":6: [g] q must be 3 numbers >= 0");
+  EXPECT_EQ(errorOf([&] { g.fraction("f", 0); }), file + ":7: [g] f must be in [0, 1], got 1.5");
+  EXPECT_EQ(errorOf([&] { g.fail("", "is inconsistent"); }), file + ": [g] is inconsistent");
+}
