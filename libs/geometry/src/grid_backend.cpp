@@ -331,6 +331,25 @@ void GridBackend::closest_from_poses(std::span<const Pose> poses, std::span<cons
         }
         finish(pm, v, px + g0, py + g0, pz + g0, hx, hy, hz, sq);
         const std::size_t lanes = std::min(kLanes, count - g0);
+#if defined(__SSE2__)
+        if (inside == 0xFu && lanes == kLanes) {  // the common case: whole group, all inside
+          if (hout) {
+            double* o = hout + 3 * g0;  // x0 y0 z0 x1 y1 z1 x2 y2 z2 x3 y3 z3
+            for (std::size_t h = 0; h < kLanes; h += 2, o += 6) {
+              const __m128d x = _mm_load_pd(hx + h), y = _mm_load_pd(hy + h),
+                            z = _mm_load_pd(hz + h);
+              _mm_storeu_pd(o, _mm_unpacklo_pd(x, y));
+              _mm_storeu_pd(o + 2, _mm_shuffle_pd(z, x, 2));  // z_h, x_h+1
+              _mm_storeu_pd(o + 4, _mm_unpackhi_pd(y, z));
+            }
+          }
+          if (sqout) {
+            _mm_storeu_pd(sqout + g0, _mm_load_pd(sq));
+            _mm_storeu_pd(sqout + g0 + 2, _mm_load_pd(sq + 2));
+          }
+          continue;
+        }
+#endif
         for (std::size_t l = 0; l < lanes; ++l) {
           const std::size_t i = g0 + l;
           if (!(inside >> l & 1u)) {  // outside the grid: the exact backend
