@@ -1,4 +1,5 @@
-# End-to-end runs of vtloc-experiment (one short trial per scenario) with relaxed accuracy bounds.
+# End-to-end runs of vtloc-experiment (one short trial per scenario, seed 3) against the accuracy
+# measured for that seed with a margin.
 # The tool is defined later (tools/ is added after tests/), so it is referenced by generator
 # expression, which is resolved at generate time.
 if(NOT VTLOC_BUILD_TOOLS)

@@ -1,5 +1,6 @@
-// vtloc-experiment end to end: one short trial per scenario with fixed seeds meets relaxed
-// accuracy bounds, its outputs exist and parse, and bad input fails with a one-line reason.
+// vtloc-experiment end to end: one short trial per scenario with a fixed seed meets the accuracy
+// measured for that seed with a margin, its outputs exist and parse, and bad input fails with a
+// one-line reason.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -47,30 +48,38 @@ nlohmann::json run_json(const std::string& scenario, const std::string& filters,
   return nlohmann::json::parse(r.out);
 }
 
-// Relaxed bounds: visual localisation must succeed and be accurate, the hand must reach the
-// object, dead reckoning with the commanded fingertip velocity must beat the frozen visual
-// estimate, and the standard filter must at least beat the frozen estimate (the lower bound of
-// usefulness).
-void check_scenario(const nlohmann::json& j) {
+double rmse_mm(const nlohmann::json& j, const char* filter) {
+  return j["filters"][filter]["translation_rmse_mm"].get<double>();
+}
+double rmse_deg(const nlohmann::json& j, const char* filter) {
+  return j["filters"][filter]["rotation_rmse_deg"].get<double>();
+}
+
+// Shared checks: visual localisation succeeds and is accurate, the hand reaches the object, and
+// the tracking has enough steps. The per-scenario bounds below are those of seed 3 (measured
+// with the tracking configuration of 2026-12-16: mean estimate, planar Q 1e-4 m^2/s and
+// 1e-2 rad^2/s, rotation input about the pivot) with a margin of about 1.5-2x, against the
+// simulated ground truth, so that a regression of the filter, the input or the simulator fails.
+void check_common(const nlohmann::json& j) {
   EXPECT_EQ(j["trials"], 1);
   EXPECT_EQ(j["localization_success_rate"], 1.0);
   EXPECT_EQ(j["approach_success_rate"], 1.0);
   EXPECT_LT(j["localization"]["translation_max_mm"].get<double>(), 5.0);
   EXPECT_LT(j["localization"]["rotation_max_deg"].get<double>(), 3.0);
   EXPECT_GT(j["tracking"]["steps"].get<int>(), 100);
-  const double vision = j["filters"]["vision-only"]["translation_rmse_mm"].get<double>();
-  EXPECT_LT(j["filters"]["standard"]["translation_rmse_mm"].get<double>(), vision);
-  EXPECT_LT(j["tracking"]["rotation_rmse_deg"].get<double>(), 25.0);
 }
 
 TEST(Experiment, TranslationShortRun) {
   const std::string dir = temp_dir("translation");
   const auto j = run_json("translation", "standard,prediction-only,vision-only", dir);
-  check_scenario(j);
-  // The box moves about 0.17 m: the frozen estimate is far off, dead reckoning much closer.
-  EXPECT_GT(j["filters"]["vision-only"]["translation_rmse_mm"].get<double>(), 50.0);
-  EXPECT_LT(j["filters"]["prediction-only"]["translation_rmse_mm"].get<double>(),
-            0.5 * j["filters"]["vision-only"]["translation_rmse_mm"].get<double>());
+  check_common(j);
+  // Seed 3 measured: standard 1.7 mm / 1.2 deg, prediction-only 2.0 mm / 0.7 deg, the frozen
+  // estimate 106 mm (the box moves 0.17 m). Issue 3's push target is 5 mm / 3 deg.
+  EXPECT_LT(rmse_mm(j, "standard"), 4.0);
+  EXPECT_LT(rmse_deg(j, "standard"), 2.5);
+  EXPECT_LT(j["filters"]["standard"]["translation_max_mm"].get<double>(), 8.0);
+  EXPECT_LT(rmse_mm(j, "prediction-only"), 4.0);
+  EXPECT_GT(rmse_mm(j, "vision-only"), 50.0);
   for (const char* f : {"steps.csv", "contacts.csv", "ground_truth.csv", "cloud_000.ply"}) {
     EXPECT_TRUE(std::filesystem::exists(dir + "/trial_000/" + f)) << f;
   }
@@ -84,7 +93,31 @@ TEST(Experiment, TranslationShortRun) {
 
 TEST(Experiment, RotationShortRun) {
   const std::string dir = temp_dir("rotation");
-  check_scenario(run_json("rotation", "standard,prediction-only,vision-only", dir));
+  const auto j = run_json("rotation", "standard,prediction-only,vision-only", dir);
+  check_common(j);
+  // Seed 3 measured: standard 5.7 mm / 2.3 deg; prediction-only 35.9 mm / 18.5 deg (the box
+  // turns about 26 deg of the commanded 60 and is dragged about 7 cm). Target 8 mm / 5 deg.
+  EXPECT_LT(rmse_mm(j, "standard"), 9.0);
+  EXPECT_LT(rmse_deg(j, "standard"), 4.0);
+  EXPECT_GT(rmse_deg(j, "prediction-only"), 3.0 * rmse_deg(j, "standard"));
+  EXPECT_GT(rmse_mm(j, "prediction-only"), 2.0 * rmse_mm(j, "standard"));
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Experiment, MismatchIsMatchedAndCorrected) {
+  const std::string dir = temp_dir("mismatch");
+  const auto j = run_json("translation", "standard,corrected", dir, "--mismatch-deg 5");
+  check_common(j);
+  // The 5 deg encoder offset is a real visuo-tactile offset: the standard filter turns the
+  // estimate by about the offset (seed 3: 4.9 deg); matching finds it (exact correction -5 deg)
+  // and the corrected filter removes it (0.55 deg, 3.3 mm).
+  ASSERT_TRUE(j.contains("matching"));
+  EXPECT_NEAR(j["matching"]["correction_yaw_deg"].get<double>(), -5.0, 1.0);
+  EXPECT_DOUBLE_EQ(j["matching"]["exact_yaw_deg"].get<double>(), -5.0);
+  EXPECT_GT(rmse_deg(j, "standard"), 3.5);
+  EXPECT_LT(rmse_deg(j, "corrected"), 2.0);
+  EXPECT_LT(rmse_deg(j, "corrected"), 0.5 * rmse_deg(j, "standard"));
+  EXPECT_LT(rmse_mm(j, "corrected"), 6.0);
   std::filesystem::remove_all(dir);
 }
 
