@@ -35,6 +35,7 @@ const char* kHelp =
                    [--grid-margin M] [--lookup-order point|sigma|both]
                    [--grid-path fused|generic|both] [--mesh LIST]
                    [--particles LIST] [--points LIST] [--backend LIST] [--threads LIST]
+                   [--breakdown]
 
 Times one visual MUPF step (UKF proposal of every particle with m points, weights, Saha MAP,
 resampling) for N in {50,100,200,500,1000}, m in {10,100,1000}, meshes thesis_box (12 faces),
@@ -42,10 +43,12 @@ elephant (~5k) and bunny00 (~75k) rescaled to 0.2 m, exact and grid backends, 1 
 and the raw cost of one grid lookup. Prints a table, or one JSON record per line with --json
 (fields N, m, faces, mesh, backend, threads, lookup_order, grid_path, steps, median_ms, cpu_ms,
 ns_per_particle_sigma_point; median_ms is wall time, cpu_ms the median CPU time of the process
-per step, which a loaded machine inflates less). --quick runs a small subset; exact-backend cases with N*m > 100000
-are skipped (minutes per step) unless --full. Meshes are read from DIR/meshes (default
+per step, which a loaded machine inflates less; raw-lookup records have ns_per_lookup and
+cpu_ns_per_lookup). --quick runs a small subset; exact-backend cases with N*m > 100000 are
+skipped (minutes per step) unless --full. Meshes are read from DIR/meshes (default
 $VTLOC_DATA_DIR or build/data). The grid backend has cells of M metres (default 0.003) and a
-margin of M metres (default 0.12), the localizer's and tools' defaults.
+margin of M metres (default 0.12), the localizer's and tools' defaults (before: 0.002 and 0.03,
+i.e. --grid-cell 0.002 --grid-margin 0.03).
 
 --lookup-order: point (default) predicts the 13 sigma points of a particle point by point
 (MeasurementModel::predict_batch of the proximity model: the 13 queries of one point hit
@@ -60,7 +63,10 @@ them like --lookup-order both (their estimates differ by float rounding, so they
 compared). With both options at "both", all four variants alternate.
 --mesh, --particles, --points, --backend, --threads take comma-separated lists that replace
 the sweep's values (e.g. --mesh thesis_box,elephant --particles 100 --points 500 --backend grid
---threads 1,2). Progress on stderr.
+--threads 1,2). --breakdown adds, per case, the CPU time of the 13-pose predictions of all
+particles, the rest of the UKF corrections, the weights' likelihoods and the remainder of the
+step (re-run on the final particles), and of the predictions with a warm cache (one particle's
+sigma points N times). Progress on stderr.
 )";
 
 // The proximity model with the pose-by-pose prediction of the base class (13 passes over the
