@@ -66,6 +66,7 @@ add_subdirectory(libs/geometry)
 add_subdirectory(libs/mupf)
 add_subdirectory(libs/sim)
 add_subdirectory(libs/render)
+add_subdirectory(libs/groundtruth)
 
 # Tests, tools, benchmarks, modules and fuzz targets: every sub-folder with a CMakeLists.txt.
 # tests/<lib> hold unit tests; tests/integration_* and tests/accuracy need the tools.

@@ -1,0 +1,17 @@
+#pragma once
+// cv::Mat front end of the ground-truth estimator (the only public header that needs OpenCV).
+#include <opencv2/core.hpp>
+
+#include "vtloc/groundtruth/board.h"
+
+namespace vtloc::groundtruth {
+
+/// A view of an 8-bit 1-, 3- or 4-channel cv::Mat; throws std::invalid_argument for an empty
+/// matrix or another type (depth other than CV_8U, 2 channels, more than 2 dimensions).
+ImageView view_of(const cv::Mat& image);
+/// estimate_board_pose on a cv::Mat.
+std::optional<BoardEstimate> estimate_board_pose(const cv::Mat& image, const BoardSpec& spec,
+                                                 const CameraModel& camera,
+                                                 const EstimateOptions& options = {});
+
+}  // namespace vtloc::groundtruth
