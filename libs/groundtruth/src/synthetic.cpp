@@ -3,7 +3,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <opencv2/aruco.hpp>
+#include <opencv2/core/utils/logger.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <random>
 #include <stdexcept>
@@ -122,9 +124,22 @@ void fill_rectangle(GrayImage& image, int x0, int y0, int x1, int y1, std::uint8
 }
 
 GrayImage read_gray_image(const std::string& path) {
-  const cv::Mat m = cv::imread(path, cv::IMREAD_GRAYSCALE);
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) {
+    throw std::runtime_error("cannot read image '" + path + "' (no such file)");
+  }
+  // OpenCV logs its own warning for unreadable files: the exception below says it in one line.
+  const auto level = cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT);
+  cv::Mat m;
+  try {
+    m = cv::imread(path, cv::IMREAD_GRAYSCALE);
+  } catch (const cv::Exception& e) {
+    cv::utils::logging::setLogLevel(level);
+    throw std::runtime_error("cannot read image '" + path + "': " + e.what());
+  }
+  cv::utils::logging::setLogLevel(level);
   if (m.empty()) {
-    throw std::runtime_error("cannot read image '" + path + "' (missing or not an image)");
+    throw std::runtime_error("cannot read image '" + path + "' (not an image OpenCV can decode)");
   }
   GrayImage image;
   image.width = m.cols;
