@@ -185,6 +185,37 @@ TEST(BoardPose, ColourImagesAndStridesAreAccepted) {
   EXPECT_LT((a->board_in_root.position - b->board_in_root.position).norm(), 1e-4);
 }
 
+TEST(BoardPrintout, IsAFrontoParallelViewOfTheBoard) {
+  // A printout at p pixels per metre is exactly what a pinhole camera with f = p * Z sees of the
+  // board facing it at depth Z, with the principal point at the board's top-left marker corner
+  // (margin m pixels): the board frame of board.h then has x = camera x, y = -camera y,
+  // z = -camera z, origin at the bottom-left corner, (0, height, Z) in the camera.
+  const BoardSpec spec;
+  const double ppm = 4000.0, depth = 1.0;
+  const GrayImage print = board_printout(spec, ppm);
+  const int margin = static_cast<int>(std::lround(0.5 * spec.marker_side * ppm));
+  EXPECT_EQ(print.width, static_cast<int>(std::lround(spec.width() * ppm)) + 2 * margin);
+  EXPECT_EQ(print.height, static_cast<int>(std::lround(spec.height() * ppm)) + 2 * margin);
+  CameraModel camera;
+  camera.fx = camera.fy = ppm * depth;
+  camera.cx = camera.cy = margin - 0.5;
+  camera.width = print.width;
+  camera.height = print.height;
+  const auto estimate = estimate_board_pose(print.view(), spec, camera);
+  ASSERT_TRUE(estimate.has_value());
+  EXPECT_EQ(estimate->markers, 24);
+  const Vector3 expected_position(0.0, spec.height(), depth);
+  const Eigen::Quaterniond expected_rotation(0.0, 1.0, 0.0, 0.0);  // 180 degrees about x
+  const double dt = (estimate->board_in_camera.position - expected_position).norm();
+  const double dr =
+      geometry::rotation_angle_between(estimate->board_in_camera.orientation, expected_rotation);
+  std::printf("[measure] printout: translation error %.3f mm, rotation error %.3f deg\n", dt * 1e3,
+              dr / kDeg);
+  EXPECT_LT(dt, 0.003);
+  EXPECT_LT(dr, 1.0 * kDeg);
+  EXPECT_THROW(board_printout(spec, 100.0), std::invalid_argument);
+}
+
 TEST(BoardOffset, HandComputedBoxCentre) {
   // Box 0.2 x 0.1 x 0.06; board frame rotated 90 degrees about root z at (1, 2, 3):
   // board x = root y, board y = -root x, board z = root z.

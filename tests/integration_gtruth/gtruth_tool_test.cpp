@@ -122,6 +122,21 @@ TEST(Gtruth, NoBoardExitsOneWithOneLine) {
   EXPECT_NE(r.err.find("no board found"), std::string::npos);
 }
 
+TEST(Gtruth, PrintedBoardHasTheRequestedScale) {
+  ScratchDir dir("gtruth-print");
+  const std::string out = dir.file("print.png");
+  auto r = run_tool("vtloc-gtruth", {"--print-board", out, "--dpi", "254"}, dir.path());
+  ASSERT_TRUE(r.exited_with(0)) << r.err;
+  // 254 dpi = 10 px/mm: board 187 x 123 mm plus 13.5 mm margins -> 2140 x 1500 px (rounded).
+  EXPECT_NE(r.out.find("(2140x1500 at 254 dpi"), std::string::npos) << r.out;
+  // Seen by a camera with f = 10000 px at 1 m facing it, it is the board at 1 m.
+  r = run_tool("vtloc-gtruth", {"--image", out, "--camera", "10000,10000,134.5,134.5", "--json"},
+               dir.path());
+  ASSERT_TRUE(r.exited_with(0)) << r.err;
+  const Pose board = pose_of(nlohmann::json::parse(r.out));
+  EXPECT_LT((board.position - Vector3(0.0, 0.123, 1.0)).norm(), 0.003) << r.out;
+}
+
 TEST(Gtruth, HelpAndBadInput) {
   ScratchDir dir("gtruth-bad");
   auto r = run_tool("vtloc-gtruth", {"--help"}, dir.path());
@@ -130,7 +145,9 @@ TEST(Gtruth, HelpAndBadInput) {
   dir.write("junk.png", "not a png");
   const std::string out = dir.file("x.png");
   const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
-      {{}, "--camera"},
+      {{}, "exactly one of"},
+      {{"--image", dir.file("junk.png")}, "--camera"},
+      {{"--print-board", out, "--dpi", "5"}, "under 8 pixels"},
       {{"--image", dir.file("missing.png"), "--camera", kCamera}, "no such file"},
       {{"--image", dir.file("junk.png"), "--camera", kCamera}, "cannot read image"},
       {{"--image", dir.file("junk.png"), "--camera", "600,600,319.5"}, "expected 4"},

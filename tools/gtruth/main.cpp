@@ -25,6 +25,7 @@ constexpr const char* kHelp =
 usage: vtloc-gtruth --image FILE --camera fx,fy,cx,cy [options]      estimate the pose
        vtloc-gtruth --render OUT.png --pose x,y,z,phi,theta,psi --camera fx,fy,cx,cy [options]
                                                                      write a synthetic image
+       vtloc-gtruth --print-board OUT.png [--dpi N] [--board ...]       write the board to print
 
   --image FILE        camera image (PNG, JPEG, ...; read as grey), no lens distortion
   --camera fx,fy,cx,cy
@@ -46,6 +47,11 @@ usage: vtloc-gtruth --image FILE --camera fx,fy,cx,cy [options]      estimate th
   --image-size WxH    with --render: image size (default 640x480)
   --noise SIGMA       with --render: Gaussian pixel noise, grey levels (default 0)
   --seed S            with --render: noise seed (default 1)
+  --print-board OUT.png
+                      write the board (OpenCV's GridBoard::draw) at --dpi dots per inch
+                      (default 300), with a white margin of half a marker: printed at 100%
+                      scale its markers have the --board side
+  --dpi N             with --print-board: resolution (default 300)
   --help              this text
 
 Board frame: origin at the outer corner of the bottom-left marker as printed, x along a row,
@@ -54,7 +60,8 @@ y up along a column, z out of the board. Exit status: 0 pose found (or image wri
 )";
 
 struct Args {
-  std::string image, render;
+  std::string image, render, print_board;
+  double dpi = 300.0;
   std::optional<std::vector<double>> camera;
   std::vector<double> camera_pose = {0, 0, 0, 0, 0, 0};
   std::optional<std::vector<double>> pose;
@@ -99,8 +106,9 @@ long long parse_integer(const std::string& flag, const std::string& s, long long
 Args parse(int argc, char** argv) {
   Args a;
   const std::vector<std::string> valued = {
-      "--image",  "--camera", "--camera-pose", "--board", "--object-size", "--min-markers",
-      "--render", "--pose",   "--image-size",  "--noise", "--seed"};
+      "--image",       "--camera", "--camera-pose", "--board", "--object-size",
+      "--min-markers", "--render", "--print-board", "--dpi",   "--pose",
+      "--image-size",  "--noise",  "--seed"};
   for (int i = 1; i < argc; ++i) {
     std::string flag = argv[i], value;
     if (const auto eq = flag.find('='); eq != std::string::npos && flag.rfind("--", 0) == 0) {
@@ -128,6 +136,11 @@ Args parse(int argc, char** argv) {
       a.min_markers = static_cast<int>(parse_integer(flag, value, 1, 100000));
     } else if (flag == "--render") {
       a.render = value;
+    } else if (flag == "--print-board") {
+      a.print_board = value;
+    } else if (flag == "--dpi") {
+      a.dpi = parse_double(flag, value);
+      if (a.dpi <= 0) throw std::invalid_argument("--dpi must be > 0");
     } else if (flag == "--pose") {
       a.pose = parse_list(flag, value, 6);
     } else if (flag == "--image-size") {
@@ -148,10 +161,13 @@ Args parse(int argc, char** argv) {
       throw std::invalid_argument("unknown argument '" + flag + "' (see --help)");
     }
   }
-  if (!a.camera) throw std::invalid_argument("--camera fx,fy,cx,cy is required");
-  if (a.image.empty() == a.render.empty()) {
-    throw std::invalid_argument("give exactly one of --image FILE and --render OUT.png");
+  const int modes = !a.image.empty() + !a.render.empty() + !a.print_board.empty();
+  if (modes != 1) {
+    throw std::invalid_argument(
+        "give exactly one of --image FILE, --render OUT.png and --print-board OUT.png");
   }
+  if (!a.print_board.empty()) return a;
+  if (!a.camera) throw std::invalid_argument("--camera fx,fy,cx,cy is required");
   if (!a.render.empty() && !a.pose) throw std::invalid_argument("--render needs --pose");
   if (a.render.empty() && a.pose) throw std::invalid_argument("--pose is only for --render");
   return a;
@@ -175,6 +191,14 @@ nlohmann::json pose_json(const vg::Pose& p) {
 }
 
 int run(const Args& a) {
+  if (!a.print_board.empty()) {
+    const gt::GrayImage print = gt::board_printout(a.board, a.dpi / 0.0254);
+    gt::write_image(a.print_board, print);
+    std::cout << "written       " << a.print_board << " (" << print.width << "x" << print.height
+              << " at " << a.dpi << " dpi: markers " << a.board.marker_side * 1e3
+              << " mm when printed at 100%)\n";
+    return 0;
+  }
   gt::CameraModel camera;
   camera.fx = (*a.camera)[0];
   camera.fy = (*a.camera)[1];

@@ -112,6 +112,30 @@ GrayImage render_board(const BoardSpec& spec, const CameraModel& camera,
   return image;
 }
 
+GrayImage board_printout(const BoardSpec& spec, double pixels_per_metre) {
+  validate(spec);
+  if (!std::isfinite(pixels_per_metre) || spec.marker_side * pixels_per_metre < 8.0) {
+    throw std::invalid_argument("board_printout: markers would be under 8 pixels");
+  }
+  const int margin = static_cast<int>(std::lround(0.5 * spec.marker_side * pixels_per_metre));
+  const double w = std::round(spec.width() * pixels_per_metre) + 2.0 * margin;
+  const double h = std::round(spec.height() * pixels_per_metre) + 2.0 * margin;
+  if (w > 20000 || h > 20000) {
+    throw std::invalid_argument("board_printout: image would be over 20000 pixels");
+  }
+  cv::Mat m;
+  detail::grid_board(spec)->draw(cv::Size(static_cast<int>(w), static_cast<int>(h)), m, margin, 1);
+  GrayImage image;
+  image.width = m.cols;
+  image.height = m.rows;
+  image.pixels.resize(static_cast<std::size_t>(m.cols) * m.rows);
+  for (int y = 0; y < m.rows; ++y) {
+    std::copy_n(m.ptr<std::uint8_t>(y), m.cols,
+                image.pixels.begin() + static_cast<std::ptrdiff_t>(y) * m.cols);
+  }
+  return image;
+}
+
 void fill_rectangle(GrayImage& image, int x0, int y0, int x1, int y1, std::uint8_t value) {
   x0 = std::clamp(x0, 0, image.width);
   x1 = std::clamp(x1, 0, image.width);

@@ -24,6 +24,12 @@ struct RenderOptions {
 GrayImage render_board(const BoardSpec& spec, const CameraModel& camera,
                        const geometry::Pose& board_in_root, const RenderOptions& options = {});
 
+/// The board to print (OpenCV's GridBoard::draw): `pixels_per_metre` sets the scale (e.g. 300 dpi
+/// is 300 / 0.0254), with a white margin of half a marker side around the markers. Marker
+/// positions are rounded to whole pixels by OpenCV. Throws for a bad spec or a scale giving
+/// markers under 8 pixels or images over 20000 pixels.
+GrayImage board_printout(const BoardSpec& spec, double pixels_per_metre);
+
 /// Fills the axis-aligned rectangle [x0, x1) x [y0, y1) (clipped to the image) with `value`.
 void fill_rectangle(GrayImage& image, int x0, int y0, int x1, int y1, std::uint8_t value);
 
