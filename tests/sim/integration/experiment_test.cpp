@@ -125,6 +125,8 @@ TEST(Experiment, BadInputFailsWithAReason) {
   EXPECT_NE(run("--scenario sideways --filter standard --object box").status, 0);
   EXPECT_NE(run("--scenario translation --filter magic --object box").status, 0);
   EXPECT_NE(run("--scenario translation --filter standard --object /no/such/mesh.off").status, 0);
+  EXPECT_NE(run("--scenario translation --filter standard --object box --estimate median").status,
+            0);
   EXPECT_EQ(run("--help").status, 0);
 }
 
