@@ -49,8 +49,8 @@ usage: vtloc-gtruth --image FILE --camera fx,fy,cx,cy [options]      estimate th
   --seed S            with --render: noise seed (default 1)
   --print-board OUT.png
                       write the board (OpenCV's GridBoard::draw) at --dpi dots per inch
-                      (default 300), with a white margin of half a marker: printed at 100%
-                      scale its markers have the --board side
+                      (default 300), with a white margin of half a marker: printed at that
+                      resolution its markers have the --board side (check with a ruler)
   --dpi N             with --print-board: resolution (default 300)
   --help              this text
 
@@ -196,7 +196,7 @@ int run(const Args& a) {
     gt::write_image(a.print_board, print);
     std::cout << "written       " << a.print_board << " (" << print.width << "x" << print.height
               << " at " << a.dpi << " dpi: markers " << a.board.marker_side * 1e3
-              << " mm when printed at 100%)\n";
+              << " mm when printed at " << a.dpi << " dpi)\n";
     return 0;
   }
   gt::CameraModel camera;
