@@ -8,6 +8,7 @@
 #include <numbers>
 
 #include "vtloc/groundtruth/board.h"
+#include "vtloc/groundtruth/opencv.h"
 #include "vtloc/groundtruth/synthetic.h"
 
 namespace vtloc::groundtruth {
@@ -55,6 +56,16 @@ Pose board_facing_camera(const BoardSpec& spec, const CameraModel& camera, doubl
   const Vector3 centre(spec.width() / 2, spec.height() / 2, 0.0);
   in_camera.position = Vector3(0, 0, distance) + shift - R * centre;
   return camera.pose * in_camera;
+}
+
+template <typename F>
+std::string error_of(F&& f) {
+  try {
+    f();
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "(no std::invalid_argument)";
 }
 
 struct Case {
@@ -216,6 +227,33 @@ TEST(BoardPrintout, IsAFrontoParallelViewOfTheBoard) {
   EXPECT_THROW(board_printout(spec, 100.0), std::invalid_argument);
 }
 
+TEST(BoardPose, CvMatFrontEnd) {
+  const BoardSpec spec;
+  const CameraModel camera = test_camera();
+  const Pose truth = board_facing_camera(spec, camera, 0.5, 0, 0, 0, Vector3::Zero());
+  const GrayImage grey = render_board(spec, camera, truth);
+  cv::Mat bgra(480, 640, CV_8UC4);
+  for (int y = 0; y < 480; ++y) {
+    for (int x = 0; x < 640; ++x) {
+      const std::uint8_t g = grey.at(x, y);
+      bgra.at<cv::Vec4b>(y, x) = cv::Vec4b(g, g, g, 255);
+    }
+  }
+  const auto e = estimate_board_pose(bgra, spec, camera);
+  ASSERT_TRUE(e.has_value());
+  EXPECT_LT((e->board_in_root.position - truth.position).norm(), 0.004);
+  EXPECT_NE(error_of([&] { estimate_board_pose(cv::Mat(), spec, camera); }).find("empty image"),
+            std::string::npos);
+  EXPECT_NE(error_of([&] {
+              estimate_board_pose(cv::Mat(480, 640, CV_16UC1), spec, camera);
+            }).find("unsupported cv::Mat type CV_16UC1"),
+            std::string::npos);
+  EXPECT_NE(error_of([&] {
+              estimate_board_pose(cv::Mat(480, 640, CV_8UC2), spec, camera);
+            }).find("CV_8UC2"),
+            std::string::npos);
+}
+
 TEST(BoardOffset, HandComputedBoxCentre) {
   // Box 0.2 x 0.1 x 0.06; board frame rotated 90 degrees about root z at (1, 2, 3):
   // board x = root y, board y = -root x, board z = root z.
@@ -235,16 +273,6 @@ TEST(BoardOffset, HandComputedBoxCentre) {
   EXPECT_LT((back.position - board.position).norm(), 1e-12);
   EXPECT_THROW(board_to_object(Vector3(0.2, 0.0, 0.1)), std::invalid_argument);
   EXPECT_THROW(board_to_object(Vector3(0.2, NAN, 0.1)), std::invalid_argument);
-}
-
-template <typename F>
-std::string error_of(F&& f) {
-  try {
-    f();
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "(no std::invalid_argument)";
 }
 
 TEST(BoardPose, BadInputsThrowClearly) {
