@@ -109,6 +109,8 @@ void read_tracking(const Group& g, LocalizerSettings& s) {
   t.process_noise = g.vec6_non_negative("process_noise", t.process_noise);
   t.velocity_timeout = g.positive("velocity_timeout", t.velocity_timeout);
   t.max_dt = g.positive("max_dt", t.max_dt);
+  t.mean_estimate =
+      g.choice("estimate", t.mean_estimate ? "mean" : "map", {"mean", "map"}) == "mean";
 }
 
 }  // namespace
@@ -160,7 +162,8 @@ const std::vector<std::string>& localize_keys() {
 const std::vector<std::string>& tracking_keys() {
   static const std::vector<std::string> k = {
       "particles",     "init_position_sigma", "init_rotation_sigma_deg",
-      "process_noise", "velocity_timeout",    "max_dt"};
+      "process_noise", "velocity_timeout",    "max_dt",
+      "estimate"};
   return k;
 }
 

@@ -27,8 +27,12 @@ struct TrackingSettings {
   int particles = 0;                   // 0: the [filter] particle count
   double init_position_sigma = 0.004;  // m, spread of the initial particles
   double init_rotation_sigma = 0.035;  // rad
-  geometry::Vector6 process_noise =    // per second, [x y z (m²/s), rotation (rad²/s)]
-      (geometry::Vector6() << 1e-5, 1e-5, 1e-5, 1e-4, 1e-4, 1e-4).finished();
+  // Per second, root frame [x y z (m²/s), rotation about x y z (rad²/s)]: the object slides on a
+  // table (root z up), so height, roll and pitch barely diffuse; the values the simulated
+  // experiments were measured with (vtloc-experiment's defaults).
+  geometry::Vector6 process_noise =
+      (geometry::Vector6() << 1e-4, 1e-4, 1e-9, 1e-9, 1e-9, 1e-2).finished();
+  bool mean_estimate = true;  // the published estimate: the particles' weighted mean, or the MAP
   double velocity_timeout = 0.5;  // s without a velocity message: the hand is still
   double max_dt = 0.5;            // s, a longer gap between cycles is clamped (stalls)
 };

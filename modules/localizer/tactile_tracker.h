@@ -39,6 +39,7 @@ class TactileTracker {
   mupf::InputAccumulator input_;
   geometry::Pose estimate_;
   double max_dt_;
+  bool mean_estimate_;
 };
 
 }  // namespace vtloc::localizer
