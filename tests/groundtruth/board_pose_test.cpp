@@ -115,7 +115,8 @@ INSTANTIATE_TEST_SUITE_P(Poses, RenderedBoard,
                                            Case{"tilt45_50cm", 0.50, -20, 40, -35, 0},
                                            Case{"spin90_70cm", 0.70, 10, -15, 90, 0},
                                            Case{"noisy_45cm", 0.45, 25, 15, 160, 8.0},
-                                           Case{"far_noisy_90cm", 0.90, 15, 20, -60, 5.0}),
+                                           Case{"far_noisy_90cm", 0.90, 15, 20, -60, 5.0},
+                                           Case{"steep52_35cm", 0.35, 52, 0, 20, 4.0}),
                          [](const auto& info) { return std::string(info.param.name); });
 
 TEST(BoardPose, NoBoardInTheImageGivesNoEstimate) {

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <opencv2/aruco.hpp>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
@@ -241,11 +242,13 @@ std::optional<BoardEstimate> estimate_board_pose(const ImageView& image, const B
   if (options.subpixel_corners) {
     const double cells = board->dictionary->markerSize + 2.0;
     for (auto& quad : corners) {
-      double side = 0.0;
-      for (int j = 0; j < 4; ++j)
-        side += cv::norm(quad[static_cast<std::size_t>(j)] -
-                         quad[static_cast<std::size_t>((j + 1) % 4)]);
-      side /= 4.0;
+      // The shortest side: a foreshortened marker has narrower cells along it.
+      double side = std::numeric_limits<double>::infinity();
+      for (int j = 0; j < 4; ++j) {
+        side = std::min(side,
+                        static_cast<double>(cv::norm(quad[static_cast<std::size_t>(j)] -
+                                                     quad[static_cast<std::size_t>((j + 1) % 4)])));
+      }
       const int win = options.subpixel_window > 0
                           ? options.subpixel_window
                           : std::clamp(static_cast<int>(0.7 * side / cells), 1, 5);

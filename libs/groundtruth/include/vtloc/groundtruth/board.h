@@ -80,9 +80,10 @@ struct EstimateOptions {
   int min_markers = 1;           ///< fewer markers detected on the board -> no estimate
   bool refine_markers = true;    ///< recover missed markers from the board layout
   bool subpixel_corners = true;  ///< sub-pixel corner refinement (much more accurate)
-  /// Half-size of the sub-pixel corner search window, pixels; 0: per marker, 0.7 of its bit-cell
-  /// size in the image, clamped to 1..5 (a window wider than a cell drifts towards the corners
-  /// of the marker's inner bits: 3 px reprojection error for 27 mm markers at 0.6 m with 5).
+  /// Half-size of the sub-pixel corner search window, pixels; 0: per marker, 0.7 of a bit cell
+  /// along its shortest side in the image, clamped to 1..5 (a window wider than a cell drifts
+  /// towards the corners of the marker's inner bits: 3 px reprojection error for 27 mm markers
+  /// at 0.6 m with 5; the shortest side keeps steeply tilted markers at ~0.3 px).
   int subpixel_window = 0;
 };
 
