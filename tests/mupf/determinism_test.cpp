@@ -1,4 +1,7 @@
-// Same seed, 1 thread vs 2 threads: bit-identical particles and estimates.
+// Same seed, 1 thread vs 2 threads: bit-identical particles and estimates, on a brute-force
+// backend and on the grid backend (the fused pose kernel of GridBackend::closest_from_poses and
+// the point-major predict_batch, with a narrow margin so that some queries leave the grid and
+// take the exact fallback).
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
 
@@ -6,6 +9,7 @@
 #include <random>
 
 #include "brute_force_backend.h"
+#include "vtloc/geometry/grid_backend.h"
 #include "vtloc/geometry/primitives.h"
 #include "vtloc/mupf/point_filter.h"
 
@@ -13,9 +17,24 @@ using namespace vtloc;
 
 namespace {
 
-mupf::ParticleSet run(int threads, std::uint64_t seed, geometry::Pose* map) {
+const geometry::TriangleMesh& box() {
+  static const auto mesh = geometry::make_box(0.24, 0.17, 0.055);
+  return mesh;
+}
+
+std::shared_ptr<const geometry::NearestPointBackend> make_backend(const std::string& kind) {
+  if (kind == "grid") {
+    geometry::GridOptions o;
+    o.cell_size = 0.004;
+    o.margin = 0.02;  // narrow: far particles fall back to the exact backend
+    return std::make_shared<const geometry::GridBackend>(box(), o);
+  }
+  return std::make_shared<test::BruteForceBackend>(box());
+}
+
+mupf::ParticleSet run(const std::shared_ptr<const geometry::NearestPointBackend>& backend,
+                      int points, int threads, std::uint64_t seed, geometry::Pose* map) {
   tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
-  auto backend = std::make_shared<test::BruteForceBackend>(geometry::make_box(0.24, 0.17, 0.055));
   mupf::FilterConfig cfg;
   cfg.particles = 64;
   cfg.seed = seed;
@@ -30,7 +49,7 @@ mupf::ParticleSet run(int threads, std::uint64_t seed, geometry::Pose* map) {
   std::uniform_real_distribution<double> u(-0.1, 0.1);
   for (int k = 0; k < 5; ++k) {
     mupf::PointStep step;
-    for (int i = 0; i < 12; ++i) step.points.emplace_back(u(g), u(g), 0.0275);
+    for (int i = 0; i < points; ++i) step.points.emplace_back(u(g), u(g), 0.0275);
     step.input.dt = 1.0;
     filter.step(step);
   }
@@ -38,13 +57,17 @@ mupf::ParticleSet run(int threads, std::uint64_t seed, geometry::Pose* map) {
   return filter.core().particles();
 }
 
+class Determinism : public ::testing::TestWithParam<std::string> {};
+
 }  // namespace
 
-TEST(Determinism, OneAndTwoThreadsGiveIdenticalResults) {
+TEST_P(Determinism, OneAndTwoThreadsGiveIdenticalResults) {
+  const auto backend = make_backend(GetParam());
+  const int points = GetParam() == "grid" ? 37 : 12;  // 37: not a multiple of the kernel's 4
   geometry::Pose m1, m2, m3;
-  const auto a = run(1, 42, &m1);
-  const auto b = run(2, 42, &m2);
-  const auto c = run(2, 43, &m3);
+  const auto a = run(backend, points, 1, 42, &m1);
+  const auto b = run(backend, points, 2, 42, &m2);
+  const auto c = run(backend, points, 2, 43, &m3);
   ASSERT_EQ(a.size(), b.size());
   for (std::size_t i = 0; i < a.size(); ++i) {
     EXPECT_EQ(a[i].state.position, b[i].state.position);
@@ -53,5 +76,8 @@ TEST(Determinism, OneAndTwoThreadsGiveIdenticalResults) {
     EXPECT_EQ(a[i].log_weight, b[i].log_weight);
   }
   EXPECT_EQ(m1.position, m2.position);
+  EXPECT_EQ(m1.orientation.coeffs(), m2.orientation.coeffs());
   EXPECT_NE(a[0].state.position, c[0].state.position);  // the seed matters
 }
+
+INSTANTIATE_TEST_SUITE_P(Backends, Determinism, ::testing::Values("brute_force", "grid"));
