@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "../common/cli_numbers.h"
 #include "vtloc/geometry/mesh_ops.h"
 #include "vtloc/geometry/object_library.h"
 #include "vtloc/geometry/point_cloud.h"
@@ -61,25 +62,8 @@ struct Args {
   std::string out;
 };
 
-double parse_double(const std::string& flag, const std::string& s) {
-  char* end = nullptr;
-  const double v = std::strtod(s.c_str(), &end);
-  if (s.empty() || *end != '\0' || !std::isfinite(v)) {
-    throw std::invalid_argument(flag + ": '" + s + "' is not a finite number");
-  }
-  return v;
-}
-
-std::vector<double> parse_list(const std::string& flag, const std::string& s, std::size_t n) {
-  std::vector<double> v;
-  std::stringstream ss(s);
-  for (std::string tok; std::getline(ss, tok, ',');) v.push_back(parse_double(flag, tok));
-  if (v.size() != n) {
-    throw std::invalid_argument(flag + ": expected " + std::to_string(n) +
-                                " comma-separated numbers, got '" + s + "'");
-  }
-  return v;
-}
+using vtloc::cli::parse_double;
+using vtloc::cli::parse_list;
 
 Args parse(int argc, char** argv) {
   Args a;
