@@ -13,21 +13,6 @@ void log_line(const std::string& message) {
   std::fflush(stderr);
 }
 
-void IgnoredInputLog::ignored(const std::string& reason) {
-  ++total_;
-  std::lock_guard<std::mutex> lock(mutex_);
-  const auto now = std::chrono::steady_clock::now();
-  if (last_ != std::chrono::steady_clock::time_point{} && now - last_ < std::chrono::seconds(1)) {
-    ++suppressed_;
-    return;
-  }
-  std::string line = port_ + ": message ignored: " + reason;
-  if (suppressed_ > 0) line += " (and " + std::to_string(suppressed_) + " more in the last second)";
-  log_line(line);
-  suppressed_ = 0;
-  last_ = now;
-}
-
 LocalizerModule::LocalizerModule() { setName(settings_.name); }
 
 LocalizerModule::~LocalizerModule() { close(); }

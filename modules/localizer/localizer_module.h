@@ -24,6 +24,7 @@
 #include "vtloc/geometry/exact_backend.h"
 #include "vtloc/geometry/grid_backend.h"
 #include "vtloc/ports/buffered_port.h"
+#include "vtloc/ports/ignored_input_log.h"
 #include "vtloc/ports/rf_module.h"
 #include "vtloc/ports/rpc.h"
 
@@ -31,21 +32,6 @@ namespace vtloc::localizer {
 
 /// Logs "vtloc-localizer: <message>" on stderr.
 void log_line(const std::string& message);
-
-/// At most one log line per second per input, counting what it did not print.
-class IgnoredInputLog {
- public:
-  explicit IgnoredInputLog(std::string port) : port_(std::move(port)) {}
-  void ignored(const std::string& reason);
-  std::uint64_t total() const { return total_.load(); }
-
- private:
-  std::string port_;
-  std::mutex mutex_;
-  std::chrono::steady_clock::time_point last_{};
-  std::uint64_t suppressed_ = 0;
-  std::atomic<std::uint64_t> total_{0};
-};
 
 class LocalizerModule : public ports::RFModule {
  public:
@@ -99,9 +85,9 @@ class LocalizerModule : public ports::RFModule {
   std::mutex publish_mutex_;
   Clock::time_point last_publish_{};
 
-  IgnoredInputLog cloud_log_{"cloud:i"};
-  IgnoredInputLog contacts_log_{"contacts:i"};
-  IgnoredInputLog velocity_log_{"velocity:i"};
+  ports::IgnoredInputLog cloud_log_{"vtloc-localizer", "cloud:i"};
+  ports::IgnoredInputLog contacts_log_{"vtloc-localizer", "contacts:i"};
+  ports::IgnoredInputLog velocity_log_{"vtloc-localizer", "velocity:i"};
 
   std::atomic<bool> localizing_{false};
   std::mutex mutex_;  // guards everything below

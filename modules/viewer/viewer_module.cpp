@@ -14,16 +14,6 @@ void log_line(const std::string& message) {
   std::fflush(stderr);
 }
 
-void IgnoredInputLog::ignored(const std::string& reason) {
-  ++total_;
-  std::lock_guard<std::mutex> lock(mutex_);
-  if (!limiter_.allow(std::chrono::steady_clock::now())) return;
-  std::string line = port_ + ": message ignored: " + reason;
-  if (const std::uint64_t n = limiter_.takeSuppressed(); n > 0)
-    line += " (and " + std::to_string(n) + " more since the last report)";
-  log_line(line);
-}
-
 ViewerModule::ViewerModule() { setName(settings_.name); }
 
 ViewerModule::~ViewerModule() { close(); }

@@ -22,7 +22,7 @@
 #include "scene_renderer.h"
 #include "viewer_settings.h"
 #include "vtloc/ports/buffered_port.h"
-#include "vtloc/ports/log_rate_limiter.h"
+#include "vtloc/ports/ignored_input_log.h"
 #include "vtloc/ports/rf_module.h"
 #include "vtloc/ports/rpc.h"
 #include "vtloc/render/offscreen_display.h"
@@ -31,21 +31,6 @@ namespace vtloc::viewer {
 
 /// Logs "vtloc-viewer: <message>" on stderr.
 void log_line(const std::string& message);
-
-/// Ignored input of one port: counted, logged at most once per second (with how many lines
-/// were suppressed meanwhile).
-class IgnoredInputLog {
- public:
-  explicit IgnoredInputLog(std::string port) : port_(std::move(port)) {}
-  void ignored(const std::string& reason);
-  std::uint64_t total() const { return total_.load(); }
-
- private:
-  std::string port_;
-  std::mutex mutex_;
-  ports::LogRateLimiter limiter_{1.0, 1.0};
-  std::atomic<std::uint64_t> total_{0};
-};
 
 class ViewerModule : public ports::RFModule {
  public:
@@ -78,10 +63,10 @@ class ViewerModule : public ports::RFModule {
   ports::BufferedPort<ports::Bottle> contacts_in_;
   ports::RpcServer rpc_;
 
-  IgnoredInputLog estimate_log_{"estimate:i"};
-  IgnoredInputLog truth_log_{"truth:i"};
-  IgnoredInputLog cloud_log_{"cloud:i"};
-  IgnoredInputLog contacts_log_{"contacts:i"};
+  ports::IgnoredInputLog estimate_log_{"vtloc-viewer", "estimate:i"};
+  ports::IgnoredInputLog truth_log_{"vtloc-viewer", "truth:i"};
+  ports::IgnoredInputLog cloud_log_{"vtloc-viewer", "cloud:i"};
+  ports::IgnoredInputLog contacts_log_{"vtloc-viewer", "contacts:i"};
 
   std::mutex mutex_;  // guards the scene and the counters below
   Scene scene_;
