@@ -112,6 +112,23 @@ GrayImage render_board(const BoardSpec& spec, const CameraModel& camera,
   return image;
 }
 
+namespace {
+
+// Copies an 8-bit single-channel matrix (rows may be padded) into a GrayImage.
+GrayImage to_gray_image(const cv::Mat& m) {
+  GrayImage image;
+  image.width = m.cols;
+  image.height = m.rows;
+  image.pixels.resize(static_cast<std::size_t>(m.cols) * m.rows);
+  for (int y = 0; y < m.rows; ++y) {
+    std::copy_n(m.ptr<std::uint8_t>(y), m.cols,
+                image.pixels.begin() + static_cast<std::ptrdiff_t>(y) * m.cols);
+  }
+  return image;
+}
+
+}  // namespace
+
 GrayImage board_printout(const BoardSpec& spec, double pixels_per_metre) {
   validate(spec);
   if (!std::isfinite(pixels_per_metre) || spec.marker_side * pixels_per_metre < 8.0) {
@@ -125,15 +142,7 @@ GrayImage board_printout(const BoardSpec& spec, double pixels_per_metre) {
   }
   cv::Mat m;
   detail::grid_board(spec)->draw(cv::Size(static_cast<int>(w), static_cast<int>(h)), m, margin, 1);
-  GrayImage image;
-  image.width = m.cols;
-  image.height = m.rows;
-  image.pixels.resize(static_cast<std::size_t>(m.cols) * m.rows);
-  for (int y = 0; y < m.rows; ++y) {
-    std::copy_n(m.ptr<std::uint8_t>(y), m.cols,
-                image.pixels.begin() + static_cast<std::ptrdiff_t>(y) * m.cols);
-  }
-  return image;
+  return to_gray_image(m);
 }
 
 void fill_rectangle(GrayImage& image, int x0, int y0, int x1, int y1, std::uint8_t value) {
@@ -165,15 +174,7 @@ GrayImage read_gray_image(const std::string& path) {
   if (m.empty()) {
     throw std::runtime_error("cannot read image '" + path + "' (not an image OpenCV can decode)");
   }
-  GrayImage image;
-  image.width = m.cols;
-  image.height = m.rows;
-  image.pixels.resize(static_cast<std::size_t>(m.cols) * m.rows);
-  for (int y = 0; y < m.rows; ++y) {
-    std::copy_n(m.ptr<std::uint8_t>(y), m.cols,
-                image.pixels.begin() + static_cast<std::ptrdiff_t>(y) * m.cols);
-  }
-  return image;
+  return to_gray_image(m);
 }
 
 void write_image(const std::string& path, const GrayImage& image) {
