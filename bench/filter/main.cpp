@@ -21,6 +21,7 @@
 #include "vtloc/geometry/ray_caster.h"
 #include "vtloc/geometry/sampling.h"
 #include "vtloc/mupf/point_filter.h"
+#include "vtloc/mupf/pose_by_pose_model.h"
 #include "vtloc/mupf/prior.h"
 #include "vtloc/mupf/proximity_model.h"
 #include "vtloc/mupf/ukf_update.h"
@@ -68,31 +69,6 @@ particles, the rest of the UKF corrections, the weights' likelihoods and the rem
 step (re-run on the final particles), and of the predictions with a warm cache (one particle's
 sigma points N times). Progress on stderr.
 )";
-
-// The proximity model with the pose-by-pose prediction of the base class (13 passes over the
-// points per particle, one per sigma point) instead of its point-major predict_batch: the
-// --lookup-order sigma baseline. Everything else forwards to the wrapped model.
-class SigmaMajor final : public mupf::MeasurementModel {
- public:
-  explicit SigmaMajor(const mupf::ProximityModel& inner) : inner_(inner) {}
-  Eigen::Index size() const override { return inner_.size(); }
-  const Eigen::VectorXd& measurement() const override { return inner_.measurement(); }
-  void predict(const geometry::Pose& x, Eigen::Ref<Eigen::VectorXd> out) const override {
-    inner_.predict(x, out);
-  }
-  void update_variances(const Eigen::VectorXd& r, Eigen::Ref<Eigen::VectorXd> out) const override {
-    inner_.update_variances(r, out);
-  }
-  double log_likelihood(const Eigen::VectorXd& r) const override {
-    return inner_.log_likelihood(r);
-  }
-  double log_likelihood_at(const geometry::Pose& x) const override {
-    return inner_.log_likelihood_at(x);
-  }
-
- private:
-  const mupf::ProximityModel& inner_;
-};
 
 // Hides that a backend is a grid, so the proximity model takes its generic path (queries
 // transformed to the object frame, closest_batch, results transformed back) instead of the
@@ -366,7 +342,7 @@ int main(int argc, char** argv) {
               const auto step = [&](mupf::PointFilter& filter, Order order) {
                 const mupf::ProximityModel model(filter.backend(), points,
                                                  filter.noise(mupf::Modality::visual));
-                const SigmaMajor sigma_major(model);
+                const mupf::PoseByPoseModel sigma_major(model);  // --lookup-order sigma
                 const mupf::MeasurementModel* update =
                     order == Order::point ? static_cast<const mupf::MeasurementModel*>(&model)
                                           : &sigma_major;
@@ -439,7 +415,7 @@ int main(int argc, char** argv) {
                 const auto& parts = filter.core().particles();
                 const mupf::ProximityModel model(filter.backend(), points,
                                                  filter.noise(mupf::Modality::visual));
-                const SigmaMajor sigma_major(model);
+                const mupf::PoseByPoseModel sigma_major(model);  // --lookup-order sigma
                 const mupf::MeasurementModel& update =
                     variants[0].order == Order::point
                         ? static_cast<const mupf::MeasurementModel&>(model)

@@ -15,35 +15,13 @@
 #include "vtloc/geometry/grid_backend.h"
 #include "vtloc/geometry/primitives.h"
 #include "vtloc/mupf/linear_gaussian_model.h"
+#include "vtloc/mupf/pose_by_pose_model.h"
 #include "vtloc/mupf/proximity_model.h"
 #include "vtloc/mupf/ukf_update.h"
 
 using namespace vtloc;
 
 namespace {
-
-// Forwards to a model but keeps the base class's pose-by-pose predict_batch.
-class PoseByPose final : public mupf::MeasurementModel {
- public:
-  explicit PoseByPose(const mupf::MeasurementModel& inner) : inner_(inner) {}
-  Eigen::Index size() const override { return inner_.size(); }
-  const Eigen::VectorXd& measurement() const override { return inner_.measurement(); }
-  void predict(const geometry::Pose& x, Eigen::Ref<Eigen::VectorXd> out) const override {
-    inner_.predict(x, out);
-  }
-  void update_variances(const Eigen::VectorXd& r, Eigen::Ref<Eigen::VectorXd> out) const override {
-    inner_.update_variances(r, out);
-  }
-  double log_likelihood(const Eigen::VectorXd& r) const override {
-    return inner_.log_likelihood(r);
-  }
-  double log_likelihood_at(const geometry::Pose& x) const override {
-    return inner_.log_likelihood_at(x);
-  }
-
- private:
-  const mupf::MeasurementModel& inner_;
-};
 
 geometry::Matrix6 random_spd6(std::mt19937& g, double scale) {
   std::normal_distribution<double> d;
@@ -189,7 +167,7 @@ TEST(PredictBatch, UkfCorrectionThroughBatchEqualsPoseByPose) {
       noise.robust_update_scale = robust;
       noise.outlier_probability = 0.05;
       const mupf::ProximityModel model(b, pts, noise);
-      const PoseByPose reference(model);
+      const mupf::PoseByPoseModel reference(model);
       mupf::PoseGaussian prior;
       prior.mean =
           truth.oplus((geometry::Vector6() << 0.01, -0.005, 0.004, 0.05, -0.03, 0.02).finished());
