@@ -6,6 +6,7 @@
 
 #include <cstdlib>
 
+#include "config_error.h"
 #include "temp_dir.h"
 #include "vtloc/ports/ini_command_line.h"
 #include "vtloc/ports/ini_error.h"
@@ -34,16 +35,6 @@ class IsolatedEnv {
  private:
   std::filesystem::path cwd_;
 };
-
-template <class F>
-std::string errorOf(F&& f) {
-  try {
-    f();
-  } catch (const vp::ConfigError& e) {
-    return e.what();
-  }
-  return "";
-}
 
 }  // namespace
 

@@ -6,24 +6,13 @@
 
 #include <cstdint>
 
+#include "config_error.h"
 #include "temp_dir.h"
 #include "vtloc/ports/ini_error.h"
 
 namespace vp = vtloc::ports;
 
-namespace {
-
-template <class F>
-std::string errorOf(F&& f) {
-  try {
-    f();
-  } catch (const vp::ConfigError& e) {
-    return e.what();
-  }
-  return "";
-}
-
-}  // namespace
+namespace {}  // namespace
 
 TEST(SettingsReader, ValuesWithinTheirRangesPass) {
   TempDir dir;
