@@ -12,8 +12,6 @@
 
 namespace vp = vtloc::ports;
 
-namespace {}  // namespace
-
 TEST(SettingsReader, ValuesWithinTheirRangesPass) {
   TempDir dir;
   dir.write("s.ini", "rate 2.5\nzero 0\nn 7\nmode fast\nv (1 2 3)\n[g]\nq 0 0.5 1\n");
