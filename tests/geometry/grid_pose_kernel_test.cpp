@@ -4,7 +4,9 @@
 // batch (pose count, point count, position in a block of four).
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <random>
 #include <vector>
@@ -149,6 +151,47 @@ TEST(GridPoseKernel, ValuesIndependentOfTheBatch) {
   }
   grid.closest_from_poses(poses, {}, nullptr, 0, nullptr, 0);  // nothing to do, no crash
   grid.closest_from_poses({}, pts, nullptr, 0, nullptr, 0);
+}
+
+// The AVX2 variant must give the SSE2 variant's bits for every output, inside the grid, outside
+// it and for non-finite points, on a box and a curved mesh, for several batch shapes.
+TEST(GridPoseKernel, Avx2VariantGivesTheSse2Bits) {
+  if (!GridBackend::avx2_available()) GTEST_SKIP() << "this CPU or build has no AVX2";
+  MeshLoadOptions lo;
+  lo.largest_dimension = 0.2;
+  lo.recenter = true;
+  GridOptions o;
+  o.cell_size = 0.004;
+  o.margin = 0.05;
+  const TriangleMesh meshes[] = {make_box(0.24, 0.17, 0.055),
+                                 load_mesh(test::data_mesh("elephant.off"), lo)};
+  for (const TriangleMesh& mesh : meshes) {
+    GridBackend grid(mesh, o);
+    for (int m : {1, 4, 7, 33, 500}) {
+      std::mt19937_64 rng(50 + m);
+      std::vector<Pose> poses = random_poses(13, rng);
+      for (int j = 1; j < 12; ++j)  // sigma-point-like neighbours of poses[0]
+        poses[j] = poses[0].oplus(
+            (Vector6() << 0.003 * j, -0.002, 0.001 * j, 0.02, -0.01 * j, 0.0).finished());
+      const std::vector<Vector3> pts = root_points(mesh, poses[0], m, rng);
+      const std::size_t ld = 3 * m, sq_ld = m;
+      std::vector<double> h_sse(ld * 13), sq_sse(sq_ld * 13), h_avx(ld * 13), sq_avx(sq_ld * 13);
+      grid.set_kernel(GridKernel::sse2);
+      ASSERT_EQ(grid.kernel(), GridKernel::sse2);
+      grid.closest_from_poses(poses, pts, h_sse.data(), ld, sq_sse.data(), sq_ld);
+      grid.set_kernel(GridKernel::avx2);
+      ASSERT_EQ(grid.kernel(), GridKernel::avx2);
+      grid.closest_from_poses(poses, pts, h_avx.data(), ld, sq_avx.data(), sq_ld);
+      int differing = 0;
+      for (std::size_t r = 0; r < h_sse.size(); ++r)
+        differing +=
+            std::bit_cast<std::uint64_t>(h_sse[r]) != std::bit_cast<std::uint64_t>(h_avx[r]);
+      for (std::size_t r = 0; r < sq_sse.size(); ++r)
+        differing +=
+            std::bit_cast<std::uint64_t>(sq_sse[r]) != std::bit_cast<std::uint64_t>(sq_avx[r]);
+      EXPECT_EQ(differing, 0) << mesh.faces.size() << " faces, m = " << m;
+    }
+  }
 }
 
 }  // namespace

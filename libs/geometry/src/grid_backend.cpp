@@ -6,12 +6,9 @@
 
 #include <algorithm>
 #include <cmath>
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#include <xmmintrin.h>
-#endif
 #include <stdexcept>
 
+#include "grid_kernel.h"
 #include "vtloc/geometry/mesh_ops.h"
 
 namespace vtloc::geometry {
@@ -160,216 +157,83 @@ void GridBackend::closest_batch(std::span<const Vector3> queries,
 
 namespace {
 
-// Four points at a time through one pose. Two implementations with the same IEEE operations in
-// the same order (SSE2 packets on x86-64, plain loops elsewhere), so they give the same bits.
-constexpr std::size_t kLanes = 4;
-
-struct PoseMap {
-  Matrix3 r, a;  // rotation R; A = Rᵀ / h
-  Vector3 t, b;  // translation t; b = −(Rᵀ t + origin) / h, so that g = A p + b
-};
-
-// Grid coordinates g = A p + b of four points, their cells c = min(trunc g, lim) and fractions
-// t = float(g − c) per axis; bit l of the result is set when point l is inside [0, gmax] (NaN
-// counts as outside; the cells and fractions of outside points are meaningless).
-struct Cells {
-  alignas(16) double g[3][kLanes];
-  alignas(16) int cell[3][kLanes];
-  alignas(16) float t[3][kLanes];
-};
-
-inline unsigned grid_coordinates(const PoseMap& pm, const double* x, const double* y,
-                                 const double* z, const double gmax[3], const int lim[3],
-                                 Cells& out) {
-#if defined(__SSE2__)
-  unsigned inside = 0;
-  __m128d g[3][2];
-  for (std::size_t h = 0; h < 2; ++h) {
-    const __m128d px = _mm_load_pd(x + 2 * h), py = _mm_load_pd(y + 2 * h),
-                  pz = _mm_load_pd(z + 2 * h);
-    __m128d ok = _mm_castsi128_pd(_mm_set1_epi32(-1));
-    for (int c = 0; c < 3; ++c) {
-      g[c][h] = _mm_add_pd(_mm_add_pd(_mm_add_pd(_mm_mul_pd(_mm_set1_pd(pm.a(c, 0)), px),
-                                                 _mm_mul_pd(_mm_set1_pd(pm.a(c, 1)), py)),
-                                      _mm_mul_pd(_mm_set1_pd(pm.a(c, 2)), pz)),
-                           _mm_set1_pd(pm.b[c]));
-      _mm_store_pd(out.g[c] + 2 * h, g[c][h]);
-      ok = _mm_and_pd(ok, _mm_and_pd(_mm_cmpge_pd(g[c][h], _mm_setzero_pd()),
-                                     _mm_cmple_pd(g[c][h], _mm_set1_pd(gmax[c]))));
-    }
-    inside |= static_cast<unsigned>(_mm_movemask_pd(ok)) << (2 * h);
-  }
-  for (int c = 0; c < 3; ++c) {
-    __m128i i = _mm_unpacklo_epi64(_mm_cvttpd_epi32(g[c][0]), _mm_cvttpd_epi32(g[c][1]));
-    const __m128i l = _mm_set1_epi32(lim[c]);
-    const __m128i over = _mm_cmpgt_epi32(i, l);
-    i = _mm_or_si128(_mm_and_si128(over, l), _mm_andnot_si128(over, i));
-    _mm_store_si128(reinterpret_cast<__m128i*>(out.cell[c]), i);
-    const __m128 t0 = _mm_cvtpd_ps(_mm_sub_pd(g[c][0], _mm_cvtepi32_pd(i)));
-    const __m128 t1 =
-        _mm_cvtpd_ps(_mm_sub_pd(g[c][1], _mm_cvtepi32_pd(_mm_shuffle_epi32(i, 0x0E))));
-    _mm_store_ps(out.t[c], _mm_movelh_ps(t0, t1));
-  }
-  return inside;
+bool cpu_has_avx2() {
+#if defined(__x86_64__) || defined(__i386__)
+  return grid_kernel::avx2_compiled() && __builtin_cpu_supports("avx2");
 #else
-  unsigned inside = 0;
-  for (std::size_t l = 0; l < kLanes; ++l) {
-    bool ok = true;
-    const double p[3] = {x[l], y[l], z[l]};
-    for (int c = 0; c < 3; ++c) {
-      const double g = ((pm.a(c, 0) * p[0] + pm.a(c, 1) * p[1]) + pm.a(c, 2) * p[2]) + pm.b[c];
-      out.g[c][l] = g;
-      ok = ok && g >= 0.0 && g <= gmax[c];
-      if (ok) {  // (the cell of an outside point is not used)
-        out.cell[c][l] = std::min(static_cast<int>(g), lim[c]);
-        out.t[c][l] = static_cast<float>(g - out.cell[c][l]);
-      }
-    }
-    inside |= static_cast<unsigned>(ok) << l;
-  }
-  return inside;
+  return false;
 #endif
 }
 
-// From the blended (ox, oy, oz, s) of four points: h = p + R u with u = (|s| / |o|) o (u = o
-// where |o| vanishes), and the squared distance (|s|² or |o|²).
-inline void finish(const PoseMap& pm, const float v[kLanes][4], const double* x, const double* y,
-                   const double* z, double* hx, double* hy, double* hz, double* sq) {
-#if defined(__SSE2__)
-  __m128 ox = _mm_load_ps(v[0]), oy = _mm_load_ps(v[1]), oz = _mm_load_ps(v[2]),
-         s = _mm_load_ps(v[3]);
-  _MM_TRANSPOSE4_PS(ox, oy, oz, s);
-  const __m128 len2 =
-      _mm_add_ps(_mm_add_ps(_mm_mul_ps(ox, ox), _mm_mul_ps(oy, oy)), _mm_mul_ps(oz, oz));
-  const __m128 len = _mm_sqrt_ps(len2);
-  const __m128 d = _mm_andnot_ps(_mm_set1_ps(-0.0f), s);
-  const __m128 regular = _mm_cmpgt_ps(len, _mm_set1_ps(1e-15f));
-  const __m128 ratio = _mm_div_ps(d, len);  // inf/NaN where not regular: not selected
-  const __m128 scale =
-      _mm_or_ps(_mm_and_ps(regular, ratio), _mm_andnot_ps(regular, _mm_set1_ps(1.0f)));
-  const __m128 dist = _mm_or_ps(_mm_and_ps(regular, d), _mm_andnot_ps(regular, len));
-  const __m128 u[3] = {_mm_mul_ps(scale, ox), _mm_mul_ps(scale, oy), _mm_mul_ps(scale, oz)};
-  const double* p[3] = {x, y, z};
-  double* out[3] = {hx, hy, hz};
-  for (std::size_t h = 0; h < kLanes; h += 2) {
-    const auto half = [h](__m128 f) { return _mm_cvtps_pd(h == 0 ? f : _mm_movehl_ps(f, f)); };
-    const __m128d dd = half(dist);
-    _mm_store_pd(sq + h, _mm_mul_pd(dd, dd));
-    const __m128d ux = half(u[0]), uy = half(u[1]), uz = half(u[2]);
-    for (int c = 0; c < 3; ++c) {
-      const __m128d ru = _mm_add_pd(_mm_add_pd(_mm_mul_pd(_mm_set1_pd(pm.r(c, 0)), ux),
-                                               _mm_mul_pd(_mm_set1_pd(pm.r(c, 1)), uy)),
-                                    _mm_mul_pd(_mm_set1_pd(pm.r(c, 2)), uz));
-      _mm_store_pd(out[c] + h, _mm_add_pd(_mm_load_pd(p[c] + h), ru));
-    }
-  }
-#else
-  for (std::size_t l = 0; l < kLanes; ++l) {
-    const float ox = v[l][0], oy = v[l][1], oz = v[l][2];
-    const float len = std::sqrt((ox * ox + oy * oy) + oz * oz);
-    const float d = std::abs(v[l][3]);
-    const bool regular = len > 1e-15f;
-    const float scale = regular ? d / len : 1.0f;
-    const double dd = regular ? d : len;
-    sq[l] = dd * dd;
-    const double u[3] = {scale * ox, scale * oy, scale * oz};
-    const double p[3] = {x[l], y[l], z[l]};
-    double* out[3] = {hx, hy, hz};
-    for (int c = 0; c < 3; ++c)
-      out[c][l] = p[c] + ((pm.r(c, 0) * u[0] + pm.r(c, 1) * u[1]) + pm.r(c, 2) * u[2]);
-  }
-#endif
+void answer_outside(const void* context, const grid_kernel::PoseMap& pm, const double p[3],
+                    double h[3], double* squared) {
+  const auto& exact = *static_cast<const ExactBackend*>(context);
+  Matrix3 r;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) r(i, j) = pm.r[i][j];
+  const Vector3 t(pm.t[0], pm.t[1], pm.t[2]);
+  const ClosestPoint c = exact.closest(r.transpose() * (Vector3(p[0], p[1], p[2]) - t));
+  const Vector3 root = r * c.point + t;
+  h[0] = root.x();
+  h[1] = root.y();
+  h[2] = root.z();
+  *squared = c.squared_distance;
 }
 
 }  // namespace
 
+bool GridBackend::avx2_available() {
+  static const bool available = cpu_has_avx2();
+  return available;
+}
+
+void GridBackend::set_kernel(GridKernel kernel) {
+  if (kernel == GridKernel::avx2 && !avx2_available())
+    throw std::invalid_argument("grid kernel avx2: this CPU or build has no AVX2");
+  kernel_.store(kernel, std::memory_order_relaxed);
+}
+
+GridKernel GridBackend::kernel() const {
+  const GridKernel k = kernel_.load(std::memory_order_relaxed);
+  if (k != GridKernel::automatic) return k;
+  return avx2_available() ? GridKernel::avx2 : GridKernel::sse2;
+}
+
 void GridBackend::closest_from_poses(std::span<const Pose> poses, std::span<const Vector3> points,
                                      double* points_out, std::size_t ld, double* squared_out,
                                      std::size_t squared_ld) const {
-  constexpr std::size_t kBlock = 32;  // points per block, run through all poses
   const std::size_t m = points.size(), k = poses.size();
   if (m == 0 || k == 0) return;
-  thread_local std::vector<PoseMap> maps;
+  thread_local std::vector<grid_kernel::PoseMap> maps;
   maps.resize(k);
   for (std::size_t j = 0; j < k; ++j) {
-    PoseMap& pm = maps[j];
-    pm.r = poses[j].rotation();
-    pm.t = poses[j].position;
-    pm.a = inv_h_ * pm.r.transpose();
-    pm.b = -inv_h_ * (pm.r.transpose() * pm.t + origin_);
-  }
-  const double gmax[3] = {nx_ - 1.0, ny_ - 1.0, nz_ - 1.0};
-  const int lim[3] = {nx_ - 2, ny_ - 2, nz_ - 2};
-  Cells cells;
-  alignas(16) double px[kBlock], py[kBlock], pz[kBlock];
-  alignas(16) double hx[kLanes], hy[kLanes], hz[kLanes], sq[kLanes];
-  alignas(16) float v[kLanes][4];
-  for (std::size_t first = 0; first < m; first += kBlock) {
-    const std::size_t count = std::min(kBlock, m - first);
-    const std::size_t padded = (count + kLanes - 1) / kLanes * kLanes;
-    for (std::size_t i = 0; i < padded; ++i) {
-      const Vector3& p = points[first + std::min(i, count - 1)];  // pad with the last point
-      px[i] = p.x();
-      py[i] = p.y();
-      pz[i] = p.z();
-    }
-    for (std::size_t j = 0; j < k; ++j) {
-      const PoseMap& pm = maps[j];
-      double* hout = points_out ? points_out + j * ld + 3 * first : nullptr;
-      double* sqout = squared_out ? squared_out + j * squared_ld + first : nullptr;
-      for (std::size_t g0 = 0; g0 < padded; g0 += kLanes) {
-        const unsigned inside = grid_coordinates(pm, px + g0, py + g0, pz + g0, gmax, lim, cells);
-        for (std::size_t l = 0; l < kLanes; ++l) {
-          if (inside >> l & 1u) {
-            const std::size_t index =
-                (static_cast<std::size_t>(cells.cell[2][l]) * ny_ + cells.cell[1][l]) * nx_ +
-                cells.cell[0][l];
-            blend_cell(index, cells.t[0][l], cells.t[1][l], cells.t[2][l], v[l]);
-          } else {
-            v[l][0] = v[l][1] = v[l][2] = v[l][3] = 0.0f;
-          }
-        }
-        finish(pm, v, px + g0, py + g0, pz + g0, hx, hy, hz, sq);
-        const std::size_t lanes = std::min(kLanes, count - g0);
-#if defined(__SSE2__)
-        if (inside == 0xFu && lanes == kLanes) {  // the common case: whole group, all inside
-          if (hout) {
-            double* o = hout + 3 * g0;  // x0 y0 z0 x1 y1 z1 x2 y2 z2 x3 y3 z3
-            for (std::size_t h = 0; h < kLanes; h += 2, o += 6) {
-              const __m128d x = _mm_load_pd(hx + h), y = _mm_load_pd(hy + h),
-                            z = _mm_load_pd(hz + h);
-              _mm_storeu_pd(o, _mm_unpacklo_pd(x, y));
-              _mm_storeu_pd(o + 2, _mm_shuffle_pd(z, x, 2));  // z_h, x_h+1
-              _mm_storeu_pd(o + 4, _mm_unpackhi_pd(y, z));
-            }
-          }
-          if (sqout) {
-            _mm_storeu_pd(sqout + g0, _mm_load_pd(sq));
-            _mm_storeu_pd(sqout + g0 + 2, _mm_load_pd(sq + 2));
-          }
-          continue;
-        }
-#endif
-        for (std::size_t l = 0; l < lanes; ++l) {
-          const std::size_t i = g0 + l;
-          if (!(inside >> l & 1u)) {  // outside the grid: the exact backend
-            const Vector3 q = pm.r.transpose() * (Vector3(px[i], py[i], pz[i]) - pm.t);
-            const ClosestPoint c = exact_->closest(q);
-            const Vector3 h = pm.r * c.point + pm.t;
-            hx[l] = h.x();
-            hy[l] = h.y();
-            hz[l] = h.z();
-            sq[l] = c.squared_distance;
-          }
-          if (hout) {
-            hout[3 * i] = hx[l];
-            hout[3 * i + 1] = hy[l];
-            hout[3 * i + 2] = hz[l];
-          }
-          if (sqout) sqout[i] = sq[l];
-        }
+    grid_kernel::PoseMap& pm = maps[j];
+    const Matrix3 r = poses[j].rotation();
+    const Vector3& t = poses[j].position;
+    const Matrix3 a = inv_h_ * r.transpose();
+    const Vector3 b = -inv_h_ * (r.transpose() * t + origin_);
+    for (int i = 0; i < 3; ++i) {
+      for (int c = 0; c < 3; ++c) {
+        pm.r[i][c] = r(i, c);
+        pm.a[i][c] = a(i, c);
       }
+      pm.t[i] = t[i];
+      pm.b[i] = b[i];
     }
+  }
+  const grid_kernel::GridView grid{&nodes_.front().ox,
+                                   static_cast<std::size_t>(nx_),
+                                   static_cast<std::size_t>(ny_),
+                                   {nx_ - 1.0, ny_ - 1.0, nz_ - 1.0},
+                                   {nx_ - 2, ny_ - 2, nz_ - 2}};
+  static_assert(sizeof(Vector3) == 3 * sizeof(double), "points are read as x y z triples");
+  const grid_kernel::Batch batch{maps.data(),     k,           points.data()->data(), m,
+                                 points_out,      ld,          squared_out,           squared_ld,
+                                 &answer_outside, exact_.get()};
+  if (kernel() == GridKernel::avx2) {
+    grid_kernel::run_avx2(grid, batch);
+  } else {
+    grid_kernel::run_sse2(grid, batch);
   }
 }
 
