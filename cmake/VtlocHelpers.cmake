@@ -59,3 +59,19 @@ function(vtloc_add_gtests)
       ENVIRONMENT "VTLOC_SOURCE_DIR=${CMAKE_SOURCE_DIR};VTLOC_BUILD_DIR=${CMAKE_BINARY_DIR};VTLOC_DATA_DIR=${CMAKE_BINARY_DIR}/data")
   endforeach()
 endfunction()
+
+# vtloc_simd_sources(<target> <baseline.cpp> <avx2.cpp>): a kernel with a baseline (SSE2 /
+# portable) and an AVX2 translation unit. The AVX2 one gets -mavx2 and is chosen at run time
+# (vtloc/geometry/simd.h); it shares no inline code with the rest of the program. Neither may
+# contract a*b+c into an FMA: both must perform the same IEEE operations and give the same bits
+# whatever flags the user adds. VTLOC_SIMD_AVX2 tells the target's sources that the AVX2 unit
+# is built (x86-64 only).
+function(vtloc_simd_sources target baseline avx2)
+  set_source_files_properties(${baseline} TARGET_DIRECTORY ${target} PROPERTIES
+    COMPILE_OPTIONS "-ffp-contract=off")
+  if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
+    set_source_files_properties(${avx2} TARGET_DIRECTORY ${target} PROPERTIES
+      COMPILE_OPTIONS "-mavx2;-mno-fma;-ffp-contract=off")
+    target_compile_definitions(${target} PRIVATE VTLOC_SIMD_AVX2)
+  endif()
+endfunction()

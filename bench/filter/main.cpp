@@ -20,6 +20,7 @@
 #include "vtloc/geometry/object_library.h"
 #include "vtloc/geometry/ray_caster.h"
 #include "vtloc/geometry/sampling.h"
+#include "vtloc/geometry/simd.h"
 #include "vtloc/mupf/point_filter.h"
 #include "vtloc/mupf/pose_by_pose_model.h"
 #include "vtloc/mupf/prior.h"
@@ -34,7 +35,7 @@ namespace {
 const char* kHelp =
     R"(usage: vtloc-bench [--quick] [--full] [--json] [--data-dir DIR] [--budget S] [--grid-cell M]
                    [--grid-margin M] [--lookup-order point|sigma|both]
-                   [--grid-path fused|generic|both] [--grid-kernel auto|sse2|avx2|both]
+                   [--grid-path fused|generic|both] [--simd auto|sse2|avx2|both]
                    [--mesh LIST]
                    [--particles LIST] [--points LIST] [--backend LIST] [--threads LIST]
                    [--breakdown]
@@ -43,7 +44,7 @@ Times one visual MUPF step (UKF proposal of every particle with m points, weight
 resampling) for N in {50,100,200,500,1000}, m in {10,100,1000}, meshes thesis_box (12 faces),
 elephant (~5k) and bunny00 (~75k) rescaled to 0.2 m, exact and grid backends, 1 and 2 threads,
 and the raw cost of one grid lookup. Prints a table, or one JSON record per line with --json
-(fields N, m, faces, mesh, backend, threads, lookup_order, grid_path, grid_kernel, steps,
+(fields N, m, faces, mesh, backend, threads, lookup_order, grid_path, simd, steps,
 median_ms, cpu_ms, ns_per_particle_sigma_point; median_ms is wall time, cpu_ms the median CPU
 time of the process per step, which a loaded machine inflates less; raw-lookup records have
 ns_per_lookup and cpu_ns_per_lookup). --quick runs a small subset; exact-backend cases with N*m > 100000 are
@@ -63,8 +64,9 @@ generic hides the grid behind a plain NearestPointBackend (queries transformed t
 frame, closest_batch, results transformed back: the path before the kernel); both alternates
 them like --lookup-order both (their estimates differ by float rounding, so they are not
 compared). With both options at "both", all four variants alternate.
---grid-kernel: the fused kernel's instruction set: auto (default: avx2 when the CPU has it),
-sse2, avx2, or both alternately in one run (their particles are checked to be identical).
+--simd: the instruction set of the hand-vectorised kernels (the grid's pose kernel and the
+UKF's moments): auto (default: avx2 when the CPU has it), sse2, avx2, or both alternately in
+one run (their particles are checked to be identical).
 --mesh, --particles, --points, --backend, --threads take comma-separated lists that replace
 the sweep's values (e.g. --mesh thesis_box,elephant --particles 100 --points 500 --backend grid
 --threads 1,2). --breakdown adds, per case, the CPU time of the 13-pose predictions of all
@@ -97,7 +99,7 @@ struct Mesh {
   std::string name;
   geometry::TriangleMesh mesh;
   std::shared_ptr<const geometry::ExactBackend> exact;
-  std::shared_ptr<geometry::GridBackend> grid;  // non-const: set_kernel between steps
+  std::shared_ptr<const geometry::GridBackend> grid;
 };
 
 // CPU time of the whole process (all threads), in ms. On a shared, loaded machine the wall time
@@ -144,13 +146,10 @@ bool parse_int_list(const std::string& text, std::vector<int>& out) {
 
 enum class Order { point, sigma };
 const char* order_name(Order o) { return o == Order::point ? "point" : "sigma"; }
-const char* kernel_name(geometry::GridKernel k) {
-  return k == geometry::GridKernel::avx2 ? "avx2" : "sse2";
-}
 struct Variant {
   Order order;
-  bool fused;                   // grid: the proximity model uses GridBackend::closest_from_poses
-  geometry::GridKernel kernel;  // the fused kernel's instruction set
+  bool fused;                // grid: the proximity model uses GridBackend::closest_from_poses
+  geometry::SimdLevel simd;  // the hand-vectorised kernels' instruction set
 };
 
 }  // namespace
@@ -161,7 +160,7 @@ int main(int argc, char** argv) {
   double grid_cell = 0.003, grid_margin = 0.12;
   std::vector<Order> orders = {Order::point};
   std::vector<bool> paths = {true};
-  std::vector<geometry::GridKernel> kernels = {geometry::GridKernel::automatic};
+  std::vector<geometry::SimdLevel> simds = {geometry::simd_level()};
   std::vector<std::string> names = {"thesis_box", "elephant", "bunny00"};
   std::vector<int> ns = {50, 100, 200, 500, 1000}, ms = {10, 100, 1000}, threads = {1, 2};
   std::vector<std::string> backends = {"exact", "grid"};
@@ -218,21 +217,21 @@ int main(int argc, char** argv) {
         paths = {true, false};
       else
         return bad("fused, generic or both");
-    } else if (a == "--grid-kernel" && has_value) {
+    } else if (a == "--simd" && has_value) {
       const std::string v = argv[++i];
       if (v == "auto")
-        kernels = {geometry::GridKernel::automatic};
+        simds = {geometry::simd_level()};
       else if (v == "sse2")
-        kernels = {geometry::GridKernel::sse2};
+        simds = {geometry::SimdLevel::sse2};
       else if (v == "avx2")
-        kernels = {geometry::GridKernel::avx2};
+        simds = {geometry::SimdLevel::avx2};
       else if (v == "both")
-        kernels = {geometry::GridKernel::avx2, geometry::GridKernel::sse2};
+        simds = {geometry::SimdLevel::avx2, geometry::SimdLevel::sse2};
       else
         return bad("auto, sse2, avx2 or both");
-      for (geometry::GridKernel k : kernels) {
-        if (k == geometry::GridKernel::avx2 && !geometry::GridBackend::avx2_available()) {
-          std::fprintf(stderr, "vtloc-bench: --grid-kernel %s: this CPU or build has no AVX2\n",
+      for (geometry::SimdLevel l : simds) {
+        if (!geometry::simd_level_available(l)) {
+          std::fprintf(stderr, "vtloc-bench: --simd %s: this CPU or build has no AVX2\n",
                        v.c_str());
           return 2;
         }
@@ -279,13 +278,11 @@ int main(int argc, char** argv) {
       g.cell_size = grid_cell;
       g.margin = grid_margin;
       m.grid = std::make_shared<geometry::GridBackend>(m.exact, g);
-      for (geometry::GridKernel& k : kernels)
-        if (k == geometry::GridKernel::automatic) k = m.grid->kernel();  // resolved
       meshes.push_back(std::move(m));
     }
     if (!json)
       std::printf("%-10s %7s %6s %5s %7s %4s %6s %7s %6s %12s %16s %10s\n", "mesh", "faces", "N",
-                  "m", "backend", "thr", "order", "path", "kernel", "median_ms", "ns/(N*13*m)",
+                  "m", "backend", "thr", "order", "path", "simd", "median_ms", "ns/(N*13*m)",
                   "cpu_ms");
     for (const Mesh& mesh : meshes) {
       geometry::RayCaster caster(*mesh.exact);
@@ -353,22 +350,14 @@ int main(int argc, char** argv) {
               mupf::MotionInput input;
               input.dt = 0.01;
               // One filter per variant, same seed: variants on the same grid path must stay
-              // bitwise identical (neither the lookup order nor the kernel's instruction set
-              // changes any value).
+              // bitwise identical (neither the lookup order nor the SIMD level changes any
+              // value).
               std::vector<Variant> variants;
               for (bool fused : paths) {
                 if (!fused && backend != "grid") continue;
-                for (Order o : orders) {
-                  if (fused && backend == "grid") {
-                    for (geometry::GridKernel k : kernels) variants.push_back({o, fused, k});
-                  } else {
-                    variants.push_back({o, fused, kernels.front()});
-                  }
-                }
+                for (Order o : orders)
+                  for (geometry::SimdLevel l : simds) variants.push_back({o, fused, l});
               }
-              const auto use_kernel = [&](const Variant& v) {
-                if (backend == "grid") mesh.grid->set_kernel(v.kernel);
-              };
               const auto opaque = std::make_shared<Opaque>(b);
               std::vector<std::unique_ptr<mupf::PointFilter>> filters;
               for (const Variant& v : variants) {
@@ -396,7 +385,7 @@ int main(int argc, char** argv) {
                 const std::size_t iteration = times[0].size();
                 for (std::size_t r = 0; r < nv; ++r) {
                   const std::size_t k = (iteration + r) % nv;
-                  use_kernel(variants[k]);
+                  geometry::set_simd_level(variants[k].simd);
                   const double c0 = process_cpu_ms();
                   const auto t0 = Clock::now();
                   step(*filters[k], variants[k].order);
@@ -417,7 +406,7 @@ int main(int argc, char** argv) {
                         a[i].state.orientation.coeffs() != c[i].state.orientation.coeffs() ||
                         a[i].log_weight != c[i].log_weight)
                       throw std::logic_error(
-                          "lookup orders or kernels gave different particles (particle " +
+                          "lookup orders or SIMD levels gave different particles (particle " +
                           std::to_string(i) + ")");
                 }
               }
@@ -428,8 +417,7 @@ int main(int argc, char** argv) {
                 const char* path = backend != "grid"   ? "-"
                                    : variants[k].fused ? "fused"
                                                        : "generic";
-                const char* kernel =
-                    backend == "grid" && variants[k].fused ? kernel_name(variants[k].kernel) : "-";
+                const char* simd = geometry::simd_level_name(variants[k].simd);
                 if (json) {
                   std::cout << nlohmann::json{{"N", n},
                                               {"m", m},
@@ -439,7 +427,7 @@ int main(int argc, char** argv) {
                                               {"threads", th},
                                               {"lookup_order", order_name(variants[k].order)},
                                               {"grid_path", path},
-                                              {"grid_kernel", kernel},
+                                              {"simd", simd},
                                               {"steps", times[k].size()},
                                               {"median_ms", ms_med},
                                               {"cpu_ms", cpu_med},
@@ -449,7 +437,7 @@ int main(int argc, char** argv) {
                 } else {
                   std::printf("%-10s %7zu %6d %5d %7s %4d %6s %7s %6s %12.3f %16.1f %10.3f\n",
                               mesh.name.c_str(), mesh.mesh.face_count(), n, m, backend.c_str(), th,
-                              order_name(variants[k].order), path, kernel, ms_med, per, cpu_med);
+                              order_name(variants[k].order), path, simd, ms_med, per, cpu_med);
                 }
               }
               if (breakdown) {
@@ -457,7 +445,7 @@ int main(int argc, char** argv) {
                 // CPU time of the 13-pose predictions of every particle, of the whole UKF
                 // corrections (predictions + algebra), and of the weights' likelihoods.
                 const auto& filter = *filters[0];
-                use_kernel(variants[0]);
+                geometry::set_simd_level(variants[0].simd);
                 const auto& parts = filter.core().particles();
                 const mupf::ProximityModel model(filter.backend(), points,
                                                  filter.noise(mupf::Modality::visual));
@@ -515,7 +503,7 @@ int main(int argc, char** argv) {
                     "  breakdown (cpu ms, %s/%s/%s): 13-pose predictions %.2f, UKF algebra %.2f, "
                     "weight likelihoods %.2f, rest of the step %.2f (checksum %g)\n",
                     order_name(variants[0].order), variants[0].fused ? "fused" : "generic",
-                    kernel_name(variants[0].kernel), pred, ukf - pred, ll,
+                    geometry::simd_level_name(variants[0].simd), pred, ukf - pred, ll,
                     median(cpu[0]) - ukf - ll, sink);
               }
               std::fflush(stdout);

@@ -15,12 +15,5 @@ vtloc_add_library(vtloc_geometry DIR ${CMAKE_CURRENT_SOURCE_DIR}
   DEPS Eigen3::Eigen
   PRIVATE_DEPS vtloc_geometry_cgal assimp::assimp TBB::tbb Threads::Threads)
 
-# The grid pose kernel's AVX2 variant is its own translation unit with -mavx2 (chosen at run
-# time when the CPU has AVX2). Neither kernel variant may contract a*b+c into an FMA: both must
-# perform the same IEEE operations, so that they give the same bits whatever the flags.
-set_source_files_properties(src/grid_kernel_sse2.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
-if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
-  set_source_files_properties(src/grid_kernel_avx2.cpp PROPERTIES
-    COMPILE_OPTIONS "-mavx2;-mno-fma;-ffp-contract=off")
-  target_compile_definitions(vtloc_geometry PRIVATE VTLOC_GRID_KERNEL_AVX2)
-endif()
+# The grid pose kernel: an SSE2 and an AVX2 translation unit (see cmake/VtlocSimd.cmake).
+vtloc_simd_sources(vtloc_geometry src/grid_kernel_sse2.cpp src/grid_kernel_avx2.cpp)

@@ -15,6 +15,7 @@
 #include "vtloc/geometry/grid_backend.h"
 #include "vtloc/geometry/mesh_io.h"
 #include "vtloc/geometry/primitives.h"
+#include "vtloc/geometry/simd.h"
 
 namespace vtloc::geometry {
 namespace {
@@ -156,7 +157,8 @@ TEST(GridPoseKernel, ValuesIndependentOfTheBatch) {
 // The AVX2 variant must give the SSE2 variant's bits for every output, inside the grid, outside
 // it and for non-finite points, on a box and a curved mesh, for several batch shapes.
 TEST(GridPoseKernel, Avx2VariantGivesTheSse2Bits) {
-  if (!GridBackend::avx2_available()) GTEST_SKIP() << "this CPU or build has no AVX2";
+  if (!simd_level_available(SimdLevel::avx2)) GTEST_SKIP() << "this CPU or build has no AVX2";
+  const SimdLevel before = simd_level();
   MeshLoadOptions lo;
   lo.largest_dimension = 0.2;
   lo.recenter = true;
@@ -166,7 +168,7 @@ TEST(GridPoseKernel, Avx2VariantGivesTheSse2Bits) {
   const TriangleMesh meshes[] = {make_box(0.24, 0.17, 0.055),
                                  load_mesh(test::data_mesh("elephant.off"), lo)};
   for (const TriangleMesh& mesh : meshes) {
-    GridBackend grid(mesh, o);
+    const GridBackend grid(mesh, o);
     for (int m : {1, 4, 7, 33, 500}) {
       std::mt19937_64 rng(50 + m);
       std::vector<Pose> poses = random_poses(13, rng);
@@ -176,11 +178,9 @@ TEST(GridPoseKernel, Avx2VariantGivesTheSse2Bits) {
       const std::vector<Vector3> pts = root_points(mesh, poses[0], m, rng);
       const std::size_t ld = 3 * m, sq_ld = m;
       std::vector<double> h_sse(ld * 13), sq_sse(sq_ld * 13), h_avx(ld * 13), sq_avx(sq_ld * 13);
-      grid.set_kernel(GridKernel::sse2);
-      ASSERT_EQ(grid.kernel(), GridKernel::sse2);
+      set_simd_level(SimdLevel::sse2);
       grid.closest_from_poses(poses, pts, h_sse.data(), ld, sq_sse.data(), sq_ld);
-      grid.set_kernel(GridKernel::avx2);
-      ASSERT_EQ(grid.kernel(), GridKernel::avx2);
+      set_simd_level(SimdLevel::avx2);
       grid.closest_from_poses(poses, pts, h_avx.data(), ld, sq_avx.data(), sq_ld);
       int differing = 0;
       for (std::size_t r = 0; r < h_sse.size(); ++r)
@@ -192,6 +192,7 @@ TEST(GridPoseKernel, Avx2VariantGivesTheSse2Bits) {
       EXPECT_EQ(differing, 0) << mesh.faces.size() << " faces, m = " << m;
     }
   }
+  set_simd_level(before);
 }
 
 }  // namespace

@@ -6,9 +6,12 @@
 
 #include <memory>
 #include <random>
+#include <string>
+#include <vector>
 
 #include "brute_force_backend.h"
 #include "vtloc/geometry/primitives.h"
+#include "vtloc/geometry/simd.h"
 #include "vtloc/mupf/linear_gaussian_model.h"
 #include "vtloc/mupf/proximity_model.h"
 
@@ -57,30 +60,91 @@ TEST(UkfUpdate, EqualsKalmanFilterOnLinearGaussianModel) {
   }
 }
 
+namespace {
+
+// Every SIMD level available here; row counts 3m that are and are not multiples of the kernel's
+// four-row quads and 64-row blocks.
+std::vector<geometry::SimdLevel> levels() {
+  std::vector<geometry::SimdLevel> out = {geometry::SimdLevel::sse2};
+  if (geometry::simd_level_available(geometry::SimdLevel::avx2))
+    out.push_back(geometry::SimdLevel::avx2);
+  return out;
+}
+
+struct ProximityCase {
+  std::vector<geometry::Vector3> points;
+  mupf::ProximityNoise noise;
+  mupf::PoseGaussian prior;
+};
+
+std::vector<ProximityCase> proximity_cases(std::mt19937& g) {
+  std::uniform_real_distribution<double> u(-0.15, 0.15);
+  std::vector<ProximityCase> cases;
+  for (int m : {1, 23, 40, 101}) {
+    for (double robust : {0.0, 1.5}) {
+      ProximityCase c;
+      for (int i = 0; i < m; ++i) c.points.emplace_back(u(g), u(g), 0.5 * u(g));
+      c.noise.sigma = 0.01;
+      c.noise.robust_update_scale = robust;  // robust: per-point variances differ (diagonal V)
+      c.prior.mean = geometry::Pose::from_euler_zyx(geometry::Vector3(u(g), u(g), u(g)) * 0.1,
+                                                    3 * u(g), 2 * u(g), 2 * u(g));
+      c.prior.covariance = random_spd6(g, 1e-4);
+      cases.push_back(c);
+    }
+  }
+  return cases;
+}
+
+}  // namespace
+
 TEST(UkfUpdate, PushThroughEqualsDenseOnProximityModel) {
   std::mt19937 g(21);
-  std::uniform_real_distribution<double> u(-0.15, 0.15);
   auto backend = std::make_shared<test::BruteForceBackend>(geometry::make_box(0.24, 0.17, 0.055));
-  for (double robust : {0.0, 1.5}) {
-    std::vector<geometry::Vector3> pts;
-    for (int i = 0; i < 40; ++i) pts.emplace_back(u(g), u(g), 0.5 * u(g));
-    mupf::ProximityNoise noise;
-    noise.sigma = 0.01;
-    noise.robust_update_scale = robust;  // robust: per-point variances differ (diagonal V)
-    const mupf::ProximityModel model(backend, pts, noise);
-    mupf::PoseGaussian prior;
-    prior.mean =
-        geometry::Pose::from_euler_zyx(geometry::Vector3(0.01, 0.02, -0.01), 0.3, -0.2, 0.1);
-    prior.covariance = random_spd6(g, 1e-4);
+  const geometry::SimdLevel before = geometry::simd_level();
+  for (const ProximityCase& c : proximity_cases(g)) {
+    const mupf::ProximityModel model(backend, c.points, c.noise);
+    const mupf::PoseGaussian& prior = c.prior;
     for (const mupf::UnscentedParameters p :
          {mupf::UnscentedParameters{1.0, 2.0, 0.0}, {0.3, 2.0, 0.0}}) {
       const mupf::UnscentedTransform ut(6, p);
       mupf::UkfWorkspace ws;
-      const auto a = mupf::ukf_correct(prior, model, ut, ws, mupf::UkfSolver::push_through, 1e-300);
       const auto b = mupf::ukf_correct(prior, model, ut, ws, mupf::UkfSolver::dense, 1e-300);
-      EXPECT_LT(a.mean.ominus(b.mean).norm(), 1e-9);
-      EXPECT_LT((a.covariance - b.covariance).norm(), 1e-9);
-      EXPECT_GT(a.mean.ominus(prior.mean).norm(), 1e-4);  // the update did something
+      for (geometry::SimdLevel level : levels()) {
+        geometry::set_simd_level(level);
+        const auto a =
+            mupf::ukf_correct(prior, model, ut, ws, mupf::UkfSolver::push_through, 1e-300);
+        const std::string where = std::string(geometry::simd_level_name(level)) +
+                                  ", m = " + std::to_string(c.points.size());
+        EXPECT_LT(a.mean.ominus(b.mean).norm(), 1e-9) << where;
+        EXPECT_LT((a.covariance - b.covariance).norm(), 1e-9) << where;
+        if (c.points.size() > 1) {
+          EXPECT_GT(a.mean.ominus(prior.mean).norm(), 1e-4) << where;  // the update did something
+        }
+      }
     }
   }
+  geometry::set_simd_level(before);
+}
+
+// The AVX2 and SSE2 moments kernels perform the same operations: the same bits.
+TEST(UkfUpdate, SimdLevelsGiveTheSameBits) {
+  if (!geometry::simd_level_available(geometry::SimdLevel::avx2))
+    GTEST_SKIP() << "this CPU or build has no AVX2";
+  std::mt19937 g(22);
+  auto backend = std::make_shared<test::BruteForceBackend>(geometry::make_box(0.24, 0.17, 0.055));
+  const geometry::SimdLevel before = geometry::simd_level();
+  for (const ProximityCase& c : proximity_cases(g)) {
+    const mupf::ProximityModel model(backend, c.points, c.noise);
+    const mupf::PoseGaussian& prior = c.prior;
+    const mupf::UnscentedTransform ut(6, {0.5, 2.0, 0.0});
+    mupf::UkfWorkspace ws;
+    geometry::set_simd_level(geometry::SimdLevel::sse2);
+    const auto a = mupf::ukf_correct(prior, model, ut, ws);
+    geometry::set_simd_level(geometry::SimdLevel::avx2);
+    const auto b = mupf::ukf_correct(prior, model, ut, ws);
+    EXPECT_EQ(a.mean.position, b.mean.position) << "m = " << c.points.size();
+    EXPECT_EQ(a.mean.orientation.coeffs(), b.mean.orientation.coeffs());
+    EXPECT_EQ(a.covariance, b.covariance);
+  }
+  geometry::set_simd_level(before);
 }

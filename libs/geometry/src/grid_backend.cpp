@@ -10,6 +10,7 @@
 
 #include "grid_kernel.h"
 #include "vtloc/geometry/mesh_ops.h"
+#include "vtloc/geometry/simd.h"
 
 namespace vtloc::geometry {
 
@@ -157,14 +158,6 @@ void GridBackend::closest_batch(std::span<const Vector3> queries,
 
 namespace {
 
-bool cpu_has_avx2() {
-#if defined(__x86_64__) || defined(__i386__)
-  return grid_kernel::avx2_compiled() && __builtin_cpu_supports("avx2");
-#else
-  return false;
-#endif
-}
-
 void answer_outside(const void* context, const grid_kernel::PoseMap& pm, const double p[3],
                     double h[3], double* squared) {
   const auto& exact = *static_cast<const ExactBackend*>(context);
@@ -181,23 +174,6 @@ void answer_outside(const void* context, const grid_kernel::PoseMap& pm, const d
 }
 
 }  // namespace
-
-bool GridBackend::avx2_available() {
-  static const bool available = cpu_has_avx2();
-  return available;
-}
-
-void GridBackend::set_kernel(GridKernel kernel) {
-  if (kernel == GridKernel::avx2 && !avx2_available())
-    throw std::invalid_argument("grid kernel avx2: this CPU or build has no AVX2");
-  kernel_.store(kernel, std::memory_order_relaxed);
-}
-
-GridKernel GridBackend::kernel() const {
-  const GridKernel k = kernel_.load(std::memory_order_relaxed);
-  if (k != GridKernel::automatic) return k;
-  return avx2_available() ? GridKernel::avx2 : GridKernel::sse2;
-}
 
 void GridBackend::closest_from_poses(std::span<const Pose> poses, std::span<const Vector3> points,
                                      double* points_out, std::size_t ld, double* squared_out,
@@ -230,7 +206,7 @@ void GridBackend::closest_from_poses(std::span<const Pose> poses, std::span<cons
   const grid_kernel::Batch batch{maps.data(),     k,           points.data()->data(), m,
                                  points_out,      ld,          squared_out,           squared_ld,
                                  &answer_outside, exact_.get()};
-  if (kernel() == GridKernel::avx2) {
+  if (simd_level() == SimdLevel::avx2) {
     grid_kernel::run_avx2(grid, batch);
   } else {
     grid_kernel::run_sse2(grid, batch);

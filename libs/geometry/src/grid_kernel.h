@@ -49,10 +49,8 @@ struct Batch {
 };
 
 void run_sse2(const GridView& grid, const Batch& batch);
-/// Only when the CPU has AVX2 (see avx2_compiled()).
+/// Only when simd_level_available(SimdLevel::avx2).
 void run_avx2(const GridView& grid, const Batch& batch);
-/// False when this build has no AVX2 variant (not x86-64); run_avx2 must not be called then.
-bool avx2_compiled();
 
 namespace {
 

@@ -4,9 +4,9 @@
 // register, and the cell indices formed in vector registers. Called only when the CPU has AVX2.
 #include "grid_kernel.h"
 
-#if defined(VTLOC_GRID_KERNEL_AVX2)
+#if defined(VTLOC_SIMD_AVX2)
 #if !defined(__AVX2__) || defined(__FMA__)
-#error "grid_kernel_avx2.cpp must be compiled with -mavx2 -mno-fma (see libs/geometry)"
+#error "grid_kernel_avx2.cpp must be compiled with -mavx2 -mno-fma (see cmake/VtlocHelpers.cmake)"
 #endif
 #include <immintrin.h>
 
@@ -114,7 +114,6 @@ struct Avx2Group {
 }  // namespace
 
 void run_avx2(const GridView& grid, const Batch& batch) { run_batch<Avx2Group>(grid, batch); }
-bool avx2_compiled() { return true; }
 
 }  // namespace vtloc::geometry::grid_kernel
 #endif

@@ -175,9 +175,8 @@ using BaselineGroup = PortableGroup;
 
 void run_sse2(const GridView& grid, const Batch& batch) { run_batch<BaselineGroup>(grid, batch); }
 
-#if !defined(VTLOC_GRID_KERNEL_AVX2)
+#if !defined(VTLOC_SIMD_AVX2)  // never called then (simd_level_available), but must link
 void run_avx2(const GridView& grid, const Batch& batch) { run_sse2(grid, batch); }
-bool avx2_compiled() { return false; }
 #endif
 
 }  // namespace vtloc::geometry::grid_kernel

@@ -2,10 +2,11 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
-#include <algorithm>
 #include <array>
 #include <stdexcept>
 
+#include "ukf_moments.h"
+#include "vtloc/geometry/simd.h"
 #include "vtloc/mupf/matrix_sqrt.h"
 
 namespace vtloc::mupf {
@@ -35,25 +36,22 @@ PoseGaussian ukf_correct(const PoseGaussian& predicted, const MeasurementModel& 
   geometry::Vector6 dx;
   geometry::Matrix6 reduction;  // K Pyy Kᵀ = Pxy Kᵀ
   if (solver == UkfSolver::push_through) {
-    // One pass over blocks of rows that stay in cache: ŷ, the innovation e = y − ŷ, the scaled
-    // deviations V^(−1/2) Ỹ = V^(−1/2) (Y − ŷ 1ᵀ) and b = Ỹᵀ V⁻¹ e.
-    constexpr Eigen::Index kRows = 96;
-    using Block = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kRows, 1>;  // no heap
-    ws.scaled.resize(p, 13);
-    Vector13 b = Vector13::Zero();
-    for (Eigen::Index r0 = 0; r0 < p; r0 += kRows) {
-      const Eigen::Index nr = std::min(kRows, p - r0);
-      const auto yb = ws.y.middleRows(r0, nr);
-      const Block mean = yb * wm;
-      const Block inv_sd = ws.variances.segment(r0, nr).cwiseSqrt().cwiseInverse();
-      auto sb = ws.scaled.middleRows(r0, nr);
-      sb.noalias() = inv_sd.asDiagonal() * (yb.colwise() - mean);
-      const Block scaled_e = inv_sd.cwiseProduct(y.segment(r0, nr) - mean);
-      b.noalias() += sb.transpose() * scaled_e;
+    // One pass over the rows (ukf_moments.h): G = Ỹᵀ V⁻¹ Ỹ and b = Ỹᵀ V⁻¹ (y − ŷ).
+    const ukf_kernel::MomentsInput in{ws.y.data(),
+                                      static_cast<std::size_t>(ws.y.outerStride()),
+                                      static_cast<std::size_t>(p),
+                                      y.data(),
+                                      ws.variances.data(),
+                                      ut.mean_weights().data()};
+    ukf_kernel::Moments moments;
+    if (geometry::simd_level() == geometry::SimdLevel::avx2) {
+      ukf_kernel::moments_avx2(in, moments);
+    } else {
+      ukf_kernel::moments_sse2(in, moments);
     }
-    Matrix13 g = Matrix13::Zero();
-    g.selfadjointView<Eigen::Lower>().rankUpdate(ws.scaled.transpose());
-    g = g.selfadjointView<Eigen::Lower>();                          // G = Ỹᵀ V⁻¹ Ỹ
+    const Matrix13 g =
+        Eigen::Map<const Eigen::Matrix<double, 13, 13, Eigen::RowMajor>>(&moments.g[0][0]);
+    const Eigen::Map<const Vector13> b(moments.b);
     const Matrix13 m = Matrix13::Identity() + g * wc.asDiagonal();  // I + G D
     const Eigen::PartialPivLU<Matrix13> lu(m);
     const Offsets xd = x_dev * wc.asDiagonal();  // X̃ D

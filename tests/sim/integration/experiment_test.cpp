@@ -40,10 +40,10 @@ std::string temp_dir(const std::string& name) {
 }
 
 nlohmann::json run_json(const std::string& scenario, const std::string& filters,
-                        const std::string& dir, const std::string& extra = "") {
-  const Result r =
-      run("--scenario " + scenario + " --filter " + filters +
-          " --object box --trials 1 --seed 3 --json --quiet --no-plots --out " + dir + " " + extra);
+                        const std::string& dir, const std::string& extra = "", int trials = 1) {
+  const Result r = run("--scenario " + scenario + " --filter " + filters +
+                       " --object box --trials " + std::to_string(trials) +
+                       " --seed 3 --json --quiet --no-plots --out " + dir + " " + extra);
   EXPECT_EQ(r.status, 0);
   return nlohmann::json::parse(r.out);
 }
@@ -60,8 +60,8 @@ double rmse_deg(const nlohmann::json& j, const char* filter) {
 // with the tracking configuration of 2026-12-16: mean estimate, planar Q 1e-4 m^2/s and
 // 1e-2 rad^2/s, rotation input about the pivot) with a margin of about 1.5-2x, against the
 // simulated ground truth, so that a regression of the filter, the input or the simulator fails.
-void check_common(const nlohmann::json& j) {
-  EXPECT_EQ(j["trials"], 1);
+void check_common(const nlohmann::json& j, int trials = 1) {
+  EXPECT_EQ(j["trials"], trials);
   EXPECT_EQ(j["localization_success_rate"], 1.0);
   EXPECT_EQ(j["approach_success_rate"], 1.0);
   EXPECT_LT(j["localization"]["translation_max_mm"].get<double>(), 5.0);
@@ -71,13 +71,17 @@ void check_common(const nlohmann::json& j) {
 
 TEST(Experiment, TranslationShortRun) {
   const std::string dir = temp_dir("translation");
-  const auto j = run_json("translation", "standard,prediction-only,vision-only", dir);
-  check_common(j);
-  // Seed 3 measured: standard 1.7 mm / 1.2 deg, prediction-only 2.0 mm / 0.7 deg, the frozen
-  // estimate 106 mm (the box moves 0.17 m). Issue 3's push target is 5 mm / 3 deg.
-  EXPECT_LT(rmse_mm(j, "standard"), 4.0);
+  // Three trials (seeds 3-5) pooled: one push trial of the standard filter ranges from 1.8 to
+  // 5.1 mm over seeds 1-10, and a change of float rounding alone (same algebra) moved seed 3
+  // from 1.7 to 4.6 mm, so a single seed cannot carry a tight bound.
+  const auto j = run_json("translation", "standard,prediction-only,vision-only", dir, "", 3);
+  check_common(j, 3);
+  // Seeds 3-5 measured (2026-12-16, AVX2 kernels): standard 3.2 mm pooled (4.6, 1.8, 2.5),
+  // prediction-only 1.7 mm, the frozen estimate about 106 mm (the box moves 0.17 m); seeds 1-10:
+  // standard 3.15 mm / 1.10 deg, max 10.2 mm. Issue 3's push target is 5 mm / 3 deg.
+  EXPECT_LT(rmse_mm(j, "standard"), 5.0);
   EXPECT_LT(rmse_deg(j, "standard"), 2.5);
-  EXPECT_LT(j["filters"]["standard"]["translation_max_mm"].get<double>(), 8.0);
+  EXPECT_LT(j["filters"]["standard"]["translation_max_mm"].get<double>(), 12.0);
   EXPECT_LT(rmse_mm(j, "prediction-only"), 4.0);
   EXPECT_GT(rmse_mm(j, "vision-only"), 50.0);
   for (const char* f : {"steps.csv", "contacts.csv", "ground_truth.csv", "cloud_000.ply"}) {

@@ -18,7 +18,6 @@
 // and the interpolation is exact up to float rounding; errors concentrate near edges, vertices
 // and the medial axis. The returned point's direction comes from o~ and is not bounded there.
 // Queries outside the grid (or non-finite) go to the exact backend and match it exactly.
-#include <atomic>
 #include <memory>
 #include <vector>
 
@@ -32,11 +31,6 @@ struct GridOptions {
   double margin = 0.05;         // metres added on every side of the mesh bounding box
   bool signed_distance = true;  // sign by pseudo-normals when the mesh is closed
 };
-
-/// The instruction set of closest_from_poses. All give the same bits (same IEEE operations in
-/// the same order, no FMA); avx2 only runs on CPUs that have it. automatic picks avx2 when
-/// available, else sse2 (the x86-64 baseline; plain C++ on other CPUs).
-enum class GridKernel { automatic, sse2, avx2 };
 
 class GridBackend final : public NearestPointBackend {
  public:
@@ -61,14 +55,7 @@ class GridBackend final : public NearestPointBackend {
   void closest_from_poses(std::span<const Pose> poses, std::span<const Vector3> points,
                           double* points_out, std::size_t ld, double* squared_out,
                           std::size_t squared_ld) const;
-
-  /// Chooses closest_from_poses's variant (for benchmarks and tests; the results are the same).
-  /// Throws std::invalid_argument for avx2 when avx2_available() is false.
-  void set_kernel(GridKernel kernel);
-  /// The variant in use (never automatic).
-  GridKernel kernel() const;
-  /// True when this build has the AVX2 variant and the CPU supports AVX2.
-  static bool avx2_available();
+  /// Its instruction set is simd_level() (vtloc/geometry/simd.h); every level gives the same bits.
 
   /// Interpolated signed distance (exact backend's outside the grid). Needs is_signed().
   double signed_distance(const Vector3& query) const;
@@ -104,7 +91,6 @@ class GridBackend final : public NearestPointBackend {
   int nx_ = 0, ny_ = 0, nz_ = 0;
   bool signed_ = false;
   std::vector<Node> nodes_;
-  std::atomic<GridKernel> kernel_{GridKernel::automatic};
 };
 
 std::unique_ptr<NearestPointBackend> make_grid_backend(const TriangleMesh& mesh,

@@ -22,8 +22,6 @@ struct UkfWorkspace {
   Eigen::VectorXd y_mean;     // ŷ
   Eigen::VectorXd variances;  // V
   Eigen::VectorXd residual;   // y − h(x⁻)
-  Eigen::MatrixXd scaled;     // V^(−1/2) Ỹ
-  Eigen::VectorXd inv_sd;     // V^(−1/2)
 };
 
 enum class UkfSolver { push_through, dense };
