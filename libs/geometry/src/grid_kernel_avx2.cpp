@@ -22,6 +22,31 @@ inline __m256 pair(__m128 lo, __m128 hi) {
   return _mm256_insertf128_ps(_mm256_castps128_ps256(lo), hi, 1);
 }
 
+// (f_L × 4, f_L+1 × 4); L is a template argument because shuffles take immediates.
+template <int L>
+inline __m256 spread(__m128 f) {
+  constexpr int lo = L * 0x55, hi = (L + 1) * 0x55;
+  return pair(_mm_shuffle_ps(f, f, lo), _mm_shuffle_ps(f, f, hi));
+}
+
+// Points L and L+1 in one 256-bit register: the same blend as the SSE2 variant, lane by lane
+// (x, then y, then z); points outside the grid (not set in `in`) get zeros, as there.
+template <int L>
+inline void blend_pair(const GridView& grid, const int offset[kLanes], const __m128 t[3],
+                       __m128i in, float out[8]) {
+  const std::size_t sx = 4, sy = 4 * grid.nx, sz = sy * grid.ny;
+  const float* a = grid.nodes + offset[L];
+  const float* b = grid.nodes + offset[L + 1];
+  const auto at = [a, b](std::size_t o) { return pair(_mm_load_ps(a + o), _mm_load_ps(b + o)); };
+  const __m256 tx = spread<L>(t[0]), ty = spread<L>(t[1]), tz = spread<L>(t[2]);
+  const __m256 x00 = lerp(at(0), at(sx), tx);
+  const __m256 x10 = lerp(at(sy), at(sy + sx), tx);
+  const __m256 x01 = lerp(at(sz), at(sz + sx), tx);
+  const __m256 x11 = lerp(at(sz + sy), at(sz + sy + sx), tx);
+  const __m256 r = lerp(lerp(x00, x10, ty), lerp(x01, x11, ty), tz);
+  _mm256_store_ps(out, _mm256_and_ps(r, spread<L>(_mm_castsi128_ps(in))));
+}
+
 struct Avx2Group {
   static unsigned run(const PoseMap& pm, const GridView& grid, const double* x, const double* y,
                       const double* z, double* hx, double* hy, double* hz, double* sq) {
@@ -58,29 +83,9 @@ struct Avx2Group {
     alignas(16) int offset[kLanes];
     _mm_store_si128(reinterpret_cast<__m128i*>(offset),
                     _mm_slli_epi32(_mm_and_si128(index, in), 2));
-    // Two points per 256-bit register: the same blend as the SSE2 variant, lane by lane.
-    const std::size_t sy = 4 * grid.nx, sz = sy * grid.ny, sx = 4;
     alignas(32) float v[kLanes][4];
-    for (std::size_t l = 0; l < kLanes; l += 2) {
-      const float* a = grid.nodes + offset[l];
-      const float* b = grid.nodes + offset[l + 1];
-      const auto at = [a, b](std::size_t o) {
-        return pair(_mm_load_ps(a + o), _mm_load_ps(b + o));
-      };
-      const auto spread = [l](__m128 f) {  // (f_l × 4, f_l+1 × 4)
-        return pair(_mm_shuffle_ps(f, f, l == 0 ? 0x00 : 0xAA),
-                    _mm_shuffle_ps(f, f, l == 0 ? 0x55 : 0xFF));
-      };
-      const __m256 tx = spread(t[0]), ty = spread(t[1]), tz = spread(t[2]);
-      const __m256 x00 = lerp(at(0), at(sx), tx);
-      const __m256 x10 = lerp(at(sy), at(sy + sx), tx);
-      const __m256 x01 = lerp(at(sz), at(sz + sx), tx);
-      const __m256 x11 = lerp(at(sz + sy), at(sz + sy + sx), tx);
-      __m256 r = lerp(lerp(x00, x10, ty), lerp(x01, x11, ty), tz);
-      const __m256 keep = spread(_mm_castsi128_ps(in));
-      r = _mm256_and_ps(r, keep);  // outside points blend zeros, as in the SSE2 variant
-      _mm256_store_ps(v[l], r);
-    }
+    blend_pair<0>(grid, offset, t, in, v[0]);
+    blend_pair<2>(grid, offset, t, in, v[2]);
     const Normalised nu =
         normalise(_mm_load_ps(v[0]), _mm_load_ps(v[1]), _mm_load_ps(v[2]), _mm_load_ps(v[3]));
     const __m256d dd = _mm256_cvtps_pd(nu.dist);
