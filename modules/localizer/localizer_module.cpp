@@ -70,44 +70,37 @@ void LocalizerModule::openPorts() {
 }
 
 void LocalizerModule::onCloud(CloudMessage& m) {
-  Points points = std::move(m.points);
-  const std::size_t received = points.size();
-  if (received > settings_.max_cloud_points) {
-    cloud_log_.ignored(std::to_string(received) + " points, more than max_cloud_points " +
-                       std::to_string(settings_.max_cloud_points));
+  ScreenedPoints s =
+      screen_cloud(std::move(m.points), settings_.max_cloud_points, settings_.max_coordinate);
+  if (!s.refused.empty()) {
+    cloud_log_.ignored(s.refused);
     return;
   }
-  const std::size_t dropped = drop_invalid(points, settings_.max_coordinate);
-  if (points.empty()) {
-    cloud_log_.ignored(received == 0 ? "empty cloud"
-                                     : "no finite point within max_coordinate of the origin");
+  if (s.points.empty()) {
+    cloud_log_.ignored(s.received == 0 ? "empty cloud"
+                                       : "no finite point within max_coordinate of the origin");
     return;
   }
-  if (dropped > 0) {
-    cloud_log_.ignored(std::to_string(dropped) + " of " + std::to_string(received) +
-                       " points non-finite or too far (the others are kept)");
-  }
+  if (s.dropped > 0) cloud_log_.ignored(s.dropped_note() + " (the others are kept)");
   std::lock_guard<std::mutex> lock(mutex_);
-  cloud_ = std::move(points);
+  cloud_ = std::move(s.points);
   cloud_from_point_cloud_ = m.from_point_cloud;
   cloud_time_ = Clock::now();
   ++clouds_received_;
 }
 
 void LocalizerModule::onContacts(ports::Bottle& b) {
-  Points points;
-  try {
-    points = points_from_bottle(b, settings_.max_contacts);
-  } catch (const std::exception& e) {
-    contacts_log_.ignored(e.what());
+  ScreenedPoints s = screen_contacts(b, settings_.max_contacts, settings_.max_coordinate);
+  if (!s.refused.empty()) {
+    contacts_log_.ignored(s.refused);
     return;
   }
-  if (drop_invalid(points, settings_.max_coordinate) > 0) {
-    contacts_log_.ignored("non-finite or too distant contact points");
+  if (s.dropped > 0) {
+    contacts_log_.ignored(s.dropped_note() + " (the whole set is ignored)");
     return;  // one bad contact makes the whole set suspect
   }
   std::lock_guard<std::mutex> lock(mutex_);
-  contacts_ = std::move(points);
+  contacts_ = std::move(s.points);
   ++contacts_seq_;
 }
 

@@ -7,33 +7,15 @@
 #include "localizer_module.h"
 #include "vtloc/mupf/localizer.h"
 #include "vtloc/mupf/preprocessing.h"
+#include "vtloc/ports/rpc_reply.h"
 
 namespace vtloc::localizer {
 
 namespace {
 
-void fail(ports::Bottle& reply, const std::string& why) {
-  reply.clear();
-  reply.addVocab32("fail");
-  reply.addString(why);
-}
-
-void ok(ports::Bottle& reply) {
-  reply.clear();
-  reply.addVocab32("ok");
-}
-
-template <class T>
-void add_pair(ports::Bottle& reply, const std::string& key, T value) {
-  ports::Bottle& l = reply.addList();
-  l.addString(key);
-  if constexpr (std::is_same_v<T, std::string>)
-    l.addString(value);
-  else if constexpr (std::is_floating_point_v<T>)
-    l.addFloat64(static_cast<double>(value));
-  else
-    l.addInt64(static_cast<std::int64_t>(value));
-}
+using ports::rpc::add_pair;
+using ports::rpc::fail;
+using ports::rpc::ok;
 
 /// Thrown from the progress callback to abandon a localisation when the module stops.
 struct Stopped {};
@@ -57,14 +39,8 @@ constexpr Command kCommands[] = {
 }  // namespace
 
 bool LocalizerModule::respond(const ports::Bottle& command, ports::Bottle& reply) {
-  if (command.empty()) {
-    fail(reply, "empty command (send help for the list)");
-    return true;
-  }
-  const ports::Value& head = command.get(0);
-  const std::string cmd = head.isString() || head.isVocab() ? head.asString() : "";
-  if (cmd == "bye" || cmd.rfind("quit", 0) == 0 || cmd.rfind("exit", 0) == 0)
-    return false;  // basicRespond: [bye] and stop
+  const std::string cmd = ports::rpc::command_word(command);
+  if (ports::rpc::is_stop_word(cmd)) return false;  // basicRespond: [bye] and stop
   if (cmd == "help") {
     rpcHelp(reply);
   } else if (cmd == "localize") {
@@ -82,8 +58,7 @@ bool LocalizerModule::respond(const ports::Bottle& command, ports::Bottle& reply
   } else if (cmd == "status") {
     rpcStatus(reply);
   } else {
-    std::string shown = head.toString().substr(0, 40);
-    fail(reply, "unknown command '" + shown + "' (send help for the list)");
+    ports::rpc::fail_unknown(reply, command);
   }
   return true;
 }

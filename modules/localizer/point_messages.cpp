@@ -133,4 +133,35 @@ std::size_t drop_invalid(Points& points, double max_norm) {
   return before - points.size();
 }
 
+std::string ScreenedPoints::dropped_note() const {
+  return std::to_string(dropped) + " of " + std::to_string(received) +
+         " points non-finite or too far";
+}
+
+ScreenedPoints screen_cloud(Points points, std::size_t max_points, double max_norm) {
+  ScreenedPoints s;
+  s.received = points.size();
+  if (s.received > max_points) {
+    s.refused = std::to_string(s.received) + " points, more than max_cloud_points " +
+                std::to_string(max_points);
+    return s;
+  }
+  s.dropped = drop_invalid(points, max_norm);
+  s.points = std::move(points);
+  return s;
+}
+
+ScreenedPoints screen_contacts(const ports::Bottle& b, std::size_t max_points, double max_norm) {
+  ScreenedPoints s;
+  try {
+    s.points = points_from_bottle(b, max_points);
+  } catch (const std::exception& e) {
+    s.refused = e.what();
+    return s;
+  }
+  s.received = s.points.size();
+  s.dropped = drop_invalid(s.points, max_norm);
+  return s;
+}
+
 }  // namespace vtloc::localizer

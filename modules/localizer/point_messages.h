@@ -49,4 +49,21 @@ HandVelocity velocity_from_numbers(const std::vector<double>& v);
 /// were dropped.
 std::size_t drop_invalid(Points& points, double max_norm);
 
+/// A received cloud or contact set after the checks every consumer makes (the localizer and the
+/// viewer): `refused` names why the whole message must be ignored (empty when it may be used);
+/// otherwise `points` holds its finite points within the bound and `dropped` counts the others.
+/// What to do with a partly dropped or empty set is the consumer's policy.
+struct ScreenedPoints {
+  Points points;
+  std::size_t received = 0;
+  std::size_t dropped = 0;
+  std::string refused;
+  /// "D of R points non-finite or too far" (for a log line).
+  std::string dropped_note() const;
+};
+/// Refuses a cloud of more than `max_points` points.
+ScreenedPoints screen_cloud(Points points, std::size_t max_points, double max_norm);
+/// Decodes contact points with points_from_bottle (refused with its reason when it throws).
+ScreenedPoints screen_contacts(const ports::Bottle& b, std::size_t max_points, double max_norm);
+
 }  // namespace vtloc::localizer

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "vtloc/ports/rpc_reply.h"
+
 namespace vtloc::simulator {
 
 void log_line(const std::string& message) {
@@ -149,29 +151,26 @@ ports::Bottle SimulatorModule::status() const {
 }
 
 bool SimulatorModule::respond(const ports::Bottle& command, ports::Bottle& reply) {
-  const std::string cmd = command.size() > 0 ? command.get(0).asString() : "";
+  const std::string cmd = ports::rpc::command_word(command);
+  if (ports::rpc::is_stop_word(cmd)) return false;  // basicRespond: [bye] and stop
   auto fail = [&](const std::string& why) {
-    reply.clear();
-    reply.addVocab32("fail");
-    reply.addString(why);
+    ports::rpc::fail(reply, why);
     return true;
   };
   std::lock_guard<std::mutex> lock(mutex_);
   try {
     if (cmd == "help") {
-      reply.addVocab32("many");
-      for (const char* line :
-           {"help: this list", "reset: rebuild the world at time 0 (same seed)",
-            "phase NAME: localize [duration], approach, approach-corner, push, pull, rotate, "
-            "home, stop",
-            "set-estimate x y z qx qy qz qw: object pose for approach and rotate",
-            "status: time, phase, ground truth, estimate, message counts", "quit: stop"})
-        reply.addString(line);
+      ports::rpc::many(
+          reply, {"help: this list", "reset: rebuild the world at time 0 (same seed)",
+                  "phase NAME: localize [duration], approach, approach-corner, push, pull, "
+                  "rotate, home, stop",
+                  "set-estimate x y z qx qy qz qw: object pose for approach and rotate",
+                  "status: time, phase, ground truth, estimate, message counts", "quit: stop"});
       return true;
     }
     if (cmd == "reset") {
       reset();
-      reply.addVocab32("ok");
+      ports::rpc::ok(reply);
       return true;
     }
     if (cmd == "status") {
@@ -192,7 +191,7 @@ bool SimulatorModule::respond(const ports::Bottle& command, ports::Bottle& reply
       p.position = {v[0], v[1], v[2]};
       p.orientation = q.normalized();
       sim_->set_estimate(p);
-      reply.addVocab32("ok");
+      ports::rpc::ok(reply);
       return true;
     }
     if (cmd == "phase") {
@@ -205,15 +204,15 @@ bool SimulatorModule::respond(const ports::Bottle& command, ports::Bottle& reply
           return fail("phase localize: duration must be > 0");
       }
       sim_->start_phase(name, duration);
-      reply.addVocab32("ok");
+      ports::rpc::ok(reply);
       reply.addString(name);
       return true;
     }
   } catch (const std::exception& e) {
     return fail(e.what());
   }
-  if (cmd == "quit" || cmd == "exit" || cmd == "bye") return false;  // basicRespond stops us
-  return fail("unknown command '" + command.toString() + "' (try help)");
+  ports::rpc::fail_unknown(reply, command);
+  return true;
 }
 
 bool SimulatorModule::close() {

@@ -68,35 +68,28 @@ void ViewerModule::onPose(ports::Bottle& b, bool truth) {
 }
 
 void ViewerModule::onCloud(localizer::CloudMessage& m) {
-  localizer::Points points = std::move(m.points);
-  const std::size_t received = points.size();
-  if (received > settings_.max_cloud_points) {
-    cloud_log_.ignored(std::to_string(received) + " points, more than max_cloud_points " +
-                       std::to_string(settings_.max_cloud_points));
+  localizer::ScreenedPoints s = localizer::screen_cloud(
+      std::move(m.points), settings_.max_cloud_points, settings_.max_coordinate);
+  if (!s.refused.empty()) {
+    cloud_log_.ignored(s.refused);
     return;
   }
-  const std::size_t dropped = localizer::drop_invalid(points, settings_.max_coordinate);
-  if (dropped > 0) {
-    cloud_log_.ignored(std::to_string(dropped) + " of " + std::to_string(received) +
-                       " points non-finite or too far (the others are kept)");
-  }
+  if (s.dropped > 0) cloud_log_.ignored(s.dropped_note() + " (the others are kept)");
   std::lock_guard<std::mutex> lock(mutex_);
-  scene_.cloud = std::move(points);  // an empty cloud clears the drawing
+  scene_.cloud = std::move(s.points);  // an empty cloud clears the drawing
   ++clouds_;
 }
 
 void ViewerModule::onContacts(ports::Bottle& b) {
-  localizer::Points points;
-  try {
-    points = localizer::points_from_bottle(b, settings_.max_contacts);
-  } catch (const std::exception& e) {
-    contacts_log_.ignored(e.what());
+  localizer::ScreenedPoints s =
+      localizer::screen_contacts(b, settings_.max_contacts, settings_.max_coordinate);
+  if (!s.refused.empty()) {
+    contacts_log_.ignored(s.refused);
     return;
   }
-  if (localizer::drop_invalid(points, settings_.max_coordinate) > 0)
-    contacts_log_.ignored("non-finite or too distant contact points (the others are kept)");
+  if (s.dropped > 0) contacts_log_.ignored(s.dropped_note() + " (the others are kept)");
   std::lock_guard<std::mutex> lock(mutex_);
-  scene_.contacts = std::move(points);
+  scene_.contacts = std::move(s.points);
   ++contact_messages_;
 }
 

@@ -4,28 +4,14 @@
 
 #include "output_path.h"
 #include "viewer_module.h"
+#include "vtloc/ports/rpc_reply.h"
 
 namespace vtloc::viewer {
 
 namespace {
 
-void fail(ports::Bottle& reply, const std::string& why) {
-  reply.clear();
-  reply.addVocab32("fail");
-  reply.addString(why);
-}
-
-void add_count(ports::Bottle& reply, const std::string& key, std::uint64_t value) {
-  ports::Bottle& l = reply.addList();
-  l.addString(key);
-  l.addInt64(static_cast<std::int64_t>(value));
-}
-
-void add_text(ports::Bottle& reply, const std::string& key, const std::string& value) {
-  ports::Bottle& l = reply.addList();
-  l.addString(key);
-  l.addString(value);
-}
+using ports::rpc::add_pair;
+using ports::rpc::fail;
 
 void add_pose(ports::Bottle& reply, const std::string& key,
               const std::optional<geometry::Pose>& pose) {
@@ -49,18 +35,10 @@ constexpr const char* kCommands[] = {
 }  // namespace
 
 bool ViewerModule::respond(const ports::Bottle& command, ports::Bottle& reply) {
-  if (command.empty()) {
-    fail(reply, "empty command (send help for the list)");
-    return true;
-  }
-  const ports::Value& head = command.get(0);
-  const std::string cmd = head.isString() || head.isVocab() ? head.asString() : "";
-  if (cmd == "bye" || cmd.rfind("quit", 0) == 0 || cmd.rfind("exit", 0) == 0)
-    return false;  // basicRespond: [bye] and stop
+  const std::string cmd = ports::rpc::command_word(command);
+  if (ports::rpc::is_stop_word(cmd)) return false;  // basicRespond: [bye] and stop
   if (cmd == "help") {
-    reply.clear();
-    reply.addVocab32("many");
-    for (const char* c : kCommands) reply.addString(c);
+    ports::rpc::many(reply, kCommands);
   } else if (cmd == "snapshot") {
     rpcSnapshot(command, reply);
   } else if (cmd == "clear") {
@@ -68,12 +46,11 @@ bool ViewerModule::respond(const ports::Bottle& command, ports::Bottle& reply) {
       std::lock_guard<std::mutex> lock(mutex_);
       scene_ = Scene{};
     }
-    reply.clear();
-    reply.addVocab32("ok");
+    ports::rpc::ok(reply);
   } else if (cmd == "status") {
     rpcStatus(reply);
   } else {
-    fail(reply, "unknown command '" + head.toString().substr(0, 40) + "' (send help for the list)");
+    ports::rpc::fail_unknown(reply, command);
   }
   return true;
 }
@@ -116,37 +93,34 @@ void ViewerModule::rpcSnapshot(const ports::Bottle& command, ports::Bottle& repl
     ++snapshots_;
     last_file_ = path.string();
   }
-  reply.clear();
-  reply.addVocab32("ok");
+  ports::rpc::ok(reply);
   reply.addString(path.string());
-  add_count(reply, "estimate", scene.estimate ? 1 : 0);
-  add_count(reply, "truth", scene.truth ? 1 : 0);
-  add_count(reply, "cloud_points", scene.cloud.size());
-  add_count(reply, "contacts", scene.contacts.size());
+  add_pair(reply, "estimate", scene.estimate ? 1 : 0);
+  add_pair(reply, "truth", scene.truth ? 1 : 0);
+  add_pair(reply, "cloud_points", scene.cloud.size());
+  add_pair(reply, "contacts", scene.contacts.size());
 }
 
 void ViewerModule::rpcStatus(ports::Bottle& reply) {
   std::lock_guard<std::mutex> lock(mutex_);
-  reply.clear();
-  reply.addVocab32("ok");
-  add_count(reply, "estimates", estimates_);
-  add_count(reply, "truths", truths_);
-  add_count(reply, "clouds", clouds_);
-  add_count(reply, "contact_messages", contact_messages_);
+  ports::rpc::ok(reply);
+  add_pair(reply, "estimates", estimates_);
+  add_pair(reply, "truths", truths_);
+  add_pair(reply, "clouds", clouds_);
+  add_pair(reply, "contact_messages", contact_messages_);
   add_pose(reply, "estimate", scene_.estimate);
   add_pose(reply, "truth", scene_.truth);
-  add_count(reply, "cloud_points", scene_.cloud.size());
-  add_count(reply, "contacts", scene_.contacts.size());
-  add_count(
-      reply, "ignored",
-      estimate_log_.total() + truth_log_.total() + cloud_log_.total() + contacts_log_.total());
-  add_count(reply, "snapshots", snapshots_);
-  add_count(reply, "frames", frames_);
-  add_count(reply, "render_failures", render_failures_);
-  add_count(reply, "recording", settings_.period > 0 && !recording_stopped_ ? 1 : 0);
-  add_text(reply, "output_dir", settings_.output_dir.string());
-  add_text(reply, "last_file", last_file_);
-  add_text(reply, "mesh", settings_.mesh);
+  add_pair(reply, "cloud_points", scene_.cloud.size());
+  add_pair(reply, "contacts", scene_.contacts.size());
+  add_pair(reply, "ignored",
+           estimate_log_.total() + truth_log_.total() + cloud_log_.total() + contacts_log_.total());
+  add_pair(reply, "snapshots", snapshots_);
+  add_pair(reply, "frames", frames_);
+  add_pair(reply, "render_failures", render_failures_);
+  add_pair(reply, "recording", settings_.period > 0 && !recording_stopped_ ? 1 : 0);
+  add_pair(reply, "output_dir", settings_.output_dir.string());
+  add_pair(reply, "last_file", last_file_);
+  add_pair(reply, "mesh", settings_.mesh);
 }
 
 }  // namespace vtloc::viewer

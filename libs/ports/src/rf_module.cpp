@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "rf_module_signals.h"
+#include "vtloc/ports/rpc_reply.h"
 
 namespace vtloc::ports {
 bool RFModule::configure(ResourceFinder& /*rf*/) { return true; }
@@ -95,15 +96,10 @@ bool RFModule::stopModule(bool wait) {
 }
 
 bool RFModule::basicRespond(const Bottle& command, Bottle& reply) {
-  const Value& head = command.get(0);
-  if (head.isString() || head.isVocab()) {
-    const std::string word = head.asString();
-    const std::string first4 = word.substr(0, 4);
-    if (first4 == "quit" || first4 == "exit" || word == "bye") {
-      reply.addVocab32("bye");
-      stopModule(false);
-      return true;
-    }
+  if (rpc::is_stop_word(rpc::command_word(command))) {
+    reply.addVocab32("bye");
+    stopModule(false);
+    return true;
   }
   reply.addString("command not recognized");
   return false;
