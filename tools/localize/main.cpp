@@ -7,11 +7,11 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "../common/cli_numbers.h"
 #include "vtloc/geometry/exact_backend.h"
 #include "vtloc/geometry/grid_backend.h"
 #include "vtloc/geometry/object_library.h"
@@ -61,24 +61,30 @@ Localises a static object with the memory unscented particle filter and prints i
   std::exit(2);
 }
 
+// The shared number parsers (finite numbers only), with their message as a usage error.
 double parse_double(const std::string& flag, const std::string& v) {
   try {
-    std::size_t pos = 0;
-    const double d = std::stod(v, &pos);
-    if (pos != v.size()) throw std::invalid_argument("trailing");
-    return d;
-  } catch (const std::exception&) {
-    usage_error(flag + " expects a number, got '" + v + "'");
+    return cli::parse_double(flag, v);
+  } catch (const std::invalid_argument& e) {
+    usage_error(e.what());
   }
 }
 
 geometry::Vector3 parse_vec3(const std::string& flag, const std::string& v) {
-  std::stringstream ss(v);
-  std::string part;
-  std::vector<double> xs;
-  while (std::getline(ss, part, ',')) xs.push_back(parse_double(flag, part));
-  if (xs.size() != 3) usage_error(flag + " expects x,y,z, got '" + v + "'");
-  return {xs[0], xs[1], xs[2]};
+  try {
+    const std::vector<double> xs = cli::parse_list(flag, v, 3);
+    return {xs[0], xs[1], xs[2]};
+  } catch (const std::invalid_argument& e) {
+    usage_error(e.what());
+  }
+}
+
+long parse_count(const std::string& flag, const std::string& v, long lo) {
+  try {
+    return static_cast<long>(cli::parse_integer(flag, v, lo, 1L << 40));
+  } catch (const std::invalid_argument& e) {
+    usage_error(e.what());
+  }
 }
 
 geometry::Vector3 centroid(const std::vector<geometry::Vector3>& pts) {
@@ -105,17 +111,7 @@ int main(int argc, char** argv) {
       if (i + 1 >= args.size()) usage_error(a + " needs a value");
       return args[++i];
     };
-    auto integer = [&](long lo) {
-      const std::string v = value();
-      try {
-        std::size_t pos = 0;
-        const long n = std::stol(v, &pos);
-        if (pos != v.size() || n < lo) throw std::invalid_argument("range");
-        return n;
-      } catch (const std::exception&) {
-        usage_error(a + " expects an integer >= " + std::to_string(lo) + ", got '" + v + "'");
-      }
-    };
+    auto integer = [&](long lo) { return parse_count(a, value(), lo); };
     if (a == "--help" || a == "-h") {
       std::fputs(kHelp, stdout);
       return 0;
