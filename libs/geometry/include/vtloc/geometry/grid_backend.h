@@ -51,11 +51,11 @@ class GridBackend final : public NearestPointBackend {
   /// time, with the grid coordinates of q formed in double straight from pᵢ and the blend,
   /// normalisation and offset in single precision; so it agrees with closest() up to float
   /// rounding (≈ 1e-7 relative to the offset) inside the grid, and exactly (the exact backend)
-  /// outside it. Every value depends only on its (point, pose), not on the batch.
+  /// outside it. Every value depends only on its (point, pose), not on the batch. Its
+  /// instruction set is simd_level() (vtloc/geometry/simd.h); every level gives the same bits.
   void closest_from_poses(std::span<const Pose> poses, std::span<const Vector3> points,
                           double* points_out, std::size_t ld, double* squared_out,
                           std::size_t squared_ld) const;
-  /// Its instruction set is simd_level() (vtloc/geometry/simd.h); every level gives the same bits.
 
   /// Interpolated signed distance (exact backend's outside the grid). Needs is_signed().
   double signed_distance(const Vector3& query) const;
