@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "../common/cli_main.h"
 #include "../common/cli_numbers.h"
 #include "vtloc/groundtruth/board.h"
 #include "vtloc/groundtruth/synthetic.h"
@@ -241,18 +242,6 @@ int run(const Args& a) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  for (int i = 1; i < argc; ++i) {
-    if (std::string(argv[i]) == "--help" || std::string(argv[i]) == "-h") {
-      std::cout << kHelp;
-      return 0;
-    }
-  }
-  try {
-    return run(parse(argc, argv));
-  } catch (const std::exception& e) {
-    std::string what = e.what();
-    std::replace(what.begin(), what.end(), '\n', ' ');
-    std::cerr << "vtloc-gtruth: " << what << "\n";
-    return 2;
-  }
+  return vtloc::cli::tool_main("vtloc-gtruth", kHelp, argc, argv,
+                               [&] { return run(parse(argc, argv)); });
 }

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "../common/cli_main.h"
 #include "../common/cli_numbers.h"
 #include "vtloc/geometry/mesh_ops.h"
 #include "vtloc/geometry/object_library.h"
@@ -196,16 +197,6 @@ int run(const Args& a) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  for (int i = 1; i < argc; ++i) {
-    if (std::string(argv[i]) == "--help" || std::string(argv[i]) == "-h") {
-      std::cout << kHelp;
-      return 0;
-    }
-  }
-  try {
-    return run(parse(argc, argv));
-  } catch (const std::exception& e) {
-    std::cerr << "vtloc-sample-cloud: " << e.what() << "\n";
-    return 2;
-  }
+  return vtloc::cli::tool_main("vtloc-sample-cloud", kHelp, argc, argv,
+                               [&] { return run(parse(argc, argv)); });
 }
