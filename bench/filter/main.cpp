@@ -35,7 +35,7 @@ namespace {
 const char* kHelp =
     R"(usage: vtloc-bench [--quick] [--full] [--json] [--data-dir DIR] [--budget S] [--grid-cell M]
                    [--grid-margin M] [--lookup-order point|sigma|both]
-                   [--grid-path fused|generic|both] [--simd auto|sse2|avx2|both]
+                   [--grid-path fused|generic|both] [--simd auto|portable|sse2|avx2|both|all]
                    [--mesh LIST]
                    [--particles LIST] [--points LIST] [--backend LIST] [--threads LIST]
                    [--breakdown]
@@ -65,8 +65,9 @@ frame, closest_batch, results transformed back: the path before the kernel); bot
 them like --lookup-order both (their estimates differ by float rounding, so they are not
 compared). With both options at "both", all four variants alternate.
 --simd: the instruction set of the hand-vectorised kernels (the grid's pose kernel and the
-UKF's moments): auto (default: avx2 when the CPU has it), sse2, avx2, or both alternately in
-one run (their particles are checked to be identical).
+UKF's moments): auto (default: the best the CPU has), portable (plain C++), sse2, avx2, or
+alternately in one run both (avx2, sse2) or all three (their particles are checked to be
+identical).
 --mesh, --particles, --points, --backend, --threads take comma-separated lists that replace
 the sweep's values (e.g. --mesh thesis_box,elephant --particles 100 --points 500 --backend grid
 --threads 1,2). --breakdown adds, per case, the CPU time of the 13-pose predictions of all
@@ -225,14 +226,19 @@ int main(int argc, char** argv) {
         simds = {geometry::SimdLevel::sse2};
       else if (v == "avx2")
         simds = {geometry::SimdLevel::avx2};
+      else if (v == "portable")
+        simds = {geometry::SimdLevel::portable};
       else if (v == "both")
         simds = {geometry::SimdLevel::avx2, geometry::SimdLevel::sse2};
+      else if (v == "all")
+        simds = {geometry::SimdLevel::avx2, geometry::SimdLevel::sse2,
+                 geometry::SimdLevel::portable};
       else
-        return bad("auto, sse2, avx2 or both");
+        return bad("auto, portable, sse2, avx2, both or all");
       for (geometry::SimdLevel l : simds) {
         if (!geometry::simd_level_available(l)) {
-          std::fprintf(stderr, "vtloc-bench: --simd %s: this CPU or build has no AVX2\n",
-                       v.c_str());
+          std::fprintf(stderr, "vtloc-bench: --simd %s: this CPU or build cannot run %s\n",
+                       v.c_str(), geometry::simd_level_name(l));
           return 2;
         }
       }

@@ -154,10 +154,14 @@ TEST(GridPoseKernel, ValuesIndependentOfTheBatch) {
   grid.closest_from_poses({}, pts, nullptr, 0, nullptr, 0);
 }
 
-// The AVX2 variant must give the SSE2 variant's bits for every output, inside the grid, outside
-// it and for non-finite points, on a box and a curved mesh, for several batch shapes.
-TEST(GridPoseKernel, Avx2VariantGivesTheSse2Bits) {
-  if (!simd_level_available(SimdLevel::avx2)) GTEST_SKIP() << "this CPU or build has no AVX2";
+// Every SIMD level must give the portable (plain C++) variant's bits for every output, inside
+// the grid, outside it and for non-finite points, on a box and a curved mesh, for several batch
+// shapes.
+TEST(GridPoseKernel, EverySimdLevelGivesThePortableBits) {
+  std::vector<SimdLevel> levels;
+  for (SimdLevel l : {SimdLevel::sse2, SimdLevel::avx2})
+    if (simd_level_available(l)) levels.push_back(l);
+  ASSERT_FALSE(levels.empty()) << "no SIMD level to compare on this machine";
   const SimdLevel before = simd_level();
   MeshLoadOptions lo;
   lo.largest_dimension = 0.2;
@@ -167,6 +171,7 @@ TEST(GridPoseKernel, Avx2VariantGivesTheSse2Bits) {
   o.margin = 0.05;
   const TriangleMesh meshes[] = {make_box(0.24, 0.17, 0.055),
                                  load_mesh(test::data_mesh("elephant.off"), lo)};
+  const auto bits = [](double v) { return std::bit_cast<std::uint64_t>(v); };
   for (const TriangleMesh& mesh : meshes) {
     const GridBackend grid(mesh, o);
     for (int m : {1, 4, 7, 33, 500}) {
@@ -177,19 +182,19 @@ TEST(GridPoseKernel, Avx2VariantGivesTheSse2Bits) {
             (Vector6() << 0.003 * j, -0.002, 0.001 * j, 0.02, -0.01 * j, 0.0).finished());
       const std::vector<Vector3> pts = root_points(mesh, poses[0], m, rng);
       const std::size_t ld = 3 * m, sq_ld = m;
-      std::vector<double> h_sse(ld * 13), sq_sse(sq_ld * 13), h_avx(ld * 13), sq_avx(sq_ld * 13);
-      set_simd_level(SimdLevel::sse2);
-      grid.closest_from_poses(poses, pts, h_sse.data(), ld, sq_sse.data(), sq_ld);
-      set_simd_level(SimdLevel::avx2);
-      grid.closest_from_poses(poses, pts, h_avx.data(), ld, sq_avx.data(), sq_ld);
-      int differing = 0;
-      for (std::size_t r = 0; r < h_sse.size(); ++r)
-        differing +=
-            std::bit_cast<std::uint64_t>(h_sse[r]) != std::bit_cast<std::uint64_t>(h_avx[r]);
-      for (std::size_t r = 0; r < sq_sse.size(); ++r)
-        differing +=
-            std::bit_cast<std::uint64_t>(sq_sse[r]) != std::bit_cast<std::uint64_t>(sq_avx[r]);
-      EXPECT_EQ(differing, 0) << mesh.faces.size() << " faces, m = " << m;
+      std::vector<double> h_ref(ld * 13), sq_ref(sq_ld * 13);
+      set_simd_level(SimdLevel::portable);
+      grid.closest_from_poses(poses, pts, h_ref.data(), ld, sq_ref.data(), sq_ld);
+      for (SimdLevel level : levels) {
+        std::vector<double> h(ld * 13), sq(sq_ld * 13);
+        set_simd_level(level);
+        grid.closest_from_poses(poses, pts, h.data(), ld, sq.data(), sq_ld);
+        int differing = 0;
+        for (std::size_t r = 0; r < h.size(); ++r) differing += bits(h[r]) != bits(h_ref[r]);
+        for (std::size_t r = 0; r < sq.size(); ++r) differing += bits(sq[r]) != bits(sq_ref[r]);
+        EXPECT_EQ(differing, 0) << simd_level_name(level) << ", " << mesh.faces.size()
+                                << " faces, m = " << m;
+      }
     }
   }
   set_simd_level(before);

@@ -65,9 +65,10 @@ namespace {
 // Every SIMD level available here; row counts 3m that are and are not multiples of the kernel's
 // four-row quads and 64-row blocks.
 std::vector<geometry::SimdLevel> levels() {
-  std::vector<geometry::SimdLevel> out = {geometry::SimdLevel::sse2};
-  if (geometry::simd_level_available(geometry::SimdLevel::avx2))
-    out.push_back(geometry::SimdLevel::avx2);
+  std::vector<geometry::SimdLevel> out;
+  for (geometry::SimdLevel l :
+       {geometry::SimdLevel::portable, geometry::SimdLevel::sse2, geometry::SimdLevel::avx2})
+    if (geometry::simd_level_available(l)) out.push_back(l);
   return out;
 }
 
@@ -126,10 +127,9 @@ TEST(UkfUpdate, PushThroughEqualsDenseOnProximityModel) {
   geometry::set_simd_level(before);
 }
 
-// The AVX2 and SSE2 moments kernels perform the same operations: the same bits.
-TEST(UkfUpdate, SimdLevelsGiveTheSameBits) {
-  if (!geometry::simd_level_available(geometry::SimdLevel::avx2))
-    GTEST_SKIP() << "this CPU or build has no AVX2";
+// Every level's moments kernel performs the portable one's operations: the same bits.
+TEST(UkfUpdate, SimdLevelsGiveThePortableBits) {
+  ASSERT_GT(levels().size(), 1u) << "no SIMD level to compare on this machine";
   std::mt19937 g(22);
   auto backend = std::make_shared<test::BruteForceBackend>(geometry::make_box(0.24, 0.17, 0.055));
   const geometry::SimdLevel before = geometry::simd_level();
@@ -138,13 +138,17 @@ TEST(UkfUpdate, SimdLevelsGiveTheSameBits) {
     const mupf::PoseGaussian& prior = c.prior;
     const mupf::UnscentedTransform ut(6, {0.5, 2.0, 0.0});
     mupf::UkfWorkspace ws;
-    geometry::set_simd_level(geometry::SimdLevel::sse2);
+    geometry::set_simd_level(geometry::SimdLevel::portable);
     const auto a = mupf::ukf_correct(prior, model, ut, ws);
-    geometry::set_simd_level(geometry::SimdLevel::avx2);
-    const auto b = mupf::ukf_correct(prior, model, ut, ws);
-    EXPECT_EQ(a.mean.position, b.mean.position) << "m = " << c.points.size();
-    EXPECT_EQ(a.mean.orientation.coeffs(), b.mean.orientation.coeffs());
-    EXPECT_EQ(a.covariance, b.covariance);
+    for (geometry::SimdLevel level : levels()) {
+      geometry::set_simd_level(level);
+      const auto b = mupf::ukf_correct(prior, model, ut, ws);
+      const std::string where = std::string(geometry::simd_level_name(level)) +
+                                ", m = " + std::to_string(c.points.size());
+      EXPECT_EQ(a.mean.position, b.mean.position) << where;
+      EXPECT_EQ(a.mean.orientation.coeffs(), b.mean.orientation.coeffs()) << where;
+      EXPECT_EQ(a.covariance, b.covariance) << where;
+    }
   }
   geometry::set_simd_level(before);
 }

@@ -206,10 +206,16 @@ void GridBackend::closest_from_poses(std::span<const Pose> poses, std::span<cons
   const grid_kernel::Batch batch{maps.data(),     k,           points.data()->data(), m,
                                  points_out,      ld,          squared_out,           squared_ld,
                                  &answer_outside, exact_.get()};
-  if (simd_level() == SimdLevel::avx2) {
-    grid_kernel::run_avx2(grid, batch);
-  } else {
-    grid_kernel::run_sse2(grid, batch);
+  switch (simd_level()) {
+    case SimdLevel::avx2:
+      grid_kernel::run_avx2(grid, batch);
+      break;
+    case SimdLevel::sse2:
+      grid_kernel::run_sse2(grid, batch);
+      break;
+    case SimdLevel::portable:
+      grid_kernel::run_portable(grid, batch);
+      break;
   }
 }
 

@@ -48,6 +48,9 @@ struct Batch {
   const void* context;
 };
 
+/// Plain C++, one lane at a time: runs everywhere, and is the reference of the others.
+void run_portable(const GridView& grid, const Batch& batch);
+/// Only when simd_level_available(SimdLevel::sse2).
 void run_sse2(const GridView& grid, const Batch& batch);
 /// Only when simd_level_available(SimdLevel::avx2).
 void run_avx2(const GridView& grid, const Batch& batch);

@@ -1,12 +1,13 @@
-// The baseline variant of the grid pose kernel: SSE2 packets on x86-64 (part of the x86-64
-// baseline), plain loops elsewhere, with the same IEEE operations in the same order.
+// The baseline variants of the grid pose kernel: plain C++ one lane at a time (every CPU; the
+// reference) and SSE2 packets (x86-64, whose baseline includes SSE2), with the same IEEE
+// operations in the same order.
+#include <cmath>
+
 #include "grid_kernel.h"
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #include <xmmintrin.h>
-#else
-#include <cmath>
 #endif
 
 namespace vtloc::geometry::grid_kernel {
@@ -102,9 +103,7 @@ struct Sse2Group {
   }
 };
 
-using BaselineGroup = Sse2Group;
-
-#else  // portable: the same operations one lane at a time
+#endif  // __SSE2__
 
 inline float lerp(float a, float b, float t) { return a + t * (b - a); }
 
@@ -167,13 +166,17 @@ struct PortableGroup {
   }
 };
 
-using BaselineGroup = PortableGroup;
-
-#endif
-
 }  // namespace
 
-void run_sse2(const GridView& grid, const Batch& batch) { run_batch<BaselineGroup>(grid, batch); }
+void run_portable(const GridView& grid, const Batch& batch) {
+  run_batch<PortableGroup>(grid, batch);
+}
+
+#if defined(__SSE2__)
+void run_sse2(const GridView& grid, const Batch& batch) { run_batch<Sse2Group>(grid, batch); }
+#else  // never called then (simd_level_available), but must link
+void run_sse2(const GridView& grid, const Batch& batch) { run_portable(grid, batch); }
+#endif
 
 #if !defined(VTLOC_SIMD_AVX2)  // never called then (simd_level_available), but must link
 void run_avx2(const GridView& grid, const Batch& batch) { run_sse2(grid, batch); }

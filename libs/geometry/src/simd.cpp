@@ -15,8 +15,20 @@ bool cpu_has_avx2() {
 #endif
 }
 
+constexpr bool kHasSse2 =
+#if defined(__SSE2__)
+    true;
+#else
+    false;
+#endif
+
+SimdLevel best_level() {
+  if (cpu_has_avx2()) return SimdLevel::avx2;
+  return kHasSse2 ? SimdLevel::sse2 : SimdLevel::portable;
+}
+
 std::atomic<SimdLevel>& active() {
-  static std::atomic<SimdLevel> level{cpu_has_avx2() ? SimdLevel::avx2 : SimdLevel::sse2};
+  static std::atomic<SimdLevel> level{best_level()};
   return level;
 }
 
@@ -24,7 +36,15 @@ std::atomic<SimdLevel>& active() {
 
 bool simd_level_available(SimdLevel level) {
   static const bool avx2 = cpu_has_avx2();
-  return level == SimdLevel::sse2 || (level == SimdLevel::avx2 && avx2);
+  switch (level) {
+    case SimdLevel::portable:
+      return true;
+    case SimdLevel::sse2:
+      return kHasSse2;
+    case SimdLevel::avx2:
+      return avx2;
+  }
+  return false;
 }
 
 SimdLevel simd_level() { return active().load(std::memory_order_relaxed); }
@@ -36,6 +56,16 @@ void set_simd_level(SimdLevel level) {
   active().store(level, std::memory_order_relaxed);
 }
 
-const char* simd_level_name(SimdLevel level) { return level == SimdLevel::avx2 ? "avx2" : "sse2"; }
+const char* simd_level_name(SimdLevel level) {
+  switch (level) {
+    case SimdLevel::portable:
+      return "portable";
+    case SimdLevel::sse2:
+      return "sse2";
+    case SimdLevel::avx2:
+      return "avx2";
+  }
+  return "?";
+}
 
 }  // namespace vtloc::geometry

@@ -3,12 +3,12 @@
 // sigma-point predictions Y, the measurement y, the noise variances V and the mean weights w,
 //   ŷ = Y w,   S = V^(−1/2) (Y − ŷ 1ᵀ),   s = V^(−1/2) (y − ŷ),
 //   G = Sᵀ S  (13 × 13)   and   b = Sᵀ s  (13),
-// in one pass over blocks of rows that stay in L1. One source, two instruction sets: the
-// algorithm is written on "quads" of four doubles (four consecutive rows); the baseline unit
-// implements a quad as two SSE2 registers (or four scalars), the AVX2 unit as one 256-bit
-// register. Both perform the same IEEE operations in the same order, so they give the same
-// bits (tested). Every product sum runs over rows in increasing order within each of the four
-// row classes r mod 4, then adds the classes as (c0 + c1) + (c2 + c3).
+// in one pass over blocks of rows that stay in L1. One source, three instruction sets: the
+// algorithm is written on "quads" of four doubles (four consecutive rows); a quad is four
+// scalars (portable), two SSE2 registers or one 256-bit AVX2 register. All perform the same
+// IEEE operations in the same order, so they give the same bits (tested). Every product sum runs
+// over rows in increasing order within each of the four row classes r mod 4, then adds the classes
+// as (c0 + c1) + (c2 + c3).
 //
 // Included by the two units only; everything here has internal linkage (see the grid kernel).
 #include <cstddef>
@@ -31,6 +31,9 @@ struct Moments {
   double b[kSigma];
 };
 
+/// Plain C++: runs everywhere, and is the reference of the others.
+void moments_portable(const MomentsInput& in, Moments& out);
+/// Only when geometry::simd_level_available(SimdLevel::sse2).
 void moments_sse2(const MomentsInput& in, Moments& out);
 /// Only when geometry::simd_level_available(SimdLevel::avx2).
 void moments_avx2(const MomentsInput& in, Moments& out);

@@ -44,10 +44,16 @@ PoseGaussian ukf_correct(const PoseGaussian& predicted, const MeasurementModel& 
                                       ws.variances.data(),
                                       ut.mean_weights().data()};
     ukf_kernel::Moments moments;
-    if (geometry::simd_level() == geometry::SimdLevel::avx2) {
-      ukf_kernel::moments_avx2(in, moments);
-    } else {
-      ukf_kernel::moments_sse2(in, moments);
+    switch (geometry::simd_level()) {
+      case geometry::SimdLevel::avx2:
+        ukf_kernel::moments_avx2(in, moments);
+        break;
+      case geometry::SimdLevel::sse2:
+        ukf_kernel::moments_sse2(in, moments);
+        break;
+      case geometry::SimdLevel::portable:
+        ukf_kernel::moments_portable(in, moments);
+        break;
     }
     const Matrix13 g =
         Eigen::Map<const Eigen::Matrix<double, 13, 13, Eigen::RowMajor>>(&moments.g[0][0]);

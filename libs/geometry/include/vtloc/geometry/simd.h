@@ -1,13 +1,15 @@
 #pragma once
 // The instruction set of vtloc's hand-vectorised kernels (the grid pose kernel, the UKF's
 // moments). Every level performs the same IEEE operations in the same order (no FMA), so the
-// level changes speed only, never a result; tests check that. The active level starts at the
-// best one this build and CPU support and can be lowered for benchmarks and tests.
+// level changes speed only, never a result: the same bits on an ARM board as on an x86-64
+// workstation; tests check that. The active level starts at the best one this build and CPU
+// support and can be lowered for benchmarks and tests.
 namespace vtloc::geometry {
 
 enum class SimdLevel {
-  sse2,  // the x86-64 baseline (plain C++ on other CPUs)
-  avx2,  // 256-bit registers; x86-64 CPUs with AVX2 (Haswell, Zen and later)
+  portable,  // plain C++, one lane at a time: every CPU (ARM, ...); the reference of the others
+  sse2,      // 128-bit registers: every x86-64 CPU
+  avx2,      // 256-bit registers: x86-64 CPUs with AVX2 (Haswell, Zen and later)
 };
 
 /// True when this build has the level's kernels and the CPU can run them.
