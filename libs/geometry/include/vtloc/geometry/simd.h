@@ -1,8 +1,9 @@
 #pragma once
 // The instruction set of vtloc's hand-vectorised kernels (the grid pose kernel, the UKF's
 // moments). Every level performs the same IEEE operations in the same order (no FMA), so the
-// level changes speed only, never a result: the same bits on an ARM board as on an x86-64
-// workstation; tests check that. The active level starts at the best one this build and CPU
+// level changes speed only, never a result (tests check that; the kernels are compiled without
+// FMA contraction, so even on another architecture they round alike, though Eigen and libm
+// elsewhere in the program may not). The active level starts at the best one this build and CPU
 // support and can be lowered for benchmarks and tests.
 namespace vtloc::geometry {
 
