@@ -1,7 +1,8 @@
 // The AVX2 variant of the grid pose kernel, compiled with -mavx2 (and without FMA, so that it
-// performs exactly the SSE2 variant's operations): four points' coordinates and results in one
-// 256-bit double register instead of two, two points' trilinear blends in one 256-bit float
-// register, and the cell indices formed in vector registers. Called only when the CPU has AVX2.
+// performs exactly the portable and SSE2 variants' operations): four points' coordinates and
+// results in one 256-bit double register instead of two, two points' trilinear blends in one
+// 256-bit float register, and the cell indices formed in vector registers. Called only when the CPU
+// has AVX2.
 #include "grid_kernel.h"
 
 #if defined(VTLOC_SIMD_AVX2)
