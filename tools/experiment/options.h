@@ -51,6 +51,8 @@ struct Options {
   bool planar = true;
   double q_xy = 1e-4;
   double q_yaw = 1e-2;
+  /// Tracking resamples when N_eff < resample_threshold · N (FilterConfig::resample_threshold).
+  double resample_threshold = 0.5;
 };
 
 /// Throws std::invalid_argument with a one-line reason on bad input. Returns nullopt for --help

@@ -159,6 +159,7 @@ TrialRecord run_trial(const Options& options, const ObjectModel& object, int ind
     const double q_z = options.planar ? small : options.q_xy;
     const double q_tilt = options.planar ? small : options.q_yaw;
     start.config.process_noise << options.q_xy, options.q_xy, q_z, q_tilt, q_tilt, options.q_yaw;
+    start.config.resample_threshold = options.resample_threshold;
   }
   {
     std::normal_distribution<double> gauss(0.0, 1.0);

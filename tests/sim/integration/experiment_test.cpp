@@ -131,6 +131,12 @@ TEST(Experiment, BadInputFailsWithAReason) {
   EXPECT_NE(run("--scenario translation --filter standard --object /no/such/mesh.off").status, 0);
   EXPECT_NE(run("--scenario translation --filter standard --object box --estimate median").status,
             0);
+  EXPECT_NE(
+      run("--scenario translation --filter standard --object box --resample-threshold 2").status,
+      0);
+  EXPECT_NE(
+      run("--scenario translation --filter standard --object box --resample-threshold nan").status,
+      0);
   EXPECT_EQ(run("--help").status, 0);
 }
 
