@@ -1,8 +1,12 @@
-// Input integration (zero-order hold, skipped steps, rotation about a pivot) and the memory.
+// Input integration (zero-order hold, skipped steps, rotation about a pivot), the per-step
+// process noise, and the memory.
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 #include "vtloc/mupf/measurement_memory.h"
 #include "vtloc/mupf/motion_model.h"
+#include "vtloc/mupf/unscented_particle_filter.h"
 
 using namespace vtloc;
 
@@ -54,4 +58,46 @@ TEST(MeasurementMemory, BoundedAndMotionCompensated) {
   off.push({geometry::Vector3(1, 0, 0)}, mupf::Modality::visual);
   EXPECT_TRUE(off.past().empty());
   EXPECT_THROW(mupf::MeasurementMemory(mupf::MemoryMode::static_object, 0), std::invalid_argument);
+}
+
+// A per-step process noise (MotionInput::process_noise) replaces the configured diagonal Q: in a
+// prediction-only step from particles at one pose, the sample covariance of the drawn positions
+// is that Q·Δt (anisotropic and correlated here), not the configured one.
+TEST(ProcessNoise, PerStepOverrideIsTheDrawnCovariance) {
+  mupf::FilterConfig config;
+  config.particles = 20000;
+  config.correction = false;
+  config.compute_map = false;  // the Saha MAP is O(N²): not what this test is about
+  config.process_noise << 1e-2, 1e-2, 1e-2, 1e-2, 1e-2, 1e-2;  // what must NOT be drawn
+  mupf::UnscentedParticleFilter filter(config);
+  filter.initialise(mupf::ParticleSet(config.particles));
+  // Along the direction (cos 30°, sin 30°): 4e-4 m²/s, across it 4e-6 m²/s; z 1e-6.
+  const double c = std::cos(M_PI / 6), s = std::sin(M_PI / 6);
+  Eigen::Matrix2d r;
+  r << c, -s, s, c;
+  geometry::Matrix6 q = geometry::Matrix6::Zero();
+  q.topLeftCorner<2, 2>() = r * Eigen::Vector2d(4e-4, 4e-6).asDiagonal() * r.transpose();
+  q(2, 2) = 1e-6;
+  q.bottomRightCorner<3, 3>() = 1e-6 * Eigen::Matrix3d::Identity();
+  mupf::MotionInput input;
+  input.dt = 0.5;
+  input.process_noise = q;
+  filter.step(nullptr, {}, input);
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  for (const mupf::Particle& p : filter.particles())
+    cov += p.state.position * p.state.position.transpose();
+  cov /= static_cast<double>(filter.particles().size());
+  const Eigen::Matrix3d want = 0.5 * q.topLeftCorner<3, 3>();
+  // Sample variances of 20000 draws: relative standard error sqrt(2/N) = 1 %; 5 % is > 4 sigma.
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(cov(i, i), want(i, i), 0.05 * want(i, i)) << i;
+  // The along/across split: the variance across the direction is 100× smaller than along it.
+  const Eigen::Vector2d along(c, s), across(-s, c);
+  const Eigen::Matrix2d cxy = cov.topLeftCorner<2, 2>();
+  EXPECT_NEAR(along.dot(cxy * along), 2e-4, 1e-5);
+  EXPECT_NEAR(across.dot(cxy * across), 2e-6, 1.5e-7);
+
+  geometry::Matrix6 asymmetric = q;
+  asymmetric(0, 1) += 1e-4;
+  input.process_noise = asymmetric;
+  EXPECT_THROW(filter.step(nullptr, {}, input), std::invalid_argument);
 }

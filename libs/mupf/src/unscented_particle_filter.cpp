@@ -65,9 +65,19 @@ StepResult UnscentedParticleFilter::step(const MeasurementModel* update,
   ++step_;
   const std::size_t n = particles_.size();
   // QΔt, floored so that the transition density stays a proper (if narrow) Gaussian.
-  geometry::Vector6 q_diag = config_.process_noise * input.dt;
-  q_diag = q_diag.cwiseMax(config_.covariance_floor);
-  const geometry::Matrix6 q = q_diag.asDiagonal();
+  geometry::Matrix6 q;
+  if (input.process_noise) {
+    const geometry::Matrix6& per_second = *input.process_noise;
+    if (!per_second.allFinite() || (per_second - per_second.transpose()).cwiseAbs().maxCoeff() >
+                                       1e-12 * per_second.cwiseAbs().maxCoeff())
+      throw std::invalid_argument("filter: input process_noise must be finite and symmetric");
+    q = per_second * input.dt;
+    q.diagonal() = q.diagonal().cwiseMax(config_.covariance_floor);
+  } else {
+    const geometry::Vector6 q_diag =
+        (config_.process_noise * input.dt).cwiseMax(config_.covariance_floor);
+    q = q_diag.asDiagonal();
+  }
   const Gaussian6 transition(q);  // factorised once per step
 
   std::vector<double> prev_weights;

@@ -3,6 +3,8 @@
 // The input u_k is the known rigid displacement of the object since the last filter step: the
 // integral of the hand's linear velocity (and optionally an angular velocity about a pivot) under a
 // zero-order hold, accumulated across skipped steps by InputAccumulator.
+#include <optional>
+
 #include "vtloc/geometry/pose.h"
 
 namespace vtloc::mupf {
@@ -11,6 +13,10 @@ namespace vtloc::mupf {
 struct MotionInput {
   geometry::Pose displacement = geometry::Pose::identity();
   double dt = 0.0;  // s, scales the process noise Q
+  /// When set, this step's Q per second (symmetric, positive semi-definite, tangent coordinates
+  /// [translation; rotation]) instead of FilterConfig::process_noise: e.g. a translational noise
+  /// aligned with the pushing direction. Its diagonal is floored like the configured one.
+  std::optional<geometry::Matrix6> process_noise;
 };
 
 /// f(x, u): the object pose moved by the known displacement.
