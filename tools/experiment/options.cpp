@@ -68,6 +68,9 @@ options:
                      normal and the "translation" turns the box by about 20 deg
   --q-xy V           tracking process noise of x and y, m^2/s (default 1e-4)
   --q-yaw V          tracking process noise of the yaw, rad^2/s (default 1e-2)
+  --q-across F       push: horizontal process noise across the pushing direction is F * q-xy
+                     (along it q-xy; default 0.01; 1 is isotropic, as in the thesis); not used
+                     in the rotation
   --resample-threshold F
                      tracking resamples when N_eff < F * N (default 0.5; 0 never resamples)
   --planar           z, roll and pitch nearly constant in the motion model: the object slides on
@@ -199,6 +202,10 @@ std::optional<Options> parse_options(int argc, char** argv) {
     } else if (flag == "--q-yaw") {
       o.q_yaw = parse_number<double>(flag, value());
       if (!(o.q_yaw > 0)) throw std::invalid_argument("--q-yaw: must be > 0");
+    } else if (flag == "--q-across") {
+      o.q_across = parse_number<double>(flag, value());
+      if (!(o.q_across > 0 && o.q_across <= 1e3))
+        throw std::invalid_argument("--q-across: must be in (0, 1000]");
     } else if (flag == "--resample-threshold") {
       o.resample_threshold = parse_number<double>(flag, value());
       if (!(o.resample_threshold >= 0 && o.resample_threshold <= 1))

@@ -51,6 +51,13 @@ struct Options {
   bool planar = true;
   double q_xy = 1e-4;
   double q_yaw = 1e-2;
+  /// Push: ratio of the horizontal translational process noise across the pushing direction to
+  /// q_xy along it (1 = isotropic). The fingertips hold the box sideways, so little motion is
+  /// expected across the push, and the contacts on the pushed face cannot observe it: with 1 the
+  /// filter's mean drifts there (push RMSE 3.15 mm over seeds 1-10, 2.80 over seeds 11-30), with
+  /// 0.01 it does not (1.94 and 2.33 mm). Not used in the rotation (the box is dragged sideways
+  /// there: 16.8 mm against 7.4 when applied).
+  double q_across = 0.01;
   /// Tracking resamples when N_eff < resample_threshold · N (FilterConfig::resample_threshold).
   double resample_threshold = 0.5;
 };

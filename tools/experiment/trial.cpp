@@ -19,6 +19,24 @@ namespace vtloc::experiment {
 
 namespace {
 
+/// Q per second with the horizontal translational noise split along the step's horizontal
+/// displacement (q_xy) and across it (q_across · q_xy); isotropic when the step does not move.
+std::optional<geometry::Matrix6> push_aligned_noise(const mupf::FilterConfig& config,
+                                                    const Options& options,
+                                                    const mupf::MotionInput& u) {
+  Vector3 along = u.displacement.position;
+  along.z() = 0.0;
+  if (!(along.norm() > 1e-9)) return std::nullopt;
+  along.normalize();
+  const Vector3 across = Vector3::UnitZ().cross(along);
+  const double q = config.process_noise[0];
+  geometry::Matrix6 out = config.process_noise.asDiagonal();
+  out.topLeftCorner<2, 2>() =
+      q * (along.head<2>() * along.head<2>().transpose()) +
+      options.q_across * q * (across.head<2>() * across.head<2>().transpose());
+  return out;
+}
+
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t) {
   return std::chrono::duration<double>(Clock::now() - t).count();
@@ -246,7 +264,9 @@ TrialRecord run_trial(const Options& options, const ObjectModel& object, int ind
       input.advance(kControlPeriod);
       const auto points = measured_points(loop.contacts);
       if (points.size() < 2) continue;  // skipped step: the input keeps accumulating
-      const mupf::MotionInput u = input.take();
+      mupf::MotionInput u = input.take();
+      if (!rotation && options.q_across != 1.0)  // the push only: see Options::q_across
+        u.process_noise = push_aligned_noise(start.config, options, u);
       for (auto& f : filters) {
         const auto t0 = Clock::now();
         f->track(points, u);

@@ -76,9 +76,10 @@ TEST(Experiment, TranslationShortRun) {
   // from 1.7 to 4.6 mm, so a single seed cannot carry a tight bound.
   const auto j = run_json("translation", "standard,prediction-only,vision-only", dir, "", 3);
   check_common(j, 3);
-  // Seeds 3-5 measured (2026-12-16, AVX2 kernels): standard 3.2 mm pooled (4.6, 1.8, 2.5),
-  // prediction-only 1.7 mm, the frozen estimate about 106 mm (the box moves 0.17 m); seeds 1-10:
-  // standard 3.15 mm / 1.10 deg, max 10.2 mm. Issue 3's push target is 5 mm / 3 deg.
+  // Seeds 3-5 measured (2026-12-16, AVX2 kernels, push-aligned process noise --q-across 0.01):
+  // standard 1.4 mm / 0.6 deg pooled (max 3.1 mm), prediction-only 1.6 mm, the frozen estimate
+  // about 106 mm (the box moves 0.17 m); with isotropic noise the standard filter gave 3.2 mm
+  // (4.6, 1.8, 2.5). Issue 3's push target is 5 mm / 3 deg.
   EXPECT_LT(rmse_mm(j, "standard"), 5.0);
   EXPECT_LT(rmse_deg(j, "standard"), 2.5);
   EXPECT_LT(j["filters"]["standard"]["translation_max_mm"].get<double>(), 12.0);
