@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <numbers>
 
+#include "vtloc/geometry/metrics.h"
 #include "vtloc/groundtruth/board.h"
 #include "vtloc/groundtruth/opencv.h"
 #include "vtloc/groundtruth/synthetic.h"
@@ -89,9 +90,8 @@ TEST_P(RenderedBoard, EstimateMatchesTheRenderedPose) {
   const GrayImage image = render_board(spec, camera, truth, render);
   const auto estimate = estimate_board_pose(image.view(), spec, camera);
   ASSERT_TRUE(estimate.has_value()) << c.name;
-  const double dt = (estimate->board_in_root.position - truth.position).norm();
-  const double dr =
-      geometry::rotation_angle_between(estimate->board_in_root.orientation, truth.orientation);
+  const double dt = geometry::translation_error(estimate->board_in_root, truth);
+  const double dr = geometry::rotation_error(estimate->board_in_root, truth);
   std::printf(
       "[measure] %-12s d=%.2f m tilt=(%g,%g) spin=%g noise=%g: markers %d, "
       "translation error %.3f mm, rotation error %.3f deg, reprojection %.3f px\n",
@@ -159,9 +159,8 @@ TEST(BoardPose, HalfOccludedBoardIsStillEstimated) {
   fill_rectangle(image, 0, 0, 300, 480, 0);
   const auto estimate = estimate_board_pose(image.view(), spec, camera);
   ASSERT_TRUE(estimate.has_value());
-  const double dt = (estimate->board_in_root.position - truth.position).norm();
-  const double dr =
-      geometry::rotation_angle_between(estimate->board_in_root.orientation, truth.orientation);
+  const double dt = geometry::translation_error(estimate->board_in_root, truth);
+  const double dr = geometry::rotation_error(estimate->board_in_root, truth);
   std::printf(
       "[measure] occluded: markers %d, translation error %.3f mm, rotation error %.3f "
       "deg\n",

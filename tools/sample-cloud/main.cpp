@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "../common/cli_flags.h"
 #include "../common/cli_main.h"
 #include "../common/cli_numbers.h"
 #include "vtloc/geometry/mesh_ops.h"
@@ -72,14 +73,7 @@ Args parse(int argc, char** argv) {
                                            "--viewpoint", "--points",      "--noise",
                                            "--outliers",  "--seed",        "--out"};
   for (int i = 1; i < argc; ++i) {
-    std::string flag = argv[i], value;
-    if (const auto eq = flag.find('='); eq != std::string::npos && flag.rfind("--", 0) == 0) {
-      value = flag.substr(eq + 1);
-      flag = flag.substr(0, eq);
-    } else if (std::find(valued.begin(), valued.end(), flag) != valued.end()) {
-      if (i + 1 >= argc) throw std::invalid_argument(flag + " needs a value");
-      value = argv[++i];
-    }
+    const auto [flag, value] = vtloc::cli::next_flag(argc, argv, i, valued);
     if (flag == "--object") {
       a.object = value;
     } else if (flag == "--largest-dim") {
