@@ -126,27 +126,23 @@ void SimulatorModule::reset() {
 }
 
 ports::Bottle SimulatorModule::status() const {
+  using ports::rpc::add_pair;
   ports::Bottle b;
-  b.addVocab32("ok");
-  auto pair = [&](const std::string& key) -> ports::Bottle& {
-    auto& l = b.addList();
-    l.addString(key);
-    return l;
-  };
-  pair("time").addFloat64(sim_->time());
-  pair("phase").addString(sim_->phase_name());
+  ports::rpc::ok(b);
+  add_pair(b, "time", sim_->time());
+  add_pair(b, "phase", sim_->phase_name());
   auto add_pose = [](ports::Bottle& l, const geometry::Pose& p) {
     for (double v : {p.position.x(), p.position.y(), p.position.z(), p.orientation.x(),
                      p.orientation.y(), p.orientation.z(), p.orientation.w()})
       l.addFloat64(v);
   };
-  add_pose(pair("ground_truth"), sim_->object_pose());
-  auto& est = pair("estimate");
-  if (sim_->estimate()) add_pose(est, *sim_->estimate());
-  pair("clouds").addInt64(static_cast<std::int64_t>(clouds_));
-  pair("ground_truths").addInt64(static_cast<std::int64_t>(ground_truths_));
-  pair("contact_messages").addInt64(static_cast<std::int64_t>(contact_messages_));
-  pair("message").addString(sim_->controller_message());
+  add_pose(ports::rpc::add_key(b, "ground_truth"), sim_->object_pose());
+  ports::Bottle& estimate = ports::rpc::add_key(b, "estimate");
+  if (sim_->estimate()) add_pose(estimate, *sim_->estimate());
+  add_pair(b, "clouds", clouds_);
+  add_pair(b, "ground_truths", ground_truths_);
+  add_pair(b, "contact_messages", contact_messages_);
+  add_pair(b, "message", sim_->controller_message());
   return b;
 }
 

@@ -15,8 +15,7 @@ using ports::rpc::fail;
 
 void add_pose(ports::Bottle& reply, const std::string& key,
               const std::optional<geometry::Pose>& pose) {
-  ports::Bottle& l = reply.addList();
-  l.addString(key);
+  ports::Bottle& l = ports::rpc::add_key(reply, key);
   if (!pose) return;
   const auto& p = pose->position;
   const auto& q = pose->orientation;

@@ -23,31 +23,29 @@ void many(Bottle& reply, std::initializer_list<const char*> lines) {
   many(reply, std::span<const char* const>(lines.begin(), lines.size()));
 }
 
-namespace {
-Bottle& pair_list(Bottle& reply, const std::string& key) {
+Bottle& add_key(Bottle& reply, const std::string& key) {
   Bottle& l = reply.addList();
   l.addString(key);
   return l;
 }
-}  // namespace
 
 void add_pair(Bottle& reply, const std::string& key, const std::string& value) {
-  pair_list(reply, key).addString(value);
+  add_key(reply, key).addString(value);
 }
 void add_pair(Bottle& reply, const std::string& key, const char* value) {
-  pair_list(reply, key).addString(value);
+  add_key(reply, key).addString(value);
 }
 void add_pair(Bottle& reply, const std::string& key, double value) {
-  pair_list(reply, key).addFloat64(value);
+  add_key(reply, key).addFloat64(value);
 }
 void add_pair(Bottle& reply, const std::string& key, std::int64_t value) {
-  pair_list(reply, key).addInt64(value);
+  add_key(reply, key).addInt64(value);
 }
 void add_pair(Bottle& reply, const std::string& key, std::uint64_t value) {
-  pair_list(reply, key).addInt64(static_cast<std::int64_t>(value));
+  add_key(reply, key).addInt64(static_cast<std::int64_t>(value));
 }
 void add_pair(Bottle& reply, const std::string& key, int value) {
-  pair_list(reply, key).addInt64(value);
+  add_key(reply, key).addInt64(value);
 }
 
 std::string command_word(const Bottle& command) {

@@ -20,6 +20,8 @@ void fail(Bottle& reply, const std::string& why);
 void many(Bottle& reply, std::span<const char* const> lines);
 void many(Bottle& reply, std::initializer_list<const char*> lines);
 
+/// Appends the list (key) and returns it, for values of other shapes (key v1 v2 ...).
+Bottle& add_key(Bottle& reply, const std::string& key);
 /// Appends the list (key value).
 void add_pair(Bottle& reply, const std::string& key, const std::string& value);
 void add_pair(Bottle& reply, const std::string& key, const char* value);
