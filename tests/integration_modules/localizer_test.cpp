@@ -1,6 +1,7 @@
 // vtloc-localizer as a process: visual localisation of a simulated thesis-box cloud against its
 // ground truth, the estimate port, tactile tracking, hostile input and configuration errors.
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <limits>
 
@@ -231,10 +232,11 @@ TEST_F(ModuleEnv, TactileTrackingFollowsContactsAndHandVelocity) {
   EXPECT_LT(pose_error(touched, truth).translation_m, 0.01);
   EXPECT_LT(pose_error(touched, truth).rotation_deg, 5.0);
 
-  // The hand pushes along x at 2 cm/s for about 1 s, without contacts: the estimate moves with
-  // it, by v times the time the velocity was fresh (the sending span plus the 0.2 s timeout;
-  // the span is measured because a loaded machine stretches the sleeps).
-  const double speed = 0.02;
+  // The hand pushes along root x at 10 cm/s for about 1 s, without contacts: the estimate moves
+  // with it, by v times the time the velocity was fresh (the sending span plus the 0.2 s timeout;
+  // the span is measured because a loaded machine stretches the sleeps). Fast enough that the
+  // direction is measurable above the process noise (see below).
+  const double speed = 0.1;
   vp::Bottle v;
   for (double x : {speed, 0.0, 0.0}) v.addFloat64(x);
   const auto t0 = std::chrono::steady_clock::now();
@@ -254,6 +256,12 @@ TEST_F(ModuleEnv, TactileTrackingFollowsContactsAndHandVelocity) {
   // MAP can jump between them: allow ~3σ after the ≈ 2 s without measurements.
   EXPECT_LT(std::abs(d.y()), 0.015);
   EXPECT_LT(std::abs(d.z()), 0.015);
+  // The direction: along root x, not along the object's x axis. The box is turned (yaw 0.6,
+  // pitch 0.12 rad), so a displacement applied in the object frame would leave at
+  // acos(R(0,0)) = 35° from x; ≥ 10 cm of travel against ≤ 15 mm of wander is ≤ 9°.
+  const double off_axis_deg = std::acos(d.x() / d.norm()) * 180.0 / M_PI;
+  std::printf("displacement %.1f deg from the pushing direction\n", off_axis_deg);
+  EXPECT_LT(off_axis_deg, 15.0);
 
   // An angular velocity (about the estimate's centre when no pivot is given) turns it in place.
   const double omega = 0.3;  // rad/s about z
