@@ -139,7 +139,8 @@ TEST(LoadMesh, BrokenFilesNameFileAndProblem) {
                     "degenerate");
   expect_load_error(dir.file("garbage.off", "this is not a mesh at all\n\x01\x02\x03"),
                     "OFF header");
-  expect_load_error(dir.file("garbage.obj", "\x01\x02 nothing useful\n"), "");
+  // assimp refuses it; its own reason follows ours and its wording varies between versions.
+  expect_load_error(dir.file("garbage.obj", "\x01\x02 nothing useful\n"), "cannot import");
   expect_load_error(dir.file("points.off", "OFF\n3 0 0\n0 0 0\n1 0 0\n0 1 0\n"), "empty");
   expect_load_error(dir.file("short.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n"), "ends early");
   expect_load_error(dir.file("nan.off", "OFF\n3 1 0\n0 0 0\n1 0 0\nnan 1 0\n3 0 1 2\n"),
