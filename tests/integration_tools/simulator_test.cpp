@@ -352,9 +352,15 @@ TEST_F(SimulatorTest, RpcAnswersAndQuitStops) {
   }
   EXPECT_EQ(rpc(client, "set-estimate -0.4 0 -0.0725 0 0 0.884 0.467").get(0).asString(), "ok");
   EXPECT_EQ(rpc(client, "phase approach").get(0).asString(), "ok");
+  // Simulated time never goes back unless reset restarts it. Let it run on for another second
+  // of wall time (as fast as possible), then the reset and the status that follows it (a few
+  // milliseconds) must find it below where it was: a reset that does nothing leaves it above.
+  std::this_thread::sleep_for(std::chrono::milliseconds(1000));
+  const double before_reset = rpc(client, "status").findGroup("time").get(1).asFloat64();
+  EXPECT_GT(before_reset, t1);
   EXPECT_EQ(rpc(client, "reset").get(0).asString(), "ok");
   const double t2 = rpc(client, "status").findGroup("time").get(1).asFloat64();
-  EXPECT_LT(t2, t1 + 1.0);  // time restarted (it runs on at once, as fast as possible)
+  EXPECT_LT(t2, before_reset) << "time did not restart (before reset " << before_reset << " s)";
   rpc(client, "quit");
   EXPECT_EQ(sim_->wait(20000), 0) << slurp(dir_.file("simulator.err"));
 }
