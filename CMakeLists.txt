@@ -56,7 +56,8 @@ if(EXISTS ${VTLOC_CGAL_DATA_ARCHIVE} AND NOT EXISTS ${CMAKE_BINARY_DIR}/data/mes
   file(ARCHIVE_EXTRACT INPUT ${VTLOC_CGAL_DATA_ARCHIVE} DESTINATION ${CMAKE_BINARY_DIR} PATTERNS ${patterns})
   file(TOUCH ${CMAKE_BINARY_DIR}/data/meshes/.extracted)
 elseif(NOT EXISTS ${VTLOC_CGAL_DATA_ARCHIVE})
-  message(WARNING "libcgal-demo is not installed: tests that need its meshes will fail (run scripts/install-deps)")
+  # The unit tests are always built and several need these meshes: fail here, not in ctest.
+  message(FATAL_ERROR "libcgal-demo is not installed (${VTLOC_CGAL_DATA_ARCHIVE}): the tests need its meshes (run scripts/install-deps)")
 endif()
 
 # Libraries, in dependency order (see docs in README: ports, geometry, mupf, sim; render: the

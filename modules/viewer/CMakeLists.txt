@@ -4,10 +4,9 @@
 # Debian's VTK config references MPI::MPI_C, so MPI is looked up first.
 find_package(MPI COMPONENTS C QUIET)
 find_package(VTK COMPONENTS RenderingOpenGL2 RenderingCore RenderingFreeType FiltersCore
-  FiltersSources IOImage CommonCore CommonDataModel QUIET)
-if(NOT VTK_FOUND)
-  message(WARNING "VTK not found: vtloc-viewer is not built")
-  return()
+  FiltersSources IOImage CommonCore CommonDataModel)
+if(NOT VTK_FOUND)  # a missing viewer (and its tests) must fail the configure, not skip them
+  message(FATAL_ERROR "VTK not found: vtloc-viewer needs it (run scripts/install-deps)")
 endif()
 file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(vtloc-viewer ${sources} ${CMAKE_SOURCE_DIR}/modules/localizer/point_messages.cpp)

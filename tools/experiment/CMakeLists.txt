@@ -1,15 +1,13 @@
 # vtloc-experiment: thesis experiments in the simulated world (needs libs/sim and libs/mupf).
 # Debian's VTK config references MPI::MPI_C, so MPI is looked up first.
 if(NOT TARGET vtloc_mupf OR NOT TARGET vtloc_sim)
-  message(WARNING "vtloc-experiment needs vtloc_mupf and vtloc_sim: not built")
-  return()
+  message(FATAL_ERROR "vtloc-experiment needs vtloc_mupf and vtloc_sim")
 endif()
 find_package(MPI COMPONENTS C QUIET)
 find_package(VTK COMPONENTS ChartsCore ViewsContext2D RenderingContextOpenGL2 RenderingOpenGL2
-  RenderingFreeType InteractionStyle IOImage CommonDataModel QUIET)
-if(NOT VTK_FOUND)
-  message(WARNING "VTK not found: vtloc-experiment is not built")
-  return()
+  RenderingFreeType InteractionStyle IOImage CommonDataModel)
+if(NOT VTK_FOUND)  # sim.experiment needs the tool: fail the configure instead of skipping it
+  message(FATAL_ERROR "VTK not found: vtloc-experiment needs it (run scripts/install-deps)")
 endif()
 file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(vtloc-experiment ${sources})
