@@ -73,6 +73,9 @@ options:
                      in the rotation
   --resample-threshold F
                      tracking resamples when N_eff < F * N (default 0.5; 0 never resamples)
+  --velocity-bias F  the filters receive (1 + F) times the commanded hand velocity as input
+                     (the world is unchanged): an input error only the contacts can correct
+                     (default 0; F in [-0.9, 2])
   --planar           z, roll and pitch nearly constant in the motion model: the object slides on
                      the table (default)
   --no-planar        the same process noise on every position and every rotation axis, as in
@@ -210,6 +213,10 @@ std::optional<Options> parse_options(int argc, char** argv) {
       o.resample_threshold = parse_number<double>(flag, value());
       if (!(o.resample_threshold >= 0 && o.resample_threshold <= 1))
         throw std::invalid_argument("--resample-threshold: must be in [0, 1]");
+    } else if (flag == "--velocity-bias") {
+      o.velocity_bias = parse_number<double>(flag, value());
+      if (!(o.velocity_bias >= -0.9 && o.velocity_bias <= 2))
+        throw std::invalid_argument("--velocity-bias: must be in [-0.9, 2]");
     } else if (flag == "--planar") {
       o.planar = true;
     } else if (flag == "--drag-x") {

@@ -60,6 +60,10 @@ struct Options {
   double q_across = 0.01;
   /// Tracking resamples when N_eff < resample_threshold · N (FilterConfig::resample_threshold).
   double resample_threshold = 0.5;
+  /// The filters receive (1 + velocity_bias) times the commanded hand velocity (linear and
+  /// angular) as input; the world moves with the commanded one. A miscalibrated input that only
+  /// the contacts can correct: prediction-only drifts by the bias times the distance pushed.
+  double velocity_bias = 0.0;
 };
 
 /// Throws std::invalid_argument with a one-line reason on bad input. Returns nullopt for --help

@@ -251,15 +251,16 @@ TrialRecord run_trial(const Options& options, const ObjectModel& object, int ind
       controller.push();
     }
     mupf::InputAccumulator input;
+    const double input_gain = 1.0 + options.velocity_bias;  // the filters' input only
     do {
       loop.period();
       if (options.angular_input && loop.out.angular_velocity.squaredNorm() > 0.0) {
         // The hand turns about a fixed vertical through the pivot: the rigid motion is that
         // rotation alone (the fingertip's own velocity is a consequence of it, not an extra
         // translation on top of it).
-        input.set_velocity(Vector3::Zero(), loop.out.angular_velocity, loop.out.pivot);
+        input.set_velocity(Vector3::Zero(), input_gain * loop.out.angular_velocity, loop.out.pivot);
       } else {
-        input.set_velocity(loop.out.fingertip_velocity);
+        input.set_velocity(input_gain * loop.out.fingertip_velocity);
       }
       input.advance(kControlPeriod);
       const auto points = measured_points(loop.contacts);

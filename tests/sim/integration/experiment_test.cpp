@@ -74,16 +74,22 @@ TEST(Experiment, TranslationShortRun) {
   // Three trials (seeds 3-5) pooled: one push trial of the standard filter ranges from 1.8 to
   // 5.1 mm over seeds 1-10, and a change of float rounding alone (same algebra) moved seed 3
   // from 1.7 to 4.6 mm, so a single seed cannot carry a tight bound.
-  const auto j = run_json("translation", "standard,prediction-only,vision-only", dir, "", 3);
+  // The filters' input velocity is 30 % too fast (--velocity-bias 0.3, the world unchanged).
+  // Without it the input alone tracks the push (prediction-only 1.6 mm, standard 1.4 mm: the
+  // test could not tell a filter that ignores the contacts); with it only the contacts can
+  // hold the estimate on the box, which the input drags ahead by up to 0.3 x 0.17 m.
+  const auto j = run_json("translation", "standard,prediction-only,vision-only", dir,
+                          "--velocity-bias 0.3", 3);
   check_common(j, 3);
-  // Seeds 3-5 measured (2026-12-16, AVX2 kernels, push-aligned process noise --q-across 0.01):
-  // standard 1.4 mm / 0.6 deg pooled (max 3.1 mm), prediction-only 1.6 mm, the frozen estimate
-  // about 106 mm (the box moves 0.17 m); with isotropic noise the standard filter gave 3.2 mm
-  // (4.6, 1.8, 2.5). Issue 3's push target is 5 mm / 3 deg.
+  // Seeds 3-5 measured (2026-12-17, push-aligned process noise --q-across 0.01, bias 0.3):
+  // standard 1.5 mm / 1.2 deg pooled (max 3.0 mm); prediction-only 32.5 mm (max 52.6 mm); the
+  // frozen estimate about 106 mm (the box moves 0.17 m). Issue 3's push target is 5 mm / 3 deg.
   EXPECT_LT(rmse_mm(j, "standard"), 5.0);
   EXPECT_LT(rmse_deg(j, "standard"), 2.5);
   EXPECT_LT(j["filters"]["standard"]["translation_max_mm"].get<double>(), 12.0);
-  EXPECT_LT(rmse_mm(j, "prediction-only"), 4.0);
+  // Sensing: the contacts remove the input's bias (measured 21x better than without them).
+  EXPECT_GT(rmse_mm(j, "prediction-only"), 5.0 * rmse_mm(j, "standard"));
+  EXPECT_GT(rmse_mm(j, "prediction-only"), 20.0);
   EXPECT_GT(rmse_mm(j, "vision-only"), 50.0);
   for (const char* f : {"steps.csv", "contacts.csv", "ground_truth.csv", "cloud_000.ply"}) {
     EXPECT_TRUE(std::filesystem::exists(dir + "/trial_000/" + f)) << f;
@@ -138,6 +144,10 @@ TEST(Experiment, BadInputFailsWithAReason) {
   EXPECT_NE(
       run("--scenario translation --filter standard --object box --resample-threshold nan").status,
       0);
+  EXPECT_NE(run("--scenario translation --filter standard --object box --velocity-bias -1").status,
+            0);
+  EXPECT_NE(run("--scenario translation --filter standard --object box --velocity-bias x").status,
+            0);
   EXPECT_EQ(run("--help").status, 0);
 }
 
