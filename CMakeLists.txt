@@ -30,9 +30,12 @@ add_compile_options(-Wall -Wextra)
 if(VTLOC_WERROR)
   add_compile_options(-Werror)
 endif()
+# Test time limits are stated for Release; instrumented code runs several times slower.
+set(VTLOC_TEST_TIMEOUT_SCALE 1)
 if(VTLOC_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  set(VTLOC_TEST_TIMEOUT_SCALE 4)
 endif()
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_SOURCE_DIR}/cmake)

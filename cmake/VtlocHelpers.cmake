@@ -40,12 +40,14 @@ endfunction()
 
 # vtloc_add_gtests(LABEL <label> LIBS ...): one GoogleTest executable per *_test.cpp in the
 # current source dir, registered with ctest under the given label (unit, integration, accuracy).
+# TIMEOUT (s, default 600) is for Release and is multiplied by VTLOC_TEST_TIMEOUT_SCALE.
 function(vtloc_add_gtests)
   cmake_parse_arguments(ARG "" "LABEL;TIMEOUT" "LIBS" ${ARGN})
   find_package(GTest REQUIRED)
   if(NOT ARG_TIMEOUT)
     set(ARG_TIMEOUT 600)
   endif()
+  math(EXPR ARG_TIMEOUT "${ARG_TIMEOUT} * ${VTLOC_TEST_TIMEOUT_SCALE}")
   file(GLOB tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
   foreach(test_source IN LISTS tests)
     get_filename_component(stem ${test_source} NAME_WE)

@@ -13,4 +13,5 @@ target_link_libraries(test_sim_experiment PRIVATE GTest::gtest
 set_target_properties(test_sim_experiment PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
 add_test(NAME sim.experiment COMMAND test_sim_experiment $<TARGET_FILE:vtloc-experiment>
   WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
-set_tests_properties(sim.experiment PROPERTIES LABELS integration TIMEOUT 900)
+math(EXPR timeout "900 * ${VTLOC_TEST_TIMEOUT_SCALE}")  # Release: 415 s measured under load
+set_tests_properties(sim.experiment PROPERTIES LABELS integration TIMEOUT ${timeout})
