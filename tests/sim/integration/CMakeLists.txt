@@ -13,5 +13,7 @@ target_link_libraries(test_sim_experiment PRIVATE GTest::gtest
 set_target_properties(test_sim_experiment PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
 add_test(NAME sim.experiment COMMAND test_sim_experiment $<TARGET_FILE:vtloc-experiment>
   WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
-math(EXPR timeout "900 * ${VTLOC_TEST_TIMEOUT_SCALE}")  # Release: 415 s measured under load
+# Release: 415 s alone on the shared 2-core machine, over 900 s beside the accuracy tests
+# under ctest -j2 there (2026-12-17); the limit only stops a hung run.
+math(EXPR timeout "1800 * ${VTLOC_TEST_TIMEOUT_SCALE}")
 set_tests_properties(sim.experiment PROPERTIES LABELS integration TIMEOUT ${timeout})
