@@ -28,7 +28,7 @@ constexpr double kMaxCoordinate = 10.0;
 vp::BottleLimits limits() {
   vp::BottleLimits l;
   l.maxBytes = 1 << 20;
-  l.maxItems = 1 << 16;
+  l.max_items = 1 << 16;
   return l;
 }
 
@@ -53,20 +53,20 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     switch ((data[0] >> 1) % 3) {
       case 0: {
         vl::CloudMessage m;
-        vl::readWire(m, in, d, limits());
+        vl::read_wire(m, in, d, limits());
         check_screened(vl::screen_cloud(m.points, kMaxCloudPoints, kMaxCoordinate),
                        kMaxCloudPoints);
         break;
       }
       case 1: {
         vp::Bottle b;
-        vp::readWire(b, in, d, limits());
+        vp::read_wire(b, in, d, limits());
         check_screened(vl::screen_contacts(b, kMaxContacts, kMaxCoordinate), kMaxContacts);
         break;
       }
       default: {
         vp::Vector v;
-        vp::readWire(v, in, d, limits());
+        vp::read_wire(v, in, d, limits());
         const vl::HandVelocity h = vl::velocity_from_numbers(v.values);
         check(h.linear.allFinite() && h.angular.allFinite() && h.pivot.allFinite());
         break;

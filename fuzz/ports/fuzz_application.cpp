@@ -1,4 +1,4 @@
-// libFuzzer target: the yarpmanager application reader (ports::parseApplication) and the
+// libFuzzer target: the yarpmanager application reader (ports::parse_application) and the
 // flattening of nested applications must either succeed or throw ConfigError on any input; any
 // other exception, crash, leak or UB is a finding.
 #include <cstddef>
@@ -22,7 +22,7 @@ extern "C" int LLVMFuzzerInitialize(int*, char***) {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view xml(reinterpret_cast<const char*>(data), size);
   try {
-    const vp::Application app = vp::parseApplication(xml, "fuzz.xml");
+    const vp::Application app = vp::parse_application(xml, "fuzz.xml");
     // One nested application: it resolves to this one again, a cycle that must end at the depth
     // bound with a ConfigError. Several: each resolves to a small leaf (resolving them all to
     // this one would grow as n^8 by construction, which says nothing about the reader).
@@ -35,7 +35,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     leaf.connections.back().to = "/leaf/in";
     const bool cycle = app.applications.size() == 1;
     const vp::Application flat =
-        vp::flattenApplication(app, [&](const std::string&) { return cycle ? app : leaf; });
+        vp::flatten_application(app, [&](const std::string&) { return cycle ? app : leaf; });
     if (cycle) std::abort();  // the cycle was not refused
     if (flat.modules.size() != app.modules.size() + app.applications.size()) std::abort();
   } catch (const vp::ConfigError&) {
