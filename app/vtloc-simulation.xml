@@ -3,8 +3,8 @@
        object's cloud, the fingertip contacts and the pushing fingertip's velocity; the localizer
        reads them. With a name server running (vtloc-server):
          vtloc-manager --application app/vtloc-simulation.xml --run --connect
-       then `localize`, `tactile-on` on /vtloc-localizer/rpc and drive the phases on
-       /vtloc-simulator/rpc; /vtloc-simulator/ground_truth:o carries the true pose.
+       then `localize` on /vtloc-localizer/rpc; /vtloc-simulator/ground_truth:o carries the
+       true pose. The hand's phases need vtloc-controller: see app/vtloc-thesis.xml.
        vtloc-viewer draws the estimate, the true pose, the cloud and the contacts: send
        `snapshot scene.png` to /vtloc-viewer/rpc (PNGs go to its output_dir, here the manager's
        working directory; --period 0.2 would record frames to frames/). -->

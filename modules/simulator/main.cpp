@@ -1,12 +1,12 @@
 // vtloc-simulator: the simulated thesis scene (libs/sim: MuJoCo world, thesis cloud or depth
-// camera, fingertip contacts, hand controller) behind YARP-compatible ports. See
+// camera, fingertip contacts) and the robot's hand behind YARP-compatible ports. See
 // simulator_module.h for the ports and conf/simulator.ini for every setting.
 #include "simulator_module.h"
 
 namespace {
 
 constexpr const char* kHelp =
-    R"(vtloc-simulator: the simulated object, table and hand, published on ports.
+    R"(vtloc-simulator: the simulated object, table and robot hand, behind ports.
 
 usage: vtloc-simulator [--from simulator.ini] [--key value] [--group::key value]
 
@@ -19,19 +19,23 @@ be overridden on the command line, group keys as --cloud::points 200. Unknown ke
   real_time_factor R      simulated s per wall s; 0 = as fast as possible (default 1)
   period S                module cycle in wall s (default 0.01)
   fast_step S             simulated s per cycle when as fast as possible (default 0.1)
-  control_period S        controller, contacts and velocity period, simulated s (default 0.01)
+  control_period S        robot state, contacts and velocity period, simulated s (default 0.01)
   ground_truth_period S   (default 0.01)
-  localize_duration S     default length of `phase localize` (default 3)
+  [robot]  yaw_offset_deg, wrist_offset x y z (encoder offsets), command_timeout S (default 0.2)
   [cloud]  mode thesis|camera|off, points, noise, period, observer x y z, occlusion
   [camera] width, height, fov_deg, noise, outliers, eye x y z, target x y z (mode camera)
 
 Ports (prefix /<name>; envelope time = simulated time):
-  cloud:o         yarp::sig::PointCloud<DataXYZ>, object points in the root frame (m)
-  contacts:o      Bottle of (x y z) fingertip contacts, written when non-empty
-  velocity:o      yarp::sig::Vector vx vy vz, commanded pushing-fingertip velocity (m/s)
-  ground_truth:o  Bottle x y z qx qy qz qw, object frame -> root frame
-  rpc             help, reset, phase NAME [duration], set-estimate x y z qx qy qz qw, status,
-                  quit
+  cloud:o               yarp::sig::PointCloud<DataXYZ>, object points in the root frame (m)
+  contacts:o            Bottle of (x y z) fingertip contacts, written when non-empty
+  right_hand/state:o    (wrist x y z qx qy qz qw) (velocity vx vy vz wx wy wz)
+                        (fingers q0..q7) (touch t0..t3): encoders and fingertip skin
+  right_hand/command:i  (wrist x y z qx qy qz qw) [(velocity ...)] [(fingers q0..q7)]
+  velocity:o            yarp::sig::Vector vx vy vz wx wy wz px py pz: the hand's motion
+                        from the encoders (wrist velocity, angular velocity, wrist as pivot)
+  ground_truth:o        Bottle x y z qx qy qz qw, object frame -> root frame
+  rpc                   help, reset, status, quit
+The hand's phases (approach, push, rotate, ...) are vtloc-controller's.
 
 Needs a running name server (vtloc-server). Stops on quit, SIGINT or SIGTERM.
 )";

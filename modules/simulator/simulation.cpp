@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "vtloc/geometry/object_library.h"
+#include "vtloc/robot/simulated_robot.h"
 #include "vtloc/sim/depth_camera.h"
 #include "vtloc/sim/scenario.h"
 #include "vtloc/sim/thesis_cloud.h"
@@ -19,9 +20,9 @@ constexpr std::uint64_t kCameraStream = 0xbf58476d1ce4e5b9ULL;
 Simulation::Simulation(const SimulatorSettings& settings) : settings_(settings) {
   const auto mesh = geometry::resolve_object(settings.object);
   world_ = std::make_unique<sim::World>(sim::thesis_scenario(mesh, settings.mass));
-  contact_sensor_ = std::make_unique<sim::ContactSensor>(*world_, sim::ContactSensorConfig{});
-  controller_ = std::make_unique<sim::HandController>(world_->scenario().hand.geometry,
-                                                      sim::ControllerConfig{}, mesh);
+  sim::ContactSensorConfig sensing;
+  sensing.encoder_offset = settings.encoder_offset;
+  contact_sensor_ = std::make_unique<sim::ContactSensor>(*world_, sensing);
   if (settings.cloud_mode == CloudMode::thesis)
     thesis_cloud_ =
         std::make_unique<sim::ThesisCloud>(settings.thesis, settings.seed ^ kCloudStream);
@@ -34,14 +35,20 @@ Simulation::~Simulation() = default;
 double Simulation::time() const { return world_->time(); }
 
 TickOutput Simulation::tick() {
-  TickOutput out;
-  out.control = controller_->update(world_->time(), contact_sensor_->encoders(*world_), touching_);
-  world_->set_hand_command(out.control.command);
+  const sim::HandJoints& offset = contact_sensor_->config().encoder_offset;
+  if (command_) {
+    if (command_age() > settings_.command_timeout) {
+      command_->linear_velocity.setZero();
+      command_->angular_velocity.setZero();
+    }
+    world_->set_hand_command(robot::simulated_command(*command_, *world_, offset));
+  }
   world_->run_until(world_->time() + settings_.control_period);
+  TickOutput out;
   out.time = world_->time();
   out.contacts = contact_sensor_->read(*world_);
-  for (sim::Finger f : sim::kAllFingers)
-    touching_[static_cast<std::size_t>(f)] = out.contacts.touching(f);
+  contacts_ = out.contacts;
+  out.state = robot::simulated_state(*world_, offset, out.contacts);
 
   if (thesis_cloud_) {
     sim::PointCloud cloud;
@@ -59,40 +66,25 @@ TickOutput Simulation::tick() {
   return out;
 }
 
-void Simulation::start_phase(const std::string& phase, double duration) {
-  auto need_estimate = [&]() -> const geometry::Pose& {
-    if (!estimate_)
-      throw std::logic_error("phase " + phase + " needs an estimate: send set-estimate first");
-    return *estimate_;
-  };
-  if (phase == "localize")
-    controller_->localize(duration > 0 ? duration : settings_.localize_duration);
-  else if (phase == "approach")
-    controller_->approach(need_estimate(), false);
-  else if (phase == "approach-corner")
-    controller_->approach(need_estimate(), true);
-  else if (phase == "push")
-    controller_->push();
-  else if (phase == "pull")
-    controller_->pull();
-  else if (phase == "rotate")
-    controller_->rotate(need_estimate());
-  else if (phase == "home")
-    controller_->home();
-  else if (phase == "stop")
-    controller_->stop();
-  else
-    throw std::invalid_argument("unknown phase '" + phase +
-                                "' (localize, approach, approach-corner, push, pull, rotate, "
-                                "home, stop)");
+void Simulation::command(const robot::CommandMessage& c) {
+  if (!command_) {
+    // The first command: the fingers hold where they are unless it says otherwise.
+    command_ = control::RobotCommand{};
+    command_->fingers = state().fingers;
+  }
+  command_->wrist = c.wrist;
+  command_->linear_velocity = c.linear_velocity;
+  command_->angular_velocity = c.angular_velocity;
+  if (c.fingers) command_->fingers = *c.fingers;
+  command_time_ = world_->time();
 }
+
+double Simulation::command_age() const { return command_ ? world_->time() - command_time_ : -1.0; }
 
 geometry::Pose Simulation::object_pose() const { return world_->object_pose(); }
 
-std::string Simulation::phase_name() const {
-  return std::string(sim::phase_name(controller_->phase()));
+control::RobotState Simulation::state() const {
+  return robot::simulated_state(*world_, contact_sensor_->config().encoder_offset, contacts_);
 }
-
-const std::string& Simulation::controller_message() const { return controller_->message(); }
 
 }  // namespace vtloc::simulator

@@ -1,19 +1,21 @@
 #pragma once
-// The simulated session: world, sensors and hand controller of libs/sim advanced one control
-// period at a time. Knows nothing of ports or clocks; the module publishes what a tick yields.
+// The simulated session: the world and the robot of libs/sim advanced one control period at a
+// time. The robot holds the last command it was given (robot/simulated_robot.h); the phases are
+// vtloc-controller's. Knows nothing of ports or clocks; the module publishes what a tick yields.
 #include <memory>
 #include <optional>
 
 #include "simulator_settings.h"
+#include "vtloc/control/robot.h"
+#include "vtloc/robot/robot_messages.h"
 #include "vtloc/sim/contact_sensor.h"
-#include "vtloc/sim/hand_controller.h"
 
 namespace vtloc::simulator {
 
 struct TickOutput {
   double time = 0.0;  // simulated time after the tick
   sim::Contacts contacts;
-  sim::ControlOutput control;
+  control::RobotState state;                   // encoders and fingertip skin, now
   std::optional<sim::PointCloud> cloud;        // when one is due
   std::optional<sim::TimedPose> ground_truth;  // when one is due
 };
@@ -24,30 +26,29 @@ class Simulation {
   explicit Simulation(const SimulatorSettings& settings);
   ~Simulation();
 
-  /// Runs the controller and the physics for one control period, then reads the sensors.
+  /// Runs the physics for one control period under the held command, then reads the sensors.
   TickOutput tick();
   double time() const;
 
-  // Controller phases (they start at the next tick). Those needing the object pose take the
-  // estimate given with set_estimate(); throw std::logic_error when there is none.
-  void set_estimate(const geometry::Pose& estimate) { estimate_ = estimate; }
-  const std::optional<geometry::Pose>& estimate() const { return estimate_; }
-  /// `duration` (> 0) overrides the configured length of `localize`.
-  void start_phase(const std::string& phase, double duration = 0.0);
+  /// A robot command (command:i): the wrist's target and feed-forward velocity, and the finger
+  /// targets when given. It holds until the next one; after `command_timeout` simulated seconds
+  /// without one the feed-forward velocity drops to zero (a controller's watchdog).
+  void command(const robot::CommandMessage& command);
+  /// Simulated seconds since the last command (negative: none yet).
+  double command_age() const;
 
   geometry::Pose object_pose() const;
-  std::string phase_name() const;
-  const std::string& controller_message() const;
+  control::RobotState state() const;
 
  private:
   SimulatorSettings settings_;
   std::unique_ptr<sim::World> world_;
   std::unique_ptr<sim::ContactSensor> contact_sensor_;
-  std::unique_ptr<sim::HandController> controller_;
   std::unique_ptr<sim::ThesisCloud> thesis_cloud_;
   std::unique_ptr<sim::DepthCamera> camera_;
-  std::optional<geometry::Pose> estimate_;
-  std::array<bool, sim::kFingerCount> touching_{};
+  std::optional<control::RobotCommand> command_;
+  double command_time_ = 0.0;
+  sim::Contacts contacts_;
   double next_camera_ = 0.0;
   double next_ground_truth_ = 0.0;
 };

@@ -11,7 +11,17 @@ void log_line(const std::string& message) {
   std::fprintf(stderr, "vtloc-simulator: %s\n", message.c_str());
 }
 
-SimulatorModule::SimulatorModule() = default;
+SimulatorModule::SimulatorModule()
+    : commands_table_({
+          {"reset", "reset: rebuild the world at time 0 (same seed)",
+           [this](const ports::Bottle&, ports::Bottle& reply) {
+             reset();
+             ports::rpc::ok(reply);
+           }},
+          {"status", "status: time, ground truth, wrist, message counts, command age",
+           [this](const ports::Bottle&, ports::Bottle& reply) { reply = status(); }},
+      }) {}
+
 SimulatorModule::~SimulatorModule() = default;
 
 bool SimulatorModule::configure(ports::ResourceFinder& rf) {
@@ -20,10 +30,15 @@ bool SimulatorModule::configure(ports::ResourceFinder& rf) {
   settings_ = read_settings(rf);
   setName(settings_.name);
   sim_ = std::make_unique<Simulation>(settings_);
+  ports::PortOptions command_opts;
+  command_opts.maxMessageBytes = 4096;  // a command is about 300 bytes
   cloud_port_.open(getName("cloud:o"));
   contacts_port_.open(getName("contacts:o"));
+  state_port_.open(getName("right_hand/state:o"));
   velocity_port_.open(getName("velocity:o"));
   ground_truth_port_.open(getName("ground_truth:o"));
+  command_port_.open(getName("right_hand/command:i"), command_opts);
+  command_port_.useCallback([this](ports::Bottle& b) { onCommand(b); });
   attach(rpc_);
   rpc_.open(getName("rpc"));
   wall_start_ = Clock::now();
@@ -57,19 +72,22 @@ bool SimulatorModule::updateModule() {
     }
   }
   while (sim_->time() + 0.5 * settings_.control_period < target && !isStopping()) {
-    const TickOutput out = sim_->tick();
-    publish(out);
-    if (out.control.phase != sim::Phase::idle || !last_phase_.empty()) {
-      const std::string name = sim_->phase_name();
-      if (name != last_phase_) {
-        std::string note = sim_->controller_message();
-        log_line("t=" + std::to_string(out.time) + " s: phase " + name +
-                 (note.empty() ? "" : " (" + note + ")"));
-        last_phase_ = name;
-      }
-    }
+    publish(sim_->tick());
   }
   return true;
+}
+
+void SimulatorModule::onCommand(ports::Bottle& b) {
+  robot::CommandMessage c;
+  try {
+    c = robot::read_command(b);
+  } catch (const std::exception& e) {
+    command_log_.ignored(e.what());
+    return;
+  }
+  std::lock_guard<std::mutex> lock(mutex_);
+  sim_->command(c);
+  ++commands_;
 }
 
 void SimulatorModule::publish(const TickOutput& out) {
@@ -111,110 +129,78 @@ void SimulatorModule::publish(const TickOutput& out) {
     contacts_port_.write();
     ++contact_messages_;
   }
+  robot::write_state(out.state, state_port_.prepare());
+  state_port_.setEnvelope(stamp);
+  state_port_.write();
+  // The hand's rigid motion as the encoders measure it: the wrist's velocity and the angular
+  // velocity about the wrist.
   auto& v = velocity_port_.prepare();
-  const auto& u = out.control.fingertip_velocity;
-  v.values = {u.x(), u.y(), u.z()};
+  const auto& s = out.state;
+  const auto& w = s.wrist.position;
+  v.values = {s.linear_velocity.x(),
+              s.linear_velocity.y(),
+              s.linear_velocity.z(),
+              s.angular_velocity.x(),
+              s.angular_velocity.y(),
+              s.angular_velocity.z(),
+              w.x(),
+              w.y(),
+              w.z()};
   velocity_port_.setEnvelope(stamp);
   velocity_port_.write();
 }
 
 void SimulatorModule::reset() {
+  std::lock_guard<std::mutex> lock(mutex_);
   sim_ = std::make_unique<Simulation>(settings_);
   wall_start_ = Clock::now();
   sim_start_ = sim_->time();
-  last_phase_.clear();
 }
 
 ports::Bottle SimulatorModule::status() const {
   using ports::rpc::add_pair;
+  std::lock_guard<std::mutex> lock(mutex_);
   ports::Bottle b;
   ports::rpc::ok(b);
   add_pair(b, "time", sim_->time());
-  add_pair(b, "phase", sim_->phase_name());
   auto add_pose = [](ports::Bottle& l, const geometry::Pose& p) {
     for (double v : {p.position.x(), p.position.y(), p.position.z(), p.orientation.x(),
                      p.orientation.y(), p.orientation.z(), p.orientation.w()})
       l.addFloat64(v);
   };
   add_pose(ports::rpc::add_key(b, "ground_truth"), sim_->object_pose());
-  ports::Bottle& estimate = ports::rpc::add_key(b, "estimate");
-  if (sim_->estimate()) add_pose(estimate, *sim_->estimate());
+  add_pose(ports::rpc::add_key(b, "wrist"), sim_->state().wrist);
   add_pair(b, "clouds", clouds_);
   add_pair(b, "ground_truths", ground_truths_);
   add_pair(b, "contact_messages", contact_messages_);
-  add_pair(b, "message", sim_->controller_message());
+  add_pair(b, "commands", commands_);
+  add_pair(b, "command_age", sim_->command_age());
+  add_pair(b, "ignored_commands", command_log_.total());
   return b;
 }
 
 bool SimulatorModule::respond(const ports::Bottle& command, ports::Bottle& reply) {
-  const std::string cmd = ports::rpc::command_word(command);
-  if (ports::rpc::is_stop_word(cmd)) return false;  // basicRespond: [bye] and stop
-  auto fail = [&](const std::string& why) {
-    ports::rpc::fail(reply, why);
-    return true;
-  };
-  std::lock_guard<std::mutex> lock(mutex_);
   try {
-    if (cmd == "help") {
-      ports::rpc::many(
-          reply, {"help: this list", "reset: rebuild the world at time 0 (same seed)",
-                  "phase NAME: localize [duration], approach, approach-corner, push, pull, "
-                  "rotate, home, stop",
-                  "set-estimate x y z qx qy qz qw: object pose for approach and rotate",
-                  "status: time, phase, ground truth, estimate, message counts", "quit: stop"});
-      return true;
-    }
-    if (cmd == "reset") {
-      reset();
-      ports::rpc::ok(reply);
-      return true;
-    }
-    if (cmd == "status") {
-      reply = status();
-      return true;
-    }
-    if (cmd == "set-estimate") {
-      if (command.size() != 8) return fail("set-estimate expects x y z qx qy qz qw");
-      double v[7];
-      for (std::size_t i = 0; i < 7; ++i) {
-        if (!command.get(i + 1).isNumber()) return fail("set-estimate: values must be numbers");
-        v[i] = command.get(i + 1).asFloat64();
-        if (!std::isfinite(v[i])) return fail("set-estimate: values must be finite");
-      }
-      Eigen::Quaterniond q(v[6], v[3], v[4], v[5]);
-      if (q.norm() < 1e-6) return fail("set-estimate: zero quaternion");
-      geometry::Pose p;
-      p.position = {v[0], v[1], v[2]};
-      p.orientation = q.normalized();
-      sim_->set_estimate(p);
-      ports::rpc::ok(reply);
-      return true;
-    }
-    if (cmd == "phase") {
-      if (command.size() < 2) return fail("phase expects a name (see help)");
-      const std::string name = command.get(1).asString();
-      double duration = 0.0;
-      if (name == "localize" && command.size() == 3) {
-        duration = command.get(2).asFloat64(-1.0);
-        if (!(duration > 0) || !std::isfinite(duration))
-          return fail("phase localize: duration must be > 0");
-      }
-      sim_->start_phase(name, duration);
-      ports::rpc::ok(reply);
-      reply.addString(name);
-      return true;
-    }
+    if (commands_table_.dispatch(command, reply)) return true;
   } catch (const std::exception& e) {
-    return fail(e.what());
+    ports::rpc::fail(reply, e.what());
+    return true;
   }
-  ports::rpc::fail_unknown(reply, command);
+  return false;  // a stop word: basicRespond says [bye] and stops
+}
+
+bool SimulatorModule::interruptModule() {
+  command_port_.interrupt();
+  rpc_.interrupt();
   return true;
 }
 
 bool SimulatorModule::close() {
   rpc_.close();
+  command_port_.close();
   cloud_port_.close();
   contacts_port_.close();
+  state_port_.close();
   velocity_port_.close();
   ground_truth_port_.close();
   return true;

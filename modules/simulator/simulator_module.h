@@ -1,12 +1,19 @@
 #pragma once
-// vtloc-simulator: the RFModule that steps a Simulation in simulated time and publishes it.
+// vtloc-simulator: the RFModule that steps a Simulation in simulated time and publishes it: the
+// world (object, table, sensors) and the robot (the right hand behind its robot ports). The
+// control phases are vtloc-controller's.
 //
-//   /<name>/cloud:o         yarp::sig::PointCloud<DataXYZ>, object points (root frame, m)
-//   /<name>/contacts:o      Bottle of (x y z) fingertip contact points, written when non-empty
-//   /<name>/velocity:o      yarp::sig::Vector vx vy vz: commanded velocity of the pushing
-//                           fingertip (root frame, m/s), every control period
-//   /<name>/ground_truth:o  Bottle x y z qx qy qz qw: object frame -> root frame
-//   /<name>/rpc             help, reset, phase NAME, set-estimate x y z qx qy qz qw, status, quit
+//   /<name>/cloud:o                yarp::sig::PointCloud<DataXYZ>, object points (root frame, m)
+//   /<name>/contacts:o             Bottle of (x y z) fingertip contact points, when non-empty
+//   /<name>/right_hand/state:o     the robot's state (libs/robot robot_messages.h), every
+//                                  control period: wrist pose from the encoders, its velocity,
+//                                  finger joints, fingertip touch flags
+//   /<name>/right_hand/command:i   wrist pose [velocity] [finger] targets (robot_messages.h)
+//   /<name>/velocity:o             yarp::sig::Vector vx vy vz wx wy wz px py pz: the hand's
+//                                  motion from the encoders (wrist velocity, angular velocity,
+//                                  the wrist as pivot), every control period
+//   /<name>/ground_truth:o         Bottle x y z qx qy qz qw: object frame -> root frame
+//   /<name>/rpc                    help, reset, status, quit
 // Every message carries an envelope stamp whose time is the simulated time of the data.
 #include <chrono>
 #include <memory>
@@ -14,9 +21,11 @@
 
 #include "simulation.h"
 #include "vtloc/ports/buffered_port.h"
+#include "vtloc/ports/ignored_input_log.h"
 #include "vtloc/ports/point_cloud.h"
 #include "vtloc/ports/rf_module.h"
 #include "vtloc/ports/rpc.h"
+#include "vtloc/ports/rpc_commands.h"
 #include "vtloc/ports/sig_types.h"
 
 namespace vtloc::simulator {
@@ -33,28 +42,33 @@ class SimulatorModule : public ports::RFModule {
   double getPeriod() override;
   bool updateModule() override;
   bool respond(const ports::Bottle& command, ports::Bottle& reply) override;
+  bool interruptModule() override;
   bool close() override;
 
  private:
   using Clock = std::chrono::steady_clock;
   void publish(const TickOutput& out);
+  void onCommand(ports::Bottle& b);
   void reset();  // with mutex_ held
   ports::Bottle status() const;
 
   SimulatorSettings settings_;
-  mutable std::mutex mutex_;  // the simulation and the clock (RPC thread vs updateModule)
+  mutable std::mutex mutex_;  // the simulation and the clock (RPC and command vs updateModule)
   std::unique_ptr<Simulation> sim_;
   Clock::time_point wall_start_;
   double sim_start_ = 0.0;
-  std::string last_phase_;
-  std::uint64_t clouds_ = 0, ground_truths_ = 0, contact_messages_ = 0;
+  std::uint64_t clouds_ = 0, ground_truths_ = 0, contact_messages_ = 0, commands_ = 0;
   std::int32_t seq_ = 0;
 
   ports::BufferedPort<ports::PointCloudXYZ> cloud_port_;
   ports::BufferedPort<ports::Bottle> contacts_port_;
+  ports::BufferedPort<ports::Bottle> state_port_;
+  ports::BufferedPort<ports::Bottle> command_port_;
   ports::BufferedPort<ports::Vector> velocity_port_;
   ports::BufferedPort<ports::Bottle> ground_truth_port_;
+  ports::IgnoredInputLog command_log_{"vtloc-simulator", "right_hand/command:i"};
   ports::RpcServer rpc_;
+  ports::rpc::CommandTable commands_table_;
 };
 
 }  // namespace vtloc::simulator

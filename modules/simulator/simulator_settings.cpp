@@ -21,8 +21,8 @@ geometry::Vector3 vec3(const ports::SettingsReader& r, const std::string& key,
 
 SimulatorSettings read_settings(const ResourceFinder& rf) {
   rf.validateKeys({"name", "object", "mass", "seed", "period", "real_time_factor", "fast_step",
-                   "control_period", "ground_truth_period", "localize_duration", "cloud",
-                   "camera"});
+                   "control_period", "ground_truth_period", "cloud", "camera", "robot"});
+  rf.validateGroup("robot", {"yaw_offset_deg", "wrist_offset", "command_timeout"});
   rf.validateGroup("cloud", {"mode", "points", "noise", "period", "observer", "occlusion"});
   rf.validateGroup("camera", {"width", "height", "fov_deg", "noise", "outliers", "eye", "target"});
 
@@ -38,7 +38,12 @@ SimulatorSettings read_settings(const ResourceFinder& rf) {
   s.fast_step = top.positive("fast_step", s.fast_step);
   s.control_period = top.positive("control_period", s.control_period);
   s.ground_truth_period = top.positive("ground_truth_period", s.ground_truth_period);
-  s.localize_duration = top.positive("localize_duration", s.localize_duration);
+
+  const auto robot_rf = rf.findNestedResourceFinder("robot");
+  const ports::SettingsReader robot(robot_rf, "robot");
+  s.encoder_offset.yaw = robot.finiteNumbers("yaw_offset_deg", {0.0})[0] * std::numbers::pi / 180;
+  s.encoder_offset.wrist = vec3(robot, "wrist_offset", geometry::Vector3::Zero());
+  s.command_timeout = robot.positive("command_timeout", s.command_timeout);
 
   const auto cloud_rf = rf.findNestedResourceFinder("cloud");
   const ports::SettingsReader cloud(cloud_rf, "cloud");

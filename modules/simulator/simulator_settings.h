@@ -21,9 +21,12 @@ struct SimulatorSettings {
   /// seconds per cycle).
   double real_time_factor = 1.0;
   double fast_step = 0.1;
-  double control_period = 0.01;       // simulated s between controller updates and contacts
+  double control_period = 0.01;       // simulated s between robot states and contacts
   double ground_truth_period = 0.01;  // simulated s between ground-truth messages
-  double localize_duration = 3.0;     // default of `phase localize`
+  /// [robot]: added to the true joints to give the encoders (the visuo-tactile mismatch), and
+  /// simulated s after the last command at which its feed-forward velocity drops to zero.
+  sim::HandJoints encoder_offset;
+  double command_timeout = 0.2;
   CloudMode cloud_mode = CloudMode::thesis;
   sim::ThesisCloudConfig thesis;  // [cloud]
   sim::DepthCameraConfig camera;  // [camera]

@@ -296,8 +296,7 @@ TEST_F(ModuleEnv, TheSimulationApplicationLocalizesTheSimulatedBox) {
   ASSERT_TRUE(wait_connected(addr_, "/vtloc-simulator/cloud:o", "/vtloc-localizer/cloud:i"));
   auto sim = rpcClient("/vtloc-simulator/rpc");
   auto loc = rpcClient("/vtloc-localizer/rpc");
-  ASSERT_EQ(call(*sim, "phase localize 3").get(0).asString(), "ok");
-  ASSERT_TRUE(waitStatus(*loc, "clouds", 2));
+  ASSERT_TRUE(waitStatus(*loc, "clouds", 2));  // the simulator's clouds flow from the start
   // The simulator's ground truth (the object rests on the table during the localisation).
   const vp::Bottle truth_group = call(*sim, "status").findGroup("ground_truth");
   ASSERT_EQ(truth_group.size(), 8u) << truth_group.toString();

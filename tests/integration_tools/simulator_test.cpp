@@ -211,83 +211,105 @@ Pose pose_of(const ports::Bottle& b) {
   return p;
 }
 
-// The hand phases driven over RPC: an approach at the true pose ends with fingertips touching
-// the object (contacts on its surface at the ground-truth pose), and a push moves it towards
-// the robot (+x) while velocity:o carries the commanded horizontal fingertip velocity.
-TEST_F(SimulatorTest, ApproachTouchesTheObjectAndPushMovesIt) {
-  ASSERT_NO_FATAL_FAILURE(startSimulator({"--real_time_factor", "0", "--cloud::mode", "off"}));
-  ports::BufferedPort<ports::Bottle> contacts, truths;
-  contacts.setStrict();
-  truths.setStrict();
-  contacts.open("/qa/contacts:i", options_);
+// The robot behind its ports: a wrist pose command is followed (the state's wrist, read from the
+// encoders with the configured yaw offset, reaches the target given in encoder coordinates),
+// every state carries the simulated time as its Stamp, velocity:o is the motion of that state
+// (wrist velocity, angular velocity, wrist as pivot), and a malformed command is counted and
+// ignored without stopping the robot.
+TEST_F(SimulatorTest, RobotPortsFollowCommandsAndReportEncoderState) {
+  ASSERT_NO_FATAL_FAILURE(startSimulator(
+      {"--real_time_factor", "1", "--cloud::mode", "off", "--robot::yaw_offset_deg", "5"}));
+  ports::BufferedPort<ports::Bottle> state, truths;
+  ports::BufferedPort<ports::Vector> velocity;
+  ports::BufferedPort<ports::Bottle> command;
+  state.open("/qa/state:i", options_);
+  velocity.open("/qa/velocity:i", options_);
   truths.open("/qa/ground_truth:i", options_);
-  ASSERT_NO_FATAL_FAILURE(connect("/vtloc-simulator/contacts:o", "/qa/contacts:i"));
+  command.open("/qa/command:o", options_);
+  ASSERT_NO_FATAL_FAILURE(connect("/vtloc-simulator/right_hand/state:o", "/qa/state:i"));
+  ASSERT_NO_FATAL_FAILURE(connect("/vtloc-simulator/velocity:o", "/qa/velocity:i"));
   ASSERT_NO_FATAL_FAILURE(connect("/vtloc-simulator/ground_truth:o", "/qa/ground_truth:i"));
+  ASSERT_NO_FATAL_FAILURE(connect("/qa/command:o", "/vtloc-simulator/right_hand/command:i"));
   ports::RpcClient client;
   client.open("/qa/rpc", options_);
   client.setTimeout(std::chrono::milliseconds(10000));
   ASSERT_TRUE(client.connect("/vtloc-simulator/rpc"));
 
-  std::vector<std::pair<double, ports::Bottle>> gt, touch;
-  drain(truths, gt, 10, [&] { return !gt.empty(); });
-  ASSERT_FALSE(gt.empty());
-  const Pose start = pose_of(gt.back().second);
-  std::ostringstream est;
-  est.precision(17);
-  est << "set-estimate " << start.position.x() << ' ' << start.position.y() << ' '
-      << start.position.z() << ' ' << start.orientation.x() << ' ' << start.orientation.y() << ' '
-      << start.orientation.z() << ' ' << start.orientation.w();
-  ASSERT_EQ(rpc(client, est.str()).get(0).asString(), "ok");
-  ASSERT_EQ(rpc(client, "phase approach").get(0).asString(), "ok");
-  drain(truths, gt, 60, [&] {
-    drain(contacts, touch, 0, [] { return false; });
-    return touch.size() >= 50;
-  });
-  ASSERT_GE(touch.size(), 50u) << slurp(dir_.file("simulator.err"));
+  auto read_state = [&](double* stamp_time) {
+    ports::Bottle* b = state.read(true);
+    EXPECT_NE(b, nullptr);
+    ports::Stamp s;
+    EXPECT_TRUE(state.getEnvelope(s));
+    *stamp_time = s.time;
+    return *b;
+  };
+  auto numbers = [](const ports::Bottle& b, const char* key) {
+    const ports::Bottle g = b.findGroup(key);
+    std::vector<double> v;
+    for (std::size_t i = 1; i < g.size(); ++i) v.push_back(g.get(i).asFloat64());
+    return v;
+  };
+  double t0 = 0.0;
+  const ports::Bottle first = read_state(&t0);
+  const auto w0 = numbers(first, "wrist");
+  ASSERT_EQ(w0.size(), 7u) << first.toString();
+  ASSERT_EQ(numbers(first, "velocity").size(), 6u) << first.toString();
+  ASSERT_EQ(numbers(first, "fingers").size(), 8u) << first.toString();
+  ASSERT_EQ(numbers(first, "touch").size(), 4u) << first.toString();
+  // The thesis home: wrist at (-0.25, 0.27, 0.11), true yaw 0; the encoders read yaw 5 degrees.
+  const double offset = 5.0 * std::numbers::pi / 180.0;
+  EXPECT_NEAR(w0[0], -0.25, 0.005);
+  EXPECT_NEAR(w0[1], 0.27, 0.005);
+  EXPECT_NEAR(w0[2], 0.11, 0.005);
+  EXPECT_NEAR(2.0 * std::atan2(w0[5], w0[6]), offset, 0.01);
 
-  geometry::ExactBackend exact(geometry::make_preset("thesis_box"));
-  for (const auto& [t, b] : touch) {
-    ASSERT_GE(b.size(), 1u);
-    ASSERT_LE(b.size(), 4u) << b.toString();  // at most one contact per finger
-    const auto* best = &gt.front();
-    for (const auto& g : gt)
-      if (std::abs(g.first - t) < std::abs(best->first - t)) best = &g;
-    const Pose truth = pose_of(best->second);
-    for (const auto& v : b.items()) {
-      const auto* l = v.asList();
-      ASSERT_TRUE(l != nullptr && l->size() == 3) << b.toString();
-      const Vector3 p(l->get(0).asFloat64(), l->get(1).asFloat64(), l->get(2).asFloat64());
-      const double d = std::sqrt(exact.closest(truth.inverse_transform(p)).squared_distance);
-      EXPECT_LT(d, 0.005) << "contact " << l->toString() << " at t=" << t;
-    }
+  // Wrist 5 cm towards the robot and 3 cm up, fingers as they are, yaw (encoders) 5 degrees.
+  const Vector3 target(w0[0] + 0.05, w0[1], w0[2] + 0.03);
+  ports::Bottle& c = command.prepare();
+  c = ports::Bottle("(wrist " + std::to_string(target.x()) + " " + std::to_string(target.y()) +
+                    " " + std::to_string(target.z()) + " 0 0 " +
+                    std::to_string(std::sin(offset / 2)) + " " +
+                    std::to_string(std::cos(offset / 2)) + ")");
+  command.write();
+  command.waitForWrite();
+  double last_t = t0, t = 0.0;
+  ports::Bottle s;
+  for (int k = 0; k < 300; ++k) {  // 3 s of simulated time
+    s = read_state(&t);
+    EXPECT_GE(t, last_t);
+    last_t = t;
   }
+  const auto w = numbers(s, "wrist");
+  ASSERT_EQ(w.size(), 7u);
+  EXPECT_NEAR(w[0], target.x(), 0.002) << s.toString();
+  EXPECT_NEAR(w[1], target.y(), 0.002) << s.toString();
+  EXPECT_NEAR(w[2], target.z(), 0.002) << s.toString();
+  EXPECT_NEAR(2.0 * std::atan2(w[5], w[6]), offset, 0.005) << s.toString();
+  EXPECT_GT(t - t0, 2.5);  // Stamps in simulated time: 300 states of 0.01 s
+  const auto status = rpc(client, "status");
+  EXPECT_NEAR(status.findGroup("time").get(1).asFloat64(), t, 0.5) << status.toString();
 
-  // Wait for the approach to finish, then push.
-  for (int i = 0; i < 600; ++i) {
-    if (rpc(client, "status").findGroup("phase").get(1).asString() == "idle") break;
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  // velocity:o: 9 numbers, the pivot at the state's wrist, still hand: zero velocity.
+  ports::Vector* v = nullptr;
+  for (int k = 0; k < 50 && (v = velocity.read(true)) == nullptr; ++k) {
   }
-  ports::BufferedPort<ports::Vector> velocity;
-  velocity.setStrict();
-  velocity.open("/qa/velocity:i", options_);
-  ASSERT_NO_FATAL_FAILURE(connect("/vtloc-simulator/velocity:o", "/qa/velocity:i"));
-  ASSERT_EQ(rpc(client, "phase push").get(0).asString(), "ok");
-  double max_speed = 0.0;
-  for (int i = 0; i < 1200; ++i) {
-    while (auto* v = velocity.read(false)) {
-      ASSERT_EQ(v->values.size(), 3u);
-      EXPECT_EQ(v->values[2], 0.0);
-      max_speed = std::max(max_speed, std::hypot(v->values[0], v->values[1]));
-    }
-    if (i % 10 == 0 && rpc(client, "status").findGroup("phase").get(1).asString() == "idle" &&
-        max_speed > 0)
-      break;
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  }
-  EXPECT_GT(max_speed, 0.02);  // the thesis push: 0.17 m minimum-jerk in 4 s (peak 0.08 m/s)
-  const auto status = rpc(client, "status").findGroup("ground_truth");
-  ASSERT_EQ(status.size(), 8u) << status.toString();
-  EXPECT_GT(status.get(1).asFloat64() - start.position.x(), 0.05) << status.toString();
+  ASSERT_NE(v, nullptr);
+  ASSERT_EQ(v->values.size(), 9u);
+  EXPECT_NEAR(std::hypot(v->values[0], v->values[1], v->values[2]), 0.0, 0.005);
+  EXPECT_NEAR(v->values[6], target.x(), 0.003);
+  EXPECT_NEAR(v->values[8], target.z(), 0.003);
+
+  // A malformed command is ignored: the wrist stays where it was sent.
+  command.prepare() = ports::Bottle("(wrist 1 2 3)");
+  command.write();
+  command.waitForWrite();
+  for (int k = 0; k < 50; ++k) s = read_state(&t);
+  EXPECT_NEAR(numbers(s, "wrist")[0], target.x(), 0.002);
+  for (int i = 0;
+       i < 100 && rpc(client, "status").findGroup("ignored_commands").get(1).asInt64() < 1; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  EXPECT_EQ(rpc(client, "status").findGroup("ignored_commands").get(1).asInt64(), 1);
+  EXPECT_EQ(rpc(client, "status").findGroup("commands").get(1).asInt64(), 1);
 }
 
 // The two daemons together, as in the thesis set-up: the simulator's thesis clouds feed
@@ -343,15 +365,13 @@ TEST_F(SimulatorTest, RpcAnswersAndQuitStops) {
   const double t1 = rpc(client, "status").findGroup("time").get(1).asFloat64();
   EXPECT_GT(t1, 0.0);
 
-  for (const char* bad : {"frobnicate", "phase", "phase bogus", "phase approach",
-                          "set-estimate 1 2 3", "set-estimate 0 0 0 0 0 0 0"}) {
+  // The phases left the simulator for vtloc-controller.
+  for (const char* bad : {"frobnicate", "phase approach", "set-estimate 1 2 3"}) {
     const auto r = rpc(client, bad);
     ASSERT_GE(r.size(), 2u) << bad;
     EXPECT_EQ(r.get(0).asString(), "fail") << bad << " -> " << r.toString();
     EXPECT_FALSE(r.get(1).asString().empty()) << bad;
   }
-  EXPECT_EQ(rpc(client, "set-estimate -0.4 0 -0.0725 0 0 0.884 0.467").get(0).asString(), "ok");
-  EXPECT_EQ(rpc(client, "phase approach").get(0).asString(), "ok");
   EXPECT_EQ(rpc(client, "reset").get(0).asString(), "ok");
   const double t2 = rpc(client, "status").findGroup("time").get(1).asFloat64();
   EXPECT_LT(t2, t1 + 1.0);  // time restarted (it runs on at once, as fast as possible)

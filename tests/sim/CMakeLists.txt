@@ -1,6 +1,6 @@
 # Unit tests of libs/sim (physics sanity, sensor geometry, controller); slow ones are integration.
 file(GLOB integration_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/integration/*_test.cpp)
-vtloc_add_gtests(LABEL unit LIBS vtloc_sim TIMEOUT 120)
+vtloc_add_gtests(LABEL unit LIBS vtloc_sim vtloc_robot vtloc_control TIMEOUT 120)
 if(integration_sources)
   add_subdirectory(integration)
 endif()

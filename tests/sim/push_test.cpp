@@ -55,39 +55,5 @@ TEST(Push, CornerApproachThenRotationTurnsTheBoxClockwise) {
   EXPECT_GT(yaw, -75.0 * M_PI / 180.0);
 }
 
-TEST(Controller, PushIsRefusedWithoutAnApproach) {
-  const Scenario s = thesis_scenario(box_mesh(0.24, 0.17, 0.055));
-  HandController c(s.hand.geometry, {}, s.object.mesh);
-  c.push();
-  const auto out = c.update(0.0, s.hand.initial, {});
-  EXPECT_EQ(out.phase, Phase::idle);
-  EXPECT_FALSE(out.tactile);
-  EXPECT_FALSE(c.message().empty());
-}
-
-TEST(Controller, ApproachPlanReachesBeyondTheFarFace) {
-  const Scenario s = thesis_scenario(box_mesh(0.24, 0.17, 0.055));
-  ControllerConfig config;
-  HandController c(s.hand.geometry, config, s.object.mesh);
-  Pose estimate;
-  estimate.position = {-0.40, 0.0, -0.0725};
-  estimate.orientation = Eigen::AngleAxisd(2.17, Vector3::UnitZ());
-  const ApproachPlan plan = c.plan_approach(estimate, false);
-  // Box axes at yaw 2.17: the +y axis (-0.83, -0.56) is the most "away from the robot" (-x).
-  const Vector3 y_axis = estimate.orientation * Vector3::UnitY();
-  EXPECT_LT((plan.face_normal - y_axis).norm(), 1e-9);
-  EXPECT_NEAR(plan.top, -0.045, 1e-9);
-  // Fingers point along the face normal.
-  EXPECT_LT((finger_direction(plan.yaw) - plan.face_normal).norm(), 1e-9);
-  EXPECT_NEAR((plan.knuckle - estimate.position).dot(plan.face_normal),
-              0.085 + config.knuckle_outset, 1e-9);
-  // Corner: shifted a quarter of the 0.24 m edge, on the side the clockwise turn pulls.
-  const ApproachPlan corner = c.plan_approach(estimate, true);
-  const Vector3 shift = corner.knuckle - plan.knuckle;
-  EXPECT_NEAR(shift.norm(), 0.06, 1e-9);
-  const Vector3 pull = Vector3(0, 0, config.rotate_rate).cross(corner.knuckle - estimate.position);
-  EXPECT_LT(pull.dot(plan.face_normal), 0.0);
-}
-
 }  // namespace
 }  // namespace vtloc::sim

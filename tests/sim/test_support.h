@@ -1,12 +1,14 @@
 #pragma once
 // Helpers shared by the sim tests: an exact box distance (independent of libs/sim and of the
-// mesh code) and a small closed-loop rig (world + contact sensor + controller at 100 Hz).
+// mesh code) and a small closed-loop rig (world + contact sensor + libs/control controller at 100
+// Hz).
 #include <algorithm>
 #include <array>
 #include <cmath>
 
+#include "vtloc/control/hand_controller.h"
+#include "vtloc/robot/simulated_robot.h"
 #include "vtloc/sim/contact_sensor.h"
-#include "vtloc/sim/hand_controller.h"
 
 namespace vtloc::sim::test {
 
@@ -40,11 +42,11 @@ inline const Vector3 kThesisBox{0.24, 0.17, 0.055};
 struct Rig {
   World world;
   ContactSensor sensor;
-  HandController controller;
-  ControlOutput last;
+  control::HandController controller;
+  control::ControlOutput last;
   Contacts contacts;
 
-  explicit Rig(const Scenario& s, ControllerConfig c = {}, ContactSensorConfig k = {})
+  explicit Rig(const Scenario& s, control::ControllerConfig c = {}, ContactSensorConfig k = {})
       : world(s), sensor(world, k), controller(s.hand.geometry, c, s.object.mesh) {}
 
   /// The 100 Hz loop until the controller is idle or `limit` seconds pass.
@@ -52,10 +54,9 @@ struct Rig {
     const double end = world.time() + limit;
     while (world.time() < end) {
       contacts = sensor.read(world);
-      std::array<bool, kFingerCount> touching{};
-      for (const auto& f : contacts.fingertips) touching[static_cast<std::size_t>(f.finger)] = true;
-      last = controller.update(world.time(), world.hand_joints(), touching);
-      world.set_hand_command(last.command);
+      const HandJoints& offset = sensor.config().encoder_offset;
+      last = controller.update(robot::simulated_state(world, offset, contacts));
+      world.set_hand_command(robot::simulated_command(last.command, world, offset));
       world.step(5);
       if (controller.idle()) break;
     }

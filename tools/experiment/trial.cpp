@@ -7,12 +7,13 @@
 #include <random>
 
 #include "filters.h"
+#include "vtloc/control/hand_controller.h"
 #include "vtloc/geometry/exact_backend.h"
 #include "vtloc/geometry/object_library.h"
 #include "vtloc/mupf/localizer.h"
+#include "vtloc/robot/simulated_robot.h"
 #include "vtloc/sim/contact_sensor.h"
 #include "vtloc/sim/depth_camera.h"
-#include "vtloc/sim/hand_controller.h"
 #include "vtloc/sim/thesis_cloud.h"
 
 namespace vtloc::experiment {
@@ -46,21 +47,21 @@ constexpr double kControlPeriod = 0.01;  // s: controller, contacts and tactile 
 constexpr double kMatchingDuration = 0.5;
 
 /// The closed loop of world, contact sensor and controller, advanced one control period at a time.
+/// The controller sees the robot as vtloc-controller does: encoder state, touch flags.
 struct Loop {
   sim::World& world;
   sim::ContactSensor& sensor;
-  sim::HandController& controller;
+  control::HandController& controller;
   TrialRecord& record;
   double physics_s = 0.0;
-  sim::ControlOutput out;
+  control::ControlOutput out;
   sim::Contacts contacts;
 
   void period() {
     const auto t0 = Clock::now();
-    std::array<bool, sim::kFingerCount> touching{};
-    for (const auto& c : contacts.fingertips) touching[static_cast<std::size_t>(c.finger)] = true;
-    out = controller.update(world.time(), world.hand_joints(), touching);
-    world.set_hand_command(out.command);
+    const sim::HandJoints& offset = sensor.config().encoder_offset;
+    out = controller.update(robot::simulated_state(world, offset, contacts));
+    world.set_hand_command(robot::simulated_command(out.command, world, offset));
     world.run_until(world.time() + kControlPeriod);
     contacts = sensor.read(world);
     if (!contacts.fingertips.empty()) record.contacts.push_back(contacts);
@@ -106,9 +107,9 @@ TrialRecord run_trial(const Options& options, const ObjectModel& object, int ind
   sensing.include_thumb = false;  // as in the thesis: thumb excluded
   sensing.encoder_offset.yaw = options.mismatch_deg * std::numbers::pi / 180.0;
   sim::ContactSensor sensor(world, sensing);
-  sim::ControllerConfig control;
-  control.drag_along_face_normal = options.drag_along_normal;
-  sim::HandController controller(scenario.hand.geometry, control, object.mesh);
+  control::ControllerConfig control_config;
+  control_config.drag_along_face_normal = options.drag_along_normal;
+  control::HandController controller(scenario.hand.geometry, control_config, object.mesh);
   sim::ThesisCloud thesis_cloud({}, record.seed ^ 0x9e3779b97f4a7c15ULL);
   sim::DepthCamera depth_camera({}, record.seed ^ 0x5851f42d4c957f2dULL);
   Loop loop{world, sensor, controller, record, 0.0, {}, {}};

@@ -116,6 +116,7 @@ World::World(Scenario scenario) : impl_(std::make_unique<Impl>()) {
     for (int l = 0; l < 2; ++l) {
       const int j = require_id(m, mjOBJ_JOINT, detail::joint_name(f, l));
       w.finger_qpos[fi][l] = m->jnt_qposadr[j];
+      w.finger_dof[fi][l] = m->jnt_dofadr[j];
       w.hand_dofs.push_back(m->jnt_dofadr[j]);
     }
     w.tip_geom[fi] = require_id(m, mjOBJ_GEOM, detail::tip_geom_name(f));
@@ -173,6 +174,18 @@ void World::run_until(double t) {
 void World::set_hand_command(const HandCommand& command) { impl_->command = command; }
 const HandCommand& World::hand_command() const { return impl_->command; }
 HandJoints World::hand_joints() const { return impl_->read_joints(impl_->data); }
+
+HandJoints World::hand_joint_velocities() const {
+  const Impl& w = *impl_;
+  const mjtNum* v = w.data->qvel;
+  HandJoints j;
+  for (int i = 0; i < 3; ++i) j.wrist[i] = v[w.wrist_dof[i]];
+  j.yaw = v[w.wrist_dof[3]];
+  for (std::size_t f = 0; f < kFingerCount; ++f) {
+    for (int l = 0; l < 2; ++l) j.flexion[f][l] = v[w.finger_dof[f][l]];
+  }
+  return j;
+}
 
 Vector3 World::fingertip_centre(Finger finger) const {
   const int g = impl_->tip_geom[static_cast<std::size_t>(finger)];

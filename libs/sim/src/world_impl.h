@@ -34,6 +34,7 @@ struct World::Impl {
   std::array<int, 4> wrist_qpos{};  // x, y, z, yaw
   std::array<int, 4> wrist_dof{};
   std::array<std::array<int, 2>, kFingerCount> finger_qpos{};
+  std::array<std::array<int, 2>, kFingerCount> finger_dof{};
   std::array<int, kFingerCount> tip_geom{};
   std::vector<int> hand_dofs;
   int first_actuator_pos = 0;  // wrist pos (4), wrist vel (4), fingers (8)

@@ -3,7 +3,7 @@
 #include <string>
 
 #include "vtloc/geometry/triangle_mesh.h"
-#include "vtloc/sim/hand_model.h"
+#include "vtloc/sim/types.h"
 
 namespace vtloc::sim {
 

@@ -6,6 +6,7 @@
 #include <string_view>
 #include <vector>
 
+#include "vtloc/geometry/hand_model.h"
 #include "vtloc/geometry/pose.h"
 
 namespace vtloc::sim {
@@ -13,13 +14,17 @@ namespace vtloc::sim {
 using geometry::Pose;
 using geometry::Vector3;
 
-/// Fingers of the simulated right hand. The numbering follows the thesis logs (0 thumb, 1 index,
-/// 2 middle, 3 ring).
-enum class Finger : std::uint8_t { thumb = 0, index = 1, middle = 2, ring = 3 };
-inline constexpr std::size_t kFingerCount = 4;
-inline constexpr std::array<Finger, kFingerCount> kAllFingers = {Finger::thumb, Finger::index,
-                                                                 Finger::middle, Finger::ring};
-std::string_view finger_name(Finger finger);
+// The hand's description is shared with libs/control (vtloc/geometry/hand_model.h).
+using geometry::Finger;
+using geometry::finger_direction;
+using geometry::finger_name;
+using geometry::FingerGeometry;
+using geometry::fingertip_offset;
+using geometry::fingertip_position;
+using geometry::HandGeometry;
+using geometry::HandJoints;
+using geometry::kAllFingers;
+using geometry::kFingerCount;
 
 /// A point cloud with the simulated time of its acquisition.
 struct PointCloud {

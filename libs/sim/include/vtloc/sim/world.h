@@ -42,6 +42,8 @@ class World {
   const HandCommand& hand_command() const;
   /// True joint positions of the hand (ideal encoders).
   HandJoints hand_joints() const;
+  /// True joint velocities of the hand (m/s for the wrist slides, rad/s for yaw and fingers).
+  HandJoints hand_joint_velocities() const;
   /// True fingertip sphere centres (root frame), from the physics state.
   Vector3 fingertip_centre(Finger finger) const;
 

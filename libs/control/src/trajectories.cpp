@@ -1,8 +1,8 @@
-#include "vtloc/sim/trajectories.h"
+#include "vtloc/control/trajectories.h"
 
 #include <algorithm>
 
-namespace vtloc::sim {
+namespace vtloc::control {
 
 namespace {
 double clamp01(double s) { return std::clamp(s, 0.0, 1.0); }
@@ -38,4 +38,4 @@ Vector3 VerticalRotation::velocity(double t) const {
   return Vector3(0.0, 0.0, rate).cross(r);
 }
 
-}  // namespace vtloc::sim
+}  // namespace vtloc::control

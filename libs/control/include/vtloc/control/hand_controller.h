@@ -1,8 +1,9 @@
 #pragma once
-// The hand's state machine for the thesis's control phases. It is independent of the filter: it
-// takes the current object estimate as input when a phase needs one (approach, rotate) and
-// produces joint references for the hand plus the commanded linear velocity of the pushing
-// fingertip (root frame, z = 0), which is the input the filter receives during touch.
+// The hand's state machine for the thesis's control phases. It is independent of the filter and
+// of the robot's implementation: it takes the current object estimate as input when a phase needs
+// one (approach, rotate), reads the robot's state (robot.h) once per control period and answers
+// with the robot command, plus the commanded velocity of the pushing fingertip (root frame,
+// z = 0), the input the thesis gave the filter during touch.
 //
 // Phases: localize (hand away, clouds are taken), approach (wrist above the estimated object,
 // fingers reaching beyond its far face, then fingers close until each touches), approach-corner
@@ -10,15 +11,16 @@
 // (the hand turns about the vertical through the estimated centre), follow (during push, pull and
 // rotate every finger that loses contact closes again), home (fingers open, wrist back home).
 #include <array>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "vtloc/control/robot.h"
+#include "vtloc/control/trajectories.h"
 #include "vtloc/geometry/triangle_mesh.h"
-#include "vtloc/sim/trajectories.h"
-#include "vtloc/sim/world.h"
 
-namespace vtloc::sim {
+namespace vtloc::control {
 
 enum class Phase {
   idle,
@@ -70,11 +72,13 @@ struct ControllerConfig {
   double pull_duration = 2.0;
   double rotate_rate = -0.2617993877991494;  // -15 deg/s
   double rotate_duration = 4.0;
-  HandJoints home = home_joints();
+  /// Wrist and finger joints of `home`; unset: the state at the first update (as the thesis
+  /// recorded the arm's pose at start-up).
+  std::optional<HandJoints> home;
 };
 
 struct ControlOutput {
-  HandCommand command;
+  RobotCommand command;
   /// Commanded velocity of the pushing fingertip in the root frame with z = 0 (the filter input).
   Vector3 fingertip_velocity = Vector3::Zero();
   /// Commanded angular velocity of the hand (root frame) and the point it turns about: non-zero
@@ -108,8 +112,8 @@ class HandController {
   void rotate(const Pose& estimate);
   void stop();
 
-  ControlOutput update(double time, const HandJoints& encoders,
-                       const std::array<bool, kFingerCount>& touching);
+  /// One control period: the phase advances to `state.time` and returns the command.
+  ControlOutput update(const RobotState& state);
 
   Phase phase() const { return phase_; }
   bool idle() const { return phase_ == Phase::idle && pending_ == Pending::none; }
@@ -120,6 +124,12 @@ class HandController {
 
  private:
   enum class Pending { none, home, localize, approach, push, pull, rotate, stop };
+  /// Joint-space references of the reduced hand (wrist slides and yaw, fingers).
+  struct Reference {
+    HandJoints position;
+    Vector3 wrist_velocity = Vector3::Zero();
+    double yaw_rate = 0.0;
+  };
   struct ArmSegment {
     MinimumJerk path;
     double yaw0 = 0.0, yaw1 = 0.0;
@@ -147,7 +157,8 @@ class HandController {
   double phase_duration_ = 0.0;
   bool approach_done_ = false;
   std::string message_;
-  HandCommand ref_;
+  Reference ref_;
+  HandJoints home_;
   std::vector<ArmSegment> segments_;
   std::array<bool, kFingerCount> latched_{};
   std::array<bool, kFingerCount> exhausted_{};  // closed to the limit without touching
@@ -158,4 +169,4 @@ class HandController {
   Vector3 face_normal_ = Vector3(-1, 0, 0);  // of the last approach
 };
 
-}  // namespace vtloc::sim
+}  // namespace vtloc::control

@@ -1,8 +1,10 @@
 #pragma once
 // Reference trajectories of the thesis's control phases (pure functions of time).
-#include "vtloc/sim/types.h"
+#include "vtloc/geometry/pose.h"
 
-namespace vtloc::sim {
+namespace vtloc::control {
+
+using geometry::Vector3;
 
 /// Minimum-jerk profile p(t) = p0 + delta * (10 s^3 - 15 s^4 + 6 s^5), s = clamp(t / T, 0, 1):
 /// zero velocity and acceleration at both ends.
@@ -38,4 +40,4 @@ struct VerticalRotation {
   Vector3 velocity(double t) const;
 };
 
-}  // namespace vtloc::sim
+}  // namespace vtloc::control

@@ -1,5 +1,7 @@
 #pragma once
-// Geometry and analytic forward kinematics of the simulated right hand.
+// Geometry and analytic forward kinematics of the (simulated) right hand. It lives here, below
+// both libs/sim (which builds the physics from it) and libs/control (which plans with it), so the
+// world and the controller agree on one description of the hand.
 //
 // The "arm" is reduced to four joints that carry the wrist: three slides along the root axes and
 // a yaw hinge about the root z axis (x, y, z, yaw), the ideal result of a Cartesian arm
@@ -10,10 +12,20 @@
 // 2-3 cm). The same numbers build the MuJoCo model, so the analytic kinematics and the physics
 // agree by construction (a test checks it).
 #include <array>
+#include <cstdint>
+#include <string_view>
 
-#include "vtloc/sim/types.h"
+#include "vtloc/geometry/pose.h"
 
-namespace vtloc::sim {
+namespace vtloc::geometry {
+
+/// Fingers of the right hand. The numbering follows the thesis logs (0 thumb, 1 index,
+/// 2 middle, 3 ring).
+enum class Finger : std::uint8_t { thumb = 0, index = 1, middle = 2, ring = 3 };
+inline constexpr std::size_t kFingerCount = 4;
+inline constexpr std::array<Finger, kFingerCount> kAllFingers = {Finger::thumb, Finger::index,
+                                                                 Finger::middle, Finger::ring};
+std::string_view finger_name(Finger finger);
 
 struct FingerGeometry {
   Vector3 base = Vector3::Zero();  // proximal joint, wrist frame (yaw 0)
@@ -61,4 +73,4 @@ Vector3 fingertip_offset(const HandGeometry& hand, const HandJoints& joints, Fin
 /// Unit vector the fingers point to when straight (root frame): Rz(yaw) * (-1, 0, 0).
 Vector3 finger_direction(double yaw);
 
-}  // namespace vtloc::sim
+}  // namespace vtloc::geometry

@@ -1,8 +1,22 @@
-#include "vtloc/sim/hand_model.h"
+#include "vtloc/geometry/hand_model.h"
 
 #include <cmath>
 
-namespace vtloc::sim {
+namespace vtloc::geometry {
+
+std::string_view finger_name(Finger finger) {
+  switch (finger) {
+    case Finger::thumb:
+      return "thumb";
+    case Finger::index:
+      return "index";
+    case Finger::middle:
+      return "middle";
+    case Finger::ring:
+      return "ring";
+  }
+  return "unknown";
+}
 
 namespace {
 // A flexion of angle q about the hand's -y axis turns the straight finger direction (-1, 0, 0)
@@ -26,4 +40,4 @@ Vector3 fingertip_position(const HandGeometry& hand, const HandJoints& joints, F
 
 Vector3 finger_direction(double yaw) { return {-std::cos(yaw), -std::sin(yaw), 0.0}; }
 
-}  // namespace vtloc::sim
+}  // namespace vtloc::geometry

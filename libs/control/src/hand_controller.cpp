@@ -1,11 +1,11 @@
-#include "vtloc/sim/hand_controller.h"
+#include "vtloc/control/hand_controller.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
 
-namespace vtloc::sim {
+namespace vtloc::control {
 
 std::string_view phase_name(Phase phase) {
   switch (phase) {
@@ -30,6 +30,9 @@ std::string_view phase_name(Phase phase) {
   }
   return "unknown";
 }
+
+using geometry::FingerGeometry;
+using geometry::fingertip_position;
 
 namespace {
 Vector3 horizontal(const Vector3& v) { return {v.x(), v.y(), 0.0}; }
@@ -285,10 +288,13 @@ void HandController::start_pending(double time, const HandJoints& encoders) {
   }
 }
 
-ControlOutput HandController::update(double time, const HandJoints& encoders,
-                                     const std::array<bool, kFingerCount>& touching) {
+ControlOutput HandController::update(const RobotState& state) {
+  const double time = state.time;
+  const std::array<bool, kFingerCount>& touching = state.touching;
+  const HandJoints encoders = joints_of(state, initialised_ ? ref_.position.yaw : 0.0);
   if (!initialised_) {
     ref_.position = encoders;
+    home_ = config_.home.value_or(encoders);
     last_time_ = time;
     initialised_ = true;
   }
@@ -308,7 +314,7 @@ ControlOutput HandController::update(double time, const HandJoints& encoders,
       for (Finger f : kAllFingers) {
         for (int l = 0; l < 2; ++l) {
           double& q = ref_.position.finger(f)[l];
-          const double goal = config_.home.finger(f)[l];
+          const double goal = home_.finger(f)[l];
           const double step = config_.opening_rate * dt;
           q = q > goal ? std::max(goal, q - step) : std::min(goal, q + step);
           open = open && std::abs(q - goal) < 1e-9 && std::abs(encoders.finger(f)[l] - goal) < 0.05;
@@ -317,11 +323,9 @@ ControlOutput HandController::update(double time, const HandJoints& encoders,
       if (open || t > 5.0) {
         Vector3 lift = ref_.position.wrist;
         lift.z() += config_.clearance;
-        Vector3 above = config_.home.wrist;
+        Vector3 above = home_.wrist;
         above.z() = std::max(above.z(), lift.z());
-        plan_arm(time, {{lift, ref_.position.yaw},
-                        {above, config_.home.yaw},
-                        {config_.home.wrist, config_.home.yaw}});
+        plan_arm(time, {{lift, ref_.position.yaw}, {above, home_.yaw}, {home_.wrist, home_.yaw}});
         phase_ = Phase::home_arm;
       }
       break;
@@ -405,9 +409,12 @@ ControlOutput HandController::update(double time, const HandJoints& encoders,
     ref_.wrist_velocity.setZero();
     ref_.yaw_rate = 0.0;
   }
-  out.command = ref_;
+  out.command.wrist = wrist_pose(ref_.position.wrist, ref_.position.yaw);
+  out.command.linear_velocity = ref_.wrist_velocity;
+  out.command.angular_velocity = {0.0, 0.0, ref_.yaw_rate};
+  out.command.fingers = ref_.position.flexion;
   out.phase = phase_;
   return out;
 }
 
-}  // namespace vtloc::sim
+}  // namespace vtloc::control

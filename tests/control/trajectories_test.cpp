@@ -1,11 +1,11 @@
 // Thesis trajectories against their closed forms and numerical integration.
-#include "vtloc/sim/trajectories.h"
+#include "vtloc/control/trajectories.h"
 
 #include <gtest/gtest.h>
 
 #include <numbers>
 
-namespace vtloc::sim {
+namespace vtloc::control {
 namespace {
 
 template <class Path>
@@ -54,4 +54,4 @@ TEST(Trajectories, RotationAboutTheVerticalThroughTheCentre) {
 }
 
 }  // namespace
-}  // namespace vtloc::sim
+}  // namespace vtloc::control
