@@ -1,7 +1,9 @@
 #include "localizer_module.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <thread>
+#include <utility>
 
 #include "estimate_message.h"
 #include "vtloc/geometry/object_library.h"
@@ -112,9 +114,26 @@ void LocalizerModule::onVelocity(ports::Vector& v) {
     velocity_log_.ignored(e.what());
     return;
   }
+  // The message's time: its Stamp (the robot's clock, simulated time in simulation), so that the
+  // motion does not depend on when it arrived; a peer without stamps gets its arrival time.
+  const auto now = Clock::now();
+  ports::Stamp stamp;
+  const double time = velocity_in_.getEnvelope(stamp)
+                          ? stamp.time
+                          : std::chrono::duration<double>(now.time_since_epoch()).count();
   std::lock_guard<std::mutex> lock(mutex_);
   velocity_ = h;
-  velocity_time_ = Clock::now();
+  velocity_time_ = now;
+  const std::optional<double> previous = std::exchange(motion_time_, time);
+  if (!tracker_ || !previous) return;  // motion counts from the first message while tracking
+  // Each message's velocity over the interval it ends (the robot measured it at its time). A
+  // gap longer than velocity_timeout is not integrated: the hand's motion in it is unknown, and
+  // a robot that publishes its state does not fall silent while it moves.
+  const double dt = time - *previous;
+  if (!(dt > 0) || dt > settings_.tracking.velocity_timeout) return;  // or time went back
+  motion_.set_velocity(h.linear, h.angular,
+                       h.has_pivot ? h.pivot : (estimate_ ? estimate_->pose.position : h.pivot));
+  motion_.advance(std::min(dt, settings_.tracking.max_dt));
 }
 
 bool LocalizerModule::updateModule() {
@@ -122,19 +141,19 @@ bool LocalizerModule::updateModule() {
   std::optional<Estimate> changed, current;
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    const double dt = last_cycle_ == Clock::time_point{}
-                          ? 0.0
-                          : std::chrono::duration<double>(now - last_cycle_).count();
+    const double cycle_dt = last_cycle_ == Clock::time_point{}
+                                ? 0.0
+                                : std::chrono::duration<double>(now - last_cycle_).count();
     last_cycle_ = now;
+    mupf::MotionInput motion = motion_.take();
+    // No velocity message this cycle: the hand stood still for the cycle's (wall) time, which
+    // is the process time of contacts that arrive meanwhile.
+    if (motion.dt == 0.0) motion.dt = std::min(cycle_dt, settings_.tracking.max_dt);
     if (tracker_) {
-      const bool fresh_velocity =
-          velocity_ && std::chrono::duration<double>(now - velocity_time_).count() <=
-                           settings_.tracking.velocity_timeout;
       const Points* contacts = contacts_seq_ != contacts_used_seq_ ? &contacts_ : nullptr;
       contacts_used_seq_ = contacts_seq_;
       try {
-        if (tracker_->cycle(dt, fresh_velocity ? &*velocity_ : nullptr, contacts) !=
-            TactileTracker::Step::none) {
+        if (tracker_->cycle(motion, contacts) != TactileTracker::Step::none) {
           estimate_ = Estimate{tracker_->estimate(), steps_offset_ + tracker_->steps(),
                                estimate_ ? estimate_->performance_index : -1.0};
           changed = estimate_;

@@ -3,7 +3,8 @@
 //
 //   /<name>/cloud:i      yarp::sig::PointCloud<DataXYZ>, or a Bottle of (x y z) points
 //   /<name>/contacts:i   Bottle of (x y z) contact points (root frame)
-//   /<name>/velocity:i   hand (fingertip) velocity: vx vy vz [wx wy wz [px py pz]]
+//   /<name>/velocity:i   hand velocity: vx vy vz [wx wy wz [px py pz]], integrated over the
+//                        messages' envelope times (the robot's clock; arrival time without one)
 //   /<name>/estimate:o   x y z qx qy qz qw phi theta psi steps, with an envelope stamp
 //   /<name>/rpc          help, localize, tactile-on, tactile-off, reset, get-estimate,
 //                        set-particles N, status, quit
@@ -99,6 +100,10 @@ class LocalizerModule : public ports::RFModule {
   std::uint64_t contacts_seq_ = 0, contacts_used_seq_ = 0;
   std::optional<HandVelocity> velocity_;
   Clock::time_point velocity_time_{};
+  /// The hand's motion since the last tracking cycle, integrated message by message over their
+  /// times (`motion_time_`: the last message's), while tracking.
+  mupf::InputAccumulator motion_;
+  std::optional<double> motion_time_;
   std::optional<Estimate> estimate_;
   std::uint64_t steps_offset_ = 0;  // steps before the current tracker started
   std::unique_ptr<TactileTracker> tracker_;

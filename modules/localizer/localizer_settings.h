@@ -33,8 +33,10 @@ struct TrackingSettings {
   geometry::Vector6 process_noise =
       (geometry::Vector6() << 1e-4, 1e-4, 1e-9, 1e-9, 1e-9, 1e-2).finished();
   bool mean_estimate = true;  // the published estimate: the particles' weighted mean, or the MAP
-  double velocity_timeout = 0.5;  // s without a velocity message: the hand is still
-  double max_dt = 0.5;            // s, a longer gap between cycles is clamped (stalls)
+  /// s between two velocity messages' times beyond which the gap is not integrated (the hand's
+  /// motion there is unknown); max_dt bounds one message's interval and a cycle's process time.
+  double velocity_timeout = 0.5;
+  double max_dt = 0.5;
 };
 
 struct LocalizerSettings {

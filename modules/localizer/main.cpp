@@ -25,7 +25,8 @@ Unknown keys are errors. Main keys:
 Ports (prefix /<name>):
   cloud:i     yarp::sig::PointCloud<DataXYZ>, or a Bottle of (x y z) points (m, root frame)
   contacts:i  Bottle of (x y z) contact points
-  velocity:i  hand velocity: vx vy vz [wx wy wz [px py pz]] (m/s, rad/s, pivot in m)
+  velocity:i  hand velocity: vx vy vz [wx wy wz [px py pz]] (m/s, rad/s, pivot in m),
+              integrated over the messages' Stamps (arrival time when a message has none)
   estimate:o  x y z qx qy qz qw phi theta psi steps (envelope: seq, time)
   rpc         help, localize, tactile-on, tactile-off, reset, get-estimate,
               set-particles N, status, quit

@@ -44,34 +44,22 @@ TactileTracker::TactileTracker(mupf::FilterConfig config, const TrackingSettings
                                const geometry::Pose& start)
     : filter_(tracking_config(std::move(config), tracking), std::move(backend)),
       estimate_(start),
-      max_dt_(tracking.max_dt),
       mean_estimate_(tracking.mean_estimate) {
   const auto& c = filter_.core().config();
   filter_.initialise(particles_around(start, c.particles, tracking.init_position_sigma,
                                       tracking.init_rotation_sigma, c.seed));
 }
 
-TactileTracker::Step TactileTracker::cycle(double dt, const HandVelocity* velocity,
+TactileTracker::Step TactileTracker::cycle(const mupf::MotionInput& motion,
                                            const Points* contacts) {
-  dt = std::clamp(dt, 0.0, max_dt_);
-  if (velocity != nullptr) {
-    input_.set_velocity(velocity->linear, velocity->angular,
-                        velocity->has_pivot ? velocity->pivot : estimate_.position);
-  } else {
-    input_.set_velocity(geometry::Vector3::Zero());
-  }
-  input_.advance(dt);
   const bool touching = contacts != nullptr && !contacts->empty();
-  const mupf::MotionInput& pending = input_.pending();
-  const bool moved = pending.displacement.position.squaredNorm() > 0 ||
-                     pending.displacement.orientation.vec().squaredNorm() > 0;
-  if (!touching && !moved) {
-    input_.take();  // a still, untouched object does not diffuse: idle time is not process time
-    return Step::none;
-  }
+  const bool moved = motion.displacement.position.squaredNorm() > 0 ||
+                     motion.displacement.orientation.vec().squaredNorm() > 0;
+  // A still, untouched object does not diffuse: idle time is not process time.
+  if (!touching && !moved) return Step::none;
   mupf::PointStep step;
   step.modality = mupf::Modality::tactile;
-  step.input = input_.take();
+  step.input = motion;
   if (touching) step.points = *contacts;
   filter_.step(step);
   // The MAP picks one particle, which jumps along directions the contacts do not observe; the

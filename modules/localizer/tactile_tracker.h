@@ -1,8 +1,8 @@
 #pragma once
-// Tactile tracking as the module runs it, once per cycle: the hand velocity (held, or zero when
-// it went stale) is integrated into the known displacement, and the filter steps with the fresh
-// contact points when there are some, or predicts only when the hand moved without touching.
-// Time comes in as an argument; the module owns the clock.
+// Tactile tracking as the module runs it, once per cycle: the hand's displacement since the last
+// cycle (integrated by the module over the velocity messages' time stamps) is the known motion,
+// and the filter steps with the fresh contact points when there are some, or predicts only when
+// the hand moved without touching. Time and motion come in as arguments.
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -26,9 +26,9 @@ class TactileTracker {
                  const geometry::Pose& start);
 
   enum class Step { none, prediction, contacts };
-  /// One module cycle of `dt` seconds; `velocity` null = the hand is still; `contacts` null or
-  /// empty = no new contacts this cycle.
-  Step cycle(double dt, const HandVelocity* velocity, const Points* contacts);
+  /// One module cycle: `motion` is the hand's displacement since the previous cycle (identity:
+  /// still); `contacts` null or empty = no new contacts this cycle.
+  Step cycle(const mupf::MotionInput& motion, const Points* contacts);
 
   const geometry::Pose& estimate() const { return estimate_; }
   std::uint64_t steps() const { return filter_.core().step_count(); }
@@ -36,9 +36,7 @@ class TactileTracker {
 
  private:
   mupf::PointFilter filter_;
-  mupf::InputAccumulator input_;
   geometry::Pose estimate_;
-  double max_dt_;
   bool mean_estimate_;
 };
 

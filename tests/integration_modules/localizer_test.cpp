@@ -287,6 +287,71 @@ TEST_F(ModuleEnv, TactileTrackingFollowsContactsAndHandVelocity) {
   EXPECT_EQ(loc->wait(), 0);
 }
 
+// The hand's motion is integrated over the velocity messages' Stamps (the robot's clock), not
+// over their arrival: 0.5 s of stamps at 4 cm/s sent in about half of that wall time move the
+// estimate 2 cm (the wall clock would give about 1 cm). A rotation about a given pivot turns the
+// estimate about that pivot. The messages are those of vtloc-simulator's velocity:o: linear,
+// angular and pivot.
+TEST_F(ModuleEnv, HandMotionIsIntegratedOverTheMessagesStamps) {
+  auto loc = start({"vtloc-localizer", "--filter::particles", "100"});
+  ASSERT_TRUE(waitRegistered(kRpc));
+  auto rpc = rpcClient(kRpc);
+  const vg::Pose truth = box_truth();
+  vp::Port cloud_out, velocity_out;
+  cloud_out.open("/test/cloud:o", portOptions());
+  velocity_out.open("/test/velocity:o", portOptions());
+  ASSERT_TRUE(connect("/test/cloud:o", "/vtloc-localizer/cloud:i"));
+  ASSERT_TRUE(connect("/test/velocity:o", "/vtloc-localizer/velocity:i"));
+  ASSERT_TRUE(cloud_out.write(to_point_cloud(visible_box_cloud(truth, 800, 0.005, 11))));
+  ASSERT_TRUE(waitStatus(*rpc, "clouds", 1));
+  ASSERT_EQ(call(*rpc, "localize").get(0).asString(), "ok");
+  ASSERT_EQ(call(*rpc, "tactile-on").get(0).asString(), "ok");
+  const vg::Pose before = *pose_from(call(*rpc, "get-estimate"), 1);
+
+  auto send = [&](double t, std::initializer_list<double> values) {
+    vp::Bottle v;
+    for (double x : values) v.addFloat64(x);
+    velocity_out.setEnvelope(vp::Stamp{static_cast<std::int32_t>(1000 * t), t});
+    ASSERT_TRUE(velocity_out.write(v));
+  };
+  const double speed = 0.04, t0 = 100.0;
+  for (int k = 0; k <= 50; ++k) {
+    send(t0 + 0.01 * k, {speed, 0, 0, 0, 0, 0, 0, 0, 0});
+    std::this_thread::sleep_for(5ms);
+  }
+  send(t0 + 0.51, {0, 0, 0, 0, 0, 0, 0, 0, 0});
+  ASSERT_TRUE(waitStatus(*rpc, "steps", 1.0));
+  std::this_thread::sleep_for(300ms);
+  const vg::Pose pushed = *pose_from(call(*rpc, "get-estimate"), 1);
+  const vg::Vector3 d = pushed.position - before.position;
+  std::printf("0.5 s of stamps at %.2f m/s: displacement %.4f %.4f %.4f m\n", speed, d.x(), d.y(),
+              d.z());
+  // Without contacts the particles diffuse with the process noise for 0.5 s (a few mm).
+  EXPECT_NEAR(d.x(), speed * 0.5, 0.006);
+  EXPECT_LT(std::abs(d.y()), 0.008);
+
+  // 0.3 rad/s about the vertical through a pivot 10 cm from the estimate, for 0.5 s of stamps:
+  // the estimate turns 0.15 rad and its centre swings about the pivot.
+  const vg::Vector3 pivot = pushed.position + vg::Vector3(0.1, 0.0, 0.0);
+  const double omega = 0.3, t1 = 200.0;
+  for (int k = 0; k <= 50; ++k) {
+    send(t1 + 0.01 * k, {0, 0, 0, 0, 0, omega, pivot.x(), pivot.y(), pivot.z()});
+    std::this_thread::sleep_for(5ms);
+  }
+  send(t1 + 0.51, {0, 0, 0, 0, 0, 0, pivot.x(), pivot.y(), pivot.z()});
+  std::this_thread::sleep_for(400ms);
+  const vg::Pose turned = *pose_from(call(*rpc, "get-estimate"), 1);
+  const vg::Vector3 expected =
+      pivot + Eigen::AngleAxisd(omega * 0.5, vg::Vector3::UnitZ()) * (pushed.position - pivot);
+  const double angle = vg::rotation_angle_between(pushed.orientation, turned.orientation);
+  std::printf("turned %.4f rad (expected %.4f), centre %.4f m from the expected\n", angle,
+              omega * 0.5, (turned.position - expected).norm());
+  EXPECT_NEAR(angle, omega * 0.5, 0.03);
+  EXPECT_LT((turned.position - expected).norm(), 0.008);
+  loc->signal(SIGTERM);
+  EXPECT_EQ(loc->wait(), 0);
+}
+
 TEST_F(ModuleEnv, ConfigurationErrorsExitNonZeroNamingTheKey) {
   const std::string bin = (bin_ / "vtloc-localizer").string();
   const auto ini = writeFile("bad.ini", "mesh thesis_box\n[filter]\nparticels 100\n");
