@@ -1,0 +1,184 @@
+// vtloc-controller end to end: the thesis trials through the daemons (simulator = world and
+// robot, localizer, controller) against the simulator's ground truth, and what the controller
+// refuses or reports when a peer is missing or dies.
+#include <gtest/gtest.h>
+
+#include <csignal>
+#include <thread>
+
+#include "../integration_modules/module_fixture.h"
+
+using namespace vtloc::test;
+using namespace std::chrono_literals;
+
+namespace {
+
+constexpr const char* kController = "/vtloc-controller/rpc";
+constexpr const char* kLocalizer = "/vtloc-localizer/rpc";
+constexpr const char* kSimulator = "/vtloc-simulator/rpc";
+
+bool is_fail(const vp::Bottle& b) { return b.get(0).asString() == "fail"; }
+std::string why(const vp::Bottle& b) { return b.get(1).asString(); }
+
+class ControllerEnv : public ModuleEnv {
+ protected:
+  void startSimulator() {
+    sim_ = start({"vtloc-simulator", "--seed", "3"});
+    ASSERT_TRUE(waitRegistered(kSimulator));
+  }
+  void startLocalizer() {
+    loc_ = start({"vtloc-localizer"});
+    ASSERT_TRUE(waitRegistered(kLocalizer));
+    ASSERT_TRUE(connect("/vtloc-simulator/cloud:o", "/vtloc-localizer/cloud:i"));
+    ASSERT_TRUE(connect("/vtloc-simulator/contacts:o", "/vtloc-localizer/contacts:i"));
+    ASSERT_TRUE(connect("/vtloc-simulator/velocity:o", "/vtloc-localizer/velocity:i"));
+  }
+  void startController() {
+    ctl_ = start({"vtloc-controller"});
+    ASSERT_TRUE(waitRegistered(kController));
+    ASSERT_TRUE(connect("/vtloc-simulator/right_hand/state:o", "/vtloc-controller/state:i"));
+    ASSERT_TRUE(connect("/vtloc-controller/command:o", "/vtloc-simulator/right_hand/command:i"));
+  }
+  vg::Pose truth(vp::RpcClient& sim) {
+    const vp::Bottle g = call(sim, "status").findGroup("ground_truth");
+    EXPECT_EQ(g.size(), 8u) << g.toString();
+    vg::Pose p;
+    p.position = {g.get(1).asFloat64(), g.get(2).asFloat64(), g.get(3).asFloat64()};
+    p.orientation = Eigen::Quaterniond(g.get(7).asFloat64(), g.get(4).asFloat64(),
+                                       g.get(5).asFloat64(), g.get(6).asFloat64())
+                        .normalized();
+    return p;
+  }
+  /// `run SCENARIO` and the estimate's error to the ground truth once the hand has stopped.
+  PoseError trial(const std::string& scenario, double min_object_motion) {
+    startSimulator();
+    startLocalizer();
+    startController();
+    auto sim = rpcClient(kSimulator);
+    auto loc = rpcClient(kLocalizer);
+    auto ctl = rpcClient(kController);
+    ctl->setTimeout(std::chrono::seconds(300));
+    EXPECT_TRUE(waitStatus(*ctl, "states", 10));
+    EXPECT_TRUE(waitStatus(*loc, "clouds", 1));
+    const vg::Pose start = truth(*sim);
+    const vp::Bottle r = call(*ctl, "run " + scenario);
+    std::printf("run %s: %s\n", scenario.c_str(), r.toString().c_str());
+    EXPECT_EQ(r.get(0).asString(), "ok") << r.toString();
+    const vp::Bottle drag =
+        r.get(r.size() - 1).asList() ? *r.get(r.size() - 1).asList() : vp::Bottle();
+    EXPECT_GT(drag.find("steps").asInt64(), 50) << drag.toString();
+    const vg::Pose end = truth(*sim);
+    const double moved = vg::translation_error(end, start);
+    const double turned = vg::rotation_angle_between(start.orientation, end.orientation);
+    EXPECT_GT(std::max(moved, 0.3 * turned), min_object_motion);  // the object really moved
+    const auto estimate = pose_from(call(*loc, "get-estimate"), 1);
+    EXPECT_TRUE(estimate.has_value());
+    if (!estimate) return {1.0, 180.0};
+    const PoseError e = pose_error(*estimate, end);
+    std::printf(
+        "%s through the daemons: object moved %.1f mm, turned %.1f deg; estimate %.2f mm, "
+        "%.2f deg off the ground truth\n",
+        scenario.c_str(), 1000 * moved, turned * 180 / std::numbers::pi, 1000 * e.translation_m,
+        e.rotation_deg);
+    return e;
+  }
+  void TearDown() override {
+    for (auto* p : {&ctl_, &loc_, &sim_}) {
+      if (*p) {
+        (*p)->signal(SIGTERM);
+        (*p)->wait();
+      }
+    }
+    ModuleEnv::TearDown();
+  }
+  std::unique_ptr<vtloc::test::ChildProcess> sim_, loc_, ctl_;
+};
+
+// Measured (seed 3, two runs): 17.3 and 14.9 mm, 1.3 and 2.9 deg after a 146-149 mm drag that
+// turns the box 26 deg. The daemons are not deterministic (the localizer steps on whatever
+// contacts and motion arrived in its wall-clock cycle, so load changes the run). Looser than
+// vtloc-experiment's push (about 1.4 mm RMSE): the daemon tracks without the experiment's
+// push-aligned process noise and at about half its step rate (issue 8, one assembly), so this
+// bounds a known gap rather than stating the target.
+TEST_F(ControllerEnv, TranslationTrialTracksTheGroundTruth) {
+  const PoseError e = trial("translation", 0.08);
+  EXPECT_LT(e.translation_m, 0.025);
+  EXPECT_LT(e.rotation_deg, 5.0);
+}
+
+// Measured (seed 3, two runs on a loaded machine): 6.6 and 20.4 mm, 5.0 and 5.2 deg (before the
+// hand's rotation reached the localizer: 79 mm); the offline rotation of the same seed: 4.8-5.6
+// mm RMSE, 7 mm at most. The bound covers the run-to-run spread of the daemons (see above).
+TEST_F(ControllerEnv, RotationTrialTracksTheGroundTruth) {
+  const PoseError e = trial("rotation", 0.02);
+  EXPECT_LT(e.translation_m, 0.030);
+  EXPECT_LT(e.rotation_deg, 8.0);
+}
+
+// Commands out of order or without their peers are refused with the reason; nothing is [ok].
+TEST_F(ControllerEnv, RefusesWhatItCannotDoAndSaysWhy) {
+  ASSERT_NO_FATAL_FAILURE(startSimulator());
+  ASSERT_NO_FATAL_FAILURE(startController());
+  auto ctl = rpcClient(kController);
+  ASSERT_TRUE(waitStatus(*ctl, "states", 5));
+  vp::Bottle r = call(*ctl, "push");
+  ASSERT_TRUE(is_fail(r)) << r.toString();
+  EXPECT_NE(why(r).find("approach"), std::string::npos) << r.toString();
+  r = call(*ctl, "rotate");
+  ASSERT_TRUE(is_fail(r)) << r.toString();
+  EXPECT_NE(why(r).find("approach"), std::string::npos) << r.toString();
+  r = call(*ctl, "frobnicate");
+  ASSERT_TRUE(is_fail(r)) << r.toString();
+  r = call(*ctl, "run sideways");
+  ASSERT_TRUE(is_fail(r)) << r.toString();
+  // No localizer: the estimate an approach needs cannot be had.
+  for (const char* c : {"approach", "approach-corner", "localize", "run translation"}) {
+    r = call(*ctl, c);
+    ASSERT_TRUE(is_fail(r)) << c << ": " << r.toString();
+    EXPECT_NE(why(r).find("localizer not reachable"), std::string::npos)
+        << c << ": " << r.toString();
+  }
+  r = call(*ctl, "status");
+  EXPECT_EQ(r.get(0).asString(), "ok") << r.toString();
+  EXPECT_EQ(r.find("busy").asString(), "none") << r.toString();
+  EXPECT_EQ(r.find("approach_done").asInt64(), 0) << r.toString();
+  // A malformed state is counted and ignored; the controller keeps answering.
+  vp::Port bad;
+  bad.open("/test/bad-state:o", portOptions());
+  ASSERT_TRUE(connect("/test/bad-state:o", "/vtloc-controller/state:i"));
+  bad.setEnvelope(vp::Stamp{1, 1e6});
+  ASSERT_TRUE(bad.write(vp::Bottle::fromString("(wrist 1 2 3)")));
+  ASSERT_TRUE(waitStatus(*ctl, "ignored_states", 1));
+  EXPECT_EQ(call(*ctl, "home").get(0).asString(), "ok");
+}
+
+// The localizer killed while the hand pushes: the controller stops the hand and says so.
+TEST_F(ControllerEnv, LocalizerKilledDuringAPushStopsTheHand) {
+  ASSERT_NO_FATAL_FAILURE(startSimulator());
+  ASSERT_NO_FATAL_FAILURE(startLocalizer());
+  ASSERT_NO_FATAL_FAILURE(startController());
+  auto ctl = rpcClient(kController);
+  auto loc = rpcClient(kLocalizer);
+  ctl->setTimeout(std::chrono::seconds(300));
+  ASSERT_TRUE(waitStatus(*ctl, "states", 10));
+  ASSERT_TRUE(waitStatus(*loc, "clouds", 1));
+  ASSERT_EQ(call(*ctl, "localize").get(0).asString(), "ok");
+  const vp::Bottle a = call(*ctl, "approach");
+  ASSERT_EQ(a.get(0).asString(), "ok") << a.toString();
+  vp::Bottle pushed;
+  std::thread push([&] { pushed = call(*ctl, "push"); });
+  auto watcher = rpcClient(kController);
+  for (int i = 0; i < 400 && call(*watcher, "status").find("phase").asString() != "push"; ++i)
+    std::this_thread::sleep_for(10ms);
+  loc_->signal(SIGKILL);
+  loc_->wait();
+  loc_.reset();
+  push.join();
+  ASSERT_TRUE(is_fail(pushed)) << pushed.toString();
+  EXPECT_NE(why(pushed).find("localizer gone"), std::string::npos) << pushed.toString();
+  const vp::Bottle s = call(*watcher, "status");
+  EXPECT_EQ(s.find("phase").asString(), "idle") << s.toString();
+  EXPECT_EQ(s.find("busy").asString(), "none") << s.toString();
+}
+
+}  // namespace
