@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <csignal>
+#include <filesystem>
 #include <thread>
 
 #include "../integration_modules/module_fixture.h"
@@ -179,6 +180,47 @@ TEST_F(ControllerEnv, LocalizerKilledDuringAPushStopsTheHand) {
   const vp::Bottle s = call(*watcher, "status");
   EXPECT_EQ(s.find("phase").asString(), "idle") << s.toString();
   EXPECT_EQ(s.find("busy").asString(), "none") << s.toString();
+}
+
+// app/vtloc-thesis.xml under vtloc-manager: every module up, the robot and localizer
+// connections made, and the controller's `localize` (through the localizer) within 1 cm / 5 deg
+// of the simulator's ground truth.
+TEST_F(ControllerEnv, TheThesisApplicationRunsUnderTheManager) {
+  const char* source_dir = std::getenv("VTLOC_SOURCE_DIR");
+  ASSERT_NE(source_dir, nullptr);
+  const std::filesystem::path app = std::filesystem::path(source_dir) / "app" / "vtloc-thesis.xml";
+  auto m = start({"vtloc-manager", "--application", app.string(), "--run", "--connect",
+                  "--stop-after", "200"});
+  for (const char* port : {kSimulator, kLocalizer, kController, "/vtloc-viewer/rpc"})
+    ASSERT_TRUE(waitRegistered(port)) << port;
+  ASSERT_TRUE(
+      wait_connected(addr_, "/vtloc-simulator/right_hand/state:o", "/vtloc-controller/state:i"));
+  ASSERT_TRUE(wait_connected(addr_, "/vtloc-controller/command:o",
+                             "/vtloc-simulator/right_hand/command:i"));
+  ASSERT_TRUE(wait_connected(addr_, "/vtloc-simulator/velocity:o", "/vtloc-localizer/velocity:i"));
+  ASSERT_TRUE(wait_connected(addr_, "/vtloc-simulator/cloud:o", "/vtloc-localizer/cloud:i"));
+  auto sim = rpcClient(kSimulator);
+  auto loc = rpcClient(kLocalizer);
+  auto ctl = rpcClient(kController);
+  ASSERT_TRUE(waitStatus(*ctl, "states", 10));
+  ASSERT_TRUE(waitStatus(*loc, "clouds", 1));
+  const vp::Bottle r = call(*ctl, "localize");
+  ASSERT_EQ(r.get(0).asString(), "ok") << r.toString();
+  const vp::Bottle g = r.findGroup("estimate");
+  ASSERT_EQ(g.size(), 8u) << r.toString();
+  vg::Pose estimate;
+  estimate.position = {g.get(1).asFloat64(), g.get(2).asFloat64(), g.get(3).asFloat64()};
+  estimate.orientation = Eigen::Quaterniond(g.get(7).asFloat64(), g.get(4).asFloat64(),
+                                            g.get(5).asFloat64(), g.get(6).asFloat64())
+                             .normalized();
+  const PoseError e = pose_error(estimate, truth(*sim));
+  std::printf("thesis application: localize %.2f mm, %.2f deg\n", 1000 * e.translation_m,
+              e.rotation_deg);
+  EXPECT_LT(e.translation_m, 0.01);
+  EXPECT_LT(e.rotation_deg, 5.0);
+  m->signal(SIGINT);
+  EXPECT_EQ(m->wait(), 0);
+  EXPECT_TRUE(waitUnregistered(kController));
 }
 
 }  // namespace

@@ -30,15 +30,6 @@ nlohmann::json last_json(const std::string& out) {
   return j;
 }
 
-bool wait_connected(const vp::NameServerAddress& addr, const std::string& from,
-                    const std::string& to) {
-  for (int i = 0; i < 600; ++i) {
-    if (vp::connectionCarrier(vp::NameClient(addr), from, to)) return true;
-    std::this_thread::sleep_for(50ms);
-  }
-  return false;
-}
-
 }  // namespace
 
 TEST_F(ModuleEnv, ManagerRunsTheLocalizerThatLocalizesThroughManagedConnections) {

@@ -103,6 +103,16 @@ inline PoseError pose_error(const vg::Pose& estimate, const vg::Pose& truth) {
           vg::symmetric_rotation_error(estimate, truth, sym) * 180.0 / std::numbers::pi};
 }
 
+/// Waits (bounded) until the name server lists the connection from -> to.
+inline bool wait_connected(const vp::NameServerAddress& addr, const std::string& from,
+                           const std::string& to) {
+  for (int i = 0; i < 600; ++i) {
+    if (vp::connectionCarrier(vp::NameClient(addr), from, to)) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  return false;
+}
+
 class ModuleEnv : public YarpEnv {
  protected:
   /// An RPC client connected to `server` (long reply timeout: localize takes seconds).
