@@ -76,6 +76,9 @@ class ControllerEnv : public ModuleEnv {
     EXPECT_TRUE(estimate.has_value());
     if (!estimate) return {1.0, 180.0};
     const PoseError e = pose_error(*estimate, end);
+    const vg::Vector3 off = estimate->position - end.position;
+    std::printf("estimate - truth: %.1f %.1f %.1f mm\n", 1000 * off.x(), 1000 * off.y(),
+                1000 * off.z());
     std::printf(
         "%s through the daemons: object moved %.1f mm, turned %.1f deg; estimate %.2f mm, "
         "%.2f deg off the ground truth\n",
