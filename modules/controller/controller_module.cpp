@@ -24,8 +24,8 @@ bool ControllerModule::configure(ports::ResourceFinder& rf) {
   hand_ = std::make_unique<control::HandController>(geometry::HandGeometry{}, settings_.control,
                                                     model_);
   ports::PortOptions state_opts, rpc_opts;
-  state_opts.maxMessageBytes = 4096;  // a state is about 400 bytes
-  rpc_opts.maxMessageBytes = 64 * 1024;
+  state_opts.max_message_bytes = 4096;  // a state is about 400 bytes
+  rpc_opts.max_message_bytes = 64 * 1024;
   localizer_ = std::make_unique<LocalizerClient>(getName("localizer"), settings_.localizer,
                                                  ports::PortOptions{});
   command_out_.open(getName("command:o"));

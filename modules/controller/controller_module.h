@@ -62,7 +62,7 @@ class ControllerModule : public ports::RFModule {
   void onState(ports::Bottle& b);
   // The commands (controller_rpc.cpp); each fills `reply`.
   std::vector<ports::rpc::Command> commandTable();
-  void rpcStatus(ports::Bottle& reply);
+  void rpc_status(ports::Bottle& reply);
   void rpcStop(ports::Bottle& reply);
   void rpcMatch(ports::Bottle& reply);
   void rpcRun(const ports::Bottle& command, ports::Bottle& reply);

@@ -30,7 +30,7 @@ std::vector<ports::rpc::Command> ControllerModule::commandTable() {
   };
   return {
       {"status", "status: phase, command in progress, approach done, robot time and counters",
-       [this](const ports::Bottle&, ports::Bottle& reply) { rpcStatus(reply); }},
+       [this](const ports::Bottle&, ports::Bottle& reply) { rpc_status(reply); }},
       {"home", "home: fingers open, wrist back to its start-up pose",
        phase("home", [this] { return home(); })},
       {"localize", "localize: visual localisation by the localizer; replies with the estimate",
@@ -101,7 +101,7 @@ void ControllerModule::reportPhase(const std::string& name, const PhaseResult& r
   if (r.steps >= 0) add_pair(reply, "steps", static_cast<std::int64_t>(r.steps));
 }
 
-void ControllerModule::rpcStatus(ports::Bottle& reply) {
+void ControllerModule::rpc_status(ports::Bottle& reply) {
   std::lock_guard<std::mutex> lock(mutex_);
   ports::rpc::ok(reply);
   add_pair(reply, "phase", std::string(control::phase_name(hand_->phase())));

@@ -35,7 +35,7 @@ ControllerSettings read_settings(const ports::ResourceFinder& rf) {
   k.pull_delta.x() = c.positive("pull_distance", k.pull_delta.x());
   k.pull_duration = c.positive("pull_duration", k.pull_duration);
   constexpr double kDeg = std::numbers::pi / 180.0;
-  k.rotate_rate = c.inRange("rotate_rate_deg", k.rotate_rate / kDeg, -90.0, 90.0) * kDeg;
+  k.rotate_rate = c.in_range("rotate_rate_deg", k.rotate_rate / kDeg, -90.0, 90.0) * kDeg;
   if (k.rotate_rate == 0.0) c.fail("rotate_rate_deg", "must not be 0");
   k.rotate_duration = c.positive("rotate_duration", k.rotate_duration);
   k.approach_timeout = c.positive("approach_timeout", k.approach_timeout);

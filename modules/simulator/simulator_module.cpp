@@ -31,7 +31,7 @@ bool SimulatorModule::configure(ports::ResourceFinder& rf) {
   setName(settings_.name);
   sim_ = std::make_unique<Simulation>(settings_);
   ports::PortOptions command_opts;
-  command_opts.maxMessageBytes = 4096;  // a command is about 300 bytes
+  command_opts.max_message_bytes = 4096;  // a command is about 300 bytes
   cloud_port_.open(getName("cloud:o"));
   contacts_port_.open(getName("contacts:o"));
   state_port_.open(getName("right_hand/state:o"));

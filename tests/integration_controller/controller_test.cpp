@@ -23,20 +23,20 @@ std::string why(const vp::Bottle& b) { return b.get(1).asString(); }
 
 class ControllerEnv : public ModuleEnv {
  protected:
-  void startSimulator() {
+  void start_simulator() {
     sim_ = start({"vtloc-simulator", "--seed", "3"});
-    ASSERT_TRUE(waitRegistered(kSimulator));
+    ASSERT_TRUE(wait_registered(kSimulator));
   }
   void startLocalizer() {
     loc_ = start({"vtloc-localizer"});
-    ASSERT_TRUE(waitRegistered(kLocalizer));
+    ASSERT_TRUE(wait_registered(kLocalizer));
     ASSERT_TRUE(connect("/vtloc-simulator/cloud:o", "/vtloc-localizer/cloud:i"));
     ASSERT_TRUE(connect("/vtloc-simulator/contacts:o", "/vtloc-localizer/contacts:i"));
     ASSERT_TRUE(connect("/vtloc-simulator/velocity:o", "/vtloc-localizer/velocity:i"));
   }
   void startController() {
     ctl_ = start({"vtloc-controller"});
-    ASSERT_TRUE(waitRegistered(kController));
+    ASSERT_TRUE(wait_registered(kController));
     ASSERT_TRUE(connect("/vtloc-simulator/right_hand/state:o", "/vtloc-controller/state:i"));
     ASSERT_TRUE(connect("/vtloc-controller/command:o", "/vtloc-simulator/right_hand/command:i"));
   }
@@ -52,15 +52,15 @@ class ControllerEnv : public ModuleEnv {
   }
   /// `run SCENARIO` and the estimate's error to the ground truth once the hand has stopped.
   PoseError trial(const std::string& scenario, double min_object_motion) {
-    startSimulator();
+    start_simulator();
     startLocalizer();
     startController();
-    auto sim = rpcClient(kSimulator);
-    auto loc = rpcClient(kLocalizer);
-    auto ctl = rpcClient(kController);
+    auto sim = rpc_client(kSimulator);
+    auto loc = rpc_client(kLocalizer);
+    auto ctl = rpc_client(kController);
     ctl->setTimeout(std::chrono::seconds(300));
-    EXPECT_TRUE(waitStatus(*ctl, "states", 10));
-    EXPECT_TRUE(waitStatus(*loc, "clouds", 1));
+    EXPECT_TRUE(wait_status(*ctl, "states", 10));
+    EXPECT_TRUE(wait_status(*loc, "clouds", 1));
     const vg::Pose start = truth(*sim);
     const vp::Bottle r = call(*ctl, "run " + scenario);
     std::printf("run %s: %s\n", scenario.c_str(), r.toString().c_str());
@@ -121,10 +121,10 @@ TEST_F(ControllerEnv, RotationTrialTracksTheGroundTruth) {
 
 // Commands out of order or without their peers are refused with the reason; nothing is [ok].
 TEST_F(ControllerEnv, RefusesWhatItCannotDoAndSaysWhy) {
-  ASSERT_NO_FATAL_FAILURE(startSimulator());
+  ASSERT_NO_FATAL_FAILURE(start_simulator());
   ASSERT_NO_FATAL_FAILURE(startController());
-  auto ctl = rpcClient(kController);
-  ASSERT_TRUE(waitStatus(*ctl, "states", 5));
+  auto ctl = rpc_client(kController);
+  ASSERT_TRUE(wait_status(*ctl, "states", 5));
   vp::Bottle r = call(*ctl, "push");
   ASSERT_TRUE(is_fail(r)) << r.toString();
   EXPECT_NE(why(r).find("approach"), std::string::npos) << r.toString();
@@ -148,30 +148,30 @@ TEST_F(ControllerEnv, RefusesWhatItCannotDoAndSaysWhy) {
   EXPECT_EQ(r.find("approach_done").asInt64(), 0) << r.toString();
   // A malformed state is counted and ignored; the controller keeps answering.
   vp::Port bad;
-  bad.open("/test/bad-state:o", portOptions());
+  bad.open("/test/bad-state:o", port_options());
   ASSERT_TRUE(connect("/test/bad-state:o", "/vtloc-controller/state:i"));
   bad.setEnvelope(vp::Stamp{1, 1e6});
   ASSERT_TRUE(bad.write(vp::Bottle::fromString("(wrist 1 2 3)")));
-  ASSERT_TRUE(waitStatus(*ctl, "ignored_states", 1));
+  ASSERT_TRUE(wait_status(*ctl, "ignored_states", 1));
   EXPECT_EQ(call(*ctl, "home").get(0).asString(), "ok");
 }
 
 // The localizer killed while the hand pushes: the controller stops the hand and says so.
 TEST_F(ControllerEnv, LocalizerKilledDuringAPushStopsTheHand) {
-  ASSERT_NO_FATAL_FAILURE(startSimulator());
+  ASSERT_NO_FATAL_FAILURE(start_simulator());
   ASSERT_NO_FATAL_FAILURE(startLocalizer());
   ASSERT_NO_FATAL_FAILURE(startController());
-  auto ctl = rpcClient(kController);
-  auto loc = rpcClient(kLocalizer);
+  auto ctl = rpc_client(kController);
+  auto loc = rpc_client(kLocalizer);
   ctl->setTimeout(std::chrono::seconds(300));
-  ASSERT_TRUE(waitStatus(*ctl, "states", 10));
-  ASSERT_TRUE(waitStatus(*loc, "clouds", 1));
+  ASSERT_TRUE(wait_status(*ctl, "states", 10));
+  ASSERT_TRUE(wait_status(*loc, "clouds", 1));
   ASSERT_EQ(call(*ctl, "localize").get(0).asString(), "ok");
   const vp::Bottle a = call(*ctl, "approach");
   ASSERT_EQ(a.get(0).asString(), "ok") << a.toString();
   vp::Bottle pushed;
   std::thread push([&] { pushed = call(*ctl, "push"); });
-  auto watcher = rpcClient(kController);
+  auto watcher = rpc_client(kController);
   for (int i = 0; i < 400 && call(*watcher, "status").find("phase").asString() != "push"; ++i)
     std::this_thread::sleep_for(10ms);
   loc_->signal(SIGKILL);
@@ -195,18 +195,18 @@ TEST_F(ControllerEnv, TheThesisApplicationRunsUnderTheManager) {
   auto m = start({"vtloc-manager", "--application", app.string(), "--run", "--connect",
                   "--stop-after", "200"});
   for (const char* port : {kSimulator, kLocalizer, kController, "/vtloc-viewer/rpc"})
-    ASSERT_TRUE(waitRegistered(port)) << port;
+    ASSERT_TRUE(wait_registered(port)) << port;
   ASSERT_TRUE(
       wait_connected(addr_, "/vtloc-simulator/right_hand/state:o", "/vtloc-controller/state:i"));
   ASSERT_TRUE(wait_connected(addr_, "/vtloc-controller/command:o",
                              "/vtloc-simulator/right_hand/command:i"));
   ASSERT_TRUE(wait_connected(addr_, "/vtloc-simulator/velocity:o", "/vtloc-localizer/velocity:i"));
   ASSERT_TRUE(wait_connected(addr_, "/vtloc-simulator/cloud:o", "/vtloc-localizer/cloud:i"));
-  auto sim = rpcClient(kSimulator);
-  auto loc = rpcClient(kLocalizer);
-  auto ctl = rpcClient(kController);
-  ASSERT_TRUE(waitStatus(*ctl, "states", 10));
-  ASSERT_TRUE(waitStatus(*loc, "clouds", 1));
+  auto sim = rpc_client(kSimulator);
+  auto loc = rpc_client(kLocalizer);
+  auto ctl = rpc_client(kController);
+  ASSERT_TRUE(wait_status(*ctl, "states", 10));
+  ASSERT_TRUE(wait_status(*loc, "clouds", 1));
   const vp::Bottle r = call(*ctl, "localize");
   ASSERT_EQ(r.get(0).asString(), "ok") << r.toString();
   const vp::Bottle g = r.findGroup("estimate");
@@ -223,7 +223,7 @@ TEST_F(ControllerEnv, TheThesisApplicationRunsUnderTheManager) {
   EXPECT_LT(e.rotation_deg, 5.0);
   m->signal(SIGINT);
   EXPECT_EQ(m->wait(), 0);
-  EXPECT_TRUE(waitUnregistered(kController));
+  EXPECT_TRUE(wait_unregistered(kController));
 }
 
 }  // namespace

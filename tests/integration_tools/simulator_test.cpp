@@ -38,8 +38,8 @@ class SimulatorTest : public ::testing::Test {
     server_ = std::make_unique<ChildProcess>(
         std::vector<std::string>{tool_path("vtloc-server").string(), "--socket", "0", "--write",
                                  "--json"},
-        daemonOptions("server.err"));
-    const auto j = nlohmann::json::parse(server_->readLine());
+        daemon_options("server.err"));
+    const auto j = nlohmann::json::parse(server_->read_line());
     addr_ = {j.at("host").get<std::string>(), j.at("port").get<int>(), "yarp"};
     options_.nameServer = addr_;
   }
@@ -47,19 +47,19 @@ class SimulatorTest : public ::testing::Test {
     server_->signal(SIGTERM);
     server_->wait(20000);
   }
-  void startSimulator(std::vector<std::string> args) {
+  void start_simulator(std::vector<std::string> args) {
     args.insert(args.begin(), tool_path("vtloc-simulator").string());
-    sim_ = std::make_unique<ChildProcess>(args, daemonOptions("simulator.err"));
+    sim_ = std::make_unique<ChildProcess>(args, daemon_options("simulator.err"));
     ports::NameClient nc(addr_);
     for (int i = 0; i < 800 && !nc.query("/vtloc-simulator/rpc"); ++i)
       std::this_thread::sleep_for(std::chrono::milliseconds(25));
     ASSERT_TRUE(nc.query("/vtloc-simulator/rpc")) << slurp(dir_.file("simulator.err"));
   }
   void connect(const std::string& from, const std::string& to) {
-    const auto r = ports::connectPorts(ports::NameClient(addr_), from, to);
+    const auto r = ports::connect_ports(ports::NameClient(addr_), from, to);
     ASSERT_TRUE(r.ok) << from << " -> " << to << ": " << r.message;
   }
-  ChildOptions daemonOptions(const std::string& stderr_name) {
+  ChildOptions daemon_options(const std::string& stderr_name) {
     ChildOptions o;
     o.stderr_path = dir_.file(stderr_name);
     o.pipe_stdin = false;
@@ -86,7 +86,7 @@ struct StampedPose {
 
 // Reads clouds and ground truth from a running simulator whose clouds have noise `sigma` and
 // (if > 0) exactly `points` points, and checks them against each other and the thesis scene.
-void checkClouds(SimulatorTest& env, double sigma, std::size_t points) {
+void check_clouds(SimulatorTest& env, double sigma, std::size_t points) {
   ports::BufferedPort<ports::PointCloudXYZ> clouds;
   ports::BufferedPort<ports::Bottle> truths;
   clouds.setStrict();
@@ -176,15 +176,15 @@ void checkClouds(SimulatorTest& env, double sigma, std::size_t points) {
 }
 
 TEST_F(SimulatorTest, ThesisCloudsLieOnTheObjectAtTheGroundTruthPose) {
-  ASSERT_NO_FATAL_FAILURE(startSimulator({"--real_time_factor", "4", "--seed", "7",
+  ASSERT_NO_FATAL_FAILURE(start_simulator({"--real_time_factor", "4", "--seed", "7",
                                           "--cloud::noise", "0.003", "--cloud::points", "100"}));
-  checkClouds(*this, 0.003, 100);
+  check_clouds(*this, 0.003, 100);
 }
 
 TEST_F(SimulatorTest, CameraCloudsLieOnTheObjectAtTheGroundTruthPose) {
-  ASSERT_NO_FATAL_FAILURE(startSimulator({"--real_time_factor", "4", "--seed", "8", "--cloud::mode",
+  ASSERT_NO_FATAL_FAILURE(start_simulator({"--real_time_factor", "4", "--seed", "8", "--cloud::mode",
                                           "camera", "--camera::noise", "0.002"}));
-  checkClouds(*this, 0.002, 0);
+  check_clouds(*this, 0.002, 0);
 }
 
 // Reads the waiting Bottles of a strict port, again for up to `seconds` until `enough()`.
@@ -217,7 +217,7 @@ Pose pose_of(const ports::Bottle& b) {
 // (wrist velocity, angular velocity, wrist as pivot), and a malformed command is counted and
 // ignored without stopping the robot.
 TEST_F(SimulatorTest, RobotPortsFollowCommandsAndReportEncoderState) {
-  ASSERT_NO_FATAL_FAILURE(startSimulator(
+  ASSERT_NO_FATAL_FAILURE(start_simulator(
       {"--real_time_factor", "1", "--cloud::mode", "off", "--robot::yaw_offset_deg", "5"}));
   ports::BufferedPort<ports::Bottle> state, truths;
   ports::BufferedPort<ports::Vector> velocity;
@@ -316,8 +316,8 @@ TEST_F(SimulatorTest, RobotPortsFollowCommandsAndReportEncoderState) {
 // vtloc-localizer, whose `localize` answer is within 1 cm / 5 degrees (box symmetries) of the
 // simulator's ground truth.
 TEST_F(SimulatorTest, LocalizerOnSimulatedCloudsFindsTheGroundTruth) {
-  ASSERT_NO_FATAL_FAILURE(startSimulator({"--real_time_factor", "4", "--seed", "3"}));
-  ChildProcess localizer({tool_path("vtloc-localizer").string()}, daemonOptions("localizer.err"));
+  ASSERT_NO_FATAL_FAILURE(start_simulator({"--real_time_factor", "4", "--seed", "3"}));
+  ChildProcess localizer({tool_path("vtloc-localizer").string()}, daemon_options("localizer.err"));
   ports::NameClient nc(addr_);
   for (int i = 0; i < 1200 && !nc.query("/vtloc-localizer/rpc"); ++i)
     std::this_thread::sleep_for(std::chrono::milliseconds(25));
@@ -351,7 +351,7 @@ TEST_F(SimulatorTest, LocalizerOnSimulatedCloudsFindsTheGroundTruth) {
 }
 
 TEST_F(SimulatorTest, RpcAnswersAndQuitStops) {
-  ASSERT_NO_FATAL_FAILURE(startSimulator({"--real_time_factor", "0", "--cloud::mode", "off"}));
+  ASSERT_NO_FATAL_FAILURE(start_simulator({"--real_time_factor", "0", "--cloud::mode", "off"}));
   ports::RpcClient client;
   client.open("/qa/rpc", options_);
   client.setTimeout(std::chrono::milliseconds(10000));
