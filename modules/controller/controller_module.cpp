@@ -8,9 +8,9 @@
 
 namespace vtloc::controller {
 
-void log_line(const std::string& message) {
-  std::fprintf(stderr, "vtloc-controller: %s\n", message.c_str());
-  std::fflush(stderr);
+const ports::LogComponent& controller_log() {
+  static const ports::LogComponent log("vtloc-controller");
+  return log;
 }
 
 ControllerModule::ControllerModule() { setName(settings_.name); }
@@ -30,16 +30,16 @@ bool ControllerModule::configure(ports::ResourceFinder& rf) {
                                                  ports::PortOptions{});
   command_out_.open(getName("command:o"));
   state_in_.open(getName("state:i"), state_opts);
-  state_in_.useCallback([this](ports::Bottle& b) { onState(b); });
-  table_ = std::make_unique<ports::rpc::CommandTable>(commandTable());
+  state_in_.useCallback([this](ports::Bottle& b) { on_state(b); });
+  table_ = std::make_unique<ports::rpc::CommandTable>(command_table());
   attach(rpc_);
   rpc_.open(getName("rpc"), rpc_opts);  // last: once it exists, everything is ready
-  log_line("ready: " + rpc_.name() + " (state:i, command:o), object " + settings_.object +
+  controller_log().info("ready: " + rpc_.name() + " (state:i, command:o), object " + settings_.object +
            ", localizer " + settings_.localizer);
   return true;
 }
 
-void ControllerModule::onState(ports::Bottle& b) {
+void ControllerModule::on_state(ports::Bottle& b) {
   ports::Stamp stamp;
   if (!state_in_.getEnvelope(stamp)) {
     state_log_.ignored("no envelope Stamp (the robot's time)");
@@ -55,7 +55,7 @@ void ControllerModule::onState(ports::Bottle& b) {
   std::lock_guard<std::mutex> lock(mutex_);
   if (state_ && s.time < state_->time) {
     // The robot restarted (a simulator reset): the phases start again from its new state.
-    log_line("the robot's time went back from " + std::to_string(state_->time) + " to " +
+    controller_log().info("the robot's time went back from " + std::to_string(state_->time) + " to " +
              std::to_string(s.time) + " s: phases restarted");
     hand_ = std::make_unique<control::HandController>(geometry::HandGeometry{}, settings_.control,
                                                       model_);
@@ -79,7 +79,7 @@ bool ControllerModule::updateModule() {
   return true;
 }
 
-ControllerModule::PhaseResult ControllerModule::runHandPhase(
+ControllerModule::PhaseResult ControllerModule::run_hand_phase(
     const std::function<void(control::HandController&)>& start, bool watch_localizer) {
   PhaseResult r;
   std::unique_lock<std::mutex> lock(mutex_);
@@ -146,7 +146,7 @@ ControllerModule::PhaseResult ControllerModule::runHandPhase(
 }
 
 ControllerModule::PhaseResult ControllerModule::home() {
-  return runHandPhase([](control::HandController& h) { h.home(); }, false);
+  return run_hand_phase([](control::HandController& h) { h.home(); }, false);
 }
 
 ControllerModule::PhaseResult ControllerModule::localize(geometry::Pose& estimate) {
@@ -182,7 +182,7 @@ ControllerModule::PhaseResult ControllerModule::approach(bool corner) {
     return r;
   }
   const geometry::Pose estimate = e->pose;
-  r = runHandPhase([&](control::HandController& h) { h.approach(estimate, corner); }, false);
+  r = run_hand_phase([&](control::HandController& h) { h.approach(estimate, corner); }, false);
   if (!r.ok && r.why.rfind("approach failed", 0) == 0) r.why = "approach missed: " + r.why;
   return r;
 }
@@ -211,7 +211,7 @@ ControllerModule::PhaseResult ControllerModule::drag(const std::string& name) {
   }
   // The rotation turns about the vertical through the estimate at its start (the thesis's).
   const geometry::Pose estimate = before->pose;
-  r = runHandPhase(
+  r = run_hand_phase(
       [&](control::HandController& h) {
         if (name == "push")
           h.push();

@@ -32,7 +32,7 @@
 namespace vtloc::controller {
 
 /// Logs "vtloc-controller: <message>" on stderr.
-void log_line(const std::string& message);
+const ports::LogComponent& controller_log();
 
 class ControllerModule : public ports::RFModule {
  public:
@@ -59,13 +59,13 @@ class ControllerModule : public ports::RFModule {
     std::int64_t steps = -1;  // filter steps during the phase (tactile phases only)
   };
 
-  void onState(ports::Bottle& b);
+  void on_state(ports::Bottle& b);
   // The commands (controller_rpc.cpp); each fills `reply`.
-  std::vector<ports::rpc::Command> commandTable();
+  std::vector<ports::rpc::Command> command_table();
   void rpc_status(ports::Bottle& reply);
-  void rpcStop(ports::Bottle& reply);
-  void rpcMatch(ports::Bottle& reply);
-  void rpcRun(const ports::Bottle& command, ports::Bottle& reply);
+  void rpc_stop(ports::Bottle& reply);
+  void rpc_match(ports::Bottle& reply);
+  void rpc_run(const ports::Bottle& command, ports::Bottle& reply);
   /// Runs `body` as the one command in progress; [fail] busy when another one runs.
   void exclusive(const std::string& name, ports::Bottle& reply,
                  const std::function<void(ports::Bottle&)>& body);
@@ -76,16 +76,16 @@ class ControllerModule : public ports::RFModule {
   PhaseResult drag(const std::string& name);  // push, pull, rotate
   /// Starts a hand phase and waits for its end, a stop, a silent robot or (`watch_localizer`)
   /// a localizer that no longer answers; the hand is stopped in the last two cases.
-  PhaseResult runHandPhase(const std::function<void(control::HandController&)>& start,
+  PhaseResult run_hand_phase(const std::function<void(control::HandController&)>& start,
                            bool watch_localizer);
-  static void reportPhase(const std::string& name, const PhaseResult& r, ports::Bottle& reply);
+  static void report_phase(const std::string& name, const PhaseResult& r, ports::Bottle& reply);
 
   ControllerSettings settings_;
   geometry::TriangleMesh model_;
   std::unique_ptr<LocalizerClient> localizer_;
   ports::BufferedPort<ports::Bottle> state_in_;
   ports::BufferedPort<ports::Bottle> command_out_;
-  ports::IgnoredInputLog state_log_{"vtloc-controller", "state:i"};
+  ports::IgnoredInputLog state_log_{controller_log(), "state:i"};
   ports::RpcServer rpc_;
   std::unique_ptr<ports::rpc::CommandTable> table_;
 

@@ -22,10 +22,10 @@ void add_pose(ports::Bottle& reply, const std::string& key, const geometry::Pose
 
 }  // namespace
 
-std::vector<ports::rpc::Command> ControllerModule::commandTable() {
+std::vector<ports::rpc::Command> ControllerModule::command_table() {
   auto phase = [this](const std::string& name, std::function<PhaseResult()> run) {
     return [this, name, run](const ports::Bottle&, ports::Bottle& reply) {
-      exclusive(name, reply, [&](ports::Bottle& r) { reportPhase(name, run(), r); });
+      exclusive(name, reply, [&](ports::Bottle& r) { report_phase(name, run(), r); });
     };
   };
   return {
@@ -38,7 +38,7 @@ std::vector<ports::rpc::Command> ControllerModule::commandTable() {
          exclusive("localize", reply, [&](ports::Bottle& r) {
            geometry::Pose estimate;
            const PhaseResult p = localize(estimate);
-           reportPhase("localize", p, r);
+           report_phase("localize", p, r);
            if (p.ok) add_pose(r, "estimate", estimate);
          });
        }},
@@ -53,11 +53,11 @@ std::vector<ports::rpc::Command> ControllerModule::commandTable() {
       {"rotate", "rotate: turn the object about its estimated centre while the localizer tracks",
        phase("rotate", [this] { return drag("rotate"); })},
       {"match", "match: visuo-tactile matching by the localizer (its RPC match)",
-       [this](const ports::Bottle&, ports::Bottle& reply) { rpcMatch(reply); }},
+       [this](const ports::Bottle&, ports::Bottle& reply) { rpc_match(reply); }},
       {"stop", "stop: stop the hand and interrupt the command in progress",
-       [this](const ports::Bottle&, ports::Bottle& reply) { rpcStop(reply); }},
+       [this](const ports::Bottle&, ports::Bottle& reply) { rpc_stop(reply); }},
       {"run", "run translation|rotation: home, localize, approach, push or rotate",
-       [this](const ports::Bottle& c, ports::Bottle& reply) { rpcRun(c, reply); }},
+       [this](const ports::Bottle& c, ports::Bottle& reply) { rpc_run(c, reply); }},
   };
 }
 
@@ -85,7 +85,7 @@ void ControllerModule::exclusive(const std::string& name, ports::Bottle& reply,
   last_result_ = reply.toString();
 }
 
-void ControllerModule::reportPhase(const std::string& name, const PhaseResult& r,
+void ControllerModule::report_phase(const std::string& name, const PhaseResult& r,
                                    ports::Bottle& reply) {
   if (!r.ok) {
     ports::rpc::fail(reply, name + ": " + r.why);
@@ -115,7 +115,7 @@ void ControllerModule::rpc_status(ports::Bottle& reply) {
   add_pair(reply, "last", last_result_);
 }
 
-void ControllerModule::rpcStop(ports::Bottle& reply) {
+void ControllerModule::rpc_stop(ports::Bottle& reply) {
   std::string interrupted;
   {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -131,7 +131,7 @@ void ControllerModule::rpcStop(ports::Bottle& reply) {
   add_pair(reply, "interrupted", interrupted.empty() ? std::string("none") : interrupted);
 }
 
-void ControllerModule::rpcMatch(ports::Bottle& reply) {
+void ControllerModule::rpc_match(ports::Bottle& reply) {
   exclusive("match", reply, [&](ports::Bottle& r) {
     const LocalizerReply m = localizer_->call("match", std::chrono::milliseconds(30000));
     if (!m.ok) {
@@ -142,7 +142,7 @@ void ControllerModule::rpcMatch(ports::Bottle& reply) {
   });
 }
 
-void ControllerModule::rpcRun(const ports::Bottle& command, ports::Bottle& reply) {
+void ControllerModule::rpc_run(const ports::Bottle& command, ports::Bottle& reply) {
   const std::string scenario = command.get(1).asString();
   if (command.size() != 2 || (scenario != "translation" && scenario != "rotation")) {
     ports::rpc::fail(reply, "run expects translation or rotation");
@@ -154,7 +154,7 @@ void ControllerModule::rpcRun(const ports::Bottle& command, ports::Bottle& reply
     ports::Bottle steps;
     auto step = [&](const std::string& name, const PhaseResult& p) {
       ports::Bottle one;
-      reportPhase(name, p, one);
+      report_phase(name, p, one);
       if (!p.ok) {
         ports::rpc::fail(r, "run " + scenario + ": " + one.get(1).asString());
         return false;

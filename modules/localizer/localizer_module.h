@@ -6,17 +6,19 @@
 //   /<name>/velocity:i   hand velocity: vx vy vz [wx wy wz [px py pz]], integrated over the
 //                        messages' envelope times (the robot's clock; arrival time without one)
 //   /<name>/estimate:o   x y z qx qy qz qw phi theta psi steps, with an envelope stamp
-//   /<name>/rpc          help, localize, tactile-on, tactile-off, reset, get-estimate,
+//   /<name>/rpc          help, localize, stop, tactile-on, tactile-off, reset, get-estimate,
 //                        set-particles N, status, quit
 //
 // Inputs are decoded in their ports' callback threads and only the newest message of each is
 // kept; a malformed one is logged (rate-limited) and dropped. `localize` runs in the RPC thread
-// that asked (other clients are still answered); tactile tracking steps in updateModule().
+// that asked (other clients are still answered) with a std::stop_token: `stop`, `reset`, `quit`
+// and the module stopping cancel it at its next step. Tactile tracking steps in updateModule().
 #include <atomic>
 #include <chrono>
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <stop_token>
 #include <string>
 
 #include "localizer_settings.h"
@@ -26,13 +28,15 @@
 #include "vtloc/geometry/grid_backend.h"
 #include "vtloc/ports/buffered_port.h"
 #include "vtloc/ports/ignored_input_log.h"
+#include "vtloc/ports/log.h"
 #include "vtloc/ports/rf_module.h"
 #include "vtloc/ports/rpc.h"
+#include "vtloc/ports/rpc_commands.h"
 
 namespace vtloc::localizer {
 
-/// Logs "vtloc-localizer: <message>" on stderr.
-void log_line(const std::string& message);
+/// The daemon's log component: "vtloc-localizer: <message>" on stderr.
+const ports::LogComponent& localizer_log();
 
 class LocalizerModule : public ports::RFModule {
  public:
@@ -59,15 +63,20 @@ class LocalizerModule : public ports::RFModule {
   void on_contacts(ports::Bottle& b);
   void on_velocity(ports::Vector& v);
 
-  // RPC commands (localizer_rpc.cpp), each filling `reply`.
-  void rpcHelp(ports::Bottle& reply) const;
+  // RPC commands (localizer_rpc.cpp), each filling `reply`, dispatched by commands_.
+  ports::rpc::CommandTable make_commands();
   void rpc_localize(ports::Bottle& reply);
+  void rpc_stop(ports::Bottle& reply);
   void rpc_tactile_on(ports::Bottle& reply);
   void rpc_tactile_off(ports::Bottle& reply);
   void rpc_reset(ports::Bottle& reply);
   void rpc_get_estimate(ports::Bottle& reply);
   void rpc_set_particles(const ports::Bottle& command, ports::Bottle& reply);
   void rpc_status(ports::Bottle& reply);
+
+  /// Requests the running localisation (if any) to stop; it replies [fail] "cancelled (why) ...".
+  /// Returns whether one was running. Takes mutex_.
+  bool cancel_localization(const std::string& why);
 
   void publish(const Estimate& e);
   void build_backend();
@@ -83,15 +92,17 @@ class LocalizerModule : public ports::RFModule {
   ports::BufferedPort<ports::Vector> velocity_in_;
   ports::BufferedPort<ports::Bottle> estimate_out_;
   ports::RpcServer rpc_;
+  ports::rpc::CommandTable commands_ = make_commands();
   std::mutex publish_mutex_;
   Clock::time_point last_publish_{};
 
-  ports::IgnoredInputLog cloud_log_{"vtloc-localizer", "cloud:i"};
-  ports::IgnoredInputLog contacts_log_{"vtloc-localizer", "contacts:i"};
-  ports::IgnoredInputLog velocity_log_{"vtloc-localizer", "velocity:i"};
+  ports::IgnoredInputLog cloud_log_{localizer_log(), "cloud:i"};
+  ports::IgnoredInputLog contacts_log_{localizer_log(), "contacts:i"};
+  ports::IgnoredInputLog velocity_log_{localizer_log(), "velocity:i"};
 
   std::atomic<bool> localizing_{false};
-  std::mutex mutex_;  // guards everything below
+  std::atomic<int> localize_step_{0};  // steps done by the running (or last) localisation
+  std::mutex mutex_;                   // guards everything below
   Points cloud_;
   bool cloud_from_point_cloud_ = false;
   std::uint64_t clouds_received_ = 0;
@@ -108,6 +119,8 @@ class LocalizerModule : public ports::RFModule {
   std::uint64_t steps_offset_ = 0;  // steps before the current tracker started
   std::unique_ptr<TactileTracker> tracker_;
   Clock::time_point last_cycle_{};
+  std::stop_source localize_stop_;  // of the running localisation
+  std::string cancel_reason_;
   int particles_ = 0;
   std::uint64_t localizations_ = 0, tracking_starts_ = 0;
 };

@@ -22,6 +22,7 @@
 #include "simulation.h"
 #include "vtloc/ports/buffered_port.h"
 #include "vtloc/ports/ignored_input_log.h"
+#include "vtloc/ports/log.h"
 #include "vtloc/ports/point_cloud.h"
 #include "vtloc/ports/rf_module.h"
 #include "vtloc/ports/rpc.h"
@@ -30,8 +31,8 @@
 
 namespace vtloc::simulator {
 
-/// Logs "vtloc-simulator: <message>" on stderr.
-void log_line(const std::string& message);
+/// The daemon's log component: "vtloc-simulator: <message>" on stderr.
+const ports::LogComponent& simulator_log();
 
 class SimulatorModule : public ports::RFModule {
  public:
@@ -66,7 +67,7 @@ class SimulatorModule : public ports::RFModule {
   ports::BufferedPort<ports::Bottle> command_port_;
   ports::BufferedPort<ports::Vector> velocity_port_;
   ports::BufferedPort<ports::Bottle> ground_truth_port_;
-  ports::IgnoredInputLog command_log_{"vtloc-simulator", "right_hand/command:i"};
+  ports::IgnoredInputLog command_log_{simulator_log(), "right_hand/command:i"};
   ports::RpcServer rpc_;
   ports::rpc::CommandTable commands_table_;
 };

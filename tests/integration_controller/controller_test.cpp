@@ -27,14 +27,14 @@ class ControllerEnv : public ModuleEnv {
     sim_ = start({"vtloc-simulator", "--seed", "3"});
     ASSERT_TRUE(wait_registered(kSimulator));
   }
-  void startLocalizer() {
+  void start_localizer() {
     loc_ = start({"vtloc-localizer"});
     ASSERT_TRUE(wait_registered(kLocalizer));
     ASSERT_TRUE(connect("/vtloc-simulator/cloud:o", "/vtloc-localizer/cloud:i"));
     ASSERT_TRUE(connect("/vtloc-simulator/contacts:o", "/vtloc-localizer/contacts:i"));
     ASSERT_TRUE(connect("/vtloc-simulator/velocity:o", "/vtloc-localizer/velocity:i"));
   }
-  void startController() {
+  void start_controller() {
     ctl_ = start({"vtloc-controller"});
     ASSERT_TRUE(wait_registered(kController));
     ASSERT_TRUE(connect("/vtloc-simulator/right_hand/state:o", "/vtloc-controller/state:i"));
@@ -53,8 +53,8 @@ class ControllerEnv : public ModuleEnv {
   /// `run SCENARIO` and the estimate's error to the ground truth once the hand has stopped.
   PoseError trial(const std::string& scenario, double min_object_motion) {
     start_simulator();
-    startLocalizer();
-    startController();
+    start_localizer();
+    start_controller();
     auto sim = rpc_client(kSimulator);
     auto loc = rpc_client(kLocalizer);
     auto ctl = rpc_client(kController);
@@ -122,7 +122,7 @@ TEST_F(ControllerEnv, RotationTrialTracksTheGroundTruth) {
 // Commands out of order or without their peers are refused with the reason; nothing is [ok].
 TEST_F(ControllerEnv, RefusesWhatItCannotDoAndSaysWhy) {
   ASSERT_NO_FATAL_FAILURE(start_simulator());
-  ASSERT_NO_FATAL_FAILURE(startController());
+  ASSERT_NO_FATAL_FAILURE(start_controller());
   auto ctl = rpc_client(kController);
   ASSERT_TRUE(wait_status(*ctl, "states", 5));
   vp::Bottle r = call(*ctl, "push");
@@ -159,8 +159,8 @@ TEST_F(ControllerEnv, RefusesWhatItCannotDoAndSaysWhy) {
 // The localizer killed while the hand pushes: the controller stops the hand and says so.
 TEST_F(ControllerEnv, LocalizerKilledDuringAPushStopsTheHand) {
   ASSERT_NO_FATAL_FAILURE(start_simulator());
-  ASSERT_NO_FATAL_FAILURE(startLocalizer());
-  ASSERT_NO_FATAL_FAILURE(startController());
+  ASSERT_NO_FATAL_FAILURE(start_localizer());
+  ASSERT_NO_FATAL_FAILURE(start_controller());
   auto ctl = rpc_client(kController);
   auto loc = rpc_client(kLocalizer);
   ctl->setTimeout(std::chrono::seconds(300));

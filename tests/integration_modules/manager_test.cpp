@@ -119,7 +119,7 @@ TEST_F(ModuleEnv, ManagerRefusesRemoteNodesAndUnmetDependencies) {
   const auto marker = home_ / "started.txt";
   const auto unmet = write_file("unmet.xml", R"(<application><name>unmet</name>
   <module><name>sh</name><parameters>-c "touch )" +
-                                                marker.string() + R"("</parameters>
+                                                 marker.string() + R"("</parameters>
     <node>localhost</node>
     <dependencies><port timeout="0.5">/never/there</port></dependencies>
   </module>
@@ -148,7 +148,7 @@ TEST_F(ModuleEnv, ManagerPassesEnvironmentWorkdirAndPrefixAndKillsAfterGrace) {
     <prefix>/pre</prefix>
     <environment>FOO=${greeting};BAR=2</environment>
     <workdir>)" + (home_ / "work").string() +
-                                            R"(</workdir>
+                                             R"(</workdir>
   </module>
 </application>)");
   auto [rc, out] = run_captured(manager + " --application " + env.string() + " --run --json");
@@ -169,7 +169,7 @@ TEST_F(ModuleEnv, ManagerPassesEnvironmentWorkdirAndPrefixAndKillsAfterGrace) {
     <node>localhost</node></module>
 </application>)");
   std::tie(rc, out) = run_captured(manager + " --application " + stubborn.string() +
-                                  " --run --stop-after 0.5 --grace 0.5 --json");
+                                   " --run --stop-after 0.5 --grace 0.5 --json");
   EXPECT_EQ(rc, 1) << out;
   EXPECT_EQ(last_json(out)["modules"][0]["state"], "killed") << out;
   EXPECT_NE(out.find("SIGKILL"), std::string::npos) << out;
@@ -243,8 +243,8 @@ TEST_F(ModuleEnv, ManagerFlattensNestedApplicationsAndChecksRpcDependencies) {
   const auto seen = home_ / "prefix.txt";
   write_file("inner.xml", R"(<application><name>inner</name>
   <module><name>sh</name><parameters>-c "echo $YARP_PORT_PREFIX > )" +
-                             seen.string() +
-                             R"("</parameters>
+                              seen.string() +
+                              R"("</parameters>
     <node>localhost</node><prefix>/cam</prefix>
     <dependencies><port timeout="10" request="ping" reply="ok">/svc/rpc</port></dependencies>
   </module>
@@ -263,7 +263,7 @@ TEST_F(ModuleEnv, ManagerFlattensNestedApplicationsAndChecksRpcDependencies) {
   std::filesystem::remove(seen);
   const auto wrong = write_file("wrong.xml", R"(<application><name>wrong</name>
   <module><name>sh</name><parameters>-c "touch )" +
-                                                seen.string() + R"("</parameters>
+                                                 seen.string() + R"("</parameters>
     <node>localhost</node>
     <dependencies><port timeout="0.5" request="ping" reply="ready">/svc/rpc</port></dependencies>
   </module>

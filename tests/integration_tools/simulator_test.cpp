@@ -41,7 +41,7 @@ class SimulatorTest : public ::testing::Test {
         daemon_options("server.err"));
     const auto j = nlohmann::json::parse(server_->read_line());
     addr_ = {j.at("host").get<std::string>(), j.at("port").get<int>(), "yarp"};
-    options_.nameServer = addr_;
+    options_.name_server = addr_;
   }
   void TearDown() override {
     server_->signal(SIGTERM);
@@ -177,13 +177,13 @@ void check_clouds(SimulatorTest& env, double sigma, std::size_t points) {
 
 TEST_F(SimulatorTest, ThesisCloudsLieOnTheObjectAtTheGroundTruthPose) {
   ASSERT_NO_FATAL_FAILURE(start_simulator({"--real_time_factor", "4", "--seed", "7",
-                                          "--cloud::noise", "0.003", "--cloud::points", "100"}));
+                                           "--cloud::noise", "0.003", "--cloud::points", "100"}));
   check_clouds(*this, 0.003, 100);
 }
 
 TEST_F(SimulatorTest, CameraCloudsLieOnTheObjectAtTheGroundTruthPose) {
-  ASSERT_NO_FATAL_FAILURE(start_simulator({"--real_time_factor", "4", "--seed", "8", "--cloud::mode",
-                                          "camera", "--camera::noise", "0.002"}));
+  ASSERT_NO_FATAL_FAILURE(start_simulator({"--real_time_factor", "4", "--seed", "8",
+                                           "--cloud::mode", "camera", "--camera::noise", "0.002"}));
   check_clouds(*this, 0.002, 0);
 }
 
