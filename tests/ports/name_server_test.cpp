@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <thread>
 
 #include "vtloc/ports/admin_client.h"
 #include "vtloc/ports/buffered_port.h"
@@ -178,4 +179,163 @@ TEST(NameConfig, FilesAndNamespaces) {
   EXPECT_FALSE(isValidPortName("/a b"));
   fs::remove_all(dir);
   ::unsetenv("YARP_CONFIG_HOME");
+}
+
+// ---- yarpserver's replies beyond the basics (serversql NameServiceOnTriples / Subscriber) ----
+
+namespace {
+
+// The lines a raw NAME_SER client reads for one request, up to and including the end line.
+std::vector<std::string> raw_lines(TcpStream& s, const std::string& request) {
+  s.write("NAME_SERVER " + request + "\n");
+  std::vector<std::string> lines;
+  for (;;) {
+    std::string l = s.readLine();
+    lines.push_back(l);
+    if (l.size() > 1 && (l[0] == '*' || l[0] == '[')) return lines;
+  }
+}
+
+}  // namespace
+
+TEST_F(NameServerTest, BotListIsWhatYarpCleanParses) {
+  NameClient nc(addr_);
+  nc.registerName(Contact{"/a", "127.0.0.1", 4001, "tcp"});
+  Bottle r = server_->apply(Bottle("bot list"), "127.0.0.1");
+  EXPECT_EQ(r.toString(),
+            "ports (port (name \"/a\") (ip \"127.0.0.1\") (port_number 4001) "
+            "(carrier tcp)) (port (name \"/root\") (ip \"127.0.0.1\") (port_number " +
+                std::to_string(addr_.port) + ") (carrier tcp))");
+  // What yarp clean reads of each entry: the name under the key "name".
+  ASSERT_EQ(r.size(), 3u);
+  EXPECT_EQ(r.get(1).asList()->find("name").asString(), "/a");
+  // The same through the NAME_SERVER prefix and over a line connection (one Bottle line).
+  EXPECT_EQ(server_->apply(Bottle("NAME_SERVER bot list"), "127.0.0.1"), r);
+  auto s = dial();
+  EXPECT_EQ(raw_lines(*s, "gc"),
+            (std::vector<std::string>{"garbage collection done.", "*** end of message"}));
+}
+
+TEST_F(NameServerTest, ListFiltersByPrefixAsYarpserver) {
+  NameClient nc(addr_);
+  for (const char* n : {"/a", "/a/x", "/a/y", "/ab", "/b"})
+    nc.registerName(Contact{n, "127.0.0.1", 4000, "tcp"});
+  auto names = [&](const std::string& cmd) {
+    std::vector<std::string> out;
+    for (const std::string& l : nc.command(cmd))
+      if (auto c = Contact::fromRegistration(l)) out.push_back(c->name);
+    return out;
+  };
+  EXPECT_EQ(names("list /a"), (std::vector<std::string>{"/a", "/a/x", "/a/y"}));  // not /ab
+  EXPECT_EQ(names("list /a/"), (std::vector<std::string>{"/a/x", "/a/y"}));
+  EXPECT_EQ(names("list /ab"), (std::vector<std::string>{"/ab"}));
+  EXPECT_EQ(names("list /zzz"), std::vector<std::string>{});
+  EXPECT_EQ(names("list").size(), 6u);  // and /root
+}
+
+TEST_F(NameServerTest, UnknownPortsGetYarpserversReplies) {
+  auto s = dial();
+  const std::vector<std::string> end_only{"*** end of message"};
+  EXPECT_EQ(raw_lines(*s, "get /nothere color"), end_only);
+  EXPECT_EQ(raw_lines(*s, "check /nothere color red"), end_only);
+  EXPECT_EQ(raw_lines(*s, "set /nothere color red"), end_only);
+  EXPECT_EQ(raw_lines(*s, "frobnicate /x"), end_only);
+  EXPECT_EQ(server_->apply(Bottle("bot query /nothere"), "127.0.0.1").toString(),
+            "port (error -2 \"port not known\")");
+  EXPECT_EQ(raw_lines(*s, "route /a /b"),
+            (std::vector<std::string>{"port /a route /b = tcp://b", "*** end of message"}));
+  const auto help = raw_lines(*s, "help");
+  ASSERT_GE(help.size(), 3u);
+  EXPECT_EQ(help[0], "Here are some ways to use the name server:");
+  EXPECT_EQ(help[1], "+ help");
+  EXPECT_EQ(help.back(), "*** end of message");
+  // Bottle mode of get: the values themselves.
+  NameClient nc(addr_);
+  nc.registerName(Contact{"/p", "127.0.0.1", 4000, "tcp"});
+  nc.command("set /p process 1234", true);
+  EXPECT_EQ(server_->apply(Bottle("bot get /p process"), "127.0.0.1").toString(), "1234");
+}
+
+TEST_F(NameServerTest, AnonymousNamesAreTmpPortN) {
+  NameClient nc(addr_);
+  auto reg = [&](const std::string& what) {
+    auto lines = nc.command("register " + what, true);
+    EXPECT_EQ(lines.size(), 1u);
+    auto c = Contact::fromRegistration(lines.at(0));
+    return c ? c->name : std::string("?");
+  };
+  EXPECT_EQ(reg("..."), "/tmp/port/1");
+  EXPECT_EQ(reg("..."), "/tmp/port/2");
+  EXPECT_EQ(reg("=/rpc"), "/tmp/port/3=/rpc");  // yarpserver appends the name as given
+  nc.unregisterName("/tmp/port/1");
+  EXPECT_EQ(reg("..."), "/tmp/port/1");  // a freed anonymous name is used again first
+  EXPECT_EQ(reg("..."), "/tmp/port/4");
+}
+
+TEST_F(NameServerTest, SocketNumbersAreMonotonicAndStickyPerName) {
+  NameClient nc(addr_);
+  auto port_of = [&](const std::string& name) {
+    return nc.registerName(Contact{name, "", 0, "tcp"}).port;
+  };
+  const int base = addr_.port;
+  EXPECT_EQ(port_of("/a"), base + 2);
+  EXPECT_EQ(port_of("/b"), base + 3);
+  nc.unregisterName("/a");
+  EXPECT_EQ(port_of("/c"), base + 4);  // not the freed base + 2
+  EXPECT_EQ(port_of("/a"), base + 2);  // its own number again
+  nc.unregisterName("/b");
+  EXPECT_EQ(port_of("/b"), base + 3);
+  EXPECT_EQ(port_of("/b"), base + 3);  // re-registering a live name keeps it too
+}
+
+TEST_F(NameServerTest, PersistentConnectionIsRestoredWhenAPortComesBack) {
+  Port out;
+  out.open("/persist/out", portOptions());
+  NameClient nc(addr_);
+  {
+    BufferedPort<Bottle> in;
+    in.open("/persist/in", portOptions());
+    Bottle r = server_->apply(Bottle("subscribe /persist/out /persist/in"), "127.0.0.1");
+    EXPECT_EQ(r.toString(), "[ok]");
+    bool connected = false;
+    for (int i = 0; i < 200 && !connected; ++i) {
+      connected = connectionCarrier(nc, "/persist/out", "/persist/in").has_value();
+      if (!connected) std::this_thread::sleep_for(10ms);
+    }
+    EXPECT_TRUE(connected) << "subscribing two live ports connects them";
+  }
+  // The input closed (and unregistered); the wish stays and is listed.
+  EXPECT_EQ(server_->apply(Bottle("subscribe"), "127.0.0.1").toString(),
+            "subscriptions (subscription (src \"/persist/out\") (dest \"/persist/in\"))");
+  BufferedPort<Bottle> again;
+  again.setStrict();
+  again.open("/persist/in", portOptions());
+  bool restored = false;
+  for (int i = 0; i < 300 && !restored; ++i) {
+    restored = connectionCarrier(nc, "/persist/out", "/persist/in").has_value();
+    if (!restored) std::this_thread::sleep_for(10ms);
+  }
+  ASSERT_TRUE(restored) << "the announce of the new /persist/in restores the connection";
+  ASSERT_TRUE(out.write(Bottle("after restart")));
+  Bottle* b = again.read();
+  ASSERT_NE(b, nullptr);
+  EXPECT_EQ(b->toString(), "after restart");
+  EXPECT_EQ(server_->apply(Bottle("unsubscribe /persist/out /persist/in"), "127.0.0.1").toString(),
+            "[ok]");
+  EXPECT_EQ(server_->apply(Bottle("subscribe"), "127.0.0.1").toString(), "subscriptions");
+}
+
+TEST_F(NameServerTest, PersistToExpiresWhenItsInputCloses) {
+  NameClient nc(addr_);
+  Port out;
+  out.open("/pt/out", portOptions());
+  {
+    BufferedPort<Bottle> in;
+    in.open("/pt/in", portOptions());
+    EXPECT_EQ(server_->apply(Bottle("subscribe /pt/out /pt/in to"), "127.0.0.1").toString(),
+              "[ok]");
+    EXPECT_EQ(server_->apply(Bottle("subscribe /pt/out"), "127.0.0.1").toString(),
+              "subscriptions (subscription (src \"/pt/out\") (dest \"/pt/in\") (mode to))");
+  }
+  EXPECT_EQ(server_->apply(Bottle("subscribe /pt/out"), "127.0.0.1").toString(), "subscriptions");
 }

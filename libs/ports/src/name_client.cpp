@@ -80,6 +80,15 @@ void NameClient::unregisterName(std::string_view name) const {
   command("unregister " + std::string(name));
 }
 
+void NameClient::set_property(std::string_view name, std::string_view key,
+                              const std::vector<std::string>& values) const {
+  std::string line = "set " + std::string(name) + " " + std::string(key);
+  for (const std::string& v : values) line += " " + v;
+  command(line, true);
+}
+
+void NameClient::announce(std::string_view name) const { command("announce " + std::string(name)); }
+
 std::vector<Contact> NameClient::list() const {
   std::vector<Contact> out;
   for (const std::string& l : command("list"))

@@ -1,8 +1,12 @@
+// yarpserver's command set (serversql NameServiceOnTriples, Subscriber): each command builds
+// the reply Bottle yarpserver builds, and one renderer turns it into NAME_SER lines.
 #include "vtloc/ports/name_server.h"
 
 #include <algorithm>
-#include <set>
 
+#include "name_registry.h"
+#include "subscriptions.h"
+#include "vtloc/ports/admin_client.h"
 #include "vtloc/ports/errors.h"
 #include "vtloc/ports/log.h"
 #include "vtloc/ports/tcp_stream.h"
@@ -10,39 +14,68 @@
 namespace vtloc::ports {
 namespace {
 
-// An argument as plain text (names, hosts and numbers alike); "" when absent or "...".
+// yarpserver hands out sockets from its own port + 2 to + 9999 (NameServerContainer).
+constexpr int kFirstSocketOffset = 2;
+constexpr int kLastSocketOffset = 9999;
+
+// An argument as plain text (names, hosts and numbers alike); "" when absent.
 std::string arg(const Bottle& b, std::size_t i) {
+  if (i >= b.size()) return "";
   const Value& v = b.get(i);
-  std::string s = v.isString() ? v.asString() : v.toString();
-  return s == "..." ? std::string() : s;
+  return v.isString() ? v.asString() : v.toString();
+}
+
+std::string without_quotes(std::string s) {
+  s.erase(std::remove(s.begin(), s.end(), '"'), s.end());
+  return s;
+}
+
+Bottle& add_pair_list(Bottle& b, const std::string& key) {
+  Bottle& l = b.addList();
+  l.addString(key);
+  return l;
 }
 
 }  // namespace
 
-NameServer::NameServer(NameServerOptions opts) : opts_(std::move(opts)) {}
+NameServer::NameServer(NameServerOptions opts)
+    : opts_(std::move(opts)), subscriptions_(std::make_unique<Subscriptions>()) {}
 NameServer::~NameServer() { stop(); }
 
 void NameServer::start() {
-  port_.setRawCarrierHandler([this](TcpStream& s) { serveLines(s); });
-  port_.setHandler([this](Message& msg, Bottle* reply) {
-    Bottle cmd = Bottle::fromBinary(msg.object, port_.options().dialect);
-    if (cmd.get(0).asString() == "NAME_SERVER") cmd = cmd.tail();
-    bool bot = cmd.get(0).asString() == "bot";
-    if (bot) cmd = cmd.tail();
-    Reply r = handle(cmd, "127.0.0.1");
-    if (!reply) return;
-    if (bot && cmd.get(0).asString() == "query") {
-      std::lock_guard<std::mutex> lk(m_);
-      auto it = records_.find(arg(cmd, 1));
-      if (it != records_.end()) {
-        const Contact& c = it->second.contact;
-        *reply = Bottle::fromString("port (name " + quoteIfNeeded(c.name) + ") (ip " +
-                                    quoteIfNeeded(c.host) + ") (port_number " +
-                                    std::to_string(c.port) + ") (carrier " + c.carrier + ")");
+  port_.setRawCarrierHandler([this](TcpStream& s) {
+    const std::string peer = s.remote().host;
+    try {
+      s.skip(4);  // "VER ": the rest of "NAME_SERVER ", never checked (§1.5)
+      for (;;) {
+        std::string line = s.readLine(65536);
+        s.write(replyText(line, peer));
+        if (!s.waitReadable()) return;  // the client closes first
+        s.skip(12);                     // the next line's "NAME_SERVER " prefix
       }
+    } catch (const ConnectionClosed&) {
+    } catch (const TimeoutError&) {
+    }
+  });
+  port_.setHandler([this](Message& msg, Bottle* reply) {
+    const Bottle cmd = Bottle::fromBinary(msg.object, port_.options().dialect);
+    Bottle r = apply(cmd, msg.remote_host);
+    if (!reply) return;
+    reply->clear();
+    if (r.get(0).toString() != "old") {
+      *reply = std::move(r);
       return;
     }
-    for (auto& l : r.lines) reply->addString(l);
+    // Line replies over a port connection: one string per line, quotes stripped.
+    for (std::size_t i = 1; i < r.size(); ++i) {
+      const Value& v = r.get(i);
+      if (v.isList()) {
+        if (std::string line = without_quotes(v.asList()->toString()); !line.empty())
+          reply->addString(line);
+      } else {
+        reply->add(v);
+      }
+    }
   });
   PortOptions po;
   po.bindAddress = opts_.ip;
@@ -51,128 +84,334 @@ void NameServer::start() {
   po.allowOutputs = false;
   po.timeout = std::chrono::milliseconds(60000);
   port_.open(opts_.nameSpace, po);
-  std::lock_guard<std::mutex> lk(m_);
-  Contact self = port_.contact();
-  records_[self.name].contact = self;
+  const Contact self = port_.contact();
+  {
+    std::lock_guard<std::mutex> lk(m_);
+    registry_ = std::make_unique<NameRegistry>(self.port + kFirstSocketOffset,
+                                               self.port + kLastSocketOffset);
+    registry_->add(self);
+    subscriptions_->announce(self.name, 1);
+  }
+  {
+    std::lock_guard<std::mutex> lk(work_m_);
+    stopping_ = false;
+  }
+  worker_ = std::thread([this] { connect_worker(); });
 }
 
-void NameServer::stop() { port_.close(); }
+void NameServer::stop() {
+  {
+    std::lock_guard<std::mutex> lk(work_m_);
+    stopping_ = true;
+  }
+  work_cv_.notify_all();
+  if (worker_.joinable()) worker_.join();
+  port_.close();
+}
 
 NameServerAddress NameServer::address() const {
   Contact c = port_.contact();
   return {c.host, c.port, "yarp"};
 }
 
-int NameServer::allocatePort() {
-  std::set<int> used;
-  for (auto& [n, r] : records_) used.insert(r.contact.port);
-  int p = port_.contact().port + 2;
-  while (used.count(p) && p < 65535) ++p;
-  return p;
-}
-
-std::string NameServer::propertyLine(const std::string& name, const std::string& key) {
-  std::string line = "port " + name + " property " + key + " =";
-  auto it = records_.find(name);
-  if (it != records_.end()) {
-    auto p = it->second.props.find(key);
-    if (p != it->second.props.end())
-      for (auto& v : p->second) line += " " + v;
+void NameServer::connect_worker() {
+  for (;;) {
+    Connection c;
+    {
+      std::unique_lock<std::mutex> lk(work_m_);
+      work_cv_.wait(lk, [&] { return stopping_ || !work_.empty(); });
+      if (stopping_) return;
+      c = std::move(work_.front());
+      work_.pop_front();
+    }
+    const ParsedName dest = parse_port_name(c.dest_full);
+    const std::string src = parse_port_name(c.src_full).port;
+    NameClient nc(address());
+    nc.setTimeout(std::chrono::milliseconds(3000));
+    try {
+      // An existing output to the same name is replaced: after a restart it is a dead one.
+      AdminResult r = connectPorts(nc, src, dest.port, dest.carrier);
+      if (!r.ok) {
+        logWarn(opts_.nameSpace + ": persistent connection " + src + " -> " + dest.port +
+                " not made: " + r.message);
+      }
+    } catch (const std::exception& e) {
+      logWarn(opts_.nameSpace + ": persistent connection " + src + " -> " + dest.port +
+              " not made: " + e.what());
+    }
   }
-  return line;
 }
 
-NameServer::Reply NameServer::handle(const Bottle& cmd, const std::string& peer) {
-  const std::string op = cmd.get(0).asString();
+Bottle NameServer::apply(const Bottle& cmd, const std::string& peer) {
+  std::vector<Connection> todo;
+  Bottle reply;
+  {
+    std::lock_guard<std::mutex> lk(m_);
+    if (!registry_) return Bottle::fromString("old");
+    reply = apply_locked(cmd, peer, todo);
+  }
+  if (!todo.empty()) {
+    {
+      std::lock_guard<std::mutex> lk(work_m_);
+      for (Connection& c : todo) work_.push_back(std::move(c));
+    }
+    work_cv_.notify_one();
+  }
+  return reply;
+}
+
+Bottle NameServer::apply_locked(Bottle cmd, const std::string& peer,
+                                std::vector<Connection>& todo) {
+  Bottle reply;
+  // yarpserver asks the subscriber first, with the command as it came (ComposedNameService).
+  if (apply_subscriber(cmd, reply, todo)) return reply;
+  reply.clear();
+  bool bottle_mode = false;
+  if (cmd.get(0).toString() == "NAME_SERVER") cmd = cmd.tail();
+  if (cmd.get(0).asString() == "bot") {
+    bottle_mode = true;
+    cmd = cmd.tail();
+  }
+  apply_names(std::move(cmd), peer, bottle_mode, reply, todo);
+  return reply;
+}
+
+bool NameServer::apply_subscriber(const Bottle& cmd, Bottle& reply, std::vector<Connection>& todo) {
+  const std::string tag = cmd.get(0).asString();
+  auto queue = [&](const std::vector<Subscriptions::Action>& actions) {
+    for (const auto& a : actions) todo.push_back({a.src_full, a.dest_full});
+  };
+  if (tag == "subscribe") {
+    const std::string src = arg(cmd, 1), dest = arg(cmd, 2), mode = arg(cmd, 3);
+    if (!dest.empty()) {
+      queue(subscriptions_->subscribe(src, dest, mode));
+      reply.addVocab32("ok");
+      return true;
+    }
+    reply.addString("subscriptions");
+    for (const auto& w : subscriptions_->list(parse_port_name(src).port)) {
+      Bottle& b = reply.addList();
+      b.addString("subscription");
+      add_pair_list(b, "src").addString(w.src_full);
+      add_pair_list(b, "dest").addString(w.dest_full);
+      if (!w.mode.empty()) add_pair_list(b, "mode").addString(w.mode);
+      const bool src_topic = subscriptions_->is_topic(w.src);
+      const bool dest_topic = subscriptions_->is_topic(w.dest);
+      if (src_topic || dest_topic) {
+        Bottle& t = add_pair_list(b, "topic");
+        t.addInt32(src_topic);
+        t.addInt32(dest_topic);
+      }
+    }
+    return true;
+  }
+  if (tag == "unsubscribe") {
+    const bool ok = subscriptions_->unsubscribe(arg(cmd, 1), arg(cmd, 2));
+    reply.addVocab32(ok ? "ok" : "fail");
+    return ok;
+  }
+  if (tag == "announce") {
+    const std::string name = arg(cmd, 1);
+    const int activity = cmd.get(2).isInteger() ? (cmd.get(2).asInt64() ? 1 : 0) : 1;
+    // Only registered ports can be live; a stale announce of a closed port does nothing.
+    if (activity == 0 || registry_->find(name)) queue(subscriptions_->announce(name, activity));
+    reply.addVocab32("ok");
+    return true;
+  }
+  if (tag == "topic") {
+    if (cmd.size() >= 2) {
+      subscriptions_->set_topic(arg(cmd, 1), true);
+      reply.addVocab32("ok");
+      return true;
+    }
+    for (const std::string& t : subscriptions_->topics()) reply.addString(t);
+    return true;
+  }
+  if (tag == "untopic") {
+    subscriptions_->set_topic(arg(cmd, 1), false);
+    reply.addVocab32("ok");
+    return true;
+  }
+  if (tag == "type") {  // message-type registry of topics: not kept
+    reply.addVocab32("fail");
+    return true;
+  }
+  return false;
+}
+
+void NameServer::add_query(const std::string& name, bool bottle_mode, bool nested,
+                           Bottle& reply) const {
+  if (reply.empty() && !bottle_mode) reply.addString("old");
+  Bottle& q = bottle_mode && !nested ? reply : reply.addList();
+  const std::optional<Contact> c = registry_->find(name);
+  if (c) {
+    if (!bottle_mode) {
+      for (const char* w : {"registration", "name"}) q.addString(w);
+      q.addString(c->name);
+      q.addString("ip");
+      q.addString(c->host);
+      q.addString("port");
+      q.addInt32(c->port);
+      q.addString("type");
+      q.addString(c->carrier);
+    } else {
+      q.addString("port");
+      add_pair_list(q, "name").addString(c->name);
+      add_pair_list(q, "ip").addString(c->host);
+      add_pair_list(q, "port_number").addInt32(c->port);
+      add_pair_list(q, "carrier").addString(c->carrier);
+    }
+  } else if (bottle_mode) {
+    q.addString("port");
+    Bottle& e = q.addList();
+    e.addString("error");
+    e.addInt32(-2);
+    e.addString("port not known");
+  }
+}
+
+void NameServer::add_get(const std::string& name, const std::string& key, bool bottle_mode,
+                         Bottle& reply) const {
+  if (!bottle_mode && reply.empty()) reply.addString("old");
+  const auto values = registry_->property(name, key);
+  if (!values) return;  // unknown port: yarpserver's cmdGet gives up here
+  if (!bottle_mode) {
+    Bottle& q = reply.addList();
+    for (const std::string& w :
+         {std::string("port"), name, std::string("property"), key, std::string("=")})
+      q.addString(w);
+    for (const std::string& v : *values) q.addString(v);
+  } else {
+    for (const std::string& v : *values) {
+      Bottle parsed = Bottle::fromString(v);
+      if (parsed.size() == 1) {
+        reply.add(parsed.get(0));
+      } else {
+        reply.addString(v);
+      }
+    }
+  }
+}
+
+void NameServer::unregister_locked(const std::string& name) {
+  subscriptions_->announce(name, -1);
+  registry_->remove(name);
+}
+
+void NameServer::apply_names(Bottle cmd, const std::string& peer, bool bottle_mode, Bottle& reply,
+                             std::vector<Connection>& todo) {
+  (void)todo;
+  const std::string key = cmd.get(0).asString();
   const std::string name = arg(cmd, 1);
-  Reply r;
-  std::lock_guard<std::mutex> lk(m_);
-  if (op == "register" && !name.empty()) {
+  const Contact self = port_.contact();
+  if (key == "register") {
+    if (registry_->find(name)) unregister_locked(name);
+    reply.clear();
+    reply.addString("old");
     Contact c;
     c.name = name;
-    c.carrier = arg(cmd, 2).empty() ? "tcp" : arg(cmd, 2);
-    c.host = arg(cmd, 3).empty() ? (peer.empty() ? "localhost" : peer) : arg(cmd, 3);
-    c.port = std::atoi(arg(cmd, 4).c_str());
-    records_.erase(name);  // an existing record is silently replaced
-    if (c.port <= 0) c.port = allocatePort();
-    records_[name].contact = c;
-    r.lines.push_back(c.registrationLine());
-  } else if (op == "unregister") {
-    records_.erase(name);
-  } else if (op == "query") {
-    auto it = records_.find(name);
-    if (it != records_.end()) r.lines.push_back(it->second.contact.registrationLine());
-  } else if (op == "list") {
-    for (auto& [n, rec] : records_) r.lines.push_back(rec.contact.registrationLine());
-  } else if (op == "set" && !name.empty() && cmd.size() >= 3) {
+    c.carrier = arg(cmd, 2);
+    if (c.carrier.empty() || c.carrier == "...") c.carrier = "tcp";
+    c.host = arg(cmd, 3);
+    if (c.host.empty() || c.host == "...") {
+      if (c.carrier == "topic") {
+        c.host = self.host;
+      } else {
+        c.host = peer.empty() || peer == "..." ? "localhost" : peer;
+      }
+    }
+    c.port = cmd.get(4).asInt32();  // "..." or absent: 0, allocated below
+    if (c.port <= 0 && c.carrier == "topic") c.port = self.port;
+    std::optional<Contact> added = registry_->add(c);
+    if (!added) {
+      logWarn(opts_.nameSpace + ": ran out of port numbers registering " + name +
+              " (run `yarp clean` to remove dead ports)");
+      return;  // "old" alone: the client sees no registration
+    }
+    add_query(added->name, bottle_mode, false, reply);
+  } else if (key == "unregister") {
+    unregister_locked(name);
+    reply.addString("old");
+    add_query(name, bottle_mode, false, reply);
+  } else if (key == "query") {
+    add_query(name, bottle_mode, false, reply);
+  } else if (key == "list" || key == "runners") {
+    reply.addString(bottle_mode ? "ports" : "old");
+    for (const Contact& c : registry_->list(key == "list" ? name : "")) {
+      if (key == "runners") {
+        const auto v = registry_->property(c.name, "yarprun");
+        if (!v || std::find(v->begin(), v->end(), "true") == v->end()) continue;
+      }
+      add_query(c.name, bottle_mode, true, reply);
+    }
+  } else if (key == "set") {
+    if (!bottle_mode) reply.addString("old");
     std::vector<std::string> values;
-    for (std::size_t i = 3; i < cmd.size(); ++i) values.push_back(arg(cmd, i));
-    std::sort(values.begin(), values.end());
-    auto it = records_.find(name);
-    if (it != records_.end()) it->second.props[arg(cmd, 2)] = values;
-    r.lines.push_back(propertyLine(name, arg(cmd, 2)));
-  } else if (op == "get" && cmd.size() >= 3) {
-    r.lines.push_back(propertyLine(name, arg(cmd, 2)));
-  } else if (op == "check" && cmd.size() >= 4) {
-    bool present = false;
-    auto it = records_.find(name);
-    if (it != records_.end()) {
-      auto p = it->second.props.find(arg(cmd, 2));
-      if (p != it->second.props.end())
-        present = std::count(p->second.begin(), p->second.end(), arg(cmd, 3)) > 0;
+    for (std::size_t i = 3; i < cmd.size(); ++i) values.push_back(cmd.get(i).toString());
+    const std::string property = cmd.get(2).toString();
+    if (!registry_->set_property(name, property, std::move(values))) return;
+    add_get(name, property, bottle_mode, reply);
+  } else if (key == "get") {
+    add_get(name, cmd.get(2).toString(), bottle_mode, reply);
+  } else if (key == "check") {
+    reply.addString("old");
+    const std::string property = cmd.get(2).toString(), value = cmd.get(3).toString();
+    const auto values = registry_->property(name, property);
+    if (!values) return;
+    Bottle& q = reply.addList();
+    for (const std::string& w : {std::string("port"), name, std::string("property"), property,
+                                 std::string("value"), value, std::string("present")})
+      q.addString(w);
+    q.addString(std::find(values->begin(), values->end(), value) != values->end() ? "true"
+                                                                                  : "false");
+  } else if (key == "route") {
+    reply.addString("old");
+    const std::string to = arg(cmd, 2);
+    Bottle& q = reply.addList();
+    for (const std::string& w :
+         {std::string("port"), name, std::string("route"), to, std::string("="), "tcp:/" + to})
+      q.addString(w);
+  } else if (key == "gc") {
+    reply.addString("old");
+    reply.addList().addString("garbage collection done.");
+  } else if (key == "help") {
+    if (!bottle_mode) {
+      reply.addString("old");
+      reply.addString("Here are some ways to use the name server:");
     }
-    r.lines.push_back("port " + name + " property " + arg(cmd, 2) + " value " + arg(cmd, 3) +
-                      " present " + (present ? "true" : "false"));
-  } else if (op == "announce") {
-    r.lines.push_back("[ok]");
-    r.terminator = false;
-  } else if (op == "bot" && arg(cmd, 1) == "query") {
-    auto it = records_.find(arg(cmd, 2));
-    if (it != records_.end()) {
-      const Contact& c = it->second.contact;
-      r.lines.push_back("port (name \"" + c.name + "\") (ip \"" + c.host + "\") (port_number " +
-                        std::to_string(c.port) + ") (carrier " + c.carrier + ")");
-    }
-    r.terminator = false;
-  } else if (op == "help") {
-    r.lines.push_back("Here are some ways to use the name server:");
     for (const char* l :
-         {"register $portname [$carrier $ipAddress $portNumber]", "unregister $portname",
-          "query $portname", "list", "set $portname $property $value...", "get $portname $property",
-          "check $portname $property $value"})
-      r.lines.push_back(std::string("   NAME_SERVER ") + l);
+         {"+ help", "+ list [$prefix]", "+ register $portname",
+          "+ register $portname $carrier $ipAddress $portNumber",
+          "  (if you want a field set automatically, write '...')", "+ unregister $portname",
+          "+ query $portname", "+ set $portname $property $value", "+ get $portname $property",
+          "+ check $portname $property", "+ route $port1 $port2", "+ runners",
+          "  (to get a list of the yarprun ports)"})
+      reply.addString(l);
+  } else {
+    reply.addString("old");  // not understood: the terminator alone
   }
-  return r;
 }
 
 std::string NameServer::replyText(std::string_view line, const std::string& peer) {
-  Reply r;
+  Bottle reply;
   try {
-    Bottle cmd = Bottle::fromString(line);
-    if (cmd.get(0).asString() == "NAME_SERVER") cmd = cmd.tail();
-    r = handle(cmd, peer);
+    reply = apply(Bottle::fromString(line), peer);
   } catch (const ParseError& e) {
     logWarn(opts_.nameSpace + ": malformed name-server request: " + e.what());
+    reply = Bottle::fromString("old");
   }
   std::string out;
-  for (auto& l : r.lines) out += l + "\r\n";
-  if (r.terminator) out += "*** end of message\r\n";
-  return out;
-}
-
-void NameServer::serveLines(TcpStream& s) {
-  const std::string peer = s.remote().host;
-  try {
-    s.skip(4);  // "VER ": the rest of "NAME_SERVER ", never checked (§1.5)
-    for (;;) {
-      std::string line = s.readLine(65536);
-      s.write(replyText(line, peer));
-      if (!s.waitReadable()) return;  // the client closes first
-      s.skip(12);                     // the next line's "NAME_SERVER " prefix
-    }
-  } catch (const ConnectionClosed&) {
-  } catch (const TimeoutError&) {
+  if (reply.get(0).toString() != "old") {
+    // A Bottle reply ([ok], bot ...) is one line; its "[" or text ends the client's read.
+    return reply.toString() + "\r\n";
   }
+  for (std::size_t i = 1; i < reply.size(); ++i) {
+    const Value& v = reply.get(i);
+    std::string text = v.isList() ? without_quotes(v.asList()->toString())
+                                  : (v.isString() ? v.asString() : v.toString());
+    if (!text.empty()) out += text + "\r\n";
+  }
+  return out + "*** end of message\r\n";
 }
 
 }  // namespace vtloc::ports

@@ -67,6 +67,23 @@ void PortCore::open(const std::string& requested, const PortOptions& opts) {
   }
   open_ = true;
   accept_thread_ = std::thread([this] { acceptLoop(); });
+  if (registered_) announce();
+}
+
+void PortCore::announce() {
+  // As Port::open: the properties yarpmanager and yarpviz read, then announce (the name server
+  // restores persistent connections to an announced port). Failures cost nothing but those.
+  try {
+    NameClient nc = opts_.nameServer ? NameClient(*opts_.nameServer) : NameClient();
+    const std::vector<std::string> carriers{"tcp", "fast_tcp", "text", "text_ack"};
+    nc.set_property(name_, "offers", carriers);
+    nc.set_property(name_, "accepts", carriers);
+    nc.set_property(name_, "ips", {contact_.host});
+    nc.set_property(name_, "process", {std::to_string(::getpid())});
+    nc.announce(name_);
+  } catch (const std::exception& e) {
+    logWarn(name_ + ": could not announce to the name server: " + e.what());
+  }
 }
 
 void PortCore::close() {

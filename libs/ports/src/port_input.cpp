@@ -76,7 +76,8 @@ struct InputServer {
         s.write(out);
       } else if (cmd.ch == 'd' || cmd.ch == 'D') {
         payload.erase(0, used);  // the object, without copying 100 kB clouds again
-        Message msg{std::move(payload), cmd.envelope(), unit.sender, carrier, cmd.wantsReply()};
+        Message msg{std::move(payload), cmd.envelope(), unit.sender, carrier,
+                    cmd.wantsReply(),   s.remote().host};
         Bottle reply = deliver(msg);
         if (msg.wantsReply) {
           std::string out;
@@ -125,8 +126,9 @@ struct InputServer {
       }
       if (ch == 'd' || ch == 'D') {
         std::string text = readBottleText();
-        Message msg{
-            {}, line.size() > 2 ? line.substr(2) : std::string(), unit.sender, carrier, ch == 'd'};
+        Message msg{{},          line.size() > 2 ? line.substr(2) : std::string(),
+                    unit.sender, carrier,
+                    ch == 'd',   s.remote().host};
         Bottle reply;
         try {
           msg.object = Bottle::fromString(text, core.opts_.dialect).toBinary(core.opts_.dialect);

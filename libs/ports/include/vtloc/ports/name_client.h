@@ -43,6 +43,12 @@ class NameClient {
   // Registers `c` (host/port given) or lets the server choose (empty host, port 0).
   Contact registerName(const Contact& c) const;
   void unregisterName(std::string_view name) const;
+  // What a YARP port tells the server once it listens (Port::open): its properties (offers,
+  // accepts, ips, process), then `announce`, which lets the server restore persistent
+  // connections to it.
+  void set_property(std::string_view name, std::string_view key,
+                    const std::vector<std::string>& values) const;
+  void announce(std::string_view name) const;
   std::vector<Contact> list() const;
 
  private:

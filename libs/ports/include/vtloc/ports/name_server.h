@@ -2,11 +2,18 @@
 // A name server speaking YARP's protocol (§1.2-1.5), so stock YARP tools work against it:
 // NAME_SER line connections (prefix skipped by byte count, replies ending in
 // "*** end of message" or a "[" line, the client closes first), and ordinary port
-// connections (yarp rpc /root) whose Bottles are the same commands.
+// connections (yarp rpc /root, NetworkBase::write) whose Bottles are the same commands.
+// Commands and replies follow yarpserver (serversql NameServiceOnTriples and Subscriber):
+// register/unregister/query/list/set/get/check/route/gc/help/runners, the `bot` prefix for
+// Bottle replies, anonymous names, sticky socket numbers, and persistent connections
+// (subscribe/unsubscribe/announce/topic) that are made again whenever both ends announce.
 
-#include <map>
+#include <condition_variable>
+#include <deque>
+#include <memory>
 #include <mutex>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "vtloc/ports/bottle.h"
@@ -14,6 +21,9 @@
 #include "vtloc/ports/port_core.h"
 
 namespace vtloc::ports {
+
+class NameRegistry;
+class Subscriptions;
 
 struct NameServerOptions {
   std::string ip = "127.0.0.1";  // bind address; loopback unless asked
@@ -29,28 +39,40 @@ class NameServer {
   void stop();
   NameServerAddress address() const;
 
-  struct Reply {
-    std::vector<std::string> lines;  // without line ends
-    bool terminator = true;          // append "*** end of message"
-  };
-  // One command (already parsed, NAME_SERVER prefix removed); `peer` is the client's IP.
-  Reply handle(const Bottle& cmd, const std::string& peer);
-  // The exact bytes sent back for one request line on a NAME_SER connection.
+  /// One command as yarpserver's services answer it: the reply Bottle in yarpserver's internal
+  /// form (first item "old" for line replies, otherwise a Bottle reply). `peer` is the client's
+  /// IP. Persistent connections that become possible are made in the background.
+  Bottle apply(const Bottle& cmd, const std::string& peer);
+  /// The exact bytes sent back for one request line on a NAME_SER connection.
   std::string replyText(std::string_view line, const std::string& peer);
 
  private:
-  struct Record {
-    Contact contact;
-    std::map<std::string, std::vector<std::string>> props;
+  struct Connection {
+    std::string src_full, dest_full;
   };
-  int allocatePort();
-  std::string propertyLine(const std::string& name, const std::string& key);
-  void serveLines(TcpStream& s);
+  Bottle apply_locked(Bottle cmd, const std::string& peer, std::vector<Connection>& todo);
+  bool apply_subscriber(const Bottle& cmd, Bottle& reply, std::vector<Connection>& todo);
+  void apply_names(Bottle cmd, const std::string& peer, bool bottle_mode, Bottle& reply,
+                   std::vector<Connection>& todo);
+  void add_query(const std::string& name, bool bottle_mode, bool nested, Bottle& reply) const;
+  void add_get(const std::string& name, const std::string& key, bool bottle_mode,
+               Bottle& reply) const;
+  void unregister_locked(const std::string& name);
+  void connect_worker();
 
   NameServerOptions opts_;
   PortCore port_;
   std::mutex m_;
-  std::map<std::string, Record> records_;
+  std::unique_ptr<NameRegistry> registry_;
+  std::unique_ptr<Subscriptions> subscriptions_;
+
+  // Persistent connections are made by one worker, outside the lock: making one asks this
+  // server for the ports' addresses.
+  std::mutex work_m_;
+  std::condition_variable work_cv_;
+  std::deque<Connection> work_;
+  bool stopping_ = false;
+  std::thread worker_;
 };
 
 }  // namespace vtloc::ports

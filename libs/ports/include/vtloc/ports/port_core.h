@@ -53,6 +53,7 @@ struct Message {
   std::string sender;
   Carrier carrier = Carrier::tcp;
   bool wantsReply = false;
+  std::string remote_host;  // the sender's IP as this port sees it
 };
 
 // Called in the connection's thread. For reply-wanted messages `reply` is non-null; what it
@@ -111,6 +112,7 @@ class PortCore {
  private:
   friend struct InputServer;
   void acceptLoop();
+  void announce();
   void serve(std::shared_ptr<InputUnit> unit);
   void reapInputs(bool all);
   // Lets connections that are handling a message write their reply before close() cuts them.
