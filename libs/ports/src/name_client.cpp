@@ -25,7 +25,7 @@ std::optional<Contact> Contact::fromRegistration(std::string_view line) {
   return c;
 }
 
-NameServerAddress NameClient::server() const { return server_ ? *server_ : findNameServer(); }
+NameServerAddress NameClient::server() const { return server_ ? *server_ : find_name_server(); }
 
 std::vector<std::string> NameClient::command(std::string_view line, bool bottle_mode) const {
   NameServerAddress s = server();
@@ -46,7 +46,7 @@ std::vector<std::string> NameClient::command(std::string_view line, bool bottle_
   for (;;) {
     std::string l;
     try {
-      l = stream->readLine();
+      l = stream->read_line();
     } catch (const ConnectionClosed&) {
       break;  // a server that closes first: take what we have
     }

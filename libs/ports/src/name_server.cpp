@@ -48,9 +48,9 @@ void NameServer::start() {
     try {
       s.skip(4);  // "VER ": the rest of "NAME_SERVER ", never checked (§1.5)
       for (;;) {
-        std::string line = s.readLine(65536);
+        std::string line = s.read_line(65536);
         s.write(replyText(line, peer));
-        if (!s.waitReadable()) return;  // the client closes first
+        if (!s.wait_readable()) return;  // the client closes first
         s.skip(12);                     // the next line's "NAME_SERVER " prefix
       }
     } catch (const ConnectionClosed&) {
@@ -81,9 +81,9 @@ void NameServer::start() {
   po.bindAddress = opts_.ip;
   po.portNumber = opts_.port;
   po.registerName = false;
-  po.allowOutputs = false;
+  po.allow_outputs = false;
   po.timeout = std::chrono::milliseconds(60000);
-  port_.open(opts_.nameSpace, po);
+  port_.open(opts_.name_space, po);
   const Contact self = port_.contact();
   {
     std::lock_guard<std::mutex> lk(m_);
@@ -130,13 +130,13 @@ void NameServer::connect_worker() {
     nc.setTimeout(std::chrono::milliseconds(3000));
     try {
       // An existing output to the same name is replaced: after a restart it is a dead one.
-      AdminResult r = connectPorts(nc, src, dest.port, dest.carrier);
+      AdminResult r = connect_ports(nc, src, dest.port, dest.carrier);
       if (!r.ok) {
-        logWarn(opts_.nameSpace + ": persistent connection " + src + " -> " + dest.port +
+        log_warn(opts_.name_space + ": persistent connection " + src + " -> " + dest.port +
                 " not made: " + r.message);
       }
     } catch (const std::exception& e) {
-      logWarn(opts_.nameSpace + ": persistent connection " + src + " -> " + dest.port +
+      log_warn(opts_.name_space + ": persistent connection " + src + " -> " + dest.port +
               " not made: " + e.what());
     }
   }
@@ -324,7 +324,7 @@ void NameServer::apply_names(Bottle cmd, const std::string& peer, bool bottle_mo
     if (c.port <= 0 && c.carrier == "topic") c.port = self.port;
     std::optional<Contact> added = registry_->add(c);
     if (!added) {
-      logWarn(opts_.nameSpace + ": ran out of port numbers registering " + name +
+      log_warn(opts_.name_space + ": ran out of port numbers registering " + name +
               " (run `yarp clean` to remove dead ports)");
       return;  // "old" alone: the client sees no registration
     }
@@ -397,7 +397,7 @@ std::string NameServer::replyText(std::string_view line, const std::string& peer
   try {
     reply = apply(Bottle::fromString(line), peer);
   } catch (const ParseError& e) {
-    logWarn(opts_.nameSpace + ": malformed name-server request: " + e.what());
+    log_warn(opts_.name_space + ": malformed name-server request: " + e.what());
     reply = Bottle::fromString("old");
   }
   std::string out;

@@ -28,22 +28,22 @@ class OutputUnit;
 struct InputUnit;
 
 // $YARP_IP if set (as YARP ports use it), else 127.0.0.1: nothing listens elsewhere unless asked.
-std::string defaultBindAddress();
+std::string default_bind_address();
 
 struct PortOptions {
-  std::string bindAddress = defaultBindAddress();
-  std::string advertiseHost;             // host registered with the name server (default: bind)
+  std::string bindAddress = default_bind_address();
+  std::string advertise_host;             // host registered with the name server (default: bind)
   int portNumber = 0;                    // 0: the OS picks
   std::chrono::milliseconds timeout{0};  // reads/writes on established connections; 0 = none
-  std::chrono::milliseconds handshakeTimeout{10000};
+  std::chrono::milliseconds handshake_timeout{10000};
   std::chrono::milliseconds connectTimeout{5000};
-  std::size_t maxMessageBytes = 64u << 20;  // larger messages are rejected before allocating
+  std::size_t max_message_bytes = 64u << 20;  // larger messages are rejected before allocating
   std::size_t maxPending = 1024;            // strict BufferedPort readers: queue bound
-  Dialect dialect = defaultDialect();
+  Dialect dialect = default_dialect();
   bool registerName = true;                     // with the name server at open / close
   std::optional<NameServerAddress> nameServer;  // default: found from the YARP config
-  bool allowOutputs = true;                     // false for RPC servers
-  std::size_t maxOutputs = std::numeric_limits<std::size_t>::max();  // 1 for RPC clients
+  bool allow_outputs = true;                     // false for RPC servers
+  std::size_t max_outputs = std::numeric_limits<std::size_t>::max();  // 1 for RPC clients
 };
 
 // One received data message.
@@ -52,7 +52,7 @@ struct Message {
   std::string envelope;  // envelope text ("7 12.5"), "" if none
   std::string sender;
   Carrier carrier = Carrier::tcp;
-  bool wantsReply = false;
+  bool wants_reply = false;
   std::string remote_host;  // the sender's IP as this port sees it
 };
 
