@@ -35,32 +35,32 @@ const char* kHelp =
     "  --json              print the results as JSON instead of a table\n";
 
 // Time since start in ns, stored in messages so readers can compute one-way latency.
-std::int64_t nowNs() {
+std::int64_t now_ns() {
   static const Clock::time_point t0 = Clock::now();
   return std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now() - t0).count();
 }
 
 void stamp(Bottle& b, std::int64_t t) { b[0] = Value::makeInt64(t); }
-std::int64_t stampOf(const Bottle& b) { return b.get(0).asInt64(); }
+std::int64_t stamp_of(const Bottle& b) { return b.get(0).asInt64(); }
 void stamp(PointCloudXYZ& c, std::int64_t t) {
   // The time travels in the first two points (exactly representable halves of 32 bits).
   c.points[0].x = static_cast<float>(t & 0xFFFF);
   c.points[0].y = static_cast<float>((t >> 16) & 0xFFFF);
   c.points[0].z = static_cast<float>((t >> 32) & 0xFFFF);
 }
-std::int64_t stampOf(const PointCloudXYZ& c) {
+std::int64_t stamp_of(const PointCloudXYZ& c) {
   return static_cast<std::int64_t>(c.points[0].x) |
          (static_cast<std::int64_t>(c.points[0].y) << 16) |
          (static_cast<std::int64_t>(c.points[0].z) << 32);
 }
 
-Bottle smallMessage() {
+Bottle small_message() {
   Bottle b;
   b.add(Value::makeInt64(0));
   b.addString(std::string(76, 'x'));  // 8 + 12 + 4+4+76 = 104 bytes on the wire
   return b;
 }
-PointCloudXYZ cloudMessage() {
+PointCloudXYZ cloud_message() {
   PointCloudXYZ c;
   c.width = 6250;  // 100 kB of points
   for (int i = 0; i < c.width; ++i) c.points.push_back({i * 0.001f, -i * 0.002f, 0.5f});
@@ -69,8 +69,8 @@ PointCloudXYZ cloudMessage() {
 
 PortOptions local() {
   PortOptions o;
-  o.registerName = false;
-  o.maxPending = 64;
+  o.register_name = false;
+  o.max_pending = 64;
   return o;
 }
 
@@ -83,13 +83,13 @@ struct Sink {
   void got(std::int64_t sent) {
     if (record) {
       std::lock_guard<std::mutex> lk(m);
-      latencies_us.push_back((nowNs() - sent) / 1000.0);
+      latencies_us.push_back((now_ns() - sent) / 1000.0);
     }
     received.fetch_add(1);
     std::lock_guard<std::mutex> lk(m);
     cv.notify_all();
   }
-  void waitFor(long n) {
+  void wait_for(long n) {
     std::unique_lock<std::mutex> lk(m);
     cv.wait(lk, [&] { return received.load() >= n; });
   }
@@ -103,9 +103,9 @@ struct Result {
 };
 
 template <typename T>
-std::size_t wireSize(const T& v) {
+std::size_t wire_size(const T& v) {
   std::string s;
-  writeWire(v, s, defaultDialect());
+  write_wire(v, s, default_dialect());
   return s.size();
 }
 
@@ -123,15 +123,15 @@ Result run(const T& proto, const std::string& payload, bool buffered, int reader
       auto p = std::make_unique<BufferedPort<T>>();
       p->setStrict();
       p->open(name, local());
-      p->useCallback([&](T& v) { sink.got(stampOf(v)); });
+      p->useCallback([&](T& v) { sink.got(stamp_of(v)); });
       contacts.push_back(p->core().contact());
       buf.push_back(std::move(p));
     } else {
       auto p = std::make_unique<Port>();
       p->setReader([&](const Message& m, Bottle*) {
         T v;
-        readWire(v, m.object, defaultDialect(), {});
-        sink.got(stampOf(v));
+        read_wire(v, m.object, default_dialect(), {});
+        sink.got(stamp_of(v));
       });
       p->open(name, local());
       contacts.push_back(p->core().contact());
@@ -151,35 +151,35 @@ Result run(const T& proto, const std::string& payload, bool buffered, int reader
   auto send = [&] {
     if (buffered) {
       wbuf.prepare() = msg;
-      stamp(wbuf.prepare(), nowNs());
+      stamp(wbuf.prepare(), now_ns());
       wbuf.writeStrict();
     } else {
-      stamp(msg, nowNs());
+      stamp(msg, now_ns());
       wplain.write(msg);
     }
   };
   // Throughput: back to back, every reader must receive every message.
   long warm = std::min<long>(100, messages);
   for (long i = 0; i < warm; ++i) send();
-  sink.waitFor(warm * readers);
+  sink.wait_for(warm * readers);
   long base = sink.received.load();
   auto t0 = Clock::now();
   for (long i = 0; i < messages; ++i) send();
-  sink.waitFor(base + messages * readers);
+  sink.wait_for(base + messages * readers);
   double secs = std::chrono::duration<double>(Clock::now() - t0).count();
   // Latency: one message in flight at a time.
   sink.record = true;
   for (long i = 0; i < samples; ++i) {
     long before = sink.received.load();
     send();
-    sink.waitFor(before + readers);
+    sink.wait_for(before + readers);
   }
   sink.record = false;
   Result r;
   r.payload = payload;
   r.port = buffered ? "BufferedPort" : "Port";
   r.readers = readers;
-  r.bytes = wireSize(proto);
+  r.bytes = wire_size(proto);
   r.msgs_per_s = messages / secs;
   r.mb_per_s = r.msgs_per_s * r.bytes * readers / 1e6;
   std::vector<double> lat = sink.latencies_us;
@@ -198,7 +198,7 @@ Result run(const T& proto, const std::string& payload, bool buffered, int reader
   return r;
 }
 
-long parseCount(const char* s, const char* what) {
+long parse_count(const char* s, const char* what) {
   char* end = nullptr;
   long v = std::strtol(s, &end, 10);
   if (*end != '\0' || v <= 0) {
@@ -226,11 +226,11 @@ int main(int argc, char** argv) {
       std::fputs(kHelp, stdout);
       return 0;
     } else if (a == "--messages") {
-      messages = parseCount(next(), "--messages");
+      messages = parse_count(next(), "--messages");
     } else if (a == "--cloud-messages") {
-      cloud_messages = parseCount(next(), "--cloud-messages");
+      cloud_messages = parse_count(next(), "--cloud-messages");
     } else if (a == "--samples") {
-      samples = parseCount(next(), "--samples");
+      samples = parse_count(next(), "--samples");
     } else if (a == "--json") {
       json = true;
     } else {
@@ -238,10 +238,10 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
-  setLogLevel(LogLevel::quiet);
+  set_log_level(LogLevel::quiet);
   std::vector<Result> results;
-  const Bottle small = smallMessage();
-  const PointCloudXYZ cloud = cloudMessage();
+  const Bottle small = small_message();
+  const PointCloudXYZ cloud = cloud_message();
   for (bool buffered : {false, true}) {
     for (int readers : {1, 4}) {
       std::fprintf(stderr, "vtloc-port-bench: %s, %d reader(s), bottle...\n",

@@ -15,10 +15,10 @@ namespace vp = vtloc::ports;
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);
   vp::IniParseOptions options;
-  options.limits.maxIncludeDepth = 0;  // never read files the input names
+  options.limits.max_include_depth = 0;  // never read files the input names
   try {
-    const vp::IniProperty p = vp::parseIniText(text, "fuzz.ini", options);
-    const std::string printed = p.toBottle().toString();
+    const vp::IniProperty p = vp::parse_ini_text(text, "fuzz.ini", options);
+    const std::string printed = p.to_bottle().toString();
     (void)printed;
   } catch (const vp::ConfigError&) {
   }
@@ -32,8 +32,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
   }
   try {
-    const vp::IniProperty p = vp::parseCommandLine(args);
-    (void)p.toBottle().toString();
+    const vp::IniProperty p = vp::parse_command_line(args);
+    (void)p.to_bottle().toString();
   } catch (const vp::ConfigError&) {
   }
   return 0;

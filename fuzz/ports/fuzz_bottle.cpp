@@ -15,8 +15,8 @@ using namespace vtloc::ports;
 namespace {
 BottleLimits limits() {
   BottleLimits l;
-  l.maxBytes = 1 << 20;
-  l.maxItems = 1 << 16;
+  l.max_bytes = 1 << 20;
+  l.max_items = 1 << 16;
   return l;
 }
 void check(bool ok) {
@@ -42,20 +42,20 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       Bottle b = Bottle::fromString(in, Dialect::yarp4, limits());
       check(Bottle::fromString(b.toString(), Dialect::yarp4, limits()) == b);
       check(Bottle::fromBinary(b.toBinary(Dialect::yarp4), Dialect::yarp4, limits()) == b);
-      (void)bottleTextNeedsMore(in);
+      (void)bottle_text_needs_more(in);
     } else if (mode == 3) {
       Vector v;
-      readWire(v, in, Dialect::yarp3, limits());
+      read_wire(v, in, Dialect::yarp3, limits());
     } else if (mode == 4) {
       Matrix m;
-      readWire(m, in, Dialect::yarp4, limits());
+      read_wire(m, in, Dialect::yarp4, limits());
       std::string out;
-      writeWire(m, out, Dialect::yarp4);
+      write_wire(m, out, Dialect::yarp4);
     } else {
       PointCloudXYZ c;
-      readWire(c, in, Dialect::yarp4, limits());
+      read_wire(c, in, Dialect::yarp4, limits());
       std::string out;
-      writeWire(c, out, Dialect::yarp4);
+      write_wire(c, out, Dialect::yarp4);
       check(out.size() == in.size());
     }
   } catch (const ParseError&) {

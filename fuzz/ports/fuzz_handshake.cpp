@@ -14,7 +14,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   std::string_view in(reinterpret_cast<const char*>(data), size);
   try {
     if (in.size() >= kMagicSize) {
-      auto c = carrierFromMagic(in.substr(0, kMagicSize));
+      auto c = carrier_from_magic(in.substr(0, kMagicSize));
       std::string_view rest = in.substr(kMagicSize);
       if (c == Carrier::name_server) {
         static NameServer server(NameServerOptions{});  // not started: commands only
@@ -22,21 +22,21 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         return 0;
       }
       if (rest.size() >= 4) {
-        std::size_t n = senderNameLength(rest.substr(0, 4));
+        std::size_t n = sender_name_length(rest.substr(0, 4));
         rest.remove_prefix(4);
-        (void)decodeSenderName(rest.substr(0, n));
+        (void)decode_sender_name(rest.substr(0, n));
         rest.remove_prefix(std::min(n, rest.size()));
       }
-      (void)isHeaderReply(rest.substr(0, 8));
-      (void)parseAck(rest.substr(0, 8));
+      (void)is_header_reply(rest.substr(0, 8));
+      (void)parse_ack(rest.substr(0, 8));
       if (rest.size() >= kIndexPrefixSize) {
-        IndexPrefix ip = parseIndexPrefix(rest.substr(0, kIndexPrefixSize));
+        IndexPrefix ip = parse_index_prefix(rest.substr(0, kIndexPrefixSize));
         rest.remove_prefix(kIndexPrefixSize);
-        if (rest.size() >= ip.lengthsBytes()) {
-          std::size_t total = parseIndexLengths(rest.substr(0, ip.lengthsBytes()), 1 << 20);
-          rest.remove_prefix(ip.lengthsBytes());
+        if (rest.size() >= ip.lengths_bytes()) {
+          std::size_t total = parse_index_lengths(rest.substr(0, ip.lengths_bytes()), 1 << 20);
+          rest.remove_prefix(ip.lengths_bytes());
           std::size_t used = 0;
-          PortCommand cmd = parsePortCommand(rest.substr(0, std::min(total, rest.size())), used);
+          PortCommand cmd = parse_port_command(rest.substr(0, std::min(total, rest.size())), used);
           if (used > rest.size()) __builtin_trap();
           (void)cmd.envelope();
         }

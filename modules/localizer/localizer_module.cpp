@@ -21,15 +21,15 @@ bool LocalizerModule::configure(ports::ResourceFinder& rf) {
   settings_ = read_settings(rf);  // throws with the file, group and key
   setName(settings_.name);
   particles_ = settings_.filter.particles;
-  buildBackend();
-  openPorts();
+  build_backend();
+  open_ports();
   log_line("ready: " + rpc_.name() + " (and cloud:i, contacts:i, velocity:i, estimate:o), mesh " +
            settings_.mesh + ", " + std::to_string(particles_) + " particles, " + backend_->name() +
            " backend");
   return true;
 }
 
-void LocalizerModule::buildBackend() {
+void LocalizerModule::build_backend() {
   const auto t0 = Clock::now();
   exact_ = std::make_shared<geometry::ExactBackend>(
       geometry::resolve_object(settings_.mesh, settings_.mesh_size));
@@ -49,27 +49,27 @@ void LocalizerModule::buildBackend() {
   log_line("mesh " + settings_.mesh + " and " + backend_->name() + " backend ready in " + buf);
 }
 
-void LocalizerModule::openPorts() {
+void LocalizerModule::open_ports() {
   // Message-size bounds: the port refuses larger messages before allocating. A point as a
   // nested Bottle list takes at most 44 bytes (tags, count, three float64), as a cloud point 16.
   ports::PortOptions cloud_opts, contacts_opts, velocity_opts, rpc_opts, out_opts;
-  cloud_opts.maxMessageBytes = settings_.max_cloud_points * 48 + 4096;
-  contacts_opts.maxMessageBytes = settings_.max_contacts * 48 + 4096;
-  velocity_opts.maxMessageBytes = 4096;
-  rpc_opts.maxMessageBytes = 64 * 1024;
+  cloud_opts.max_message_bytes = settings_.max_cloud_points * 48 + 4096;
+  contacts_opts.max_message_bytes = settings_.max_contacts * 48 + 4096;
+  velocity_opts.max_message_bytes = 4096;
+  rpc_opts.max_message_bytes = 64 * 1024;
   estimate_out_.setAutoStamp(true);
   estimate_out_.open(getName("estimate:o"), out_opts);
   cloud_in_.open(getName("cloud:i"), cloud_opts);
-  cloud_in_.useCallback([this](CloudMessage& m) { onCloud(m); });
+  cloud_in_.useCallback([this](CloudMessage& m) { on_cloud(m); });
   contacts_in_.open(getName("contacts:i"), contacts_opts);
-  contacts_in_.useCallback([this](ports::Bottle& b) { onContacts(b); });
+  contacts_in_.useCallback([this](ports::Bottle& b) { on_contacts(b); });
   velocity_in_.open(getName("velocity:i"), velocity_opts);
-  velocity_in_.useCallback([this](ports::Vector& v) { onVelocity(v); });
+  velocity_in_.useCallback([this](ports::Vector& v) { on_velocity(v); });
   attach(rpc_);
   rpc_.open(getName("rpc"), rpc_opts);  // last: once it exists, everything is ready
 }
 
-void LocalizerModule::onCloud(CloudMessage& m) {
+void LocalizerModule::on_cloud(CloudMessage& m) {
   ScreenedPoints s =
       screen_cloud(std::move(m.points), settings_.max_cloud_points, settings_.max_coordinate);
   if (!s.refused.empty()) {
@@ -89,7 +89,7 @@ void LocalizerModule::onCloud(CloudMessage& m) {
   ++clouds_received_;
 }
 
-void LocalizerModule::onContacts(ports::Bottle& b) {
+void LocalizerModule::on_contacts(ports::Bottle& b) {
   ScreenedPoints s = screen_contacts(b, settings_.max_contacts, settings_.max_coordinate);
   if (!s.refused.empty()) {
     contacts_log_.ignored(s.refused);
@@ -104,7 +104,7 @@ void LocalizerModule::onContacts(ports::Bottle& b) {
   ++contacts_seq_;
 }
 
-void LocalizerModule::onVelocity(ports::Vector& v) {
+void LocalizerModule::on_velocity(ports::Vector& v) {
   HandVelocity h;
   try {
     h = velocity_from_numbers(v.values);

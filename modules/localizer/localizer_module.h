@@ -54,23 +54,23 @@ class LocalizerModule : public ports::RFModule {
   };
 
   // Input callbacks (their ports' threads).
-  void onCloud(CloudMessage& m);
-  void onContacts(ports::Bottle& b);
-  void onVelocity(ports::Vector& v);
+  void on_cloud(CloudMessage& m);
+  void on_contacts(ports::Bottle& b);
+  void on_velocity(ports::Vector& v);
 
   // RPC commands (localizer_rpc.cpp), each filling `reply`.
-  void rpcHelp(ports::Bottle& reply) const;
-  void rpcLocalize(ports::Bottle& reply);
-  void rpcTactileOn(ports::Bottle& reply);
-  void rpcTactileOff(ports::Bottle& reply);
-  void rpcReset(ports::Bottle& reply);
-  void rpcGetEstimate(ports::Bottle& reply);
-  void rpcSetParticles(const ports::Bottle& command, ports::Bottle& reply);
-  void rpcStatus(ports::Bottle& reply);
+  void rpc_help(ports::Bottle& reply) const;
+  void rpc_localize(ports::Bottle& reply);
+  void rpc_tactile_on(ports::Bottle& reply);
+  void rpc_tactile_off(ports::Bottle& reply);
+  void rpc_reset(ports::Bottle& reply);
+  void rpc_get_estimate(ports::Bottle& reply);
+  void rpc_set_particles(const ports::Bottle& command, ports::Bottle& reply);
+  void rpc_status(ports::Bottle& reply);
 
   void publish(const Estimate& e);
-  void buildBackend();
-  void openPorts();
+  void build_backend();
+  void open_ports();
 
   LocalizerSettings settings_;
   std::shared_ptr<const geometry::ExactBackend> exact_;

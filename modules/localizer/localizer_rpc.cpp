@@ -42,34 +42,34 @@ bool LocalizerModule::respond(const ports::Bottle& command, ports::Bottle& reply
   const std::string cmd = ports::rpc::command_word(command);
   if (ports::rpc::is_stop_word(cmd)) return false;  // basicRespond: [bye] and stop
   if (cmd == "help") {
-    rpcHelp(reply);
+    rpc_help(reply);
   } else if (cmd == "localize") {
-    rpcLocalize(reply);
+    rpc_localize(reply);
   } else if (cmd == "tactile-on") {
-    rpcTactileOn(reply);
+    rpc_tactile_on(reply);
   } else if (cmd == "tactile-off") {
-    rpcTactileOff(reply);
+    rpc_tactile_off(reply);
   } else if (cmd == "reset") {
-    rpcReset(reply);
+    rpc_reset(reply);
   } else if (cmd == "get-estimate") {
-    rpcGetEstimate(reply);
+    rpc_get_estimate(reply);
   } else if (cmd == "set-particles") {
-    rpcSetParticles(command, reply);
+    rpc_set_particles(command, reply);
   } else if (cmd == "status") {
-    rpcStatus(reply);
+    rpc_status(reply);
   } else {
     ports::rpc::fail_unknown(reply, command);
   }
   return true;
 }
 
-void LocalizerModule::rpcHelp(ports::Bottle& reply) const {
+void LocalizerModule::rpc_help(ports::Bottle& reply) const {
   reply.clear();
   reply.addVocab32("many");
   for (const Command& c : kCommands) reply.addString(c.text);
 }
 
-void LocalizerModule::rpcLocalize(ports::Bottle& reply) {
+void LocalizerModule::rpc_localize(ports::Bottle& reply) {
   if (localizing_.exchange(true)) {
     fail(reply, "busy: a localisation is already running");
     return;
@@ -174,7 +174,7 @@ void LocalizerModule::rpcLocalize(ports::Bottle& reply) {
   add_pair(reply, "time_s", seconds);
 }
 
-void LocalizerModule::rpcTactileOn(ports::Bottle& reply) {
+void LocalizerModule::rpc_tactile_on(ports::Bottle& reply) {
   if (localizing_.load()) {
     fail(reply, "busy: a localisation is running");
     return;
@@ -203,7 +203,7 @@ void LocalizerModule::rpcTactileOn(ports::Bottle& reply) {
   add_pair(reply, "particles", tracker_->particles());
 }
 
-void LocalizerModule::rpcTactileOff(ports::Bottle& reply) {
+void LocalizerModule::rpc_tactile_off(ports::Bottle& reply) {
   std::lock_guard<std::mutex> lock(mutex_);
   const bool was_on = tracker_ != nullptr;
   tracker_.reset();
@@ -212,7 +212,7 @@ void LocalizerModule::rpcTactileOff(ports::Bottle& reply) {
   reply.addString(was_on ? "tactile tracking off" : "tactile tracking was not on");
 }
 
-void LocalizerModule::rpcReset(ports::Bottle& reply) {
+void LocalizerModule::rpc_reset(ports::Bottle& reply) {
   std::lock_guard<std::mutex> lock(mutex_);
   tracker_.reset();
   estimate_.reset();
@@ -222,7 +222,7 @@ void LocalizerModule::rpcReset(ports::Bottle& reply) {
   reply.addString("filter reset");
 }
 
-void LocalizerModule::rpcGetEstimate(ports::Bottle& reply) {
+void LocalizerModule::rpc_get_estimate(ports::Bottle& reply) {
   std::lock_guard<std::mutex> lock(mutex_);
   if (!estimate_) {
     fail(reply, "no estimate yet: send localize first");
@@ -232,7 +232,7 @@ void LocalizerModule::rpcGetEstimate(ports::Bottle& reply) {
   append_estimate(reply, estimate_->pose, estimate_->steps);
 }
 
-void LocalizerModule::rpcSetParticles(const ports::Bottle& command, ports::Bottle& reply) {
+void LocalizerModule::rpc_set_particles(const ports::Bottle& command, ports::Bottle& reply) {
   const ports::Value& v = command.get(1);
   const double d = v.asFloat64(std::nan(""));
   const bool integral = v.isNumber() && std::isfinite(d) && d == std::floor(d);
@@ -247,7 +247,7 @@ void LocalizerModule::rpcSetParticles(const ports::Bottle& command, ports::Bottl
   reply.addInt32(particles_);
 }
 
-void LocalizerModule::rpcStatus(ports::Bottle& reply) {
+void LocalizerModule::rpc_status(ports::Bottle& reply) {
   const auto now = Clock::now();
   auto age = [&](Clock::time_point t) {
     return t == Clock::time_point{} ? -1.0 : std::chrono::duration<double>(now - t).count();

@@ -21,12 +21,12 @@ struct Group : ports::SettingsReader {
   const ResourceFinder& rf = finder();
 
   geometry::Vector3 vec3(const std::string& key, const geometry::Vector3& fallback) const {
-    const auto v = finiteNumbers(key, {fallback.x(), fallback.y(), fallback.z()});
+    const auto v = finite_numbers(key, {fallback.x(), fallback.y(), fallback.z()});
     return {v[0], v[1], v[2]};
   }
   geometry::Vector6 vec6_non_negative(const std::string& key,
                                       const geometry::Vector6& fallback) const {
-    const auto v = nonNegativeNumbers(key, {fallback.data(), fallback.data() + 6});
+    const auto v = non_negative_numbers(key, {fallback.data(), fallback.data() + 6});
     return Eigen::Map<const geometry::Vector6>(v.data());
   }
 };
@@ -47,7 +47,7 @@ void read_filter(const Group& g, LocalizerSettings& s) {
   f.process_noise = g.vec6_non_negative("process_noise", f.process_noise);
   read_noise(g, "visual", f.visual);
   read_noise(g, "tactile", f.tactile);
-  f.robust_update_scale = g.nonNegative("robust_update_scale", f.robust_update_scale);
+  f.robust_update_scale = g.non_negative("robust_update_scale", f.robust_update_scale);
   f.correction = g.rf.getBool("correction", f.correction);
   f.resample_threshold = g.fraction("resample_threshold", f.resample_threshold);
   f.resample_min_step = static_cast<int>(g.integer("resample_min_step", 0, 0, 1000000));
@@ -70,7 +70,7 @@ void read_filter(const Group& g, LocalizerSettings& s) {
   try {
     f.validate();
   } catch (const std::invalid_argument& e) {
-    ports::throwSettingError(g.top, g.group(), "", e.what());
+    ports::throw_setting_error(g.top, g.group(), "", e.what());
   }
 }
 
@@ -92,7 +92,7 @@ void read_localize(const Group& g, LocalizerSettings& s) {
       static_cast<int>(g.integer("refine_max_points", o.refine_max_points, 1, 100000));
   if (g.rf.check("viewpoint")) s.viewpoint = g.vec3("viewpoint", geometry::Vector3::Zero());
   CloudPreprocessing& p = s.preprocessing;
-  p.voxel = g.nonNegative("voxel", p.voxel);
+  p.voxel = g.non_negative("voxel", p.voxel);
   p.outlier_neighbours = static_cast<int>(g.integer("outlier_neighbours", 0, 0, 100));
   p.outlier_std_ratio = g.positive("outlier_std_ratio", p.outlier_std_ratio);
   p.max_points = static_cast<std::size_t>(
@@ -178,12 +178,12 @@ LocalizerSettings read_settings(const ResourceFinder& rf) {
   s.name = rf.getString("name", s.name);
   while (!s.name.empty() && s.name.front() == '/') s.name.erase(s.name.begin());
   if (s.name.empty() || s.name.find_first_of(" \t\n") != std::string::npos)
-    ports::throwSettingError(rf, "", "name", "must be a non-empty port name without spaces");
+    ports::throw_setting_error(rf, "", "name", "must be a non-empty port name without spaces");
   s.mesh = rf.getString("mesh", s.mesh);
   if (rf.check("mesh_size")) s.mesh_size = top.positive("mesh_size", 1.0);
   s.backend = top.choice("backend", s.backend, {"grid", "exact"});
   s.grid_cell = top.positive("grid_cell", s.grid_cell);
-  s.grid_margin = top.nonNegative("grid_margin", s.grid_margin);
+  s.grid_margin = top.non_negative("grid_margin", s.grid_margin);
   s.period = top.positive("period", s.period);
   s.max_cloud_points = static_cast<std::size_t>(
       top.integer("max_cloud_points", static_cast<std::int64_t>(s.max_cloud_points), 1, 4000000));
@@ -191,7 +191,7 @@ LocalizerSettings read_settings(const ResourceFinder& rf) {
       top.integer("max_contacts", static_cast<std::int64_t>(s.max_contacts), 1, 10000));
   s.max_particles = static_cast<int>(top.integer("max_particles", s.max_particles, 1, 1000000));
   s.max_coordinate = top.positive("max_coordinate", s.max_coordinate);
-  s.publish_period = top.nonNegative("publish_period", s.publish_period);
+  s.publish_period = top.non_negative("publish_period", s.publish_period);
 
   read_filter(Group{rf, rf.findNestedResourceFinder("filter"), "filter"}, s);
   read_localize(Group{rf, rf.findNestedResourceFinder("localize"), "localize"}, s);

@@ -40,5 +40,5 @@ int main(int argc, char** argv) {
   rf.setDefaultContext("vtloc");
   rf.setDefaultConfigFile("localizer.ini");
   vtloc::localizer::LocalizerModule module;
-  return vtloc::ports::runModuleMain(module, rf, argc, argv, kHelp);
+  return vtloc::ports::run_module_main(module, rf, argc, argv, kHelp);
 }

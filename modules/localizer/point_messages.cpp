@@ -65,7 +65,7 @@ Points points_from_bottle(const ports::Bottle& b, std::size_t max_points) {
   return out;
 }
 
-void writeWire(const CloudMessage& m, std::string& out, ports::Dialect d) {
+void write_wire(const CloudMessage& m, std::string& out, ports::Dialect d) {
   ports::PointCloudXYZ c;
   c.width = static_cast<std::int32_t>(m.points.size());
   c.height = 1;
@@ -74,18 +74,18 @@ void writeWire(const CloudMessage& m, std::string& out, ports::Dialect d) {
     c.points.push_back(
         {static_cast<float>(p.x()), static_cast<float>(p.y()), static_cast<float>(p.z())});
   }
-  ports::writeWire(c, out, d);
+  ports::write_wire(c, out, d);
 }
 
-void readWire(CloudMessage& m, std::string_view bytes, ports::Dialect d,
-              const ports::BottleLimits& limits) {
+void read_wire(CloudMessage& m, std::string_view bytes, ports::Dialect d,
+               const ports::BottleLimits& limits) {
   m.points.clear();
   // A point cloud's header must match the byte count exactly, so a Bottle is never mistaken
   // for one; anything that fails as a cloud is tried as a Bottle.
   std::string cloud_error;
   try {
     ports::PointCloudXYZ c;
-    ports::readWire(c, bytes, d, limits);
+    ports::read_wire(c, bytes, d, limits);
     check_count(c.points.size(), CloudMessage::kMaxPoints);
     m.points.reserve(c.points.size());
     for (const auto& p : c.points) m.points.emplace_back(p.x, p.y, p.z);
@@ -95,10 +95,10 @@ void readWire(CloudMessage& m, std::string_view bytes, ports::Dialect d,
     cloud_error = e.what();
   }
   ports::BottleLimits bottle_limits = limits;
-  bottle_limits.maxDepth = std::min<std::size_t>(limits.maxDepth, 4);
+  bottle_limits.max_depth = std::min<std::size_t>(limits.max_depth, 4);
   ports::Bottle b;
   try {
-    ports::readWire(b, bytes, d, bottle_limits);
+    ports::read_wire(b, bytes, d, bottle_limits);
   } catch (const ports::ParseError& e) {
     throw ports::ParseError(
         std::string("neither a point cloud (") + cloud_error + ") nor a Bottle: " + e.what(),

@@ -30,10 +30,10 @@ struct CloudMessage {
   static constexpr std::size_t kMaxPoints = 4000000;
 };
 /// Writes the yarp::sig::PointCloud<DataXYZ> form (float coordinates).
-void writeWire(const CloudMessage& m, std::string& out, ports::Dialect d);
+void write_wire(const CloudMessage& m, std::string& out, ports::Dialect d);
 /// Throws ports::ParseError / std::invalid_argument on anything else.
-void readWire(CloudMessage& m, std::string_view bytes, ports::Dialect d,
-              const ports::BottleLimits& limits);
+void read_wire(CloudMessage& m, std::string_view bytes, ports::Dialect d,
+               const ports::BottleLimits& limits);
 
 /// Hand velocity from velocity:i: 3 numbers (linear, m/s), 6 (plus angular, rad/s) or 9
 /// (plus the pivot of the rotation, root frame). Throws std::invalid_argument otherwise.

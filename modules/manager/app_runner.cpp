@@ -76,16 +76,16 @@ void AppRunner::check() const {
   }
 }
 
-bool AppRunner::sleepFor(double seconds) {
+bool AppRunner::sleep_for(double seconds) {
   const auto end = Clock::now() + std::chrono::duration<double>(seconds);
   while (Clock::now() < end) {
-    if (stopRequested()) return false;
+    if (stop_requested()) return false;
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
-  return !stopRequested();
+  return !stop_requested();
 }
 
-bool AppRunner::waitFor(const ports::AppPortDependency& d, const std::string& who) {
+bool AppRunner::wait_for(const ports::AppPortDependency& d, const std::string& who) {
   const auto t0 = Clock::now();
   note(who + ": waiting for " + d.port +
        (d.timeout > 0 ? " (timeout " + seconds_text(d.timeout) + ")" : " (no timeout)"));
@@ -102,7 +102,7 @@ bool AppRunner::waitFor(const ports::AppPortDependency& d, const std::string& wh
            why);
       return false;
     }
-    if (!sleepFor(0.1)) return false;
+    if (!sleep_for(0.1)) return false;
   }
 }
 
@@ -130,7 +130,7 @@ bool AppRunner::launch(ModuleState& m) {
   return true;
 }
 
-std::size_t AppRunner::connectPending(bool log_success) {
+std::size_t AppRunner::connect_pending(bool log_success) {
   std::size_t missing = 0;
   for (auto& c : connections_) {
     if (c.connected || c.rejected) continue;
@@ -142,11 +142,11 @@ std::size_t AppRunner::connectPending(bool log_success) {
       continue;
     }
     try {
-      if (auto carrier = ports::connectionCarrier(names_, s.from, s.to)) {
+      if (auto carrier = ports::connection_carrier(names_, s.from, s.to)) {
         c.connected = true;
         c.detail = "already connected (" + *carrier + ")";
       } else {
-        const ports::AdminResult r = ports::connectPorts(names_, s.from, s.to, s.protocol);
+        const ports::AdminResult r = ports::connect_ports(names_, s.from, s.to, s.protocol);
         c.connected = r.ok;
         c.detail = r.message;
       }
@@ -163,12 +163,12 @@ std::size_t AppRunner::connectPending(bool log_success) {
   return missing;
 }
 
-void AppRunner::connectAll() {
+void AppRunner::connect_all() {
   for (auto& c : connections_) {
     const std::string& protocol = c.spec->protocol;
     if (protocol == "mcast" || protocol == "udp") {
       c.detail = "protocol " + protocol + " is not supported (loopback tcp only, no multicast)";
-    } else if (!protocol.empty() && !ports::carrierFromName(protocol)) {
+    } else if (!protocol.empty() && !ports::carrier_from_name(protocol)) {
       c.detail = "unknown protocol '" + protocol + "' (tcp, fast_tcp, text, text_ack)";
     } else {
       continue;
@@ -177,8 +177,8 @@ void AppRunner::connectAll() {
     note("not connecting " + c.spec->from + " -> " + c.spec->to + ": " + c.detail);
   }
   const auto t0 = Clock::now();
-  while (connectPending(true) > 0 && !stopRequested() && since(t0) < options_.connect_timeout)
-    sleepFor(0.2);
+  while (connect_pending(true) > 0 && !stop_requested() && since(t0) < options_.connect_timeout)
+    sleep_for(0.2);
   for (const auto& c : connections_) {
     if (!c.connected && !c.rejected) {
       note("not connected yet " + c.spec->from + " -> " + c.spec->to + ": " + c.detail +
@@ -196,7 +196,7 @@ void AppRunner::supervise() {
   else
     note("running; SIGINT or SIGTERM stops the application");
   for (;;) {
-    if (stopRequested()) {
+    if (stop_requested()) {
       note("stop requested");
       return;
     }
@@ -221,14 +221,14 @@ void AppRunner::supervise() {
       return;
     }
     if (options_.connect && since(last_retry) >= 1.0) {
-      connectPending(true);
+      connect_pending(true);
       last_retry = Clock::now();
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
 }
 
-void AppRunner::stopAll() {
+void AppRunner::stop_all() {
   std::vector<ModuleState*> running;
   for (auto it = modules_.rbegin(); it != modules_.rend(); ++it) {
     if (it->process && it->state == "running" && !it->process->poll()) running.push_back(&*it);
@@ -289,27 +289,27 @@ int AppRunner::execute() {
   }
   if (options_.run) {
     bool ok = true;
-    for (const auto& d : app_.dependencies) ok = ok && waitFor(d, "application");
+    for (const auto& d : app_.dependencies) ok = ok && wait_for(d, "application");
     for (auto& m : modules_) {
-      if (!ok || stopRequested()) break;
+      if (!ok || stop_requested()) break;
       m.state = "waiting";
       for (const auto& d : m.spec->dependencies) {
-        if (!(ok = waitFor(d, m.spec->name))) {
+        if (!(ok = wait_for(d, m.spec->name))) {
           m.state = "failed";
           m.detail = "dependency " + d.port + " not met";
           break;
         }
       }
       if (ok) ok = launch(m);
-      if (ok) sleepFor(0.2 + m.spec->wait_start);
+      if (ok) sleep_for(0.2 + m.spec->wait_start);
     }
     if (!ok) failed_ = true;
     if (!ok) note("start aborted: stopping what was started");
   }
-  if (options_.connect && !failed_ && !stopRequested()) connectAll();
+  if (options_.connect && !failed_ && !stop_requested()) connect_all();
   if (options_.run) {
     if (!failed_) supervise();
-    stopAll();
+    stop_all();
   } else if (options_.connect) {
     for (const auto& c : connections_)
       if (!c.connected) failed_ = true;

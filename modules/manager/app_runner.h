@@ -62,15 +62,15 @@ class AppRunner {
     std::string detail;
   };
 
-  bool stopRequested() const { return stop_ != 0; }
-  bool waitFor(const ports::AppPortDependency& dependency, const std::string& who);
+  bool stop_requested() const { return stop_ != 0; }
+  bool wait_for(const ports::AppPortDependency& dependency, const std::string& who);
   bool launch(ModuleState& m);
-  void connectAll();
+  void connect_all();
   /// One attempt at every connection not made yet; returns how many are still missing.
-  std::size_t connectPending(bool log_success);
+  std::size_t connect_pending(bool log_success);
   void supervise();
-  void stopAll();
-  bool sleepFor(double seconds);  // false when interrupted by a stop request
+  void stop_all();
+  bool sleep_for(double seconds);  // false when interrupted by a stop request
 
   ports::Application app_;
   RunOptions options_;

@@ -67,7 +67,7 @@ vtloc::ports::Application resolve_nested(const std::filesystem::path& dir,
   for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
     if (entry.path().extension() != ".xml") continue;
     try {
-      auto app = vtloc::ports::loadApplication(entry.path());
+      auto app = vtloc::ports::load_application(entry.path());
       if (app.name == name) return app;
     } catch (const std::exception&) {
       // not an application file, or a broken one: not the one we look for
@@ -121,10 +121,10 @@ int main(int argc, char** argv) {
   ::signal(SIGPIPE, SIG_IGN);
 
   try {
-    vtloc::ports::Application app = vtloc::ports::loadApplication(file);
+    vtloc::ports::Application app = vtloc::ports::load_application(file);
     if (!app.applications.empty()) {
       const auto dir = std::filesystem::path(file).parent_path();
-      app = vtloc::ports::flattenApplication(app, [&](const std::string& name) {
+      app = vtloc::ports::flatten_application(app, [&](const std::string& name) {
         return resolve_nested(dir.empty() ? "." : dir, name);
       });
     }

@@ -28,7 +28,7 @@ bool port_alive(const ports::NameClient& names, const std::string& port, std::st
     return false;
   }
   try {
-    ports::adminRequest(*c, ports::Bottle::fromString("ver"), std::chrono::milliseconds(2000));
+    ports::admin_request(*c, ports::Bottle::fromString("ver"), std::chrono::milliseconds(2000));
   } catch (const std::exception& e) {
     if (why) *why = port + " is registered but does not answer (" + e.what() + ")";
     return false;
@@ -42,8 +42,8 @@ bool port_answers(const ports::NameClient& names, const std::string& port,
   try {
     ports::RpcClient client;
     ports::PortOptions o;
-    o.registerName = false;  // an anonymous probe, nothing to clean up in the name server
-    o.nameServer = names.server();
+    o.register_name = false;  // an anonymous probe, nothing to clean up in the name server
+    o.name_server = names.server();
     client.open("/vtloc-manager/probe", o);
     client.setTimeout(std::chrono::milliseconds(3000));
     const auto c = names.query(port);

@@ -42,5 +42,5 @@ int main(int argc, char** argv) {
   vtloc::ports::ResourceFinder rf;
   rf.setDefaultConfigFile("simulator.ini");
   vtloc::simulator::SimulatorModule module;
-  return vtloc::ports::runModuleMain(module, rf, argc, argv, kHelp);
+  return vtloc::ports::run_module_main(module, rf, argc, argv, kHelp);
 }

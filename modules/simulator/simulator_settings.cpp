@@ -13,7 +13,7 @@ using ports::ResourceFinder;
 
 geometry::Vector3 vec3(const ports::SettingsReader& r, const std::string& key,
                        const geometry::Vector3& fallback) {
-  const auto v = r.finiteNumbers(key, {fallback.x(), fallback.y(), fallback.z()});
+  const auto v = r.finite_numbers(key, {fallback.x(), fallback.y(), fallback.z()});
   return {v[0], v[1], v[2]};
 }
 
@@ -34,7 +34,7 @@ SimulatorSettings read_settings(const ResourceFinder& rf) {
   s.mass = top.positive("mass", s.mass);
   s.seed = static_cast<std::uint64_t>(top.integer("seed", 1, 0, INT64_MAX));
   s.period = top.positive("period", s.period);
-  s.real_time_factor = top.nonNegative("real_time_factor", s.real_time_factor);
+  s.real_time_factor = top.non_negative("real_time_factor", s.real_time_factor);
   s.fast_step = top.positive("fast_step", s.fast_step);
   s.control_period = top.positive("control_period", s.control_period);
   s.ground_truth_period = top.positive("ground_truth_period", s.ground_truth_period);
@@ -50,7 +50,7 @@ SimulatorSettings read_settings(const ResourceFinder& rf) {
   else
     s.cloud_mode = CloudMode::off;
   s.thesis.points = static_cast<int>(cloud.integer("points", s.thesis.points, 1, 1000000));
-  s.thesis.noise_sigma = cloud.nonNegative("noise", s.thesis.noise_sigma);
+  s.thesis.noise_sigma = cloud.non_negative("noise", s.thesis.noise_sigma);
   s.thesis.period = cloud.positive("period", s.thesis.period);
   s.thesis.observer = vec3(cloud, "observer", s.thesis.observer);
   s.thesis.occlusion_test = cloud_rf.getBool("occlusion", false);
@@ -64,7 +64,7 @@ SimulatorSettings read_settings(const ResourceFinder& rf) {
   if (fov >= 180) cam.fail("fov_deg", "must be < 180");
   s.camera.intrinsics =
       sim::CameraIntrinsics::from_fov(width, height, fov * std::numbers::pi / 180);
-  s.camera.noise_sigma = cam.nonNegative("noise", s.camera.noise_sigma);
+  s.camera.noise_sigma = cam.non_negative("noise", s.camera.noise_sigma);
   s.camera.outlier_fraction = cam.fraction("outliers", 0.0);
   const auto eye = vec3(cam, "eye", {-0.06, -0.034, 0.33});
   const auto target = vec3(cam, "target", {-0.40, 0.0, -0.07});

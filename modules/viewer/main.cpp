@@ -47,5 +47,5 @@ int main(int argc, char** argv) {
   rf.setDefaultContext("vtloc");
   rf.setDefaultConfigFile("viewer.ini");
   vtloc::viewer::ViewerModule module;
-  return vtloc::ports::runModuleMain(module, rf, argc, argv, kHelp);
+  return vtloc::ports::run_module_main(module, rf, argc, argv, kHelp);
 }

@@ -27,18 +27,18 @@ bool ViewerModule::configure(ports::ResourceFinder& rf) {
   renderer_ = std::make_unique<SceneRenderer>(std::move(mesh), settings_.camera, settings_.style);
 
   ports::PortOptions pose_opts, cloud_opts, contacts_opts, rpc_opts;
-  pose_opts.maxMessageBytes = 4096;
-  cloud_opts.maxMessageBytes = settings_.max_cloud_points * 48 + 4096;  // as the localizer's
-  contacts_opts.maxMessageBytes = settings_.max_contacts * 48 + 4096;
-  rpc_opts.maxMessageBytes = 64 * 1024;
+  pose_opts.max_message_bytes = 4096;
+  cloud_opts.max_message_bytes = settings_.max_cloud_points * 48 + 4096;  // as the localizer's
+  contacts_opts.max_message_bytes = settings_.max_contacts * 48 + 4096;
+  rpc_opts.max_message_bytes = 64 * 1024;
   estimate_in_.open(getName("estimate:i"), pose_opts);
-  estimate_in_.useCallback([this](ports::Bottle& b) { onPose(b, false); });
+  estimate_in_.useCallback([this](ports::Bottle& b) { on_pose(b, false); });
   truth_in_.open(getName("truth:i"), pose_opts);
-  truth_in_.useCallback([this](ports::Bottle& b) { onPose(b, true); });
+  truth_in_.useCallback([this](ports::Bottle& b) { on_pose(b, true); });
   cloud_in_.open(getName("cloud:i"), cloud_opts);
-  cloud_in_.useCallback([this](localizer::CloudMessage& m) { onCloud(m); });
+  cloud_in_.useCallback([this](localizer::CloudMessage& m) { on_cloud(m); });
   contacts_in_.open(getName("contacts:i"), contacts_opts);
-  contacts_in_.useCallback([this](ports::Bottle& b) { onContacts(b); });
+  contacts_in_.useCallback([this](ports::Bottle& b) { on_contacts(b); });
   attach(rpc_);
   rpc_.open(getName("rpc"), rpc_opts);  // last: once it exists, everything is ready
   log_line("ready: " + rpc_.name() + " (and estimate:i, truth:i, cloud:i, contacts:i), mesh " +
@@ -49,7 +49,7 @@ bool ViewerModule::configure(ports::ResourceFinder& rf) {
   return true;
 }
 
-void ViewerModule::onPose(ports::Bottle& b, bool truth) {
+void ViewerModule::on_pose(ports::Bottle& b, bool truth) {
   geometry::Pose pose;
   try {
     pose = pose_from_bottle(b, settings_.max_coordinate);
@@ -67,7 +67,7 @@ void ViewerModule::onPose(ports::Bottle& b, bool truth) {
   }
 }
 
-void ViewerModule::onCloud(localizer::CloudMessage& m) {
+void ViewerModule::on_cloud(localizer::CloudMessage& m) {
   localizer::ScreenedPoints s = localizer::screen_cloud(
       std::move(m.points), settings_.max_cloud_points, settings_.max_coordinate);
   if (!s.refused.empty()) {
@@ -80,7 +80,7 @@ void ViewerModule::onCloud(localizer::CloudMessage& m) {
   ++clouds_;
 }
 
-void ViewerModule::onContacts(ports::Bottle& b) {
+void ViewerModule::on_contacts(ports::Bottle& b) {
   localizer::ScreenedPoints s =
       localizer::screen_contacts(b, settings_.max_contacts, settings_.max_coordinate);
   if (!s.refused.empty()) {
@@ -93,7 +93,7 @@ void ViewerModule::onContacts(ports::Bottle& b) {
   ++contact_messages_;
 }
 
-Scene ViewerModule::currentScene() {
+Scene ViewerModule::current_scene() {
   std::lock_guard<std::mutex> lock(mutex_);
   return scene_;
 }
@@ -115,7 +115,7 @@ bool ViewerModule::updateModule() {
   std::snprintf(name, sizeof name, "/frame-%06llu.png", static_cast<unsigned long long>(frames_));
   try {
     const auto path = resolve_output_path(settings_.output_dir, settings_.record_dir + name, true);
-    renderer_->render(currentScene(), path);
+    renderer_->render(current_scene(), path);
     std::lock_guard<std::mutex> lock(mutex_);
     ++frames_;
     last_file_ = path.string();

@@ -45,13 +45,13 @@ class ViewerModule : public ports::RFModule {
   bool close() override;
 
  private:
-  void onPose(ports::Bottle& b, bool truth);
-  void onCloud(localizer::CloudMessage& m);
-  void onContacts(ports::Bottle& b);
+  void on_pose(ports::Bottle& b, bool truth);
+  void on_cloud(localizer::CloudMessage& m);
+  void on_contacts(ports::Bottle& b);
 
-  void rpcSnapshot(const ports::Bottle& command, ports::Bottle& reply);
-  void rpcStatus(ports::Bottle& reply);
-  Scene currentScene();
+  void rpc_snapshot(const ports::Bottle& command, ports::Bottle& reply);
+  void rpc_status(ports::Bottle& reply);
+  Scene current_scene();
 
   ViewerSettings settings_;
   std::unique_ptr<render::OffscreenDisplay> display_;  // outlives renderer_

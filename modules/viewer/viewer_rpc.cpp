@@ -39,7 +39,7 @@ bool ViewerModule::respond(const ports::Bottle& command, ports::Bottle& reply) {
   if (cmd == "help") {
     ports::rpc::many(reply, kCommands);
   } else if (cmd == "snapshot") {
-    rpcSnapshot(command, reply);
+    rpc_snapshot(command, reply);
   } else if (cmd == "clear") {
     {
       std::lock_guard<std::mutex> lock(mutex_);
@@ -47,14 +47,14 @@ bool ViewerModule::respond(const ports::Bottle& command, ports::Bottle& reply) {
     }
     ports::rpc::ok(reply);
   } else if (cmd == "status") {
-    rpcStatus(reply);
+    rpc_status(reply);
   } else {
     ports::rpc::fail_unknown(reply, command);
   }
   return true;
 }
 
-void ViewerModule::rpcSnapshot(const ports::Bottle& command, ports::Bottle& reply) {
+void ViewerModule::rpc_snapshot(const ports::Bottle& command, ports::Bottle& reply) {
   if (command.size() > 2 || (command.size() == 2 && !command.get(1).isString())) {
     fail(reply, "usage: snapshot [FILE.png] (a relative name inside the output directory)");
     return;
@@ -76,7 +76,7 @@ void ViewerModule::rpcSnapshot(const ports::Bottle& command, ports::Bottle& repl
     fail(reply, std::string("refused: ") + e.what());
     return;
   }
-  const Scene scene = currentScene();
+  const Scene scene = current_scene();
   try {
     renderer_->render(scene, path);
   } catch (const std::exception& e) {
@@ -100,7 +100,7 @@ void ViewerModule::rpcSnapshot(const ports::Bottle& command, ports::Bottle& repl
   add_pair(reply, "contacts", scene.contacts.size());
 }
 
-void ViewerModule::rpcStatus(ports::Bottle& reply) {
+void ViewerModule::rpc_status(ports::Bottle& reply) {
   std::lock_guard<std::mutex> lock(mutex_);
   ports::rpc::ok(reply);
   add_pair(reply, "estimates", estimates_);

@@ -17,7 +17,7 @@ using ports::ResourceFinder;
 struct Reader : ports::SettingsReader {
   using SettingsReader::SettingsReader;
   geometry::Vector3 vec3(const std::string& key, const geometry::Vector3& fallback) const {
-    const auto v = finiteNumbers(key, {fallback.x(), fallback.y(), fallback.z()});
+    const auto v = finite_numbers(key, {fallback.x(), fallback.y(), fallback.z()});
     return {v[0], v[1], v[2]};
   }
   geometry::Vector3 color(const std::string& key, const geometry::Vector3& fallback) const {
@@ -32,7 +32,7 @@ void read_camera(const Reader& g, CameraSettings& c) {
   c.eye = g.vec3("eye", c.eye);
   c.target = g.vec3("target", c.target);
   c.up = g.vec3("up", c.up);
-  c.fov_deg = g.inRange("fov_deg", c.fov_deg, 1.0, 170.0);
+  c.fov_deg = g.in_range("fov_deg", c.fov_deg, 1.0, 170.0);
   c.width = static_cast<int>(g.integer("width", c.width, 16, 4096));
   c.height = static_cast<int>(g.integer("height", c.height, 16, 4096));
   const geometry::Vector3 view = c.target - c.eye;
@@ -45,10 +45,10 @@ void read_style(const Reader& g, StyleSettings& s) {
   s.background = g.color("background", s.background);
   s.estimate_color = g.color("estimate_color", s.estimate_color);
   s.truth_color = g.color("truth_color", s.truth_color);
-  s.truth_opacity = g.inRange("truth_opacity", s.truth_opacity, 0.0, 1.0);
+  s.truth_opacity = g.in_range("truth_opacity", s.truth_opacity, 0.0, 1.0);
   s.truth_edges = g.finder().getBool("truth_edges", s.truth_edges);
   s.cloud_color = g.color("cloud_color", s.cloud_color);
-  s.point_size = g.inRange("point_size", s.point_size, 1.0, 50.0);
+  s.point_size = g.in_range("point_size", s.point_size, 1.0, 50.0);
   s.contact_color = g.color("contact_color", s.contact_color);
   s.contact_radius = g.positive("contact_radius", s.contact_radius);
   s.legend = g.finder().getBool("legend", s.legend);
@@ -87,7 +87,7 @@ ViewerSettings read_settings(const ResourceFinder& rf) {
     top.fail("name", "must be a non-empty port name without spaces");
   s.mesh = rf.getString("mesh", s.mesh);
   if (rf.check("mesh_size")) s.mesh_size = top.positive("mesh_size", 1.0);
-  s.period = top.nonNegative("period", s.period);
+  s.period = top.non_negative("period", s.period);
   s.max_frames = static_cast<std::size_t>(
       top.integer("max_frames", static_cast<std::int64_t>(s.max_frames), 1, 100000000));
   s.max_cloud_points = static_cast<std::size_t>(

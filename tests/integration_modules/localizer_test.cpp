@@ -21,8 +21,8 @@ bool is_fail(const vp::Bottle& r) {
 
 TEST_F(ModuleEnv, LocalizesTheBoxFromAPointCloudAndPublishesTheEstimate) {
   auto loc = start({"vtloc-localizer", "--filter::particles", "100"});
-  ASSERT_TRUE(waitRegistered(kRpc));
-  auto rpc = rpcClient(kRpc);
+  ASSERT_TRUE(wait_registered(kRpc));
+  auto rpc = rpc_client(kRpc);
   EXPECT_TRUE(is_fail(call(*rpc, "localize")));  // no cloud yet
   EXPECT_TRUE(is_fail(call(*rpc, "get-estimate")));
 
@@ -30,16 +30,16 @@ TEST_F(ModuleEnv, LocalizesTheBoxFromAPointCloudAndPublishesTheEstimate) {
   const auto cloud = visible_box_cloud(truth, 1000, 0.005, 7);
   ASSERT_EQ(cloud.size(), 1000u);
   vp::Port out;
-  out.open("/test/cloud:o", portOptions());
+  out.open("/test/cloud:o", port_options());
   ASSERT_TRUE(connect("/test/cloud:o", "/vtloc-localizer/cloud:i"));
   ASSERT_TRUE(out.write(to_point_cloud(cloud)));
-  ASSERT_TRUE(waitStatus(*rpc, "clouds", 1));
+  ASSERT_TRUE(wait_status(*rpc, "clouds", 1));
   vp::Bottle status = call(*rpc, "status");
   EXPECT_EQ(status.find("cloud_format").asString(), "pointcloud");
   EXPECT_EQ(status.find("cloud_points").asInt64(), 1000);
 
   vp::BufferedPort<vp::Bottle> estimates;
-  estimates.open("/test/estimate:i", portOptions());
+  estimates.open("/test/estimate:i", port_options());
   ASSERT_TRUE(connect("/vtloc-localizer/estimate:o", "/test/estimate:i"));
 
   const vp::Bottle r = call(*rpc, "localize");
@@ -54,7 +54,7 @@ TEST_F(ModuleEnv, LocalizesTheBoxFromAPointCloudAndPublishesTheEstimate) {
   EXPECT_GT(r.get(11).asInt64(), 0);  // steps
 
   // The estimate port carries the same pose, stamped.
-  vp::Bottle* published = readWithin(estimates);
+  vp::Bottle* published = read_within(estimates);
   ASSERT_NE(published, nullptr);
   const auto p2 = pose_from(*published, 0);
   ASSERT_TRUE(p2) << published->toString();
@@ -71,17 +71,17 @@ TEST_F(ModuleEnv, LocalizesTheBoxFromAPointCloudAndPublishesTheEstimate) {
 
   EXPECT_EQ(call(*rpc, "quit").toString(), "[bye]");
   EXPECT_EQ(loc->wait(), 0);
-  EXPECT_TRUE(waitUnregistered(kRpc));
+  EXPECT_TRUE(wait_unregistered(kRpc));
 }
 
 TEST_F(ModuleEnv, MalformedInputAndUnknownCommandsLeaveTheModuleRunning) {
   auto loc = start({"vtloc-localizer", "--max_cloud_points", "2000", "--max_contacts", "8"});
-  ASSERT_TRUE(waitRegistered(kRpc));
-  auto rpc = rpcClient(kRpc);
+  ASSERT_TRUE(wait_registered(kRpc));
+  auto rpc = rpc_client(kRpc);
   vp::Port cloud_out, contacts_out, velocity_out;
-  cloud_out.open("/test/cloud:o", portOptions());
-  contacts_out.open("/test/contacts:o", portOptions());
-  velocity_out.open("/test/velocity:o", portOptions());
+  cloud_out.open("/test/cloud:o", port_options());
+  contacts_out.open("/test/contacts:o", port_options());
+  velocity_out.open("/test/velocity:o", port_options());
   ASSERT_TRUE(connect("/test/cloud:o", "/vtloc-localizer/cloud:i"));
   ASSERT_TRUE(connect("/test/contacts:o", "/vtloc-localizer/contacts:i"));
   ASSERT_TRUE(connect("/test/velocity:o", "/vtloc-localizer/velocity:i"));
@@ -158,7 +158,7 @@ TEST_F(ModuleEnv, MalformedInputAndUnknownCommandsLeaveTheModuleRunning) {
   cloud.push_back(vg::Vector3(nan, 0, 0));
   cloud.push_back(vg::Vector3(1e6, 0, 0));  // beyond max_coordinate
   ASSERT_TRUE(cloud_out.write(to_bottle(cloud)));
-  ASSERT_TRUE(waitStatus(*rpc, "clouds", 1));
+  ASSERT_TRUE(wait_status(*rpc, "clouds", 1));
   status = call(*rpc, "status");
   EXPECT_EQ(status.find("cloud_format").asString(), "bottle");
   EXPECT_EQ(status.find("cloud_points").asInt64(), 300);
@@ -166,10 +166,10 @@ TEST_F(ModuleEnv, MalformedInputAndUnknownCommandsLeaveTheModuleRunning) {
   // A message larger than the port's bound is refused before it is read; later ones still work.
   cloud_out.write(to_point_cloud(visible_box_cloud(box_truth(), 20000, 0.0, 2)));
   vp::Port again;
-  again.open("/test/cloud2:o", portOptions());
+  again.open("/test/cloud2:o", port_options());
   ASSERT_TRUE(connect("/test/cloud2:o", "/vtloc-localizer/cloud:i"));
   ASSERT_TRUE(again.write(to_point_cloud(visible_box_cloud(box_truth(), 200, 0.005, 4))));
-  ASSERT_TRUE(waitStatus(*rpc, "clouds", 2));
+  ASSERT_TRUE(wait_status(*rpc, "clouds", 2));
   EXPECT_EQ(call(*rpc, "status").find("cloud_points").asInt64(), 200);
   EXPECT_EQ(call(*rpc, "set-particles 50").toString(), "[ok] 50");
 
@@ -178,7 +178,7 @@ TEST_F(ModuleEnv, MalformedInputAndUnknownCommandsLeaveTheModuleRunning) {
   EXPECT_EQ(call(*rpc, "set-particles 4000").toString(), "[ok] 4000");
   vp::Bottle interrupted;
   std::thread caller([&] {
-    auto other = rpcClient(kRpc);
+    auto other = rpc_client(kRpc);
     other->write(vp::Bottle::fromString("localize"), interrupted);  // may lose the connection
   });
   bool localizing = false;
@@ -197,19 +197,19 @@ TEST_F(ModuleEnv, MalformedInputAndUnknownCommandsLeaveTheModuleRunning) {
 TEST_F(ModuleEnv, TactileTrackingFollowsContactsAndHandVelocity) {
   auto loc = start(
       {"vtloc-localizer", "--filter::particles", "100", "--tracking::velocity_timeout", "0.2"});
-  ASSERT_TRUE(waitRegistered(kRpc));
-  auto rpc = rpcClient(kRpc);
+  ASSERT_TRUE(wait_registered(kRpc));
+  auto rpc = rpc_client(kRpc);
   EXPECT_TRUE(is_fail(call(*rpc, "tactile-on")));  // no estimate yet
   const vg::Pose truth = box_truth();
   vp::Port cloud_out, contacts_out, velocity_out;
-  cloud_out.open("/test/cloud:o", portOptions());
-  contacts_out.open("/test/contacts:o", portOptions());
-  velocity_out.open("/test/velocity:o", portOptions());
+  cloud_out.open("/test/cloud:o", port_options());
+  contacts_out.open("/test/contacts:o", port_options());
+  velocity_out.open("/test/velocity:o", port_options());
   ASSERT_TRUE(connect("/test/cloud:o", "/vtloc-localizer/cloud:i"));
   ASSERT_TRUE(connect("/test/contacts:o", "/vtloc-localizer/contacts:i"));
   ASSERT_TRUE(connect("/test/velocity:o", "/vtloc-localizer/velocity:i"));
   ASSERT_TRUE(cloud_out.write(to_point_cloud(visible_box_cloud(truth, 800, 0.005, 11))));
-  ASSERT_TRUE(waitStatus(*rpc, "clouds", 1));
+  ASSERT_TRUE(wait_status(*rpc, "clouds", 1));
   const vp::Bottle located = call(*rpc, "localize");
   ASSERT_EQ(located.get(0).asString(), "ok") << located.toString();
   const std::int64_t visual_steps = located.get(11).asInt64();
@@ -225,7 +225,7 @@ TEST_F(ModuleEnv, TactileTrackingFollowsContactsAndHandVelocity) {
     ASSERT_TRUE(contacts_out.write(to_bottle(contacts)));
     std::this_thread::sleep_for(40ms);
   }
-  ASSERT_TRUE(waitStatus(*rpc, "steps", static_cast<double>(visual_steps + 3)));
+  ASSERT_TRUE(wait_status(*rpc, "steps", static_cast<double>(visual_steps + 3)));
   vp::Bottle g = call(*rpc, "get-estimate");
   const vg::Pose touched = *pose_from(g, 1);
   EXPECT_LT(pose_error(touched, truth).translation_m, 0.01);
@@ -289,8 +289,8 @@ TEST_F(ModuleEnv, TactileTrackingFollowsContactsAndHandVelocity) {
 
 TEST_F(ModuleEnv, ConfigurationErrorsExitNonZeroNamingTheKey) {
   const std::string bin = (bin_ / "vtloc-localizer").string();
-  const auto ini = writeFile("bad.ini", "mesh thesis_box\n[filter]\nparticels 100\n");
-  auto [rc, out] = runCaptured(bin + " --from " + ini.string());
+  const auto ini = write_file("bad.ini", "mesh thesis_box\n[filter]\nparticels 100\n");
+  auto [rc, out] = run_captured(bin + " --from " + ini.string());
   EXPECT_NE(rc, 0);
   EXPECT_NE(out.find("particels"), std::string::npos) << out;
   EXPECT_NE(out.find("bad.ini:3"), std::string::npos) << out;
@@ -305,13 +305,13 @@ TEST_F(ModuleEnv, ConfigurationErrorsExitNonZeroNamingTheKey) {
       {"--mesh no_such_mesh.off", "no_such_mesh"},
   };
   for (const auto& [args, named] : cases) {
-    std::tie(rc, out) = runCaptured(bin + " " + args);
+    std::tie(rc, out) = run_captured(bin + " " + args);
     EXPECT_NE(rc, 0) << args;
     EXPECT_NE(out.find(named), std::string::npos) << args << ": " << out;
     EXPECT_EQ(std::count(out.begin(), out.end(), '\n'), 1) << args << ": " << out;  // one line
   }
 
-  std::tie(rc, out) = runCaptured(bin + " --help");
+  std::tie(rc, out) = run_captured(bin + " --help");
   EXPECT_EQ(rc, 0);
   EXPECT_NE(out.find("estimate:o"), std::string::npos) << out;
 }

@@ -33,7 +33,7 @@ nlohmann::json last_json(const std::string& out) {
 bool wait_connected(const vp::NameServerAddress& addr, const std::string& from,
                     const std::string& to) {
   for (int i = 0; i < 600; ++i) {
-    if (vp::connectionCarrier(vp::NameClient(addr), from, to)) return true;
+    if (vp::connection_carrier(vp::NameClient(addr), from, to)) return true;
     std::this_thread::sleep_for(50ms);
   }
   return false;
@@ -42,7 +42,7 @@ bool wait_connected(const vp::NameServerAddress& addr, const std::string& from,
 }  // namespace
 
 TEST_F(ModuleEnv, ManagerRunsTheLocalizerThatLocalizesThroughManagedConnections) {
-  const auto app = writeFile("localization.xml", R"(<application>
+  const auto app = write_file("localization.xml", R"(<application>
   <name>modules test</name>
   <module>
     <name>vtloc-localizer</name>
@@ -63,17 +63,17 @@ TEST_F(ModuleEnv, ManagerRunsTheLocalizerThatLocalizesThroughManagedConnections)
   std::this_thread::sleep_for(500ms);
   EXPECT_FALSE(vp::NameClient(addr_).query("/lab/tloc/rpc"));
   vp::Port sensor;
-  sensor.open("/sensor/cloud:o", portOptions());
+  sensor.open("/sensor/cloud:o", port_options());
   vp::BufferedPort<vp::Bottle> viewer;
-  viewer.open("/viewer/estimate:i", portOptions());
-  ASSERT_TRUE(waitRegistered("/lab/tloc/rpc"));
+  viewer.open("/viewer/estimate:i", port_options());
+  ASSERT_TRUE(wait_registered("/lab/tloc/rpc"));
   ASSERT_TRUE(wait_connected(addr_, "/sensor/cloud:o", "/lab/tloc/cloud:i"));
   ASSERT_TRUE(wait_connected(addr_, "/lab/tloc/estimate:o", "/viewer/estimate:i"));
 
   const vg::Pose truth = box_truth();
   ASSERT_TRUE(sensor.write(to_point_cloud(visible_box_cloud(truth, 1000, 0.005, 21))));
-  auto rpc = rpcClient("/lab/tloc/rpc");
-  ASSERT_TRUE(waitStatus(*rpc, "clouds", 1));
+  auto rpc = rpc_client("/lab/tloc/rpc");
+  ASSERT_TRUE(wait_status(*rpc, "clouds", 1));
   const vp::Bottle r = call(*rpc, "localize");
   ASSERT_EQ(r.get(0).asString(), "ok") << r.toString();
   const PoseError e = pose_error(*pose_from(r, 1), truth);
@@ -81,15 +81,15 @@ TEST_F(ModuleEnv, ManagerRunsTheLocalizerThatLocalizesThroughManagedConnections)
               e.rotation_deg);
   EXPECT_LT(e.translation_m, 0.01);
   EXPECT_LT(e.rotation_deg, 5.0);
-  vp::Bottle* published = readWithin(viewer);
+  vp::Bottle* published = read_within(viewer);
   ASSERT_NE(published, nullptr);
   EXPECT_LT(pose_error(*pose_from(*published, 0), truth).translation_m, 0.01);
 
   manager->signal(SIGINT);
   std::string out, line;
-  while (!(line = manager->readLine(60000)).empty()) out += line + "\n";
+  while (!(line = manager->read_line(60000)).empty()) out += line + "\n";
   EXPECT_EQ(manager->wait(), 0) << out;
-  EXPECT_TRUE(waitUnregistered("/lab/tloc/rpc"));
+  EXPECT_TRUE(wait_unregistered("/lab/tloc/rpc"));
   const nlohmann::json j = last_json(out);
   ASSERT_TRUE(j.is_object()) << out;
   EXPECT_EQ(j["modules"][0]["state"], "stopped");
@@ -103,45 +103,45 @@ TEST_F(ModuleEnv, ManagerRunsTheLocalizerThatLocalizesThroughManagedConnections)
 
 TEST_F(ModuleEnv, ManagerRefusesRemoteNodesAndUnmetDependencies) {
   const std::string manager = (bin_ / "vtloc-manager").string();
-  const auto remote = writeFile("remote.xml", R"(<application><name>remote</name>
+  const auto remote = write_file("remote.xml", R"(<application><name>remote</name>
   <module><name>vtloc-localizer</name><node>icub-gpu</node></module>
 </application>)");
-  auto [rc, out] = runCaptured(manager + " --application " + remote.string() + " --run");
+  auto [rc, out] = run_captured(manager + " --application " + remote.string() + " --run");
   EXPECT_EQ(rc, 1);
   EXPECT_NE(out.find("icub-gpu"), std::string::npos) << out;
   EXPECT_EQ(out.find("started"), std::string::npos) << out;
 
   // --connect alone starts nothing (a remote module is then irrelevant) and makes connections.
   vp::Port a;
-  a.open("/a:o", portOptions());
+  a.open("/a:o", port_options());
   vp::BufferedPort<vp::Bottle> b;
-  b.open("/b:i", portOptions());
-  const auto wiring = writeFile("wiring.xml", R"(<application><name>wiring</name>
+  b.open("/b:i", port_options());
+  const auto wiring = write_file("wiring.xml", R"(<application><name>wiring</name>
   <module><name>vtloc-localizer</name><node>icub-gpu</node></module>
   <connection><from>/a:o</from><to>/b:i</to><protocol>text_ack</protocol></connection>
 </application>)");
-  std::tie(rc, out) = runCaptured(manager + " --application " + wiring.string() + " --connect");
+  std::tie(rc, out) = run_captured(manager + " --application " + wiring.string() + " --connect");
   EXPECT_EQ(rc, 0) << out;
-  EXPECT_EQ(vp::connectionCarrier(vp::NameClient(addr_), "/a:o", "/b:i").value_or(""), "text_ack");
+  EXPECT_EQ(vp::connection_carrier(vp::NameClient(addr_), "/a:o", "/b:i").value_or(""), "text_ack");
   EXPECT_EQ(out.find("started"), std::string::npos) << out;
 
   const auto marker = home_ / "started.txt";
-  const auto unmet = writeFile("unmet.xml", R"(<application><name>unmet</name>
+  const auto unmet = write_file("unmet.xml", R"(<application><name>unmet</name>
   <module><name>sh</name><parameters>-c "touch )" +
-                                                marker.string() + R"("</parameters>
+                                                 marker.string() + R"("</parameters>
     <node>localhost</node>
     <dependencies><port timeout="0.5">/never/there</port></dependencies>
   </module>
 </application>)");
-  std::tie(rc, out) = runCaptured(manager + " --application " + unmet.string() + " --run --json");
+  std::tie(rc, out) = run_captured(manager + " --application " + unmet.string() + " --run --json");
   EXPECT_EQ(rc, 1);
   EXPECT_NE(out.find("/never/there"), std::string::npos) << out;
   EXPECT_EQ(last_json(out)["modules"][0]["state"], "failed") << out;
   EXPECT_FALSE(std::filesystem::exists(marker));
 
-  std::tie(rc, out) = runCaptured(manager + " --bogus");
+  std::tie(rc, out) = run_captured(manager + " --bogus");
   EXPECT_EQ(rc, 2);
-  std::tie(rc, out) = runCaptured(manager + " --application " + (home_ / "none.xml").string());
+  std::tie(rc, out) = run_captured(manager + " --application " + (home_ / "none.xml").string());
   EXPECT_EQ(rc, 1);
   EXPECT_NE(out.find("none.xml"), std::string::npos) << out;
 }
@@ -149,7 +149,7 @@ TEST_F(ModuleEnv, ManagerRefusesRemoteNodesAndUnmetDependencies) {
 TEST_F(ModuleEnv, ManagerPassesEnvironmentWorkdirAndPrefixAndKillsAfterGrace) {
   const std::string manager = (bin_ / "vtloc-manager").string();
   std::filesystem::create_directories(home_ / "work");
-  const auto env = writeFile("env.xml", R"(<application><name>env</name>
+  const auto env = write_file("env.xml", R"(<application><name>env</name>
   <var name="greeting">hello there</var>
   <module><name>sh</name>
     <parameters>-c "pwd > seen.txt; echo \"$FOO\" >> seen.txt; echo $YARP_PORT_PREFIX >> seen.txt"</parameters>
@@ -157,10 +157,10 @@ TEST_F(ModuleEnv, ManagerPassesEnvironmentWorkdirAndPrefixAndKillsAfterGrace) {
     <prefix>/pre</prefix>
     <environment>FOO=${greeting};BAR=2</environment>
     <workdir>)" + (home_ / "work").string() +
-                                            R"(</workdir>
+                                             R"(</workdir>
   </module>
 </application>)");
-  auto [rc, out] = runCaptured(manager + " --application " + env.string() + " --run --json");
+  auto [rc, out] = run_captured(manager + " --application " + env.string() + " --run --json");
   EXPECT_EQ(rc, 0) << out;
   EXPECT_EQ(last_json(out)["modules"][0]["state"], "exited") << out;
   std::ifstream seen(home_ / "work" / "seen.txt");
@@ -173,12 +173,12 @@ TEST_F(ModuleEnv, ManagerPassesEnvironmentWorkdirAndPrefixAndKillsAfterGrace) {
   EXPECT_EQ(prefix, "/pre");
 
   // A module that ignores SIGTERM is killed after the grace period.
-  const auto stubborn = writeFile("stubborn.xml", R"(<application><name>stubborn</name>
+  const auto stubborn = write_file("stubborn.xml", R"(<application><name>stubborn</name>
   <module><name>sh</name><parameters>-c "trap '' TERM; sleep 60"</parameters>
     <node>localhost</node></module>
 </application>)");
-  std::tie(rc, out) = runCaptured(manager + " --application " + stubborn.string() +
-                                  " --run --stop-after 0.5 --grace 0.5 --json");
+  std::tie(rc, out) = run_captured(manager + " --application " + stubborn.string() +
+                                   " --run --stop-after 0.5 --grace 0.5 --json");
   EXPECT_EQ(rc, 1) << out;
   EXPECT_EQ(last_json(out)["modules"][0]["state"], "killed") << out;
   EXPECT_NE(out.find("SIGKILL"), std::string::npos) << out;
@@ -191,23 +191,23 @@ TEST_F(ModuleEnv, CommittedApplicationsLoadAndTheLocalizationOneRuns) {
   const std::filesystem::path source = source_dir;
   ::setenv("VTLOC_CONF_DIR", (source / "conf").c_str(), 1);
   for (const char* file : {"vtloc-localization.xml", "vtloc-example.xml"}) {
-    auto [rc, out] = runCaptured(manager + " --application " + (source / "app" / file).string());
+    auto [rc, out] = run_captured(manager + " --application " + (source / "app" / file).string());
     EXPECT_EQ(rc, 0) << file << ": " << out;
     EXPECT_NE(out.find("vtloc-localizer"), std::string::npos) << out;
   }
   // The localization application comes up, accepts its sensor connection and stops on SIGTERM.
   vp::Port camera;
-  camera.open("/depthCamera/cloud:o", portOptions());
+  camera.open("/depthCamera/cloud:o", port_options());
   auto m =
       start({"vtloc-manager", "--application", (source / "app" / "vtloc-localization.xml").string(),
              "--run", "--connect", "--connect-timeout", "3", "--stop-after", "150"});
-  ASSERT_TRUE(waitRegistered("/vtloc-localizer/rpc"));
+  ASSERT_TRUE(wait_registered("/vtloc-localizer/rpc"));
   ASSERT_TRUE(wait_connected(addr_, "/depthCamera/cloud:o", "/vtloc-localizer/cloud:i"));
-  auto rpc = rpcClient("/vtloc-localizer/rpc");
+  auto rpc = rpc_client("/vtloc-localizer/rpc");
   EXPECT_EQ(call(*rpc, "status").get(0).asString(), "ok");
   m->signal(SIGTERM);
   EXPECT_EQ(m->wait(), 0);
-  EXPECT_TRUE(waitUnregistered("/vtloc-localizer/rpc"));
+  EXPECT_TRUE(wait_unregistered("/vtloc-localizer/rpc"));
 }
 
 TEST_F(ModuleEnv, TheExampleApplicationPrintsEstimatesThroughItsReader) {
@@ -216,19 +216,19 @@ TEST_F(ModuleEnv, TheExampleApplicationPrintsEstimatesThroughItsReader) {
   const std::filesystem::path source = source_dir;
   ::setenv("VTLOC_CONF_DIR", (source / "conf").c_str(), 1);
   vp::Port sensor;
-  sensor.open("/demo/sensor/cloud:o", portOptions());
+  sensor.open("/demo/sensor/cloud:o", port_options());
   // The reader (`vtloc read`) inherits the manager's stdout: its lines come out here.
   auto m = start({"vtloc-manager", "--application", (source / "app" / "vtloc-example.xml").string(),
                   "--run", "--connect", "--stop-after", "150"});
-  ASSERT_TRUE(waitRegistered("/vtloc-localizer/rpc"));
+  ASSERT_TRUE(wait_registered("/vtloc-localizer/rpc"));
   ASSERT_TRUE(wait_connected(addr_, "/demo/sensor/cloud:o", "/vtloc-localizer/cloud:i"));
   ASSERT_TRUE(wait_connected(addr_, "/vtloc-localizer/estimate:o", "/demo/estimate:i"));
   const vg::Pose truth = box_truth();
   ASSERT_TRUE(sensor.write(to_point_cloud(visible_box_cloud(truth, 1000, 0.005, 5))));
-  auto rpc = rpcClient("/vtloc-localizer/rpc");
-  ASSERT_TRUE(waitStatus(*rpc, "clouds", 1));
+  auto rpc = rpc_client("/vtloc-localizer/rpc");
+  ASSERT_TRUE(wait_status(*rpc, "clouds", 1));
   ASSERT_EQ(call(*rpc, "localize").get(0).asString(), "ok");
-  const std::string line = m->readLine(30000);
+  const std::string line = m->read_line(30000);
   const auto printed = pose_from(vp::Bottle::fromString(line), 0);
   ASSERT_TRUE(printed) << "'" << line << "'";
   const PoseError e = pose_error(*printed, truth);
@@ -238,8 +238,8 @@ TEST_F(ModuleEnv, TheExampleApplicationPrintsEstimatesThroughItsReader) {
   EXPECT_LT(e.rotation_deg, 5.0);
   m->signal(SIGINT);
   EXPECT_EQ(m->wait(), 0);
-  EXPECT_TRUE(waitUnregistered("/vtloc-localizer/rpc"));
-  EXPECT_TRUE(waitUnregistered("/demo/estimate:i"));
+  EXPECT_TRUE(wait_unregistered("/vtloc-localizer/rpc"));
+  EXPECT_TRUE(wait_unregistered("/demo/estimate:i"));
 }
 
 TEST_F(ModuleEnv, ManagerFlattensNestedApplicationsAndChecksRpcDependencies) {
@@ -248,20 +248,20 @@ TEST_F(ModuleEnv, ManagerFlattensNestedApplicationsAndChecksRpcDependencies) {
   service.setHandler([](const vp::Bottle& request, vp::Bottle& reply) {
     reply.addVocab32(request.get(0).asString() == "ping" ? "ok" : "no");
   });
-  service.open("/svc/rpc", portOptions());
+  service.open("/svc/rpc", port_options());
   const auto seen = home_ / "prefix.txt";
-  writeFile("inner.xml", R"(<application><name>inner</name>
+  write_file("inner.xml", R"(<application><name>inner</name>
   <module><name>sh</name><parameters>-c "echo $YARP_PORT_PREFIX > )" +
-                             seen.string() +
-                             R"("</parameters>
+                              seen.string() +
+                              R"("</parameters>
     <node>localhost</node><prefix>/cam</prefix>
     <dependencies><port timeout="10" request="ping" reply="ok">/svc/rpc</port></dependencies>
   </module>
 </application>)");
-  const auto outer = writeFile("outer.xml", R"(<application><name>outer</name>
+  const auto outer = write_file("outer.xml", R"(<application><name>outer</name>
   <application><name>inner</name><prefix>/left</prefix></application>
 </application>)");
-  auto [rc, out] = runCaptured(manager + " --application " + outer.string() + " --run --json");
+  auto [rc, out] = run_captured(manager + " --application " + outer.string() + " --run --json");
   EXPECT_EQ(rc, 0) << out;
   std::ifstream in(seen);
   std::string prefix;
@@ -270,14 +270,14 @@ TEST_F(ModuleEnv, ManagerFlattensNestedApplicationsAndChecksRpcDependencies) {
 
   // The same dependency with a reply the service never gives: not met, nothing started.
   std::filesystem::remove(seen);
-  const auto wrong = writeFile("wrong.xml", R"(<application><name>wrong</name>
+  const auto wrong = write_file("wrong.xml", R"(<application><name>wrong</name>
   <module><name>sh</name><parameters>-c "touch )" +
-                                                seen.string() + R"("</parameters>
+                                                 seen.string() + R"("</parameters>
     <node>localhost</node>
     <dependencies><port timeout="0.5" request="ping" reply="ready">/svc/rpc</port></dependencies>
   </module>
 </application>)");
-  std::tie(rc, out) = runCaptured(manager + " --application " + wrong.string() + " --run");
+  std::tie(rc, out) = run_captured(manager + " --application " + wrong.string() + " --run");
   EXPECT_EQ(rc, 1) << out;
   EXPECT_NE(out.find("expected 'ready'"), std::string::npos) << out;
   EXPECT_FALSE(std::filesystem::exists(seen));
@@ -291,13 +291,13 @@ TEST_F(ModuleEnv, TheSimulationApplicationLocalizesTheSimulatedBox) {
   auto m =
       start({"vtloc-manager", "--application", (source / "app" / "vtloc-simulation.xml").string(),
              "--run", "--connect", "--stop-after", "150"});
-  ASSERT_TRUE(waitRegistered("/vtloc-simulator/rpc"));
-  ASSERT_TRUE(waitRegistered("/vtloc-localizer/rpc"));
+  ASSERT_TRUE(wait_registered("/vtloc-simulator/rpc"));
+  ASSERT_TRUE(wait_registered("/vtloc-localizer/rpc"));
   ASSERT_TRUE(wait_connected(addr_, "/vtloc-simulator/cloud:o", "/vtloc-localizer/cloud:i"));
-  auto sim = rpcClient("/vtloc-simulator/rpc");
-  auto loc = rpcClient("/vtloc-localizer/rpc");
+  auto sim = rpc_client("/vtloc-simulator/rpc");
+  auto loc = rpc_client("/vtloc-localizer/rpc");
   ASSERT_EQ(call(*sim, "phase localize 3").get(0).asString(), "ok");
-  ASSERT_TRUE(waitStatus(*loc, "clouds", 2));
+  ASSERT_TRUE(wait_status(*loc, "clouds", 2));
   // The simulator's ground truth (the object rests on the table during the localisation).
   const vp::Bottle truth_group = call(*sim, "status").findGroup("ground_truth");
   ASSERT_EQ(truth_group.size(), 8u) << truth_group.toString();
@@ -317,6 +317,6 @@ TEST_F(ModuleEnv, TheSimulationApplicationLocalizesTheSimulatedBox) {
   EXPECT_LT(e.rotation_deg, 5.0);
   m->signal(SIGINT);
   EXPECT_EQ(m->wait(), 0);
-  EXPECT_TRUE(waitUnregistered("/vtloc-simulator/rpc"));
-  EXPECT_TRUE(waitUnregistered("/vtloc-localizer/rpc"));
+  EXPECT_TRUE(wait_unregistered("/vtloc-simulator/rpc"));
+  EXPECT_TRUE(wait_unregistered("/vtloc-localizer/rpc"));
 }

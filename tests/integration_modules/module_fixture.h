@@ -76,8 +76,8 @@ inline vp::Bottle to_bottle(const std::vector<vg::Vector3>& points) {
 struct RawBytes {
   std::string bytes;
 };
-inline void writeWire(const RawBytes& r, std::string& out, vp::Dialect) { out += r.bytes; }
-inline void readWire(RawBytes& r, std::string_view in, vp::Dialect, const vp::BottleLimits&) {
+inline void write_wire(const RawBytes& r, std::string& out, vp::Dialect) { out += r.bytes; }
+inline void read_wire(RawBytes& r, std::string_view in, vp::Dialect, const vp::BottleLimits&) {
   r.bytes.assign(in);
 }
 
@@ -106,9 +106,9 @@ inline PoseError pose_error(const vg::Pose& estimate, const vg::Pose& truth) {
 class ModuleEnv : public YarpEnv {
  protected:
   /// An RPC client connected to `server` (long reply timeout: localize takes seconds).
-  std::unique_ptr<vp::RpcClient> rpcClient(const std::string& server) {
+  std::unique_ptr<vp::RpcClient> rpc_client(const std::string& server) {
     auto c = std::make_unique<vp::RpcClient>();
-    c->open("/test/rpc" + std::to_string(++clients_), portOptions());
+    c->open("/test/rpc" + std::to_string(++clients_), port_options());
     c->setTimeout(std::chrono::seconds(120));
     std::string why;
     EXPECT_TRUE(c->connect(server, &why)) << why;
@@ -123,7 +123,7 @@ class ModuleEnv : public YarpEnv {
   }
 
   /// Polls `status` until `key` has at least `value` (bounded; a hang guard, not a timing test).
-  bool waitStatus(vp::RpcClient& c, const std::string& key, double value) {
+  bool wait_status(vp::RpcClient& c, const std::string& key, double value) {
     for (int i = 0; i < 400; ++i) {
       const vp::Bottle s = call(c, "status");
       if (s.find(key).asFloat64(-1) >= value) return true;
@@ -133,13 +133,13 @@ class ModuleEnv : public YarpEnv {
   }
 
   bool connect(const std::string& from, const std::string& to) {
-    const vp::AdminResult r = vp::connectPorts(vp::NameClient(addr_), from, to, "tcp");
+    const vp::AdminResult r = vp::connect_ports(vp::NameClient(addr_), from, to, "tcp");
     EXPECT_TRUE(r.ok) << from << " -> " << to << ": " << r.message;
     return r.ok;
   }
 
   /// The next message on `in` within a bounded wait.
-  vp::Bottle* readWithin(vp::BufferedPort<vp::Bottle>& in, int attempts = 400) {
+  vp::Bottle* read_within(vp::BufferedPort<vp::Bottle>& in, int attempts = 400) {
     for (int i = 0; i < attempts; ++i) {
       if (vp::Bottle* b = in.read(false)) return b;
       std::this_thread::sleep_for(std::chrono::milliseconds(25));
@@ -148,7 +148,7 @@ class ModuleEnv : public YarpEnv {
   }
 
   /// Runs `command` through /bin/sh, stdout and stderr into one file; (status, output).
-  std::pair<int, std::string> runCaptured(const std::string& command) {
+  std::pair<int, std::string> run_captured(const std::string& command) {
     const auto log = home_ / ("captured" + std::to_string(++captures_) + ".txt");
     ChildProcess p({"/bin/sh", "-c", "exec " + command + " >" + log.string() + " 2>&1"});
     const int rc = p.wait();
@@ -156,7 +156,7 @@ class ModuleEnv : public YarpEnv {
     return {rc, std::string(std::istreambuf_iterator<char>(in), {})};
   }
 
-  std::filesystem::path writeFile(const std::string& name, const std::string& text) {
+  std::filesystem::path write_file(const std::string& name, const std::string& text) {
     const auto path = home_ / name;
     std::ofstream(path) << text;
     return path;

@@ -29,7 +29,7 @@ class YarpEnv : public ::testing::Test {
     ::setenv("YARP_CONFIG_HOME", home_.c_str(), 1);
     ::unsetenv("YARP_NAMESPACE");
     server_ = start({"vtloc-server", "--socket", "0", "--write", "--json"});
-    auto j = nlohmann::json::parse(server_->readLine());
+    auto j = nlohmann::json::parse(server_->read_line());
     addr_ = {j["host"], j["port"].get<int>(), "yarp"};
   }
   void TearDown() override {
@@ -44,7 +44,7 @@ class YarpEnv : public ::testing::Test {
     return std::make_unique<ChildProcess>(argv, options);
   }
   // Waits (bounded) until `name` is registered.
-  bool waitRegistered(const std::string& name) {
+  bool wait_registered(const std::string& name) {
     ports::NameClient nc(addr_);
     for (int i = 0; i < 400; ++i) {
       if (nc.query(name)) return true;
@@ -52,7 +52,7 @@ class YarpEnv : public ::testing::Test {
     }
     return false;
   }
-  bool waitUnregistered(const std::string& name) {
+  bool wait_unregistered(const std::string& name) {
     ports::NameClient nc(addr_);
     for (int i = 0; i < 400; ++i) {
       if (!nc.query(name)) return true;
@@ -60,9 +60,9 @@ class YarpEnv : public ::testing::Test {
     }
     return false;
   }
-  ports::PortOptions portOptions() const {
+  ports::PortOptions port_options() const {
     ports::PortOptions o;
-    o.nameServer = addr_;
+    o.name_server = addr_;
     return o;
   }
 

@@ -14,12 +14,12 @@ using vtloc::test::YarpEnv;
 
 TEST_F(YarpEnv, RpcThroughToolsAndTimeouts) {
   auto echo = start({"vtloc", "rpcserver", "/echo", "--echo"});
-  ASSERT_TRUE(waitRegistered("/echo"));
+  ASSERT_TRUE(wait_registered("/echo"));
   auto rpc = start({"vtloc", "rpc", "/echo"});
   rpc->write("\"hello\" 1\n(nested (list 2.5))\n");
-  EXPECT_EQ(rpc->readLine(), "hello 1");
-  EXPECT_EQ(rpc->readLine(), "(nested (list 2.5))");
-  rpc->closeStdin();
+  EXPECT_EQ(rpc->read_line(), "hello 1");
+  EXPECT_EQ(rpc->read_line(), "(nested (list 2.5))");
+  rpc->close_stdin();
   EXPECT_EQ(rpc->wait(), 0);
 
   std::atomic<bool> stuck{true};
@@ -30,12 +30,12 @@ TEST_F(YarpEnv, RpcThroughToolsAndTimeouts) {
     reply.addString("done");
     reply.append(req);
   });
-  slow.open("/slow", portOptions());
+  slow.open("/slow", port_options());
   auto client = start({"vtloc", "rpc", "/slow", "--timeout", "0.3"});
   client->write("hang\nafter\n");
   // The hung request times out; the client reconnects and the next one is answered.
-  EXPECT_EQ(client->readLine(), "done after");
-  client->closeStdin();
+  EXPECT_EQ(client->read_line(), "done after");
+  client->close_stdin();
   EXPECT_EQ(client->wait(), 1);  // one request failed
   stuck = false;
   echo->signal(SIGINT);
@@ -43,15 +43,15 @@ TEST_F(YarpEnv, RpcThroughToolsAndTimeouts) {
 }
 
 TEST_F(YarpEnv, OversizeAndMalformedMessagesAreRejected) {
-  PortOptions o = portOptions();
-  o.maxMessageBytes = 2000;
+  PortOptions o = port_options();
+  o.max_message_bytes = 2000;
   BufferedPort<Bottle> in;
   in.setStrict();
   in.open("/in", o);
   {
     auto w = start({"vtloc", "write", "/big", "/in"});
     w->write("small first\n" + std::string(5000, 'x') + "\n");
-    w->closeStdin();
+    w->close_stdin();
     EXPECT_EQ(w->wait(), 0);  // the writer survives its connection being dropped
   }
   // Garbage from raw sockets: unknown carrier, lying index, truncated header.
@@ -65,7 +65,7 @@ TEST_F(YarpEnv, OversizeAndMalformedMessagesAreRejected) {
   {
     auto w = start({"vtloc", "write", "/ok", "/in"});
     w->write("still served\n");
-    w->closeStdin();
+    w->close_stdin();
     EXPECT_EQ(w->wait(), 0);
   }
   Bottle* b = in.read();
@@ -85,11 +85,11 @@ TEST_F(YarpEnv, ToolsFailCleanlyOnBadInput) {
   auto q = start({"vtloc", "name", "query", "/nothere"});
   EXPECT_EQ(q->wait(), 1);
   auto q2 = start({"vtloc", "name", "query", "/root", "--json"});
-  auto j = nlohmann::json::parse(q2->readLine());
+  auto j = nlohmann::json::parse(q2->read_line());
   EXPECT_EQ(j["port"].get<int>(), addr_.port);
   EXPECT_EQ(q2->wait(), 0);
   auto help = start({"vtloc-server", "--help"});
-  EXPECT_NE(help->readLine().find("Usage: vtloc-server"), std::string::npos);
+  EXPECT_NE(help->read_line().find("Usage: vtloc-server"), std::string::npos);
   EXPECT_EQ(help->wait(), 0);
   auto badopt = start({"vtloc-server", "--bogus"});
   EXPECT_EQ(badopt->wait(), 2);

@@ -38,28 +38,28 @@ class SimulatorTest : public ::testing::Test {
     server_ = std::make_unique<ChildProcess>(
         std::vector<std::string>{tool_path("vtloc-server").string(), "--socket", "0", "--write",
                                  "--json"},
-        daemonOptions("server.err"));
-    const auto j = nlohmann::json::parse(server_->readLine());
+        daemon_options("server.err"));
+    const auto j = nlohmann::json::parse(server_->read_line());
     addr_ = {j.at("host").get<std::string>(), j.at("port").get<int>(), "yarp"};
-    options_.nameServer = addr_;
+    options_.name_server = addr_;
   }
   void TearDown() override {
     server_->signal(SIGTERM);
     server_->wait(20000);
   }
-  void startSimulator(std::vector<std::string> args) {
+  void start_simulator(std::vector<std::string> args) {
     args.insert(args.begin(), tool_path("vtloc-simulator").string());
-    sim_ = std::make_unique<ChildProcess>(args, daemonOptions("simulator.err"));
+    sim_ = std::make_unique<ChildProcess>(args, daemon_options("simulator.err"));
     ports::NameClient nc(addr_);
     for (int i = 0; i < 800 && !nc.query("/vtloc-simulator/rpc"); ++i)
       std::this_thread::sleep_for(std::chrono::milliseconds(25));
     ASSERT_TRUE(nc.query("/vtloc-simulator/rpc")) << slurp(dir_.file("simulator.err"));
   }
   void connect(const std::string& from, const std::string& to) {
-    const auto r = ports::connectPorts(ports::NameClient(addr_), from, to);
+    const auto r = ports::connect_ports(ports::NameClient(addr_), from, to);
     ASSERT_TRUE(r.ok) << from << " -> " << to << ": " << r.message;
   }
-  ChildOptions daemonOptions(const std::string& stderr_name) {
+  ChildOptions daemon_options(const std::string& stderr_name) {
     ChildOptions o;
     o.stderr_path = dir_.file(stderr_name);
     o.pipe_stdin = false;
@@ -86,7 +86,7 @@ struct StampedPose {
 
 // Reads clouds and ground truth from a running simulator whose clouds have noise `sigma` and
 // (if > 0) exactly `points` points, and checks them against each other and the thesis scene.
-void checkClouds(SimulatorTest& env, double sigma, std::size_t points) {
+void check_clouds(SimulatorTest& env, double sigma, std::size_t points) {
   ports::BufferedPort<ports::PointCloudXYZ> clouds;
   ports::BufferedPort<ports::Bottle> truths;
   clouds.setStrict();
@@ -176,15 +176,15 @@ void checkClouds(SimulatorTest& env, double sigma, std::size_t points) {
 }
 
 TEST_F(SimulatorTest, ThesisCloudsLieOnTheObjectAtTheGroundTruthPose) {
-  ASSERT_NO_FATAL_FAILURE(startSimulator({"--real_time_factor", "4", "--seed", "7",
-                                          "--cloud::noise", "0.003", "--cloud::points", "100"}));
-  checkClouds(*this, 0.003, 100);
+  ASSERT_NO_FATAL_FAILURE(start_simulator({"--real_time_factor", "4", "--seed", "7",
+                                           "--cloud::noise", "0.003", "--cloud::points", "100"}));
+  check_clouds(*this, 0.003, 100);
 }
 
 TEST_F(SimulatorTest, CameraCloudsLieOnTheObjectAtTheGroundTruthPose) {
-  ASSERT_NO_FATAL_FAILURE(startSimulator({"--real_time_factor", "4", "--seed", "8", "--cloud::mode",
-                                          "camera", "--camera::noise", "0.002"}));
-  checkClouds(*this, 0.002, 0);
+  ASSERT_NO_FATAL_FAILURE(start_simulator({"--real_time_factor", "4", "--seed", "8",
+                                           "--cloud::mode", "camera", "--camera::noise", "0.002"}));
+  check_clouds(*this, 0.002, 0);
 }
 
 // Reads the waiting Bottles of a strict port, again for up to `seconds` until `enough()`.
@@ -215,7 +215,7 @@ Pose pose_of(const ports::Bottle& b) {
 // the object (contacts on its surface at the ground-truth pose), and a push moves it towards
 // the robot (+x) while velocity:o carries the commanded horizontal fingertip velocity.
 TEST_F(SimulatorTest, ApproachTouchesTheObjectAndPushMovesIt) {
-  ASSERT_NO_FATAL_FAILURE(startSimulator({"--real_time_factor", "0", "--cloud::mode", "off"}));
+  ASSERT_NO_FATAL_FAILURE(start_simulator({"--real_time_factor", "0", "--cloud::mode", "off"}));
   ports::BufferedPort<ports::Bottle> contacts, truths;
   contacts.setStrict();
   truths.setStrict();
@@ -294,8 +294,8 @@ TEST_F(SimulatorTest, ApproachTouchesTheObjectAndPushMovesIt) {
 // vtloc-localizer, whose `localize` answer is within 1 cm / 5 degrees (box symmetries) of the
 // simulator's ground truth.
 TEST_F(SimulatorTest, LocalizerOnSimulatedCloudsFindsTheGroundTruth) {
-  ASSERT_NO_FATAL_FAILURE(startSimulator({"--real_time_factor", "4", "--seed", "3"}));
-  ChildProcess localizer({tool_path("vtloc-localizer").string()}, daemonOptions("localizer.err"));
+  ASSERT_NO_FATAL_FAILURE(start_simulator({"--real_time_factor", "4", "--seed", "3"}));
+  ChildProcess localizer({tool_path("vtloc-localizer").string()}, daemon_options("localizer.err"));
   ports::NameClient nc(addr_);
   for (int i = 0; i < 1200 && !nc.query("/vtloc-localizer/rpc"); ++i)
     std::this_thread::sleep_for(std::chrono::milliseconds(25));
@@ -329,7 +329,7 @@ TEST_F(SimulatorTest, LocalizerOnSimulatedCloudsFindsTheGroundTruth) {
 }
 
 TEST_F(SimulatorTest, RpcAnswersAndQuitStops) {
-  ASSERT_NO_FATAL_FAILURE(startSimulator({"--real_time_factor", "0", "--cloud::mode", "off"}));
+  ASSERT_NO_FATAL_FAILURE(start_simulator({"--real_time_factor", "0", "--cloud::mode", "off"}));
   ports::RpcClient client;
   client.open("/qa/rpc", options_);
   client.setTimeout(std::chrono::milliseconds(10000));

@@ -141,13 +141,13 @@ class ViewerEnv : public ModuleEnv {
  protected:
   /// Starts the viewer; stopped with SIGTERM (not SIGKILL) at the end so that its private Xvfb
   /// is stopped too, even when a test fails half-way.
-  void startViewer(std::vector<std::string> extra = {}) {
+  void start_viewer(std::vector<std::string> extra = {}) {
     out_ = home_ / "out";
     auto args = viewer_args(out_);
     args.insert(args.end(), extra.begin(), extra.end());
     viewer_ = start(args);
-    ASSERT_TRUE(waitRegistered(kRpc));
-    rpc_ = rpcClient(kRpc);
+    ASSERT_TRUE(wait_registered(kRpc));
+    rpc_ = rpc_client(kRpc);
   }
   void TearDown() override {
     if (viewer_) {
@@ -161,11 +161,11 @@ class ViewerEnv : public ModuleEnv {
   void quit() {
     EXPECT_EQ(call(*rpc_, "quit").toString(), "[bye]");
     EXPECT_EQ(viewer_->wait(10000), 0);
-    EXPECT_TRUE(waitUnregistered(kRpc));
+    EXPECT_TRUE(wait_unregistered(kRpc));
   }
   std::unique_ptr<vp::Port> sender(const std::string& name, const std::string& to) {
     auto p = std::make_unique<vp::Port>();
-    p->open("/test/" + name, portOptions());
+    p->open("/test/" + name, port_options());
     EXPECT_TRUE(connect("/test/" + name, to));
     return p;
   }
@@ -192,7 +192,7 @@ std::vector<vg::Vector3> cloud_patch() {
 }  // namespace
 
 TEST_F(ViewerEnv, SnapshotDrawsEachInputWhereTheCameraProjectsIt) {
-  startViewer();
+  start_viewer();
   auto est = sender("estimate:o", "/vtloc-viewer/estimate:i");
   auto truth = sender("truth:o", "/vtloc-viewer/truth:i");
   auto cloud = sender("cloud:o", "/vtloc-viewer/cloud:i");
@@ -201,10 +201,10 @@ TEST_F(ViewerEnv, SnapshotDrawsEachInputWhereTheCameraProjectsIt) {
   ASSERT_TRUE(truth->write(truth_bottle(kTruth)));
   ASSERT_TRUE(cloud->write(to_point_cloud(cloud_patch())));
   ASSERT_TRUE(contacts->write(to_bottle({kContact})));
-  ASSERT_TRUE(waitStatus(*rpc_, "estimates", 1));
-  ASSERT_TRUE(waitStatus(*rpc_, "truths", 1));
-  ASSERT_TRUE(waitStatus(*rpc_, "clouds", 1));
-  ASSERT_TRUE(waitStatus(*rpc_, "contact_messages", 1));
+  ASSERT_TRUE(wait_status(*rpc_, "estimates", 1));
+  ASSERT_TRUE(wait_status(*rpc_, "truths", 1));
+  ASSERT_TRUE(wait_status(*rpc_, "clouds", 1));
+  ASSERT_TRUE(wait_status(*rpc_, "contact_messages", 1));
 
   const vp::Bottle r = call(*rpc_, "snapshot scene.png");
   ASSERT_EQ(r.get(0).asString(), "ok") << r.toString();
@@ -265,7 +265,7 @@ TEST_F(ViewerEnv, SnapshotDrawsEachInputWhereTheCameraProjectsIt) {
 }
 
 TEST_F(ViewerEnv, PathsOutsideTheOutputDirectoryAreRefused) {
-  startViewer();
+  start_viewer();
   namespace fs = std::filesystem;
   const fs::path outside = home_ / "outside";
   fs::create_directories(outside);
@@ -292,13 +292,13 @@ TEST_F(ViewerEnv, PathsOutsideTheOutputDirectoryAreRefused) {
 }
 
 TEST_F(ViewerEnv, MalformedInputIsIgnoredAndCounted) {
-  startViewer();
+  start_viewer();
   auto truth = sender("truth:o", "/vtloc-viewer/truth:i");
   auto est = sender("estimate:o", "/vtloc-viewer/estimate:i");
   auto cloud = sender("cloud:o", "/vtloc-viewer/cloud:i");
   auto contacts = sender("contacts:o", "/vtloc-viewer/contacts:i");
   ASSERT_TRUE(truth->write(truth_bottle(kTruth)));
-  ASSERT_TRUE(waitStatus(*rpc_, "truths", 1));
+  ASSERT_TRUE(wait_status(*rpc_, "truths", 1));
   const double nan = std::numeric_limits<double>::quiet_NaN();
   vp::Bottle short_pose = vp::Bottle::fromString("0.1 0.2 0.3");
   vp::Bottle nan_pose;
@@ -310,7 +310,7 @@ TEST_F(ViewerEnv, MalformedInputIsIgnoredAndCounted) {
   std::int64_t ignored = 0;
   auto send_bad = [&](vp::Port& port, const auto& message) {
     ASSERT_TRUE(port.write(message));
-    ASSERT_TRUE(waitStatus(*rpc_, "ignored", static_cast<double>(++ignored)))
+    ASSERT_TRUE(wait_status(*rpc_, "ignored", static_cast<double>(++ignored)))
         << ignored << ": " << call(*rpc_, "status").toString();
   };
   for (const vp::Bottle* b : {&short_pose, &nan_pose, &zero_quaternion, &far_pose, &text_pose}) {
@@ -341,13 +341,13 @@ TEST_F(ViewerEnv, MalformedInputIsIgnoredAndCounted) {
 }
 
 TEST_F(ViewerEnv, RecordsFramesUntilMaxFrames) {
-  startViewer({"--period", "0.05", "--record_dir", "seq", "--max_frames", "3"});
+  start_viewer({"--period", "0.05", "--record_dir", "seq", "--max_frames", "3"});
   // Nothing is recorded before an input arrives.
   std::this_thread::sleep_for(std::chrono::milliseconds(200));
   EXPECT_EQ(call(*rpc_, "status").find("frames").asInt64(), 0);
   auto est = sender("estimate:o", "/vtloc-viewer/estimate:i");
   ASSERT_TRUE(est->write(estimate_bottle(kEstimate)));
-  ASSERT_TRUE(waitStatus(*rpc_, "frames", 3));
+  ASSERT_TRUE(wait_status(*rpc_, "frames", 3));
   for (int i = 0; i < 400 && call(*rpc_, "status").find("recording").asInt64() != 0; ++i)
     std::this_thread::sleep_for(std::chrono::milliseconds(25));
   const vp::Bottle s = call(*rpc_, "status");
@@ -363,19 +363,19 @@ TEST_F(ViewerEnv, RecordsFramesUntilMaxFrames) {
 }
 
 TEST_F(ViewerEnv, HelpAndConfigurationErrors) {
-  auto [rc, text] = runCaptured((bin_ / "vtloc-viewer").string() + " --help");
+  auto [rc, text] = run_captured((bin_ / "vtloc-viewer").string() + " --help");
   EXPECT_EQ(rc, 0);
   EXPECT_NE(text.find("snapshot [FILE.png]"), std::string::npos) << text;
-  std::tie(rc, text) = runCaptured((bin_ / "vtloc-viewer").string() + " --camera::fov 30");
+  std::tie(rc, text) = run_captured((bin_ / "vtloc-viewer").string() + " --camera::fov 30");
   EXPECT_EQ(rc, 1);
   EXPECT_NE(text.find("fov"), std::string::npos) << text;
-  std::tie(rc, text) = runCaptured((bin_ / "vtloc-viewer").string() + " --style::truth_opacity 2");
+  std::tie(rc, text) = run_captured((bin_ / "vtloc-viewer").string() + " --style::truth_opacity 2");
   EXPECT_EQ(rc, 1);
   EXPECT_NE(text.find("truth_opacity must be in [0, 1]"), std::string::npos) << text;
-  std::tie(rc, text) = runCaptured((bin_ / "vtloc-viewer").string() + " --mesh no_such_mesh");
+  std::tie(rc, text) = run_captured((bin_ / "vtloc-viewer").string() + " --mesh no_such_mesh");
   EXPECT_EQ(rc, 1);
   EXPECT_NE(text.find("no_such_mesh"), std::string::npos) << text;
-  std::tie(rc, text) = runCaptured((bin_ / "vtloc-viewer").string() + " --record_dir ../up");
+  std::tie(rc, text) = run_captured((bin_ / "vtloc-viewer").string() + " --record_dir ../up");
   EXPECT_EQ(rc, 1);
   EXPECT_NE(text.find("'..' is not allowed"), std::string::npos) << text;
 }

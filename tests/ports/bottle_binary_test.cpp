@@ -7,7 +7,7 @@
 
 using namespace vtloc::ports;
 using vtloc::ports::test::hex;
-using vtloc::ports::test::toHex;
+using vtloc::ports::test::to_hex;
 
 namespace {
 
@@ -56,7 +56,7 @@ TEST(BottleBinary, GoldenVectorsBothDialects) {
       SCOPED_TRACE(std::string(g.text) + (d == Dialect::yarp3 ? " (3.x)" : " (4.x)"));
       std::string expected = hex(d == Dialect::yarp3 && g.v3 ? g.v3 : g.v4);
       Bottle b = Bottle::fromString(g.text, d);
-      EXPECT_EQ(toHex(b.toBinary(d)), toHex(expected));
+      EXPECT_EQ(to_hex(b.toBinary(d)), to_hex(expected));
       Bottle back = Bottle::fromBinary(expected, d);
       EXPECT_EQ(back, b);
     }
@@ -77,24 +77,24 @@ TEST(BottleBinary, SmallIntegerAndFloat32Types) {
       "00 01 00 00 04 00 00 00 20 00 00 00 05 40 00 00 00 FE FF 11 00 00 00 07 00 00 00 00 00 00 "
       "00 "
       "80 00 00 00 00 00 C0 3F";
-  EXPECT_EQ(toHex(b.toBinary(Dialect::yarp4)), toHex(hex(v4)));
-  EXPECT_EQ(toHex(b.toBinary(Dialect::yarp3)), toHex(hex(v3)));
+  EXPECT_EQ(to_hex(b.toBinary(Dialect::yarp4)), to_hex(hex(v4)));
+  EXPECT_EQ(to_hex(b.toBinary(Dialect::yarp3)), to_hex(hex(v3)));
   EXPECT_EQ(Bottle::fromBinary(hex(v4), Dialect::yarp4), b);
   EXPECT_EQ(Bottle::fromBinary(hex(v3), Dialect::yarp3), b);
 }
 
 TEST(BottleBinary, EmptyBottleAndEmbeddedNul) {
-  EXPECT_EQ(toHex(Bottle().toBinary()), "00 01 00 00 00 00 00 00");
+  EXPECT_EQ(to_hex(Bottle().toBinary()), "00 01 00 00 00 00 00 00");
   Bottle b;
   b.addString(std::string("a\0b", 3));
-  EXPECT_EQ(toHex(b.toBinary()), "04 01 00 00 01 00 00 00 03 00 00 00 61 00 62");
+  EXPECT_EQ(to_hex(b.toBinary()), "04 01 00 00 01 00 00 00 03 00 00 00 61 00 62");
   EXPECT_EQ(Bottle::fromBinary(b.toBinary()), b);
 }
 
 TEST(BottleBinary, TrailingNulIsKeptForExactRoundTrips) {
   Bottle b = Bottle::fromBinary(hex("04 01 00 00 01 00 00 00 03 00 00 00 68 69 00"));
   EXPECT_EQ(b.get(0).asString(), std::string("hi\0", 3));
-  EXPECT_EQ(toHex(b.toBinary()), "04 01 00 00 01 00 00 00 03 00 00 00 68 69 00");
+  EXPECT_EQ(to_hex(b.toBinary()), "04 01 00 00 01 00 00 00 03 00 00 00 68 69 00");
 }
 
 TEST(BottleBinary, UnambiguousTagsDecodeInEitherDialect) {
@@ -113,7 +113,7 @@ TEST(BottleBinary, DictRoundTrip) {
   b.add(Value::makeDict(pairs));
   std::string bytes = b.toBinary();
   // Top tag is un-specialized (dict tags have the list bit), item tag 768, then a full Bottle.
-  EXPECT_EQ(toHex(bytes.substr(0, 12)), "00 01 00 00 01 00 00 00 00 03 00 00");
+  EXPECT_EQ(to_hex(bytes.substr(0, 12)), "00 01 00 00 01 00 00 00 00 03 00 00");
   Bottle back = Bottle::fromBinary(bytes);
   ASSERT_TRUE(back.get(0).isDict());
   EXPECT_EQ(back, b);
@@ -147,19 +147,19 @@ TEST(BottleBinary, DepthAndSizeLimits) {
   std::string bytes = b.toBinary();
   EXPECT_THROW(Bottle::fromBinary(bytes), ParseError);
   BottleLimits roomy;
-  roomy.maxDepth = 100;
-  EXPECT_EQ(Bottle::fromBinary(bytes, defaultDialect(), roomy), b);
+  roomy.max_depth = 100;
+  EXPECT_EQ(Bottle::fromBinary(bytes, default_dialect(), roomy), b);
   BottleLimits tiny;
-  tiny.maxBytes = 16;
+  tiny.max_bytes = 16;
   EXPECT_THROW(
-      Bottle::fromBinary(Bottle::fromString("hello world").toBinary(), defaultDialect(), tiny),
+      Bottle::fromBinary(Bottle::fromString("hello world").toBinary(), default_dialect(), tiny),
       ParseError);
 }
 
 TEST(BottleBinary, ConsumedReportsLength) {
   std::string bytes = Bottle::fromString("[bye]").toBinary() + "extra";
   std::size_t used = 0;
-  Bottle b = Bottle::fromBinary(bytes, defaultDialect(), {}, &used);
+  Bottle b = Bottle::fromBinary(bytes, default_dialect(), {}, &used);
   EXPECT_EQ(used, 12u);
   EXPECT_EQ(b.toString(), "[bye]");
 }

@@ -50,17 +50,17 @@ TEST(BottleText, BoolsAndNull) {
 }
 
 TEST(BottleText, QuotingRules) {
-  EXPECT_EQ(quoteIfNeeded("hello"), "hello");
-  EXPECT_EQ(quoteIfNeeded("a_b.c-d"), "a_b.c-d");
-  EXPECT_EQ(quoteIfNeeded(""), "\"\"");
-  EXPECT_EQ(quoteIfNeeded("true"), "\"true\"");
-  EXPECT_EQ(quoteIfNeeded("1abc"), "\"1abc\"");
-  EXPECT_EQ(quoteIfNeeded("-x"), "\"-x\"");
-  EXPECT_EQ(quoteIfNeeded("/r"), "\"/r\"");
-  EXPECT_EQ(quoteIfNeeded("x y"), "\"x y\"");
-  EXPECT_EQ(quoteIfNeeded("a\"b\\c"), "\"a\\\"b\\\\c\"");
+  EXPECT_EQ(quote_if_needed("hello"), "hello");
+  EXPECT_EQ(quote_if_needed("a_b.c-d"), "a_b.c-d");
+  EXPECT_EQ(quote_if_needed(""), "\"\"");
+  EXPECT_EQ(quote_if_needed("true"), "\"true\"");
+  EXPECT_EQ(quote_if_needed("1abc"), "\"1abc\"");
+  EXPECT_EQ(quote_if_needed("-x"), "\"-x\"");
+  EXPECT_EQ(quote_if_needed("/r"), "\"/r\"");
+  EXPECT_EQ(quote_if_needed("x y"), "\"x y\"");
+  EXPECT_EQ(quote_if_needed("a\"b\\c"), "\"a\\\"b\\\\c\"");
   // The admin replies carry \r\n inside the string, printed as the 4 characters \r\n.
-  EXPECT_EQ(quoteIfNeeded("Added\r\n"), "\"Added\\r\\n\"");
+  EXPECT_EQ(quote_if_needed("Added\r\n"), "\"Added\\r\\n\"");
 }
 
 TEST(BottleText, AdminReplyGoldenText) {
@@ -138,9 +138,9 @@ TEST(BottleText, DepthLimit) {
 }
 
 TEST(BottleText, NeedsMoreLines) {
-  EXPECT_TRUE(bottleTextNeedsMore("a (b"));
-  EXPECT_TRUE(bottleTextNeedsMore("\"a b"));
-  EXPECT_TRUE(bottleTextNeedsMore("a \\"));
-  EXPECT_TRUE(bottleTextNeedsMore("{1 2"));
-  EXPECT_FALSE(bottleTextNeedsMore("a (b) \"c)\""));
+  EXPECT_TRUE(bottle_text_needs_more("a (b"));
+  EXPECT_TRUE(bottle_text_needs_more("\"a b"));
+  EXPECT_TRUE(bottle_text_needs_more("a \\"));
+  EXPECT_TRUE(bottle_text_needs_more("{1 2"));
+  EXPECT_FALSE(bottle_text_needs_more("a (b) \"c)\""));
 }

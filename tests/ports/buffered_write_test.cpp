@@ -16,7 +16,7 @@ using namespace vtloc::ports;
 namespace {
 PortOptions local() {
   PortOptions o;
-  o.registerName = false;
+  o.register_name = false;
   return o;
 }
 // A Bottle of about `bytes` bytes whose content depends on `tag` (so a mixed-up or torn
@@ -40,7 +40,7 @@ struct GatedReader {
   std::vector<Bottle> got;
   GatedReader() {
     port.setReader([this](const Message& msg, Bottle*) {
-      Bottle b = Bottle::fromBinary(msg.object, defaultDialect());
+      Bottle b = Bottle::fromBinary(msg.object, default_dialect());
       std::unique_lock<std::mutex> lk(m);
       cv.wait(lk, [&] { return open_gate; });
       got.push_back(std::move(b));
@@ -53,7 +53,7 @@ struct GatedReader {
     open_gate = true;
     cv.notify_all();
   }
-  void waitFor(std::size_t n) {
+  void wait_for(std::size_t n) {
     std::unique_lock<std::mutex> lk(m);
     cv.wait(lk, [&] { return got.size() >= n; });
   }
@@ -72,7 +72,7 @@ TEST(BufferedWrite, StalledReaderDoesNotBlockLargeWritesAndGetsThemWhole) {
   w.prepare() = first;
   w.write();
   for (int i = 0; i < 5; ++i) {
-    std::string bytes = big(2 + i, 1000).toBinary(defaultDialect());
+    std::string bytes = big(2 + i, 1000).toBinary(default_dialect());
     EXPECT_EQ(w.core().writeBackground(std::make_shared<const std::string>(bytes), "", false), 0u);
   }
   r.release();
@@ -80,7 +80,7 @@ TEST(BufferedWrite, StalledReaderDoesNotBlockLargeWritesAndGetsThemWhole) {
   w.prepare() = second;
   w.writeStrict();  // waits for the first (remainder and ack), then sends
   w.waitForWrite();
-  r.waitFor(2);
+  r.wait_for(2);
   ASSERT_EQ(r.got.size(), 2u);
   EXPECT_EQ(r.got[0], first);
   EXPECT_EQ(r.got[1], second);
@@ -89,7 +89,7 @@ TEST(BufferedWrite, StalledReaderDoesNotBlockLargeWritesAndGetsThemWhole) {
 TEST(BufferedWrite, StrictWritesOfMixedSizesArriveInOrderAndWhole) {
   for (Carrier carrier : {Carrier::tcp, Carrier::fast_tcp}) {
     PortOptions o = local();
-    o.maxPending = 3;
+    o.max_pending = 3;
     BufferedPort<Bottle> r;
     r.setStrict();
     r.open("/r", o);
@@ -108,7 +108,7 @@ TEST(BufferedWrite, StrictWritesOfMixedSizesArriveInOrderAndWhole) {
     for (std::size_t i = 0; i < sent.size(); ++i) {
       Bottle* b = r.read();
       ASSERT_NE(b, nullptr);
-      EXPECT_EQ(*b, sent[i]) << "message " << i << " carrier " << carrierName(carrier);
+      EXPECT_EQ(*b, sent[i]) << "message " << i << " carrier " << carrier_name(carrier);
     }
     writer.join();
     EXPECT_EQ(r.read(false), nullptr);

@@ -22,7 +22,7 @@ inline std::string hex(std::string_view h) {
   return out;
 }
 
-inline std::string toHex(std::string_view bytes) {
+inline std::string to_hex(std::string_view bytes) {
   static const char* digits = "0123456789ABCDEF";
   std::string out;
   for (unsigned char c : bytes) {

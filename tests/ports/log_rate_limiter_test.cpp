@@ -12,14 +12,14 @@ TEST(LogRateLimiter, BurstThenSteadyRate) {
   int passed = 0;
   for (int i = 0; i < 100; ++i) passed += limiter.allow(t0);
   EXPECT_EQ(passed, 5);  // the burst
-  EXPECT_EQ(limiter.takeSuppressed(), 95u);
-  EXPECT_EQ(limiter.takeSuppressed(), 0u);  // the count resets
+  EXPECT_EQ(limiter.take_suppressed(), 95u);
+  EXPECT_EQ(limiter.take_suppressed(), 0u);  // the count resets
   // 16 per second, tried every 1/64 s (exact in binary): every 4th try passes, 32 in 2 s.
   passed = 0;
   for (int k = 1; k <= 128; ++k)
     passed += limiter.allow(t0 + k * std::chrono::nanoseconds(15625000));
   EXPECT_EQ(passed, 32);
-  EXPECT_EQ(limiter.takeSuppressed(), 96u);
+  EXPECT_EQ(limiter.take_suppressed(), 96u);
 }
 
 TEST(LogRateLimiter, RefillsUpToTheBurstOnly) {

@@ -30,12 +30,12 @@ class NameServerTest : public ::testing::Test {
   }
   std::unique_ptr<TcpStream> dial() {
     auto s = TcpStream::connect({addr_.host, addr_.port}, 2000ms);
-    s->setTimeout(5000ms);
+    s->set_timeout(5000ms);
     return s;
   }
-  PortOptions portOptions() {
+  PortOptions port_options() {
     PortOptions p;
-    p.nameServer = addr_;
+    p.name_server = addr_;
     return p;
   }
   std::unique_ptr<NameServer> server_;
@@ -47,18 +47,18 @@ class NameServerTest : public ::testing::Test {
 TEST_F(NameServerTest, RegisterQueryUnregisterGoldenLines) {
   auto s = dial();
   s->write("NAME_SERVER register /foo tcp 127.0.0.1 12345\r\n");
-  EXPECT_EQ(s->readLine(), "registration name /foo ip 127.0.0.1 port 12345 type tcp");
-  EXPECT_EQ(s->readLine(), "*** end of message");
+  EXPECT_EQ(s->read_line(), "registration name /foo ip 127.0.0.1 port 12345 type tcp");
+  EXPECT_EQ(s->read_line(), "*** end of message");
   // Same connection, next line: the server skips 12 bytes of prefix again.
   s->write("NAME_SERVER query /foo\n");
-  EXPECT_EQ(s->readLine(), "registration name /foo ip 127.0.0.1 port 12345 type tcp");
-  EXPECT_EQ(s->readLine(), "*** end of message");
+  EXPECT_EQ(s->read_line(), "registration name /foo ip 127.0.0.1 port 12345 type tcp");
+  EXPECT_EQ(s->read_line(), "*** end of message");
   s->write("NAME_SERVER unregister /foo\n");
-  EXPECT_EQ(s->readExact(20), "*** end of message\r\n");
+  EXPECT_EQ(s->read_exact(20), "*** end of message\r\n");
   s->write("NAME_SERVER query /nothere\n");
-  EXPECT_EQ(s->readExact(20), "*** end of message\r\n");
+  EXPECT_EQ(s->read_exact(20), "*** end of message\r\n");
   s->write("NAME_SERVER announce /r\n");
-  EXPECT_EQ(s->readExact(6), "[ok]\r\n");
+  EXPECT_EQ(s->read_exact(6), "[ok]\r\n");
 }
 
 TEST_F(NameServerTest, AllocationPropertiesAndList) {
@@ -87,10 +87,10 @@ TEST_F(NameServerTest, AllocationPropertiesAndList) {
 
 TEST_F(NameServerTest, PortsRegisterAndConnectLikeYarpConnect) {
   Port out;
-  out.open("/out", portOptions());
+  out.open("/out", port_options());
   BufferedPort<Bottle> in;
   in.setStrict();
-  in.open("/r", portOptions());
+  in.open("/r", port_options());
   NameClient nc(addr_);
   auto q = nc.query("/out");
   ASSERT_TRUE(q.has_value());
@@ -98,56 +98,56 @@ TEST_F(NameServerTest, PortsRegisterAndConnectLikeYarpConnect) {
 
   // The admin exchange of §8 E, byte for byte.
   auto a = TcpStream::connect({q->host, q->port}, 2000ms);
-  a->setTimeout(5000ms);
+  a->set_timeout(5000ms);
   a->write("CONNACK admin\r\n");
-  EXPECT_EQ(a->readLine(), "Welcome admin");
+  EXPECT_EQ(a->read_line(), "Welcome admin");
   a->write("a\r\n[list] [out] \"/r\"\r\n");
-  EXPECT_EQ(a->readExact(9), "\r\n<ACK>\r\n");  // empty line: no such output yet
+  EXPECT_EQ(a->read_exact(9), "\r\n<ACK>\r\n");  // empty line: no such output yet
   a->write("a\r\n[add] \"tcp://r\"\r\n");
-  EXPECT_EQ(a->readLine(), "0 \"Added connection from /out to tcp://r\\r\\n\"");
-  EXPECT_EQ(a->readLine(), "<ACK>");
+  EXPECT_EQ(a->read_line(), "0 \"Added connection from /out to tcp://r\\r\\n\"");
+  EXPECT_EQ(a->read_line(), "<ACK>");
   a->write("a\r\n[list] [out] \"/r\"\r\n");
-  EXPECT_EQ(a->readLine(), "(from \"/out\") (to \"/r\") (carrier tcp)");
-  EXPECT_EQ(a->readLine(), "<ACK>");
+  EXPECT_EQ(a->read_line(), "(from \"/out\") (to \"/r\") (carrier tcp)");
+  EXPECT_EQ(a->read_line(), "<ACK>");
 
   ASSERT_TRUE(out.write(Bottle::fromString("hello world")));
   Bottle* b = in.read();
   ASSERT_NE(b, nullptr);
   EXPECT_EQ(b->toString(), "hello world");
-  EXPECT_EQ(connectionCarrier(nc, "/out", "/r"), std::optional<std::string>("tcp"));
+  EXPECT_EQ(connection_carrier(nc, "/out", "/r"), std::optional<std::string>("tcp"));
 
   a->write("a\r\n[del] \"/r\"\r\n");
-  EXPECT_EQ(a->readLine(), "0 \"Removed connection from /out to /r\\r\\n\"");
-  EXPECT_EQ(a->readLine(), "<ACK>");
+  EXPECT_EQ(a->read_line(), "0 \"Removed connection from /out to /r\\r\\n\"");
+  EXPECT_EQ(a->read_line(), "<ACK>");
   a->write("a\r\n[del] \"/r\"\r\n");
-  EXPECT_EQ(a->readLine(),
+  EXPECT_EQ(a->read_line(),
             "-1 \"Could not find an outgoing connection to /r\\r\\nCould not find an incoming "
             "connection from /r\\r\\n\"");
   EXPECT_EQ(out.core().outputCount(), 0u);
 
   // The same through the admin client, with an explicit carrier.
-  AdminResult r = connectPorts(nc, "/out", "/r", "text_ack");
+  AdminResult r = connect_ports(nc, "/out", "/r", "text_ack");
   EXPECT_TRUE(r.ok) << r.message;
-  EXPECT_EQ(connectionCarrier(nc, "/out", "/r"), std::optional<std::string>("text_ack"));
+  EXPECT_EQ(connection_carrier(nc, "/out", "/r"), std::optional<std::string>("text_ack"));
   ASSERT_TRUE(out.write(Bottle::fromString("via text")));
   b = in.read();
   ASSERT_NE(b, nullptr);
   EXPECT_EQ(b->toString(), "via text");
-  EXPECT_TRUE(disconnectPorts(nc, "/out", "/r").ok);
-  EXPECT_FALSE(disconnectPorts(nc, "/out", "/r").ok);
-  EXPECT_FALSE(connectPorts(nc, "/out", "/nothere").ok);
+  EXPECT_TRUE(disconnect_ports(nc, "/out", "/r").ok);
+  EXPECT_FALSE(disconnect_ports(nc, "/out", "/r").ok);
+  EXPECT_FALSE(connect_ports(nc, "/out", "/nothere").ok);
 }
 
 TEST_F(NameServerTest, CloseUnregistersAndNameCanBeReused) {
   NameClient nc(addr_);
   {
     BufferedPort<Bottle> r;
-    r.open("/again", portOptions());
+    r.open("/again", port_options());
     EXPECT_TRUE(nc.query("/again").has_value());
   }
   EXPECT_FALSE(nc.query("/again").has_value());
   BufferedPort<Bottle> r2;
-  r2.open("/again", portOptions());
+  r2.open("/again", port_options());
   EXPECT_TRUE(nc.query("/again").has_value());
 }
 
@@ -157,25 +157,25 @@ TEST(NameConfig, FilesAndNamespaces) {
   fs::remove_all(dir);
   ::setenv("YARP_CONFIG_HOME", dir.c_str(), 1);
   ::unsetenv("YARP_NAMESPACE");
-  EXPECT_EQ(yarpConfigHome(), dir);
-  EXPECT_EQ(yarpNamespace(), "/root");
-  EXPECT_EQ(nameServerFile(), dir / "yarp.conf");
-  EXPECT_THROW(findNameServer(), std::runtime_error);
-  writeNameServerFile(nameServerFile(), {"127.0.0.1", 10000, "yarp"});
+  EXPECT_EQ(yarp_config_home(), dir);
+  EXPECT_EQ(yarp_namespace(), "/root");
+  EXPECT_EQ(name_server_file(), dir / "yarp.conf");
+  EXPECT_THROW(find_name_server(), std::runtime_error);
+  write_name_server_file(name_server_file(), {"127.0.0.1", 10000, "yarp"});
   std::ifstream in(dir / "yarp.conf");
   std::string content((std::istreambuf_iterator<char>(in)), {});
   EXPECT_EQ(content, "127.0.0.1 10000 yarp\n");
-  EXPECT_EQ(findNameServer().port, 10000);
+  EXPECT_EQ(find_name_server().port, 10000);
   ::setenv("YARP_NAMESPACE", "/my/ns", 1);
-  EXPECT_EQ(yarpNamespace(), "/my/ns");
-  EXPECT_EQ(nameServerFileName("/my/ns"), "_my_ns.conf");
+  EXPECT_EQ(yarp_namespace(), "/my/ns");
+  EXPECT_EQ(name_server_file_name("/my/ns"), "_my_ns.conf");
   ::unsetenv("YARP_NAMESPACE");
-  EXPECT_EQ(parseNameServerConfig("[name]\nhost 10.0.0.2\nport 10005\n", "x").port, 10005);
-  EXPECT_THROW(parseNameServerConfig("garbage", "file.conf"), std::runtime_error);
-  EXPECT_TRUE(isValidPortName("/a/b:o"));
-  EXPECT_FALSE(isValidPortName("a"));
-  EXPECT_FALSE(isValidPortName("/a/"));
-  EXPECT_FALSE(isValidPortName("/a b"));
+  EXPECT_EQ(parse_name_server_config("[name]\nhost 10.0.0.2\nport 10005\n", "x").port, 10005);
+  EXPECT_THROW(parse_name_server_config("garbage", "file.conf"), std::runtime_error);
+  EXPECT_TRUE(is_valid_port_name("/a/b:o"));
+  EXPECT_FALSE(is_valid_port_name("a"));
+  EXPECT_FALSE(is_valid_port_name("/a/"));
+  EXPECT_FALSE(is_valid_port_name("/a b"));
   fs::remove_all(dir);
   ::unsetenv("YARP_CONFIG_HOME");
 }

@@ -15,11 +15,11 @@ using namespace std::chrono_literals;
 namespace {
 PortOptions local() {
   PortOptions o;
-  o.registerName = false;
+  o.register_name = false;
   return o;
 }
 template <typename P>
-Contact contactOf(P& p) {
+Contact contact_of(P& p) {
   return p.core().contact();
 }
 Bottle numbered(int i) {
@@ -41,7 +41,7 @@ TEST(PortSemantics, PortIsLosslessAndOrdered) {
   r.open("/r", local());
   Port w;
   w.open("/w", local());
-  ASSERT_TRUE(w.addOutput(contactOf(r)));
+  ASSERT_TRUE(w.addOutput(contact_of(r)));
   std::thread writer([&] {
     for (int i = 0; i < 300; ++i) ASSERT_TRUE(w.write(numbered(i)));
   });
@@ -61,7 +61,7 @@ TEST(PortSemantics, ManyOutputsEachGetEverything) {
     readers.push_back(std::make_unique<BufferedPort<Bottle>>());
     readers.back()->setStrict();
     readers.back()->open("/r" + std::to_string(k), local());
-    ASSERT_TRUE(w.addOutput(contactOf(*readers.back())));
+    ASSERT_TRUE(w.addOutput(contact_of(*readers.back())));
   }
   for (int i = 0; i < 50; ++i) ASSERT_TRUE(w.write(numbered(i)));
   for (auto& r : readers)
@@ -78,7 +78,7 @@ TEST(PortSemantics, BufferedReaderKeepsOnlyTheNewest) {
   r.open("/r", local());
   BufferedPort<Bottle> w;
   w.open("/w", local());
-  ASSERT_TRUE(w.addOutput(contactOf(r)));
+  ASSERT_TRUE(w.addOutput(contact_of(r)));
   for (int i = 0; i < 100; ++i) {
     w.prepare() = numbered(i);
     w.writeStrict();  // each one is delivered (and acked) before the next
@@ -92,13 +92,13 @@ TEST(PortSemantics, BufferedReaderKeepsOnlyTheNewest) {
 
 TEST(PortSemantics, StrictReaderLosesNothingWithinItsBound) {
   PortOptions o = local();
-  o.maxPending = 4;
+  o.max_pending = 4;
   BufferedPort<Bottle> r;
   r.setStrict();
   r.open("/r", o);
   Port w;
   w.open("/w", local());
-  ASSERT_TRUE(w.addOutput(contactOf(r)));
+  ASSERT_TRUE(w.addOutput(contact_of(r)));
   std::thread writer([&] {
     for (int i = 0; i < 40; ++i) ASSERT_TRUE(w.write(numbered(i)));
   });
@@ -123,8 +123,8 @@ TEST(PortSemantics, SlowReaderDoesNotBlockBufferedWriter) {
   fast.useCallback([&](Bottle& b) { last = b.get(1).asInt32(); });
   BufferedPort<Bottle> w;
   w.open("/w", local());
-  ASSERT_TRUE(w.addOutput(contactOf(stuck)));
-  ASSERT_TRUE(w.addOutput(contactOf(fast)));
+  ASSERT_TRUE(w.addOutput(contact_of(stuck)));
+  ASSERT_TRUE(w.addOutput(contact_of(fast)));
   // write() must keep returning although one output never acks; a message that found the
   // fast output still busy is skipped for it, so it is written again until it arrives.
   for (int i = 0; i < 20; ++i) {
@@ -148,8 +148,8 @@ TEST(PortSemantics, DeadReaderIsDroppedOthersContinue) {
   r2.open("/r2", local());
   Port w;
   w.open("/w", local());
-  ASSERT_TRUE(w.addOutput(contactOf(*r1)));
-  ASSERT_TRUE(w.addOutput(contactOf(r2)));
+  ASSERT_TRUE(w.addOutput(contact_of(*r1)));
+  ASSERT_TRUE(w.addOutput(contact_of(r2)));
   for (int i = 0; i < 10; ++i) ASSERT_TRUE(w.write(numbered(i)));
   r1.reset();  // the reader goes away mid-stream
   for (int i = 10; i < 30; ++i) w.write(numbered(i));
@@ -168,7 +168,7 @@ TEST(PortSemantics, EnvelopesCarrySequenceAndTime) {
   BufferedPort<Bottle> w;
   w.open("/w", local());
   w.setAutoStamp(true);
-  ASSERT_TRUE(w.addOutput(contactOf(r)));
+  ASSERT_TRUE(w.addOutput(contact_of(r)));
   for (int i = 0; i < 3; ++i) {
     w.prepare() = numbered(i);
     w.writeStrict();
@@ -188,7 +188,7 @@ TEST(PortSemantics, PointCloudThroughBufferedPort) {
   r.open("/cloud:i", local());
   BufferedPort<PointCloudXYZ> w;
   w.open("/cloud:o", local());
-  ASSERT_TRUE(w.addOutput(contactOf(r)));
+  ASSERT_TRUE(w.addOutput(contact_of(r)));
   PointCloudXYZ& c = w.prepare();
   c.width = 5000;
   for (int i = 0; i < 5000; ++i) c.points.push_back({float(i), float(-i), 0.5f});
@@ -259,18 +259,18 @@ TEST(PortSemantics, RpcTimeoutFailsAndDropsTheConnection) {
 
 TEST(PortSemantics, OversizeMessagesAreRejected) {
   PortOptions small = local();
-  small.maxMessageBytes = 1000;
+  small.max_message_bytes = 1000;
   BufferedPort<Bottle> r;
   r.setStrict();
   r.open("/r", small);
   Port w;
   w.open("/w", local());
-  ASSERT_TRUE(w.addOutput(contactOf(r)));
+  ASSERT_TRUE(w.addOutput(contact_of(r)));
   Bottle big;
   big.addBlob(std::string(5000, 'x'));
   EXPECT_FALSE(w.write(big));  // the reader drops the connection
   EXPECT_EQ(w.core().outputCount(), 0u);
-  ASSERT_TRUE(w.addOutput(contactOf(r)));  // a new connection works
+  ASSERT_TRUE(w.addOutput(contact_of(r)));  // a new connection works
   ASSERT_TRUE(w.write(numbered(7)));
   Bottle* b = r.read();
   ASSERT_NE(b, nullptr);
@@ -284,7 +284,7 @@ TEST(PortSemantics, VectorAndMatrixThroughTextAndBinaryCarriers) {
   Port w;
   w.open("/v:o", local());
   // Over text_ack a Vector travels as Bottle text and is read back as a Vector.
-  ASSERT_TRUE(w.addOutput(contactOf(rv), Carrier::text_ack));
+  ASSERT_TRUE(w.addOutput(contact_of(rv), Carrier::text_ack));
   Vector v{{1.0, -2.5, 1e-3}};
   ASSERT_TRUE(w.write(v));
   Vector* got = rv.read();
@@ -296,7 +296,7 @@ TEST(PortSemantics, VectorAndMatrixThroughTextAndBinaryCarriers) {
   rm.open("/m:i", local());
   Port wm;
   wm.open("/m:o", local());
-  ASSERT_TRUE(wm.addOutput(contactOf(rm), Carrier::fast_tcp));
+  ASSERT_TRUE(wm.addOutput(contact_of(rm), Carrier::fast_tcp));
   Matrix m{2, 2, {1, 2, 3, 4}};
   ASSERT_TRUE(wm.write(m));
   Matrix* gm = rm.read();
@@ -306,12 +306,12 @@ TEST(PortSemantics, VectorAndMatrixThroughTextAndBinaryCarriers) {
 
 TEST(PortSemantics, BindAddressDefaultsToLoopback) {
   ::unsetenv("YARP_IP");
-  EXPECT_EQ(defaultBindAddress(), "127.0.0.1");
+  EXPECT_EQ(default_bind_address(), "127.0.0.1");
   Port p;
   p.open("/bind", local());
   EXPECT_EQ(p.core().contact().host, "127.0.0.1");
   PortOptions bad = local();
-  bad.bindAddress = "not-an-ip";
+  bad.bind_address = "not-an-ip";
   Port q;
   EXPECT_THROW(q.open("/bad", bad), std::invalid_argument);
   EXPECT_THROW(q.open("no-slash", local()), std::runtime_error);

@@ -13,13 +13,13 @@
 using namespace vtloc::ports;
 using namespace std::chrono_literals;
 using vtloc::ports::test::hex;
-using vtloc::ports::test::toHex;
+using vtloc::ports::test::to_hex;
 
 namespace {
 
 PortOptions local() {
   PortOptions o;
-  o.registerName = false;
+  o.register_name = false;
   o.dialect = Dialect::yarp4;
   o.timeout = 5000ms;
   return o;
@@ -27,14 +27,14 @@ PortOptions local() {
 
 std::unique_ptr<TcpStream> dial(const PortCore& core) {
   auto s = TcpStream::connect({"127.0.0.1", core.contact().port}, 2000ms);
-  s->setTimeout(5000ms);
+  s->set_timeout(5000ms);
   return s;
 }
 
 std::string idx(int a, int b) {
   return hex("59 41 0A 00 00 00 52 50 02 01 FF FF FF FF FF FF FF FF") +
-         hex(toHex(std::string(reinterpret_cast<const char*>(&a), 4))) +
-         hex(toHex(std::string(reinterpret_cast<const char*>(&b), 4))) + hex("00 00 00 00");
+         hex(to_hex(std::string(reinterpret_cast<const char*>(&a), 4))) +
+         hex(to_hex(std::string(reinterpret_cast<const char*>(&b), 4))) + hex("00 00 00 00");
 }
 
 const std::string kAck = hex("59 41 00 00 00 00 52 50");
@@ -47,21 +47,21 @@ TEST(PortWire, YarpWriteToOurInput) {
   in.open("/in", local());
   auto s = dial(in.core());
   s->write(hex("59 41 E4 1E 00 00 52 50 03 00 00 00 2F 77 00"));
-  std::string reply = s->readExact(8);
-  EXPECT_EQ(toHex(reply.substr(0, 2)), "59 41");
-  EXPECT_EQ(getI32(reply.data() + 2), in.core().contact().port);
+  std::string reply = s->read_exact(8);
+  EXPECT_EQ(to_hex(reply.substr(0, 2)), "59 41");
+  EXPECT_EQ(get_i32(reply.data() + 2), in.core().contact().port);
   s->write(idx(8, 26) +
            hex("00 00 00 00 7E 44 00 01 04 01 00 00 02 00 00 00 05 00 00 00 68 65 6C 6C "
                "6F 05 00 00 00 77 6F 72 6C 64"));
-  EXPECT_EQ(toHex(s->readExact(8)), toHex(kAck));
+  EXPECT_EQ(to_hex(s->read_exact(8)), to_hex(kAck));
   s->write(idx(8, 24) +
            hex("00 00 00 00 7E 44 00 01 14 01 00 00 02 00 00 00 00 00 00 00 00 00 F8 3F "
                "00 00 00 00 00 00 04 40"));
-  EXPECT_EQ(toHex(s->readExact(8)), toHex(kAck));
+  EXPECT_EQ(to_hex(s->read_exact(8)), to_hex(kAck));
   s->write(
       hex("59 41 0A 00 00 00 52 50 01 01 FF FF FF FF FF FF FF FF 0A 00 00 00 00 00 00 00 02 00 "
           "00 00 7E 00 00 01 71 00"));
-  EXPECT_EQ(toHex(s->readExact(8)), toHex(kAck));
+  EXPECT_EQ(to_hex(s->read_exact(8)), to_hex(kAck));
   Bottle* b = in.read();
   ASSERT_NE(b, nullptr);
   EXPECT_EQ(b->toString(), "hello world");
@@ -78,7 +78,7 @@ TEST(PortWire, TextAndTextAckCarriers) {
   {
     auto s = dial(in.core());
     s->write("CONNECT /w\r\n");
-    EXPECT_EQ(s->readLine(), "Welcome /w");
+    EXPECT_EQ(s->read_line(), "Welcome /w");
     s->write("D\r\nhello text\r\nq\r\n");
   }
   Bottle* b = in.read();  // before the next connection: the two would race
@@ -87,11 +87,11 @@ TEST(PortWire, TextAndTextAckCarriers) {
   {
     auto s = dial(in.core());
     s->write("CONNACK /w\r\n");
-    EXPECT_EQ(s->readLine(), "Welcome /w");
+    EXPECT_EQ(s->read_line(), "Welcome /w");
     s->write("D\r\nhello (ack\r\n more)\r\n");  // a Bottle continues while ( is open
-    EXPECT_EQ(s->readLine(), "<ACK>");
+    EXPECT_EQ(s->read_line(), "<ACK>");
     s->write("q\r\n");
-    EXPECT_EQ(s->readLine(), "<ACK>");
+    EXPECT_EQ(s->read_line(), "<ACK>");
   }
   b = in.read();
   ASSERT_NE(b, nullptr);
@@ -110,17 +110,17 @@ TEST(PortWire, YarpRpcToOurServer) {
   server.open("/mod/rpc", local());
   auto s = dial(server.port().core());
   s->write(hex("59 41 E4 1E 00 00 52 50 09 00 00 00 61 6E 6F 6E 5F 72 70 63 00"));
-  s->readExact(8);
+  s->read_exact(8);
   // (cap) "hello" 1 from yarp rpc, echoed.
   std::string hello =
       hex("00 01 00 00 02 00 00 00 04 00 00 00 05 00 00 00 68 65 6C 6C 6F 01 00 00 00 01 00 00 00");
   s->write(idx(8, 29) + hex("00 00 00 00 7E 64 00 01") + hello);
-  EXPECT_EQ(toHex(s->readExact(hello.size())), toHex(hello));
-  EXPECT_EQ(toHex(s->readExact(8)), toHex(kAck));
+  EXPECT_EQ(to_hex(s->read_exact(hello.size())), to_hex(hello));
+  EXPECT_EQ(to_hex(s->read_exact(8)), to_hex(kAck));
   s->write(idx(8, 16) +
            hex("00 00 00 00 7E 64 00 01 04 01 00 00 01 00 00 00 04 00 00 00 71 75 69 74"));
-  EXPECT_EQ(toHex(s->readExact(12)), "09 01 00 00 01 00 00 00 62 79 65 00");
-  EXPECT_EQ(toHex(s->readExact(8)), toHex(kAck));
+  EXPECT_EQ(to_hex(s->read_exact(12)), "09 01 00 00 01 00 00 00 62 79 65 00");
+  EXPECT_EQ(to_hex(s->read_exact(8)), to_hex(kAck));
 }
 
 TEST(PortWire, TelnetRpcAndAdminOverTextAck) {
@@ -129,26 +129,26 @@ TEST(PortWire, TelnetRpcAndAdminOverTextAck) {
   server.open("/mod/rpc", local());
   auto s = dial(server.port().core());
   s->write("CONNACK /telnet\r\n");
-  EXPECT_EQ(s->readLine(), "Welcome /telnet");
+  EXPECT_EQ(s->read_line(), "Welcome /telnet");
   s->write("d\r\nquitting now\r\n");
-  EXPECT_EQ(s->readLine(), "[bye]");
-  EXPECT_EQ(s->readLine(), "<ACK>");
+  EXPECT_EQ(s->read_line(), "[bye]");
+  EXPECT_EQ(s->read_line(), "<ACK>");
 
   auto a = dial(server.port().core());
   a->write(hex("43 4F 4E 4E 41 43 4B 20 61 64 6D 69 6E 0D 0A"));  // CONNACK admin
-  EXPECT_EQ(toHex(a->readExact(15)), "57 65 6C 63 6F 6D 65 20 61 64 6D 69 6E 0D 0A");
+  EXPECT_EQ(to_hex(a->read_exact(15)), "57 65 6C 63 6F 6D 65 20 61 64 6D 69 6E 0D 0A");
   a->write("a\r\n[ver]\r\n");
-  EXPECT_EQ(a->readLine(), "[ver] 1 2 3");
-  EXPECT_EQ(a->readLine(), "<ACK>");
+  EXPECT_EQ(a->read_line(), "[ver] 1 2 3");
+  EXPECT_EQ(a->read_line(), "<ACK>");
   a->write("a\r\n[list] [in] \"/telnet\"\r\n");
-  EXPECT_EQ(a->readLine(), "(from \"/telnet\") (to \"/mod/rpc\") (carrier text_ack)");
-  EXPECT_EQ(a->readLine(), "<ACK>");
+  EXPECT_EQ(a->read_line(), "(from \"/telnet\") (to \"/mod/rpc\") (carrier text_ack)");
+  EXPECT_EQ(a->read_line(), "<ACK>");
   a->write("a\r\n[add] \"tcp://r\"\r\n");  // RPC servers take no outputs
-  EXPECT_EQ(a->readLine(), "-1 \"Outputs not allowed\\r\\n\"");
-  EXPECT_EQ(a->readLine(), "<ACK>");
+  EXPECT_EQ(a->read_line(), "-1 \"Outputs not allowed\\r\\n\"");
+  EXPECT_EQ(a->read_line(), "<ACK>");
   a->write("a\r\n[bogus]\r\n");
-  EXPECT_EQ(a->readLine(), "[fail] \"send [help] for list of valid commands\"");
-  EXPECT_EQ(a->readLine(), "<ACK>");
+  EXPECT_EQ(a->read_line(), "[fail] \"send [help] for list of valid commands\"");
+  EXPECT_EQ(a->read_line(), "<ACK>");
 }
 
 TEST(PortWire, OurOutputSendsYarpBytes) {
@@ -165,16 +165,16 @@ TEST(PortWire, OurOutputSendsYarpBytes) {
     out.close();
   });
   auto s = l.accept();
-  s->setTimeout(5000ms);
-  EXPECT_EQ(toHex(s->readExact(15)), "59 41 E4 1E 00 00 52 50 03 00 00 00 2F 77 00");
+  s->set_timeout(5000ms);
+  EXPECT_EQ(to_hex(s->read_exact(15)), "59 41 E4 1E 00 00 52 50 03 00 00 00 2F 77 00");
   s->write(hex("59 41 74 27 00 00 52 50"));
   EXPECT_EQ(
-      toHex(s->readExact(34 + 30)),
-      toHex(idx(8, 26) + hex("00 00 00 00 7E 44 00 01 04 01 00 00 02 00 00 00 05 00 00 00 68 65 "
-                             "6C 6C 6F 05 00 00 00 77 6F 72 6C 64")));
+      to_hex(s->read_exact(34 + 30)),
+      to_hex(idx(8, 26) + hex("00 00 00 00 7E 44 00 01 04 01 00 00 02 00 00 00 05 00 00 00 68 65 "
+                              "6C 6C 6F 05 00 00 00 77 6F 72 6C 64")));
   s->write(kAck);
   EXPECT_EQ(
-      toHex(s->readExact(36)),
+      to_hex(s->read_exact(36)),
       "59 41 0A 00 00 00 52 50 01 01 FF FF FF FF FF FF FF FF 0A 00 00 00 00 00 00 00 02 00 00 "
       "00 7E 00 00 01 71 00");
   s->write(kAck);
@@ -193,27 +193,27 @@ TEST(PortWire, ProbeAndGarbageDoNotHurtThePort) {
   {
     auto g = dial(in.core());  // valid header, then an index that lies
     g->write(hex("59 41 E4 1E 00 00 52 50 03 00 00 00 2F 77 00"));
-    g->readExact(8);
+    g->read_exact(8);
     g->write(hex("59 41 0B 00 00 00 52 50 02 01 FF FF FF FF FF FF FF FF"));
-    EXPECT_FALSE(g->waitReadable());  // dropped
+    EXPECT_FALSE(g->wait_readable());  // dropped
   }
   {
     auto g = dial(in.core());  // a declared size beyond the limit is refused before reading
     g->write(hex("59 41 E4 1E 00 00 52 50 03 00 00 00 2F 77 00"));
-    g->readExact(8);
+    g->read_exact(8);
     g->write(
         hex("59 41 0A 00 00 00 52 50 02 01 FF FF FF FF FF FF FF FF 08 00 00 00 FF FF FF 7F 00 00 "
             "00 00"));
-    EXPECT_FALSE(g->waitReadable());
+    EXPECT_FALSE(g->wait_readable());
   }
   {
     auto g = dial(in.core());  // malformed Bottle inside a well-framed message: acked, ignored
     g->write(hex("59 41 E4 1E 00 00 52 50 03 00 00 00 2F 77 00"));
-    g->readExact(8);
+    g->read_exact(8);
     g->write(idx(8, 4) + hex("00 00 00 00 7E 44 00 01 63 00 00 00"));
-    EXPECT_EQ(toHex(g->readExact(8)), toHex(kAck));
+    EXPECT_EQ(to_hex(g->read_exact(8)), to_hex(kAck));
     g->write(idx(8, 12) + hex("00 00 00 00 7E 44 00 01 09 01 00 00 01 00 00 00 6F 6B 00 00"));
-    EXPECT_EQ(toHex(g->readExact(8)), toHex(kAck));
+    EXPECT_EQ(to_hex(g->read_exact(8)), to_hex(kAck));
   }
   Bottle* b = in.read();
   ASSERT_NE(b, nullptr);

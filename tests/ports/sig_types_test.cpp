@@ -10,12 +10,12 @@
 
 using namespace vtloc::ports;
 using vtloc::ports::test::hex;
-using vtloc::ports::test::toHex;
+using vtloc::ports::test::to_hex;
 
 template <typename T>
 std::string wire(const T& v, Dialect d) {
   std::string out;
-  writeWire(v, out, d);
+  write_wire(v, out, d);
   return out;
 }
 
@@ -25,42 +25,42 @@ static_assert(Portable<Bottle> && Portable<Vector> && Portable<Matrix> && Portab
 TEST(SigTypes, VectorGolden) {
   Vector v{{1.0, 2.5, -1.0}};
   std::string body = "00 00 00 00 00 00 F0 3F  00 00 00 00 00 00 04 40  00 00 00 00 00 00 F0 BF";
-  EXPECT_EQ(toHex(wire(v, Dialect::yarp4)), toHex(hex("14 01 00 00 03 00 00 00" + body)));
-  EXPECT_EQ(toHex(wire(v, Dialect::yarp3)), toHex(hex("0A 01 00 00 03 00 00 00" + body)));
+  EXPECT_EQ(to_hex(wire(v, Dialect::yarp4)), to_hex(hex("14 01 00 00 03 00 00 00" + body)));
+  EXPECT_EQ(to_hex(wire(v, Dialect::yarp3)), to_hex(hex("0A 01 00 00 03 00 00 00" + body)));
   Vector back;
-  readWire(back, hex("14 01 00 00 03 00 00 00" + body), Dialect::yarp4, {});
+  read_wire(back, hex("14 01 00 00 03 00 00 00" + body), Dialect::yarp4, {});
   EXPECT_EQ(back, v);
   // It is a Bottle: a stock reader prints it as three floats.
   EXPECT_EQ(Bottle::fromBinary(wire(v, Dialect::yarp3), Dialect::yarp3).toString(), "1.0 2.5 -1.0");
   // Numbers typed as text also read as a Vector.
-  readWire(back, Bottle::fromString("1 2.5 -1").toBinary(), defaultDialect(), {});
+  read_wire(back, Bottle::fromString("1 2.5 -1").toBinary(), default_dialect(), {});
   EXPECT_EQ(back, v);
 }
 
 TEST(SigTypes, MatrixGolden) {
   Matrix m{2, 3, {1, 2, 3, 4, 5, 6}};
   std::string bytes = wire(m, Dialect::yarp4);
-  EXPECT_EQ(toHex(bytes.substr(0, 32)),
-            toHex(hex("00 01 00 00 03 00 00 00 01 00 00 00 02 00 00 00 01 00 00 00 03 00 00 00 "
-                      "14 01 00 00 06 00 00 00")));
+  EXPECT_EQ(to_hex(bytes.substr(0, 32)),
+            to_hex(hex("00 01 00 00 03 00 00 00 01 00 00 00 02 00 00 00 01 00 00 00 03 00 00 00 "
+                       "14 01 00 00 06 00 00 00")));
   EXPECT_EQ(bytes.size(), 32u + 6 * 8);
   Matrix back;
-  readWire(back, bytes, Dialect::yarp4, {});
+  read_wire(back, bytes, Dialect::yarp4, {});
   EXPECT_EQ(back, m);
   EXPECT_EQ(back(1, 0), 4.0);
   // rows*cols that would overflow 64 bits is an error, not undefined behaviour.
   Bottle huge = Bottle::fromString("4611686018427387904 4 (1.0)");
-  EXPECT_THROW(readWire(back, huge.toBinary(), Dialect::yarp4, {}), ParseError);
+  EXPECT_THROW(read_wire(back, huge.toBinary(), Dialect::yarp4, {}), ParseError);
 }
 
 TEST(SigTypes, StampGoldenAndText) {
   Stamp s{7, 12.5};
-  EXPECT_EQ(toHex(wire(s, Dialect::yarp4)),
-            toHex(hex("00 01 00 00 02 00 00 00 01 00 00 00 07 00 00 00 14 00 00 00 "
-                      "00 00 00 00 00 00 29 40")));
-  EXPECT_EQ(toHex(wire(s, Dialect::yarp3)),
-            toHex(hex("00 01 00 00 02 00 00 00 01 00 00 00 07 00 00 00 0A 00 00 00 "
-                      "00 00 00 00 00 00 29 40")));
+  EXPECT_EQ(to_hex(wire(s, Dialect::yarp4)),
+            to_hex(hex("00 01 00 00 02 00 00 00 01 00 00 00 07 00 00 00 14 00 00 00 "
+                       "00 00 00 00 00 00 29 40")));
+  EXPECT_EQ(to_hex(wire(s, Dialect::yarp3)),
+            to_hex(hex("00 01 00 00 02 00 00 00 01 00 00 00 07 00 00 00 0A 00 00 00 "
+                       "00 00 00 00 00 00 29 40")));
   EXPECT_EQ(s.toText(), "7 12.5");
   EXPECT_EQ(Stamp::fromText("7 12.5"), s);
   EXPECT_THROW(Stamp::fromText("x"), ParseError);
@@ -75,12 +75,12 @@ TEST(SigTypes, PointCloudGolden) {
       "02 00 00 00 01 00 00 00 02 00 00 00 01  14 01 00 00 02 00 00 00 "
       "00 00 80 3F 00 00 00 40 00 00 40 40 00 00 00 00  00 00 80 40 00 00 A0 40 00 00 C0 40 00 00 "
       "00 00";
-  EXPECT_EQ(toHex(wire(c, Dialect::yarp4)), toHex(hex(v4)));
+  EXPECT_EQ(to_hex(wire(c, Dialect::yarp4)), to_hex(hex(v4)));
   std::string v3 = hex(v4);
   v3[13] = 0x0A;
-  EXPECT_EQ(toHex(wire(c, Dialect::yarp3)), toHex(v3));
+  EXPECT_EQ(to_hex(wire(c, Dialect::yarp3)), to_hex(v3));
   PointCloudXYZ back;
-  readWire(back, hex(v4), Dialect::yarp4, {});
+  read_wire(back, hex(v4), Dialect::yarp4, {});
   EXPECT_EQ(back, c);
 }
 
@@ -91,13 +91,13 @@ TEST(SigTypes, PointCloudLargeRoundTripAndErrors) {
   std::string bytes = wire(c, Dialect::yarp3);
   EXPECT_EQ(bytes.size(), 21u + 6250 * 16);
   PointCloudXYZ back;
-  readWire(back, bytes, Dialect::yarp3, {});
+  read_wire(back, bytes, Dialect::yarp3, {});
   EXPECT_EQ(back, c);
-  EXPECT_THROW(readWire(back, bytes.substr(0, bytes.size() - 1), Dialect::yarp3, {}), ParseError);
+  EXPECT_THROW(read_wire(back, bytes.substr(0, bytes.size() - 1), Dialect::yarp3, {}), ParseError);
   std::string wrong_type = bytes;
   wrong_type[8] = 6;
-  EXPECT_THROW(readWire(back, wrong_type, Dialect::yarp3, {}), ParseError);
+  EXPECT_THROW(read_wire(back, wrong_type, Dialect::yarp3, {}), ParseError);
   std::string wrong_count = bytes;
   wrong_count[0] = 1;  // width 6250 -> something else
-  EXPECT_THROW(readWire(back, wrong_count, Dialect::yarp3, {}), ParseError);
+  EXPECT_THROW(read_wire(back, wrong_count, Dialect::yarp3, {}), ParseError);
 }

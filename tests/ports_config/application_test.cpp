@@ -14,9 +14,9 @@ namespace vp = vtloc::ports;
 namespace {
 
 // The ConfigError message thrown while parsing xml, or "" when it parses.
-std::string errorOf(const std::string& xml) {
+std::string error_of(const std::string& xml) {
   try {
-    vp::parseApplication(xml, "test.xml");
+    vp::parse_application(xml, "test.xml");
   } catch (const vp::ConfigError& e) {
     return e.what();
   }
@@ -51,7 +51,7 @@ const char* kSpecExample = R"(<application>
 }  // namespace
 
 TEST(Application, ParsesTheReferenceExample) {
-  const vp::Application app = vp::parseApplication(kSpecExample, "demo.xml");
+  const vp::Application app = vp::parse_application(kSpecExample, "demo.xml");
   EXPECT_EQ(app.name, "Localizer_Demo");  // spaces become '_'
   EXPECT_EQ(app.description, "filter fed by a simulated sensor");
   ASSERT_EQ(app.modules.size(), 2u);
@@ -78,7 +78,7 @@ TEST(Application, ParsesTheReferenceExample) {
 
 TEST(Application, ExpandsEnvironmentAndVariables) {
   ::setenv("VTLOC_APP_TEST_DIR", "/data/run7", 1);
-  const vp::Application app = vp::parseApplication(R"(<application>
+  const vp::Application app = vp::parse_application(R"(<application>
   <name>x</name>
   <var name="robot">icubSim</var>
   <module><name>m</name><parameters>--robot ${robot} --dir $ENV{VTLOC_APP_TEST_DIR}/out</parameters>
@@ -86,7 +86,7 @@ TEST(Application, ExpandsEnvironmentAndVariables) {
   <connection persist="true" qos="level:HIGH"><output external="true">/${robot}/a</output>
     <input>/b</input></connection>
 </application>)",
-                                                   "t.xml");
+                                                    "t.xml");
   ASSERT_EQ(app.modules.size(), 1u);
   EXPECT_EQ(app.modules[0].parameters, "--robot icubSim --dir /data/run7/out");
   EXPECT_DOUBLE_EQ(app.modules[0].wait_start, 1.5);
@@ -101,32 +101,32 @@ TEST(Application, ExpandsEnvironmentAndVariables) {
 }
 
 TEST(Application, ErrorsNameFileLineAndElement) {
-  EXPECT_EQ(errorOf("<application><name>a</name>\n<module><parameters>x</parameters></module>"
-                    "</application>"),
+  EXPECT_EQ(error_of("<application><name>a</name>\n<module><parameters>x</parameters></module>"
+                     "</application>"),
             "test.xml:2: <module>: missing or empty <name> (the executable)");
-  EXPECT_EQ(errorOf("<application><name>a</name>\n\n<connection><from>/a</from></connection>"
-                    "</application>"),
+  EXPECT_EQ(error_of("<application><name>a</name>\n\n<connection><from>/a</from></connection>"
+                     "</application>"),
             "test.xml:3: <connection>: missing or empty <to>");
-  EXPECT_EQ(errorOf("<application><description>d</description></application>"),
+  EXPECT_EQ(error_of("<application><description>d</description></application>"),
             "test.xml:1: <application>: missing or empty <name>");
-  EXPECT_EQ(errorOf("<app><name>a</name></app>"),
+  EXPECT_EQ(error_of("<app><name>a</name></app>"),
             "test.xml:1: the root element must be <application>");
-  EXPECT_EQ(errorOf("<application><name>a</name>\n<module><name>m</name><paramters>x</paramters>"
-                    "</module></application>"),
+  EXPECT_EQ(error_of("<application><name>a</name>\n<module><name>m</name><paramters>x</paramters>"
+                     "</module></application>"),
             "test.xml:2: <paramters>: unknown element inside <module>; did you mean 'parameters'?");
-  EXPECT_EQ(errorOf("<application><name>${nope}</name></application>"),
+  EXPECT_EQ(error_of("<application><name>${nope}</name></application>"),
             "test.xml:1: <name>: undefined variable '${nope}'");
   ::unsetenv("VTLOC_APP_TEST_UNSET");
-  EXPECT_EQ(errorOf("<application><name>$ENV{VTLOC_APP_TEST_UNSET}</name></application>"),
+  EXPECT_EQ(error_of("<application><name>$ENV{VTLOC_APP_TEST_UNSET}</name></application>"),
             "test.xml:1: <name>: environment variable 'VTLOC_APP_TEST_UNSET' is not set");
-  EXPECT_EQ(errorOf("<application><name>a</name><module><name>m</name><dependencies>"
-                    "<port timeout=\"soon\">/p</port></dependencies></module></application>"),
+  EXPECT_EQ(error_of("<application><name>a</name><module><name>m</name><dependencies>"
+                     "<port timeout=\"soon\">/p</port></dependencies></module></application>"),
             "test.xml:1: <port>: expected a non-negative number of seconds, got 'soon'");
-  EXPECT_EQ(errorOf("<application><name>a</name><module><name>m</name>"
-                    "<environment>A=1;B</environment></module></application>"),
+  EXPECT_EQ(error_of("<application><name>a</name><module><name>m</name>"
+                     "<environment>A=1;B</environment></module></application>"),
             "test.xml:1: <environment>: expected NAME=value, got 'B'");
   // Malformed XML: tinyxml2's reason, with the line where parsing failed.
-  const std::string bad = errorOf("<application>\n<name>a</name>\n<module>\n</application>");
+  const std::string bad = error_of("<application>\n<name>a</name>\n<module>\n</application>");
   EXPECT_EQ(bad.rfind("test.xml:", 0), 0u) << bad;
   EXPECT_NE(bad.find("malformed XML"), std::string::npos) << bad;
 }
@@ -135,14 +135,14 @@ TEST(Application, LoadFileErrorsAndLimits) {
   const auto dir =
       std::filesystem::temp_directory_path() / ("vtloc_app_test_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
-  EXPECT_THROW(vp::loadApplication(dir / "missing.xml"), vp::ConfigError);
+  EXPECT_THROW(vp::load_application(dir / "missing.xml"), vp::ConfigError);
   {
     std::ofstream big(dir / "big.xml");
     big << "<application><name>a</name><description>";
     big << std::string(vp::kMaxApplicationFileBytes, 'x') << "</description></application>";
   }
   try {
-    vp::loadApplication(dir / "big.xml");
+    vp::load_application(dir / "big.xml");
     ADD_FAILURE() << "oversized file accepted";
   } catch (const vp::ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("larger than"), std::string::npos) << e.what();
@@ -151,19 +151,19 @@ TEST(Application, LoadFileErrorsAndLimits) {
 }
 
 TEST(Application, FlattenPrefixesNestedApplications) {
-  const vp::Application inner = vp::parseApplication(R"(<application><name>inner</name>
+  const vp::Application inner = vp::parse_application(R"(<application><name>inner</name>
   <module><name>cam</name><prefix>/left</prefix></module>
   <connection><from>/left/cam:o</from><to>/viewer:i</to></connection>
   <connection><from external="true">/robot/state:o</from><to>/left/cam/state:i</to></connection>
 </application>)",
-                                                     "inner.xml");
-  const vp::Application outer = vp::parseApplication(R"(<application><name>outer</name>
+                                                      "inner.xml");
+  const vp::Application outer = vp::parse_application(R"(<application><name>outer</name>
   <module><name>top</name></module>
   <application><name>inner</name><prefix>/r1</prefix></application>
 </application>)",
-                                                     "outer.xml");
+                                                      "outer.xml");
   ASSERT_EQ(outer.applications.size(), 1u);
-  const vp::Application flat = vp::flattenApplication(outer, [&](const std::string& name) {
+  const vp::Application flat = vp::flatten_application(outer, [&](const std::string& name) {
     EXPECT_EQ(name, "inner");
     return inner;
   });
@@ -176,10 +176,10 @@ TEST(Application, FlattenPrefixesNestedApplications) {
   EXPECT_EQ(flat.connections[1].from, "/robot/state:o");  // external: not prefixed
   EXPECT_EQ(flat.connections[1].to, "/r1/left/cam/state:i");
   // A self-including application is stopped by the depth bound.
-  const vp::Application loop = vp::parseApplication(
+  const vp::Application loop = vp::parse_application(
       "<application><name>loop</name><application><name>loop</name></application></application>",
       "loop.xml");
-  EXPECT_THROW(vp::flattenApplication(loop, [&](const std::string&) { return loop; }),
+  EXPECT_THROW(vp::flatten_application(loop, [&](const std::string&) { return loop; }),
                vp::ConfigError);
 }
 
@@ -188,7 +188,7 @@ TEST(Application, CommittedExampleParses) {
   ASSERT_NE(source, nullptr);
   ::setenv("VTLOC_CONF_DIR", "/opt/vtloc/conf", 1);
   const vp::Application app =
-      vp::loadApplication(std::filesystem::path(source) / "app" / "vtloc-example.xml");
+      vp::load_application(std::filesystem::path(source) / "app" / "vtloc-example.xml");
   EXPECT_EQ(app.name, "vtloc_example");
   ASSERT_EQ(app.modules.size(), 2u);
   EXPECT_EQ(app.modules[0].environment.at(0).second, "/opt/vtloc/conf");

@@ -5,7 +5,7 @@
 #include "vtloc/ports/ini_error.h"
 
 template <class F>
-std::string errorOf(F&& f) {
+std::string error_of(F&& f) {
   try {
     f();
   } catch (const vtloc::ports::ConfigError& e) {

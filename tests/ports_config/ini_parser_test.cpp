@@ -13,12 +13,12 @@ namespace vp = vtloc::ports;
 
 namespace {
 
-vp::IniProperty parse(const std::string& text) { return vp::parseIniText(text, "t.ini"); }
+vp::IniProperty parse(const std::string& text) { return vp::parse_ini_text(text, "t.ini"); }
 
 // The ConfigError message for `text`, or "" when it parses.
-std::string errorOf(const std::string& text, const vp::IniParseOptions& options = {}) {
+std::string error_of(const std::string& text, const vp::IniParseOptions& options = {}) {
   try {
-    vp::parseIniText(text, "t.ini", options);
+    vp::parse_ini_text(text, "t.ini", options);
   } catch (const vp::ConfigError& e) {
     return e.what();
   }
@@ -143,12 +143,13 @@ TEST(IniParser, GroupsMergeAndTypedSections) {
   EXPECT_EQ(values(p, "camera").toString(), "left right");
   EXPECT_EQ(p.lookup("right")->group->lookup("fov")->values.get(0).asInt32(), 62);
   // The YARP Bottle view: groups are sub-lists.
-  EXPECT_EQ(vp::IniProperty::entryBottle(*filter).toString(), "filter (particles 500) (sigma 0.5)");
+  EXPECT_EQ(vp::IniProperty::entry_bottle(*filter).toString(),
+            "filter (particles 500) (sigma 0.5)");
 }
 
 TEST(IniParser, VariablesFromEnvironmentConfigPathAndKeys) {
   ::setenv("VTLOC_INI_TEST_ROBOT", "icubSim", 1);
-  const auto p = vp::parseIniText(
+  const auto p = vp::parse_ini_text(
       "robot $VTLOC_INI_TEST_ROBOT\n"
       "port /${VTLOC_INI_TEST_ROBOT}/cam\n"
       "dir $(CONFIG_PATH)/meshes\n"
@@ -166,36 +167,36 @@ TEST(IniParser, VariablesFromEnvironmentConfigPathAndKeys) {
   EXPECT_EQ(values(p, "price").get(0).asString(), "$5");
   EXPECT_EQ(p.lookup("g")->group->lookup("inner")->values.get(0).asInt32(), 20);
   ::unsetenv("VTLOC_INI_TEST_UNSET");
-  EXPECT_EQ(errorOf("a 1\nb $VTLOC_INI_TEST_UNSET\n"),
+  EXPECT_EQ(error_of("a 1\nb $VTLOC_INI_TEST_UNSET\n"),
             "t.ini:2: undefined variable '$VTLOC_INI_TEST_UNSET' (not in the environment nor "
             "defined above)");
 }
 
 TEST(IniParser, MalformedInputNamesFileAndLine) {
-  EXPECT_EQ(errorOf("a 1\nb \"open\nc 3\n"), "t.ini:2: unterminated quoted string");
-  EXPECT_EQ(errorOf("a 1\n\nb (1 2\nc 3\n"),
+  EXPECT_EQ(error_of("a 1\nb \"open\nc 3\n"), "t.ini:2: unterminated quoted string");
+  EXPECT_EQ(error_of("a 1\n\nb (1 2\nc 3\n"),
             "t.ini:3: unbalanced '(' or '{' (missing closing bracket)");
-  EXPECT_EQ(errorOf("a 1\n[group\n"), "t.ini:2: section header without closing ']'");
-  EXPECT_EQ(errorOf("[]\n"), "t.ini:1: empty section header []");
-  EXPECT_EQ(errorOf("[g] x\n"), "t.ini:1: text after ']' in a section header");
-  EXPECT_EQ(errorOf("[a b c]\n"), "t.ini:1: section header with more than two words: [a b c]");
-  EXPECT_EQ(errorOf("x 1\n(1 2)\n"),
+  EXPECT_EQ(error_of("a 1\n[group\n"), "t.ini:2: section header without closing ']'");
+  EXPECT_EQ(error_of("[]\n"), "t.ini:1: empty section header []");
+  EXPECT_EQ(error_of("[g] x\n"), "t.ini:1: text after ']' in a section header");
+  EXPECT_EQ(error_of("[a b c]\n"), "t.ini:1: section header with more than two words: [a b c]");
+  EXPECT_EQ(error_of("x 1\n(1 2)\n"),
             "t.ini:2: expected `key value...` or `[group]`, found '(1 2)'");
-  EXPECT_EQ(errorOf("k 1\n[k]\n"), "t.ini:2: group [k] has the name of a key defined at t.ini:1");
-  const std::string bad_value = errorOf("ok 1\nbad 1 2)\n");
+  EXPECT_EQ(error_of("k 1\n[k]\n"), "t.ini:2: group [k] has the name of a key defined at t.ini:1");
+  const std::string bad_value = error_of("ok 1\nbad 1 2)\n");
   EXPECT_EQ(bad_value.rfind("t.ini:2: bad value for key 'bad': ", 0), 0u) << bad_value;
 }
 
 TEST(IniParser, HardLimits) {
   vp::IniParseOptions small;
-  small.limits.maxLineBytes = 64;
-  small.limits.maxDepth = 4;
-  small.limits.maxFileBytes = 1000;
-  EXPECT_EQ(errorOf("a 1\nb " + std::string(100, 'x') + "\n", small),
+  small.limits.max_line_bytes = 64;
+  small.limits.max_depth = 4;
+  small.limits.max_file_bytes = 1000;
+  EXPECT_EQ(error_of("a 1\nb " + std::string(100, 'x') + "\n", small),
             "t.ini:2: line longer than 64 bytes");
-  EXPECT_EQ(errorOf("a (((((1)))))\n", small), "t.ini:1: lists nested deeper than 4");
-  EXPECT_EQ(errorOf(std::string(1001, '\n'), small), "t.ini: file larger than 1000 bytes");
-  EXPECT_EQ(errorOf("a (((((1)))))\n"), "");  // the default depth limit allows it
+  EXPECT_EQ(error_of("a (((((1)))))\n", small), "t.ini:1: lists nested deeper than 4");
+  EXPECT_EQ(error_of(std::string(1001, '\n'), small), "t.ini: file larger than 1000 bytes");
+  EXPECT_EQ(error_of("a (((((1)))))\n"), "");  // the default depth limit allows it
 }
 
 TEST(IniParser, IncludesNextToTheFileAndThroughTheResolver) {
@@ -215,42 +216,42 @@ TEST(IniParser, IncludesNextToTheFileAndThroughTheResolver) {
   options.resolve = [&](const std::string& context, const std::string& name) {
     return context == "myctx" ? (dir.path() / "ctx" / name).string() : std::string();
   };
-  const auto p = vp::parseIniFile(main, options);
+  const auto p = vp::parse_ini_file(main, options);
   EXPECT_EQ(values(p, "shared").get(0).asInt32(), 1);
   EXPECT_EQ(values(p, "over").get(0).asInt32(), 1);  // the included file came later
   EXPECT_TRUE(p.lookup("after_include") && !p.lookup("after_include")->group);
   EXPECT_EQ(values(p, "cameras").toString(), "left");
   EXPECT_EQ(p.lookup("left")->group->lookup("fov")->values.get(0).asInt32(), 60);
   EXPECT_EQ(values(p, "from_context").get(0).asString(), "yes");
-  EXPECT_EQ(vp::IniProperty::entryBottle(*p.lookup("net")).toString(),
+  EXPECT_EQ(vp::IniProperty::entry_bottle(*p.lookup("net")).toString(),
             "net (port 10000) (host localhost)");
   EXPECT_EQ(p.lookup("shared")->origin.file, (dir.path() / "common.ini").string());
 
   dir.write("loop.ini", "[include loop.ini]\n");
   const std::string err = [&] {
     try {
-      vp::parseIniFile(dir.path() / "loop.ini");
+      vp::parse_ini_file(dir.path() / "loop.ini");
     } catch (const vp::ConfigError& e) {
       return std::string(e.what());
     }
     return std::string();
   }();
   EXPECT_NE(err.find("includes nested deeper than 8 levels"), std::string::npos) << err;
-  EXPECT_NE(errorOf("[include nowhere.ini]\n").find("cannot find included file 'nowhere.ini'"),
+  EXPECT_NE(error_of("[include nowhere.ini]\n").find("cannot find included file 'nowhere.ini'"),
             std::string::npos);
 }
 
 TEST(IniSuggest, EditDistanceAndSuggestions) {
   // Textbook Levenshtein distances.
-  EXPECT_EQ(vp::editDistance("kitten", "sitting"), 3u);
-  EXPECT_EQ(vp::editDistance("flaw", "lawn"), 2u);
-  EXPECT_EQ(vp::editDistance("", "abc"), 3u);
-  EXPECT_EQ(vp::editDistance("same", "same"), 0u);
+  EXPECT_EQ(vp::edit_distance("kitten", "sitting"), 3u);
+  EXPECT_EQ(vp::edit_distance("flaw", "lawn"), 2u);
+  EXPECT_EQ(vp::edit_distance("", "abc"), 3u);
+  EXPECT_EQ(vp::edit_distance("same", "same"), 0u);
   const std::vector<std::string> keys = {"period", "particles", "sigma", "name"};
-  EXPECT_EQ(vp::closestMatch("peroid", keys), "period");  // a swap is two edits; 6/3 = 2 allowed
-  EXPECT_EQ(vp::closestMatch("PERIOD", keys), "period");  // case only
-  EXPECT_EQ(vp::closestMatch("sigm", keys), "sigma");
-  EXPECT_EQ(vp::closestMatch("colour", keys), "");  // nothing plausible
-  EXPECT_EQ(vp::didYouMean("nme", keys), "; did you mean 'name'?");
-  EXPECT_EQ(vp::didYouMean("zzz", keys), "");
+  EXPECT_EQ(vp::closest_match("peroid", keys), "period");  // a swap is two edits; 6/3 = 2 allowed
+  EXPECT_EQ(vp::closest_match("PERIOD", keys), "period");  // case only
+  EXPECT_EQ(vp::closest_match("sigm", keys), "sigma");
+  EXPECT_EQ(vp::closest_match("colour", keys), "");  // nothing plausible
+  EXPECT_EQ(vp::did_you_mean("nme", keys), "; did you mean 'name'?");
+  EXPECT_EQ(vp::did_you_mean("zzz", keys), "");
 }

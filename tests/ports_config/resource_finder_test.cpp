@@ -39,7 +39,7 @@ class IsolatedEnv {
 }  // namespace
 
 TEST(CommandLine, OptionsFlagsGroupsAndValues) {
-  const vp::IniProperty p = vp::parseCommandLine(
+  const vp::IniProperty p = vp::parse_command_line(
       {"--name", "/loc", "--verbose", "--list", "1", "2", "3", "--paren", "(4 5)", "--filter::n",
        "300", "--label", "two words", "--period=0.5", "--neg", "-1"});
   EXPECT_EQ(p.keys(), (std::vector<std::string>{"name", "verbose", "list", "paren", "filter",
@@ -53,12 +53,12 @@ TEST(CommandLine, OptionsFlagsGroupsAndValues) {
   EXPECT_EQ(p.lookup("label")->values.get(0).asString(), "two words");
   EXPECT_DOUBLE_EQ(p.lookup("period")->values.get(0).asFloat64(), 0.5);
   EXPECT_EQ(p.lookup("neg")->values.get(0).asInt32(), -1);
-  EXPECT_EQ(errorOf([] {
-              vp::parseCommandLine({"stray", "--a", "1"});
+  EXPECT_EQ(error_of([] {
+              vp::parse_command_line({"stray", "--a", "1"});
             }),
             "<command line>: argument 1: unexpected 'stray' (options are written --key value)");
-  EXPECT_EQ(errorOf([] {
-              vp::parseCommandLine({"--a", "1", "--"});
+  EXPECT_EQ(error_of([] {
+              vp::parse_command_line({"--a", "1", "--"});
             }),
             "<command line>: argument 3: empty option name '--'");
 }
@@ -135,25 +135,25 @@ TEST(ResourceFinder, TypedGettersAndTheirErrors) {
   EXPECT_EQ(rf.getDoubles("flat", {}), (std::vector<double>{4, 5}));
   EXPECT_EQ(rf.getDoubles("absent", {7}), (std::vector<double>{7}));
   const std::string file = (dir.path() / "cwd" / "t.ini").string();
-  EXPECT_EQ(errorOf([&] { rf.getDouble("word", 0); }),
+  EXPECT_EQ(error_of([&] { rf.getDouble("word", 0); }),
             file + ":8: key 'word': expected a number, got 'hello'");
-  EXPECT_EQ(errorOf([&] { rf.getInt("period", 0); }),
+  EXPECT_EQ(error_of([&] { rf.getInt("period", 0); }),
             file + ":3: key 'period': expected an integer, got '0.0100000000000000002082'");
-  EXPECT_EQ(errorOf([&] { rf.getDouble("flat", 0); }),
+  EXPECT_EQ(error_of([&] { rf.getDouble("flat", 0); }),
             file + ":7: key 'flat': expected one value, got '4 5'");
-  EXPECT_EQ(errorOf([&] { rf.getDoubles("origin", {}, 2); }),
+  EXPECT_EQ(error_of([&] { rf.getDoubles("origin", {}, 2); }),
             file + ":6: key 'origin': expected 2 numbers, got '(1 2 3)'");
-  EXPECT_EQ(errorOf([&] { rf.getString("rate", ""); }),
+  EXPECT_EQ(error_of([&] { rf.getString("rate", ""); }),
             file + ":2: key 'rate': expected a string, got '30'");
-  EXPECT_EQ(errorOf([&] { rf.getDouble("cli", 0); }),
+  EXPECT_EQ(error_of([&] { rf.getDouble("cli", 0); }),
             "<command line>: key 'cli': expected a number, got 'abc'");
-  EXPECT_EQ(errorOf([&] { rf.getInt("g", 0); }),
+  EXPECT_EQ(error_of([&] { rf.getInt("g", 0); }),
             file + ":9: key 'g': expected one value, got a group");
-  EXPECT_EQ(errorOf([&] { rf.findNestedResourceFinder("g").requireInt("missing"); }),
+  EXPECT_EQ(error_of([&] { rf.findNestedResourceFinder("g").requireInt("missing"); }),
             file +
                 ": missing required key 'missing' in group [g] (set it in the config file or "
                 "with --g::missing VALUE)");
-  EXPECT_EQ(errorOf([&] { rf.findNestedResourceFinder("rate"); }),
+  EXPECT_EQ(error_of([&] { rf.findNestedResourceFinder("rate"); }),
             file + ":2: 'rate' is a key, but a group [rate] is expected");
   EXPECT_EQ(rf.requireString("name"), "/loc");
 }
@@ -169,22 +169,22 @@ TEST(ResourceFinder, UnknownKeysNameFileGroupAndSuggestion) {
   vp::ResourceFinder rf;
   ASSERT_TRUE(rf.configure({"--from", "m.ini", "--context", "demo"}));
   const std::string file = (dir.path() / "cwd" / "m.ini").string();
-  EXPECT_EQ(errorOf([&] { rf.validateKeys({"period", "filter"}); }), "");  // from/context allowed
-  EXPECT_EQ(errorOf([&] {
+  EXPECT_EQ(error_of([&] { rf.validateKeys({"period", "filter"}); }), "");  // from/context allowed
+  EXPECT_EQ(error_of([&] {
               rf.validateGroup("filter", {"particles", "sigma"});
             }),
             file +
                 ":4: unknown key 'sigmaa' in group [filter]; did you mean 'sigma'? (known "
                 "keys: particles, sigma)");
-  EXPECT_EQ(errorOf([&] {
+  EXPECT_EQ(error_of([&] {
               rf.validateKeys({"perod", "filter"});
             }),
             file + ":1: unknown key 'period'; did you mean 'perod'? (known keys: perod, filter)");
-  EXPECT_EQ(errorOf([&] { rf.validateKeys({"period"}); }),
+  EXPECT_EQ(error_of([&] { rf.validateKeys({"period"}); }),
             file + ":2: unknown key 'filter' (known keys: period)");
   vp::ResourceFinder cli;
   ASSERT_TRUE(cli.configure({"--peroid", "1"}));
-  EXPECT_EQ(errorOf([&] { cli.validateKeys({"period"}); }),
+  EXPECT_EQ(error_of([&] { cli.validateKeys({"period"}); }),
             "<command line>: unknown key 'peroid'; did you mean 'period'? (known keys: period)");
 }
 

@@ -16,7 +16,7 @@ namespace {
 
 vp::PortOptions loopback() {
   vp::PortOptions o;
-  o.registerName = false;  // no name server in unit tests
+  o.register_name = false;  // no name server in unit tests
   return o;
 }
 

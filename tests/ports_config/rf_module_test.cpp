@@ -173,7 +173,7 @@ namespace {
 
 // Runs `child` in a forked process and returns its wait status.
 template <class F>
-int inChild(F&& child) {
+int in_child(F&& child) {
   const pid_t pid = ::fork();
   if (pid == 0) ::_exit(child());
   int status = 0;
@@ -217,7 +217,7 @@ std::string slurp(const std::filesystem::path& p) {
   return std::string(std::istreambuf_iterator<char>(in), {});
 }
 
-char readByte(int fd) {
+char read_byte(int fd) {
   char c = 0;
   return ::read(fd, &c, 1) == 1 ? c : '\0';
 }
@@ -227,7 +227,7 @@ char readByte(int fd) {
 TEST(RFModuleSignals, SigtermRaisedByTheModuleStopsItGracefully) {
   TempDir dir;
   const std::string marker = (dir.path() / "closed.txt").string();
-  const int status = inChild([&] {
+  const int status = in_child([&] {
     Recording m(marker, -1);
     m.raise_at = 4;
     vp::ResourceFinder rf;
@@ -255,9 +255,9 @@ TEST(RFModuleSignals, SigintFromOutsideStopsABlockedSleep) {
     ::_exit(m.runModule(rf));
   }
   ::close(fds[1]);
-  EXPECT_EQ(readByte(fds[0]), 'u');  // the module is running, its handler installed
+  EXPECT_EQ(read_byte(fds[0]), 'u');  // the module is running, its handler installed
   ::kill(pid, SIGINT);
-  EXPECT_EQ(readByte(fds[0]), 'i');
+  EXPECT_EQ(read_byte(fds[0]), 'i');
   int status = 0;
   ::waitpid(pid, &status, 0);
   ::close(fds[0]);
@@ -280,9 +280,9 @@ TEST(RFModuleSignals, SecondSignalForcesExit) {
     ::_exit(m.runModule(rf));
   }
   ::close(fds[1]);
-  EXPECT_EQ(readByte(fds[0]), 'u');
+  EXPECT_EQ(read_byte(fds[0]), 'u');
   ::kill(pid, SIGTERM);
-  EXPECT_EQ(readByte(fds[0]), 'i');  // the first signal was handled gracefully
+  EXPECT_EQ(read_byte(fds[0]), 'i');  // the first signal was handled gracefully
   ::kill(pid, SIGTERM);
   int status = 0;
   ::waitpid(pid, &status, 0);
@@ -326,7 +326,7 @@ TEST(RFModule, RunModuleMainExplainsBadInputInOneLine) {
     vp::ResourceFinder rf;
     const char* argv[] = {"/usr/bin/vtloc-x", "stray"};
     testing::internal::CaptureStderr();
-    EXPECT_EQ(vp::runModuleMain(m, rf, 2, argv), 1);
+    EXPECT_EQ(vp::run_module_main(m, rf, 2, argv), 1);
     EXPECT_EQ(testing::internal::GetCapturedStderr(),
               "vtloc-x: <command line>: argument 1: unexpected 'stray' (options are written --key "
               "value)\n");
@@ -337,7 +337,7 @@ TEST(RFModule, RunModuleMainExplainsBadInputInOneLine) {
     vp::ResourceFinder rf;
     const char* argv[] = {"vtloc-x", "--from", "/nonexistent/vtloc/x.ini"};
     testing::internal::CaptureStderr();
-    EXPECT_EQ(vp::runModuleMain(m, rf, 3, argv), 1);
+    EXPECT_EQ(vp::run_module_main(m, rf, 3, argv), 1);
     EXPECT_EQ(
         testing::internal::GetCapturedStderr(),
         "vtloc-x: cannot find config file '/nonexistent/vtloc/x.ini'; searched: " +
@@ -356,7 +356,7 @@ TEST(RFModule, RunModuleMainExplainsBadInputInOneLine) {
     vp::ResourceFinder rf;
     const char* argv[] = {"vtloc-x", "--help"};
     testing::internal::CaptureStdout();
-    EXPECT_EQ(vp::runModuleMain(m, rf, 2, argv, "usage: vtloc-x [--from FILE]"), 0);
+    EXPECT_EQ(vp::run_module_main(m, rf, 2, argv, "usage: vtloc-x [--from FILE]"), 0);
     EXPECT_EQ(testing::internal::GetCapturedStdout(), "usage: vtloc-x [--from FILE]\n");
     EXPECT_EQ(m.updates.load(), 0);
   }
@@ -365,7 +365,7 @@ TEST(RFModule, RunModuleMainExplainsBadInputInOneLine) {
     m.stop_at = 2;
     vp::ResourceFinder rf;
     const char* argv[] = {"vtloc-x", "--period", "0.5"};
-    EXPECT_EQ(vp::runModuleMain(m, rf, 3, argv), 0);
+    EXPECT_EQ(vp::run_module_main(m, rf, 3, argv), 0);
     EXPECT_EQ(m.updates.load(), 2);
     EXPECT_DOUBLE_EQ(rf.getDouble("period", 0), 0.5);
   }
@@ -391,9 +391,9 @@ TEST(RFModuleSignals, SignalsDuringAStuckCloseForceTheExitOnTheSecond) {
     ::_exit(m.runModule(rf));
   }
   ::close(fds[1]);
-  EXPECT_EQ(readByte(fds[0]), 'c');
+  EXPECT_EQ(read_byte(fds[0]), 'c');
   ::kill(pid, SIGTERM);  // first: handled (stopModule -> interruptModule), close goes on
-  EXPECT_EQ(readByte(fds[0]), 'i');
+  EXPECT_EQ(read_byte(fds[0]), 'i');
   ::kill(pid, SIGTERM);  // second: forced
   int status = 0;
   ::waitpid(pid, &status, 0);

@@ -21,7 +21,7 @@ namespace vtloc::test {
 
 struct ChildOptions {
   std::map<std::string, std::string> env;  ///< added to (or replacing in) the parent's environment
-  std::string stdout_path;                 ///< empty: a pipe read with readLine()
+  std::string stdout_path;                 ///< empty: a pipe read with read_line()
   std::string stderr_path;                 ///< empty: inherit the parent's stderr
   bool pipe_stdin = true;                  ///< false: stdin is /dev/null
 };
@@ -95,12 +95,12 @@ class ChildProcess {
       off += static_cast<std::size_t>(n);
     }
   }
-  void closeStdin() {
+  void close_stdin() {
     if (stdin_ >= 0) ::close(stdin_);
     stdin_ = -1;
   }
   /// The next stdout line; "" on EOF or when nothing came within `timeout_ms`.
-  std::string readLine(int timeout_ms = 20000) {
+  std::string read_line(int timeout_ms = 20000) {
     for (;;) {
       if (auto nl = buf_.find('\n'); nl != std::string::npos) {
         std::string line = buf_.substr(0, nl);

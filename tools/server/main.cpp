@@ -30,7 +30,7 @@ const char* kHelp =
   std::exit(2);
 }
 
-int parsePort(const std::string& s) {
+int parse_port(const std::string& s) {
   char* end = nullptr;
   long v = std::strtol(s.c_str(), &end, 10);
   if (s.empty() || *end != '\0' || v < 0 || v > 65535) fail("bad port number '" + s + "'");
@@ -42,8 +42,8 @@ int parsePort(const std::string& s) {
 int main(int argc, char** argv) {
   using namespace vtloc::ports;
   NameServerOptions opts;
-  opts.nameSpace = yarpNamespace();
-  if (const char* range = std::getenv("YARP_PORT_RANGE")) opts.port = parsePort(range);
+  opts.name_space = yarp_namespace();
+  if (const char* range = std::getenv("YARP_PORT_RANGE")) opts.port = parse_port(range);
   bool write = false, json = false;
   for (int i = 1; i < argc; ++i) {
     std::string a = argv[i];
@@ -57,7 +57,7 @@ int main(int argc, char** argv) {
     } else if (a == "--ip") {
       opts.ip = value();
     } else if (a == "--socket") {
-      opts.port = parsePort(value());
+      opts.port = parse_port(value());
     } else if (a == "--write") {
       write = true;
     } else if (a == "--json") {
@@ -65,7 +65,7 @@ int main(int argc, char** argv) {
     } else if (a == "--dialect") {
       std::string d = value();
       if (d != "3" && d != "4") fail("--dialect must be 3 or 4");
-      setDefaultDialect(d == "4" ? Dialect::yarp4 : Dialect::yarp3);
+      set_default_dialect(d == "4" ? Dialect::yarp4 : Dialect::yarp3);
     } else {
       fail("unknown option '" + a + "'");
     }
@@ -85,19 +85,19 @@ int main(int argc, char** argv) {
     return 1;
   }
   NameServerAddress addr = server.address();
-  std::string config = (yarpConfigHome() / nameServerFileName(opts.nameSpace)).string();
+  std::string config = (yarp_config_home() / name_server_file_name(opts.name_space)).string();
   if (write) {
     try {
-      writeNameServerFile(config, addr);
+      write_name_server_file(config, addr);
     } catch (const std::exception& e) {
       std::fprintf(stderr, "vtloc-server: cannot write %s: %s\n", config.c_str(), e.what());
       return 1;
     }
   }
-  std::fprintf(stderr, "vtloc-server: %s listening on %s:%d%s\n", opts.nameSpace.c_str(),
+  std::fprintf(stderr, "vtloc-server: %s listening on %s:%d%s\n", opts.name_space.c_str(),
                addr.host.c_str(), addr.port, write ? (" (wrote " + config + ")").c_str() : "");
   if (json) {
-    nlohmann::json j{{"namespace", opts.nameSpace},
+    nlohmann::json j{{"namespace", opts.name_space},
                      {"host", addr.host},
                      {"port", addr.port},
                      {"config", write ? config : std::string()}};

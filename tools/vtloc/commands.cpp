@@ -23,7 +23,7 @@ using namespace vtloc::ports;
 
 namespace {
 
-sigset_t stopSignals() {
+sigset_t stop_signals() {
   sigset_t set;
   sigemptyset(&set);
   sigaddset(&set, SIGINT);
@@ -32,15 +32,15 @@ sigset_t stopSignals() {
 }
 
 const std::string& arg(const Args& a, std::size_t i, const char* what) {
-  if (i >= a.positional.size()) usageError(std::string("missing ") + what);
+  if (i >= a.positional.size()) usage_error(std::string("missing ") + what);
   return a.positional[i];
 }
 
-void checkPortName(const std::string& n) {
-  if (!isValidPortName(n)) usageError("'" + n + "' is not a port name (like /foo)");
+void check_port_name(const std::string& n) {
+  if (!is_valid_port_name(n)) usage_error("'" + n + "' is not a port name (like /foo)");
 }
 
-nlohmann::json toJson(const Contact& c) {
+nlohmann::json to_json(const Contact& c) {
   return {{"name", c.name}, {"host", c.host}, {"port", c.port}, {"carrier", c.carrier}};
 }
 
@@ -55,25 +55,25 @@ std::string describe(const Message& m) {
 
 }  // namespace
 
-void blockStopSignals() {
-  sigset_t set = stopSignals();
+void block_stop_signals() {
+  sigset_t set = stop_signals();
   pthread_sigmask(SIG_BLOCK, &set, nullptr);
 }
 
-void waitForSignal() {
-  sigset_t set = stopSignals();
+void wait_for_signal() {
+  sigset_t set = stop_signals();
   int sig = 0;
   sigwait(&set, &sig);
 }
 
-int cmdName(const Args& a) {
+int cmd_name(const Args& a) {
   const std::string& sub = arg(a, 0, "name subcommand (query, list, register, unregister)");
   NameClient nc;
   if (sub == "list") {
     auto all = nc.list();
     if (a.json) {
       nlohmann::json j = nlohmann::json::array();
-      for (auto& c : all) j.push_back(toJson(c));
+      for (auto& c : all) j.push_back(to_json(c));
       std::cout << j.dump() << std::endl;
     } else {
       for (auto& c : all) std::cout << c.registrationLine() << "\n";
@@ -88,7 +88,7 @@ int cmdName(const Args& a) {
       return 1;
     }
     if (a.json) {
-      std::cout << toJson(*c).dump() << std::endl;
+      std::cout << to_json(*c).dump() << std::endl;
     } else {
       std::cout << c->registrationLine() << std::endl;
     }
@@ -102,19 +102,19 @@ int cmdName(const Args& a) {
       c.port = std::atoi(a.positional[4].c_str());
     }
     Contact r = nc.registerName(c);
-    std::cout << (a.json ? toJson(r).dump() : r.registrationLine()) << std::endl;
+    std::cout << (a.json ? to_json(r).dump() : r.registrationLine()) << std::endl;
     return 0;
   }
   if (sub == "unregister") {
     nc.unregisterName(name);
     return 0;
   }
-  usageError("unknown name subcommand '" + sub + "'");
+  usage_error("unknown name subcommand '" + sub + "'");
 }
 
-int cmdRead(const Args& a) {
+int cmd_read(const Args& a) {
   const std::string& name = arg(a, 0, "port name");
-  checkPortName(name);
+  check_port_name(name);
   std::mutex m;
   std::condition_variable cv;
   long received = 0;
@@ -134,11 +134,11 @@ int cmdRead(const Args& a) {
   });
   port.open(name);
   if (a.positional.size() > 1) {
-    AdminResult r = connectPorts(NameClient(), a.positional[1], port.name());
+    AdminResult r = connect_ports(NameClient(), a.positional[1], port.name());
     if (!r.ok) throw std::runtime_error(r.message);
   }
   std::thread sig([&] {
-    waitForSignal();
+    wait_for_signal();
     std::lock_guard<std::mutex> lk(m);
     stop = true;
     cv.notify_all();
@@ -151,9 +151,9 @@ int cmdRead(const Args& a) {
   return 0;
 }
 
-int cmdWrite(const Args& a) {
+int cmd_write(const Args& a) {
   const std::string& name = arg(a, 0, "port name");
-  checkPortName(name);
+  check_port_name(name);
   Port port;
   port.open(name);
   for (std::size_t i = 1; i < a.positional.size(); ++i) {
@@ -162,7 +162,7 @@ int cmdWrite(const Args& a) {
       throw std::runtime_error("cannot connect to " + a.positional[i] + ": " + why);
   }
   std::thread sig([] {
-    waitForSignal();
+    wait_for_signal();
     std::exit(0);  // like yarp write: an interrupted writer just stops
   });
   sig.detach();
@@ -178,12 +178,12 @@ int cmdWrite(const Args& a) {
   return 0;
 }
 
-int cmdRpc(const Args& a) {
+int cmd_rpc(const Args& a) {
   const std::string& target = arg(a, 0, "target port");
-  checkPortName(target);
+  check_port_name(target);
   RpcClient client;
   PortOptions o;
-  o.registerName = false;  // like yarp rpc's anonymous port
+  o.register_name = false;  // like yarp rpc's anonymous port
   client.open("/vtloc/rpc/" + std::to_string(::getpid()), o);
   if (a.timeout > 0)
     client.setTimeout(std::chrono::milliseconds(static_cast<long>(a.timeout * 1000)));
@@ -212,39 +212,39 @@ int cmdRpc(const Args& a) {
   return status;
 }
 
-int cmdRpcServer(const Args& a) {
+int cmd_rpc_server(const Args& a) {
   const std::string& name = arg(a, 0, "port name");
-  checkPortName(name);
-  if (!a.echo) usageError("rpcserver needs --echo (the only behaviour it has)");
+  check_port_name(name);
+  if (!a.echo) usage_error("rpcserver needs --echo (the only behaviour it has)");
   RpcServer server;
   server.setHandler([](const Bottle& req, Bottle& reply) { reply = req; });
   server.open(name);
-  waitForSignal();
+  wait_for_signal();
   server.close();
   return 0;
 }
 
-int cmdConnect(const Args& a) {
+int cmd_connect(const Args& a) {
   const std::string& src = arg(a, 0, "source port");
   const std::string& dst = arg(a, 1, "destination port");
   std::string carrier = a.positional.size() > 2 ? a.positional[2] : "";
-  if (!carrier.empty() && !carrierFromName(carrier))
-    usageError("unknown carrier '" + carrier + "' (tcp, fast_tcp, text, text_ack)");
-  AdminResult r = connectPorts(NameClient(), src, dst, carrier);
+  if (!carrier.empty() && !carrier_from_name(carrier))
+    usage_error("unknown carrier '" + carrier + "' (tcp, fast_tcp, text, text_ack)");
+  AdminResult r = connect_ports(NameClient(), src, dst, carrier);
   std::fprintf(r.ok ? stdout : stderr, "%s\n", r.message.c_str());
   return r.ok ? 0 : 1;
 }
 
-int cmdDisconnect(const Args& a) {
+int cmd_disconnect(const Args& a) {
   const std::string& src = arg(a, 0, "source port");
   const std::string& dst = arg(a, 1, "destination port");
-  AdminResult r = disconnectPorts(NameClient(), src, dst);
+  AdminResult r = disconnect_ports(NameClient(), src, dst);
   std::fprintf(r.ok ? stdout : stderr, "%s\n",
                r.ok ? r.message.c_str() : "Failure: no such connection");
   return r.ok ? 0 : 1;
 }
 
-int cmdPing(const Args& a) {
+int cmd_ping(const Args& a) {
   const std::string& name = arg(a, 0, "port name");
   NameClient nc;
   auto c = nc.query(name);
@@ -255,12 +255,12 @@ int cmdPing(const Args& a) {
   auto timeout =
       std::chrono::milliseconds(a.timeout > 0 ? static_cast<long>(a.timeout * 1000) : 5000);
   auto t0 = std::chrono::steady_clock::now();
-  Bottle ver = adminRequest(*c, Bottle::fromString("[ver]"), timeout);
+  Bottle ver = admin_request(*c, Bottle::fromString("[ver]"), timeout);
   double ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   bool ok = ver.get(0).asString() == "ver";
   if (a.json) {
-    std::cout << nlohmann::json{{"port", toJson(*c)},
+    std::cout << nlohmann::json{{"port", to_json(*c)},
                                 {"ok", ok},
                                 {"reply", ver.toString()},
                                 {"ms", ms}}

@@ -15,19 +15,19 @@ struct Args {
   double timeout = 0.0;  // rpc / ping: seconds (0: none / default)
 };
 
-int cmdName(const Args& a);
-int cmdRead(const Args& a);
-int cmdWrite(const Args& a);
-int cmdRpc(const Args& a);
-int cmdRpcServer(const Args& a);
-int cmdConnect(const Args& a);
-int cmdDisconnect(const Args& a);
-int cmdPing(const Args& a);
+int cmd_name(const Args& a);
+int cmd_read(const Args& a);
+int cmd_write(const Args& a);
+int cmd_rpc(const Args& a);
+int cmd_rpc_server(const Args& a);
+int cmd_connect(const Args& a);
+int cmd_disconnect(const Args& a);
+int cmd_ping(const Args& a);
 
-// Blocks SIGINT/SIGTERM in every thread; waitForSignal() then returns when one arrives.
-void blockStopSignals();
-void waitForSignal();
+// Blocks SIGINT/SIGTERM in every thread; wait_for_signal() then returns when one arrives.
+void block_stop_signals();
+void wait_for_signal();
 
-[[noreturn]] void usageError(const std::string& why);
+[[noreturn]] void usage_error(const std::string& why);
 
 }  // namespace vtloc::tool

@@ -29,7 +29,7 @@ const char* kHelp =
 }  // namespace
 
 namespace vtloc::tool {
-void usageError(const std::string& why) {
+void usage_error(const std::string& why) {
   std::fprintf(stderr, "vtloc: %s (see vtloc --help)\n", why.c_str());
   std::exit(2);
 }
@@ -37,7 +37,7 @@ void usageError(const std::string& why) {
 
 int main(int argc, char** argv) {
   using namespace vtloc::tool;
-  if (argc < 2) usageError("missing command");
+  if (argc < 2) usage_error("missing command");
   std::string cmd = argv[1];
   if (cmd == "--help" || cmd == "-h" || cmd == "help") {
     std::fputs(kHelp, stdout);
@@ -47,7 +47,7 @@ int main(int argc, char** argv) {
   for (int i = 2; i < argc; ++i) {
     std::string s = argv[i];
     auto value = [&]() -> std::string {
-      if (i + 1 >= argc) usageError(s + " needs a value");
+      if (i + 1 >= argc) usage_error(s + " needs a value");
       return argv[++i];
     };
     if (s == "--help" || s == "-h") {
@@ -63,33 +63,33 @@ int main(int argc, char** argv) {
       a.strict = true;
     } else if (s == "--count") {
       a.count = std::atol(value().c_str());
-      if (a.count <= 0) usageError("--count needs a positive number");
+      if (a.count <= 0) usage_error("--count needs a positive number");
     } else if (s == "--timeout") {
       a.timeout = std::atof(value().c_str());
-      if (a.timeout <= 0) usageError("--timeout needs a positive number of seconds");
+      if (a.timeout <= 0) usage_error("--timeout needs a positive number of seconds");
     } else if (s == "--dialect") {
       std::string d = value();
-      if (d != "3" && d != "4") usageError("--dialect must be 3 or 4");
-      vtloc::ports::setDefaultDialect(d == "4" ? vtloc::ports::Dialect::yarp4
-                                               : vtloc::ports::Dialect::yarp3);
+      if (d != "3" && d != "4") usage_error("--dialect must be 3 or 4");
+      vtloc::ports::set_default_dialect(d == "4" ? vtloc::ports::Dialect::yarp4
+                                                 : vtloc::ports::Dialect::yarp3);
     } else if (s.rfind("--", 0) == 0) {
-      usageError("unknown option '" + s + "'");
+      usage_error("unknown option '" + s + "'");
     } else {
       a.positional.push_back(s);
     }
   }
   static const std::map<std::string, int (*)(const Args&)> commands = {
-      {"name", cmdName},
-      {"read", cmdRead},
-      {"write", cmdWrite},
-      {"rpc", cmdRpc},
-      {"rpcserver", cmdRpcServer},
-      {"connect", cmdConnect},
-      {"disconnect", cmdDisconnect},
-      {"ping", cmdPing}};
+      {"name", cmd_name},
+      {"read", cmd_read},
+      {"write", cmd_write},
+      {"rpc", cmd_rpc},
+      {"rpcserver", cmd_rpc_server},
+      {"connect", cmd_connect},
+      {"disconnect", cmd_disconnect},
+      {"ping", cmd_ping}};
   auto it = commands.find(cmd);
-  if (it == commands.end()) usageError("unknown command '" + cmd + "'");
-  blockStopSignals();
+  if (it == commands.end()) usage_error("unknown command '" + cmd + "'");
+  block_stop_signals();
   try {
     return it->second(a);
   } catch (const std::exception& e) {

@@ -6,18 +6,18 @@
 
 namespace vtloc::ports {
 
-Bottle adminRequest(const Contact& c, const Bottle& cmd, std::chrono::milliseconds timeout) {
+Bottle admin_request(const Contact& c, const Bottle& cmd, std::chrono::milliseconds timeout) {
   auto s = TcpStream::connect({c.host, c.port}, timeout);
-  s->setTimeout(timeout);
-  s->write(carrierMagic(Carrier::text_ack) + "admin\r\n");
-  s->readLine(1000);  // Welcome admin
+  s->set_timeout(timeout);
+  s->write(carrier_magic(Carrier::text_ack) + "admin\r\n");
+  s->read_line(1000);  // Welcome admin
   s->write("a\r\n" + cmd.toString() + "\r\n");
-  std::string text = s->readLine();
-  while (bottleTextNeedsMore(text)) {
+  std::string text = s->read_line();
+  while (bottle_text_needs_more(text)) {
     text.push_back('\n');
-    text += s->readLine();
+    text += s->read_line();
   }
-  std::string ack = s->readLine(1000);
+  std::string ack = s->read_line(1000);
   if (ack != "<ACK>") throw ProtocolError("admin reply from " + c.name + " lacks <ACK>");
   s->close();
   return Bottle::fromString(text);
@@ -36,7 +36,7 @@ std::optional<Contact> lookup(const NameClient& nc, const std::string& name, Adm
   }
 }
 
-AdminResult fromReply(const Bottle& reply) {
+AdminResult from_reply(const Bottle& reply) {
   AdminResult r;
   const Value& v0 = reply.get(0);
   std::string text = reply.get(1).asString();
@@ -51,8 +51,8 @@ AdminResult fromReply(const Bottle& reply) {
 
 }  // namespace
 
-AdminResult connectPorts(const NameClient& nc, const std::string& src, const std::string& dst,
-                         const std::string& carrier) {
+AdminResult connect_ports(const NameClient& nc, const std::string& src, const std::string& dst,
+                          const std::string& carrier) {
   AdminResult r;
   auto a = lookup(nc, src, r);
   if (!a) return r;
@@ -63,14 +63,14 @@ AdminResult connectPorts(const NameClient& nc, const std::string& src, const std
   cmd.addVocab32("add");
   cmd.addString(via + ":/" + dst);
   try {
-    return fromReply(adminRequest(*a, cmd));
+    return from_reply(admin_request(*a, cmd));
   } catch (const std::exception& e) {
     r.message = "cannot reach " + src + ": " + e.what();
     return r;
   }
 }
 
-AdminResult disconnectPorts(const NameClient& nc, const std::string& src, const std::string& dst) {
+AdminResult disconnect_ports(const NameClient& nc, const std::string& src, const std::string& dst) {
   AdminResult r;
   auto a = lookup(nc, src, r);
   if (!a) return r;
@@ -78,15 +78,15 @@ AdminResult disconnectPorts(const NameClient& nc, const std::string& src, const 
   cmd.addVocab32("del");
   cmd.addString(dst);
   try {
-    return fromReply(adminRequest(*a, cmd));
+    return from_reply(admin_request(*a, cmd));
   } catch (const std::exception& e) {
     r.message = "cannot reach " + src + ": " + e.what();
     return r;
   }
 }
 
-std::optional<std::string> connectionCarrier(const NameClient& nc, const std::string& src,
-                                             const std::string& dst) {
+std::optional<std::string> connection_carrier(const NameClient& nc, const std::string& src,
+                                              const std::string& dst) {
   AdminResult r;
   auto a = lookup(nc, src, r);
   if (!a) return std::nullopt;
@@ -94,7 +94,7 @@ std::optional<std::string> connectionCarrier(const NameClient& nc, const std::st
   cmd.addVocab32("list");
   cmd.addVocab32("out");
   cmd.addString(dst);
-  Bottle reply = adminRequest(*a, cmd);
+  Bottle reply = admin_request(*a, cmd);
   const Value& c = reply.find("carrier");
   if (c.isNull()) return std::nullopt;
   return c.asString();

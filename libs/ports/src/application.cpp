@@ -39,12 +39,12 @@ class Loader {
     throw ConfigError(file_, e.GetLineNum(), "<" + std::string(e.Name()) + ">: " + problem);
   }
 
-  void checkChildren(const XMLElement& parent, const std::vector<std::string>& known) const {
+  void check_children(const XMLElement& parent, const std::vector<std::string>& known) const {
     for (const XMLElement* c = parent.FirstChildElement(); c; c = c->NextSiblingElement()) {
       const std::string name = c->Name();
       if (std::find(known.begin(), known.end(), name) == known.end()) {
         fail(*c, "unknown element inside <" + std::string(parent.Name()) + ">" +
-                     didYouMean(name, known));
+                     did_you_mean(name, known));
       }
     }
   }
@@ -111,7 +111,7 @@ class Loader {
   }
 
   std::vector<AppPortDependency> dependencies(const XMLElement& e) const {
-    checkChildren(e, {"port"});
+    check_children(e, {"port"});
     std::vector<AppPortDependency> out;
     for (const XMLElement* p = e.FirstChildElement("port"); p; p = p->NextSiblingElement("port")) {
       AppPortDependency d;
@@ -140,7 +140,7 @@ class Loader {
   }
 
   void ensure(const XMLElement& e, AppModule& m) const {
-    checkChildren(e, {"wait"});
+    check_children(e, {"wait"});
     for (const XMLElement* w = e.FirstChildElement("wait"); w; w = w->NextSiblingElement("wait")) {
       const std::string when = attribute(*w, "when");
       const double s = seconds(*w, text(*w));
@@ -155,7 +155,7 @@ class Loader {
   }
 
   AppModule module(const XMLElement& e) const {
-    checkChildren(
+    check_children(
         e, {"name", "parameters", "node", "prefix", "environment", "workdir", "stdio", "display",
             "deployer", "rank", "dependencies", "ensure", "portmap", "geometry", "description"});
     AppModule m;
@@ -191,7 +191,7 @@ class Loader {
   }
 
   AppConnection connection(const XMLElement& e) const {
-    checkChildren(e, {"from", "to", "output", "input", "protocol", "geometry"});
+    check_children(e, {"from", "to", "output", "input", "protocol", "geometry"});
     AppConnection c;
     c.line = e.GetLineNum();
     c.persist = boolean(e, "persist");
@@ -215,7 +215,7 @@ class Loader {
   }
 
   AppInclude include(const XMLElement& e) const {
-    checkChildren(e, {"name", "prefix"});
+    check_children(e, {"name", "prefix"});
     AppInclude inc;
     inc.line = e.GetLineNum();
     if (const XMLElement* n = e.FirstChildElement("name")) inc.name = text(*n);
@@ -225,8 +225,8 @@ class Loader {
   }
 
   Application application(const XMLElement& root) {
-    checkChildren(root, {"name", "description", "version", "authors", "var", "dependencies",
-                         "module", "application", "arbitrator", "connection"});
+    check_children(root, {"name", "description", "version", "authors", "var", "dependencies",
+                          "module", "application", "arbitrator", "connection"});
     Application app;
     app.file = file_;
     // Variables first, so that they may be used anywhere in the file.
@@ -246,7 +246,7 @@ class Loader {
       } else if (n == "version") {
         app.version = text(*c);
       } else if (n == "authors") {
-        checkChildren(*c, {"author"});
+        check_children(*c, {"author"});
         for (const XMLElement* a = c->FirstChildElement("author"); a;
              a = a->NextSiblingElement("author")) {
           app.authors.push_back({text(*a), attribute(*a, "email")});
@@ -269,8 +269,8 @@ class Loader {
   std::map<std::string, std::string> vars_;
 };
 
-void flattenInto(Application& out, const Application& app, const std::string& prefix,
-                 const std::function<Application(const std::string&)>& resolve, int depth) {
+void flatten_into(Application& out, const Application& app, const std::string& prefix,
+                  const std::function<Application(const std::string&)>& resolve, int depth) {
   if (depth > 8) {
     throw ConfigError(app.file, 0, "nested applications deeper than 8 levels (a cycle?)");
   }
@@ -284,27 +284,28 @@ void flattenInto(Application& out, const Application& app, const std::string& pr
     out.connections.push_back(std::move(c));
   }
   for (const auto& inc : app.applications) {
-    flattenInto(out, resolve(inc.name), prefix + inc.prefix, resolve, depth + 1);
+    flatten_into(out, resolve(inc.name), prefix + inc.prefix, resolve, depth + 1);
   }
 }
 
 }  // namespace
 
-Application parseApplication(std::string_view xml, const std::string& file_label) {
+Application parse_application(std::string_view xml, const std::string& file_label) {
   return Loader(file_label).load(xml);
 }
 
-Application loadApplication(const std::filesystem::path& file) {
-  return parseApplication(readConfigFile(file.string(), kMaxApplicationFileBytes), file.string());
+Application load_application(const std::filesystem::path& file) {
+  return parse_application(read_config_file(file.string(), kMaxApplicationFileBytes),
+                           file.string());
 }
 
-Application flattenApplication(const Application& app,
-                               const std::function<Application(const std::string&)>& resolve) {
+Application flatten_application(const Application& app,
+                                const std::function<Application(const std::string&)>& resolve) {
   Application out = app;
   out.modules.clear();
   out.connections.clear();
   out.applications.clear();
-  flattenInto(out, app, "", resolve, 0);
+  flatten_into(out, app, "", resolve, 0);
   return out;
 }
 

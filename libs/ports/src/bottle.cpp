@@ -25,7 +25,7 @@ Bottle Bottle::tail() const {
 }
 
 namespace {
-bool isKey(const Value& v, std::string_view key) {
+bool is_key(const Value& v, std::string_view key) {
   return (v.isString() || v.isVocab()) && v.asString() == key;
 }
 }  // namespace
@@ -34,9 +34,9 @@ const Value& Bottle::find(std::string_view key) const {
   static const Value null;
   for (std::size_t i = 0; i < items_.size(); ++i) {
     const Value& v = items_[i];
-    if (isKey(v, key)) return get(i + 1);
+    if (is_key(v, key)) return get(i + 1);
     if (const Bottle* sub = v.asList();
-        sub != nullptr && sub->size() > 0 && isKey(sub->get(0), key))
+        sub != nullptr && sub->size() > 0 && is_key(sub->get(0), key))
       return sub->get(1);
   }
   return null;
@@ -45,7 +45,7 @@ const Value& Bottle::find(std::string_view key) const {
 bool Bottle::hasGroup(std::string_view key) const {
   for (const Value& v : items_)
     if (const Bottle* sub = v.asList();
-        sub != nullptr && sub->size() > 0 && isKey(sub->get(0), key))
+        sub != nullptr && sub->size() > 0 && is_key(sub->get(0), key))
       return true;
   return false;
 }
@@ -53,7 +53,7 @@ bool Bottle::hasGroup(std::string_view key) const {
 Bottle Bottle::findGroup(std::string_view key) const {
   for (const Value& v : items_)
     if (const Bottle* sub = v.asList();
-        sub != nullptr && sub->size() > 0 && isKey(sub->get(0), key))
+        sub != nullptr && sub->size() > 0 && is_key(sub->get(0), key))
       return *sub;
   return {};
 }

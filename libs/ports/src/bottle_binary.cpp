@@ -11,7 +11,7 @@ namespace {
 
 std::int32_t specialization(const Bottle& b, Dialect d);
 
-std::int32_t wireTag(const Value& v, Dialect d) {
+std::int32_t wire_tag(const Value& v, Dialect d) {
   switch (v.kind()) {
     case Value::Kind::int8:
       return tag::int8;
@@ -47,53 +47,53 @@ std::int32_t wireTag(const Value& v, Dialect d) {
 // All items share one non-list tag: that tag, and the items are written without tags.
 std::int32_t specialization(const Bottle& b, Dialect d) {
   if (b.empty()) return 0;
-  std::int32_t t = wireTag(b.get(0), d);
+  std::int32_t t = wire_tag(b.get(0), d);
   if (t & tag::list) return 0;
   for (const Value& v : b.items())
-    if (wireTag(v, d) != t) return 0;
+    if (wire_tag(v, d) != t) return 0;
   return t;
 }
 
-void writeBody(const Bottle& b, std::int32_t spec, std::string& out, Dialect d);
+void write_body(const Bottle& b, std::int32_t spec, std::string& out, Dialect d);
 
-void writeRaw(const Value& v, std::string& out, Dialect d) {
+void write_raw(const Value& v, std::string& out, Dialect d) {
   switch (v.kind()) {
     case Value::Kind::int8:
-      putLE(out, static_cast<std::int8_t>(v.asInt64()));
+      put_le(out, static_cast<std::int8_t>(v.asInt64()));
       break;
     case Value::Kind::int16:
-      putLE(out, static_cast<std::int16_t>(v.asInt64()));
+      put_le(out, static_cast<std::int16_t>(v.asInt64()));
       break;
     case Value::Kind::int32:
-      putLE(out, static_cast<std::int32_t>(v.asInt64()));
+      put_le(out, static_cast<std::int32_t>(v.asInt64()));
       break;
     case Value::Kind::int64:
-      putLE(out, v.asInt64());
+      put_le(out, v.asInt64());
       break;
     case Value::Kind::float32:
-      putLE(out, static_cast<float>(v.asFloat64()));
+      put_le(out, static_cast<float>(v.asFloat64()));
       break;
     case Value::Kind::float64:
-      putLE(out, v.asFloat64());
+      put_le(out, v.asFloat64());
       break;
     case Value::Kind::vocab32:
-      putLE(out, static_cast<std::int32_t>(v.asVocabCode()));
+      put_le(out, static_cast<std::int32_t>(v.asVocabCode()));
       break;
     case Value::Kind::vocab64:
       if (d == Dialect::yarp4) {
-        putLE(out, v.asVocabCode());
+        put_le(out, v.asVocabCode());
       } else {
-        putLE(out, static_cast<std::int32_t>(v.asVocabCode() & 0xFFFFFFFF));
+        put_le(out, static_cast<std::int32_t>(v.asVocabCode() & 0xFFFFFFFF));
       }
       break;
     case Value::Kind::string:
     case Value::Kind::blob:
-      putI32(out, static_cast<std::int32_t>(v.asBlob().size()));
+      put_i32(out, static_cast<std::int32_t>(v.asBlob().size()));
       out += v.asBlob();
       break;
     case Value::Kind::list: {
       const Bottle& sub = *v.asList();
-      writeBody(sub, specialization(sub, d), out, d);
+      write_body(sub, specialization(sub, d), out, d);
       break;
     }
     case Value::Kind::dict:
@@ -104,15 +104,15 @@ void writeRaw(const Value& v, std::string& out, Dialect d) {
   }
 }
 
-void writeBody(const Bottle& b, std::int32_t spec, std::string& out, Dialect d) {
-  putI32(out, static_cast<std::int32_t>(b.size()));
+void write_body(const Bottle& b, std::int32_t spec, std::string& out, Dialect d) {
+  put_i32(out, static_cast<std::int32_t>(b.size()));
   for (const Value& v : b.items()) {
-    if (spec == 0) putI32(out, wireTag(v, d));
-    writeRaw(v, out, d);
+    if (spec == 0) put_i32(out, wire_tag(v, d));
+    write_raw(v, out, d);
   }
 }
 
-std::size_t rawMinSize(std::int32_t t) {
+std::size_t raw_min_size(std::int32_t t) {
   switch (t) {
     case tag::int8:
       return 1;
@@ -128,12 +128,12 @@ class Decoder {
   Decoder(ByteSource& src, Dialect d, const BottleLimits& limits)
       : src_(src), dialect_(d), limits_(limits), start_(src.position()) {}
 
-  Bottle readTop(std::size_t depth) {
+  Bottle read_top(std::size_t depth) {
     std::size_t at = src_.position();
     std::int32_t t = i32();
     if ((t & ~0xFF) != tag::list) fail("top-level tag " + std::to_string(t) + " is not a list", at);
     Bottle b;
-    readBody(b, t & 0xFF, depth);
+    read_body(b, t & 0xFF, depth);
     return b;
   }
 
@@ -143,14 +143,14 @@ class Decoder {
   }
 
   const char* take(std::size_t n) {
-    if (src_.position() - start_ + n > limits_.maxBytes)
-      fail("larger than the limit of " + std::to_string(limits_.maxBytes) + " bytes",
+    if (src_.position() - start_ + n > limits_.max_bytes)
+      fail("larger than the limit of " + std::to_string(limits_.max_bytes) + " bytes",
            src_.position());
     return src_.take(n);
   }
-  std::int32_t i32() { return getI32(take(4)); }
+  std::int32_t i32() { return get_i32(take(4)); }
 
-  void checkSub(std::int32_t sub, std::size_t at) {
+  void check_sub(std::int32_t sub, std::size_t at) {
     switch (sub) {
       case 0:
       case tag::int8:
@@ -170,27 +170,27 @@ class Decoder {
     }
   }
 
-  void readBody(Bottle& b, std::int32_t sub, std::size_t depth) {
-    if (depth > limits_.maxDepth) fail("lists nested too deeply", src_.position());
-    checkSub(sub, src_.position());
+  void read_body(Bottle& b, std::int32_t sub, std::size_t depth) {
+    if (depth > limits_.max_depth) fail("lists nested too deeply", src_.position());
+    check_sub(sub, src_.position());
     std::size_t at = src_.position();
     std::int32_t n = i32();
     if (n < 0) fail("negative item count " + std::to_string(n), at);
     std::size_t count = static_cast<std::size_t>(n);
-    std::size_t min_each = sub ? rawMinSize(sub) : 4;
+    std::size_t min_each = sub ? raw_min_size(sub) : 4;
     if (count > src_.available() / min_each)
       fail("item count " + std::to_string(n) + " exceeds the input", at);
     items_ += count;
-    if (items_ > limits_.maxItems) fail("too many items", at);
+    if (items_ > limits_.max_items) fail("too many items", at);
     b.items().reserve(std::min<std::size_t>(count, 1u << 16));
     for (std::size_t k = 0; k < count; ++k) {
       std::size_t item_at = src_.position();
       std::int32_t t = sub ? sub : i32();
-      b.add(readItem(t, depth, item_at));
+      b.add(read_item(t, depth, item_at));
     }
   }
 
-  std::string readBytes() {
+  std::string read_bytes() {
     std::size_t at = src_.position();
     std::int32_t len = i32();
     if (len < 0) fail("negative length " + std::to_string(len), at);
@@ -200,43 +200,43 @@ class Decoder {
     return std::string(p, static_cast<std::size_t>(len));
   }
 
-  Value readItem(std::int32_t t, std::size_t depth, std::size_t at) {
+  Value read_item(std::int32_t t, std::size_t depth, std::size_t at) {
     switch (t) {
       case tag::int8:
-        return Value::makeInt8(getLE<std::int8_t>(take(1)));
+        return Value::makeInt8(get_le<std::int8_t>(take(1)));
       case tag::int16:
-        return Value::makeInt16(getLE<std::int16_t>(take(2)));
+        return Value::makeInt16(get_le<std::int16_t>(take(2)));
       case tag::int32:
         return Value::makeInt32(i32());
       case tag::int64:
-        return Value::makeInt64(getLE<std::int64_t>(take(8)));
+        return Value::makeInt64(get_le<std::int64_t>(take(8)));
       case tag::vocab32:
         return Value::makeVocab32Code(i32());
       case tag::vocab64:
-        return Value::makeVocab64Code(getLE<std::int64_t>(take(8)));
+        return Value::makeVocab64Code(get_le<std::int64_t>(take(8)));
       case tag::float32_v3:
-        return Value::makeFloat32(getLE<float>(take(4)));
+        return Value::makeFloat32(get_le<float>(take(4)));
       case tag::float64_v4:
-        return Value::makeFloat64(getLE<double>(take(8)));
+        return Value::makeFloat64(get_le<double>(take(8)));
       case 10:  // the one ambiguous tag: float64 in 3.x, float32 in 4.x
-        if (dialect_ == Dialect::yarp3) return Value::makeFloat64(getLE<double>(take(8)));
-        return Value::makeFloat32(getLE<float>(take(4)));
+        if (dialect_ == Dialect::yarp3) return Value::makeFloat64(get_le<double>(take(8)));
+        return Value::makeFloat32(get_le<float>(take(4)));
       // Strings keep every byte, a trailing NUL too (as 3.12 and 4.0 do), so that round trips
       // are exact; writers before 2015 that appended a NUL show it as a last character.
       case tag::string:
-        return Value::makeString(readBytes());
+        return Value::makeString(read_bytes());
       case tag::blob:
-        return Value::makeBlob(readBytes());
+        return Value::makeBlob(read_bytes());
       default:
         break;
     }
     if (t == (tag::list | tag::dict)) {
-      if (depth + 1 > limits_.maxDepth) fail("lists nested too deeply", at);
-      return Value::makeDict(readTop(depth + 1));
+      if (depth + 1 > limits_.max_depth) fail("lists nested too deeply", at);
+      return Value::makeDict(read_top(depth + 1));
     }
     if ((t & ~0xFF) == tag::list) {
       Bottle sub;
-      readBody(sub, t & 0xFF, depth + 1);
+      read_body(sub, t & 0xFF, depth + 1);
       return Value::makeList(std::move(sub));
     }
     fail("unrecognized object code " + std::to_string(t), at);
@@ -253,8 +253,8 @@ class Decoder {
 
 void Bottle::appendBinary(std::string& out, Dialect d) const {
   std::int32_t spec = specialization(*this, d);
-  putI32(out, tag::list | spec);
-  writeBody(*this, spec, out, d);
+  put_i32(out, tag::list | spec);
+  write_body(*this, spec, out, d);
 }
 
 std::string Bottle::toBinary(Dialect d) const {
@@ -263,14 +263,14 @@ std::string Bottle::toBinary(Dialect d) const {
   return out;
 }
 
-Bottle readBinaryBottle(ByteSource& src, Dialect d, const BottleLimits& limits) {
-  return Decoder(src, d, limits).readTop(0);
+Bottle read_binary_bottle(ByteSource& src, Dialect d, const BottleLimits& limits) {
+  return Decoder(src, d, limits).read_top(0);
 }
 
 Bottle Bottle::fromBinary(std::string_view bytes, Dialect d, const BottleLimits& limits,
                           std::size_t* consumed) {
   MemorySource src(bytes);
-  Bottle b = readBinaryBottle(src, d, limits);
+  Bottle b = read_binary_bottle(src, d, limits);
   if (consumed != nullptr) {
     *consumed = src.position();
   } else if (src.position() != bytes.size()) {

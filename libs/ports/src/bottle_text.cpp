@@ -10,12 +10,12 @@
 namespace vtloc::ports {
 namespace {
 
-bool isSeparator(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == ','; }
-bool isDigit(char c) { return c >= '0' && c <= '9'; }
-bool isHex(char c) { return isDigit(c) || (c >= 'a' && c <= 'f') || (c >= 'A' && c <= 'F'); }
+bool is_separator(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == ','; }
+bool is_digit(char c) { return c >= '0' && c <= '9'; }
+bool is_hex(char c) { return is_digit(c) || (c >= 'a' && c <= 'f') || (c >= 'A' && c <= 'F'); }
 
 // Integer syntax: [+-]digits or [+-]0x<1..8 hex digits>.
-bool parseInteger(const std::string& t, std::int64_t& out) {
+bool parse_integer(const std::string& t, std::int64_t& out) {
   std::size_t i = (t[0] == '+' || t[0] == '-') ? 1 : 0;
   if (i >= t.size()) return false;
   int base = 10;
@@ -23,10 +23,10 @@ bool parseInteger(const std::string& t, std::int64_t& out) {
     base = 16;
     if (t.size() - i - 2 > 8) return false;
     for (std::size_t k = i + 2; k < t.size(); ++k)
-      if (!isHex(t[k])) return false;
+      if (!is_hex(t[k])) return false;
   } else {
     for (std::size_t k = i; k < t.size(); ++k)
-      if (!isDigit(t[k])) return false;
+      if (!is_digit(t[k])) return false;
   }
   errno = 0;
   char* end = nullptr;
@@ -36,13 +36,13 @@ bool parseInteger(const std::string& t, std::int64_t& out) {
   return true;
 }
 
-bool parseFloat(const std::string& t, double& out) {
+bool parse_float(const std::string& t, double& out) {
   if (t == "inf" || t == "+inf" || t == "-inf" || t == "nan") {
     out = std::strtod(t.c_str(), nullptr);
     return true;
   }
   char c = t[0];
-  if (!(isDigit(c) || c == '+' || c == '-' || c == '.')) return false;
+  if (!(is_digit(c) || c == '+' || c == '-' || c == '.')) return false;
   if (t.find_first_of(".eE") == std::string::npos) return false;
   char* end = nullptr;
   double v = std::strtod(t.c_str(), &end);
@@ -58,7 +58,7 @@ class TextParser {
 
   Bottle parse() {
     Bottle b;
-    parseItems(b, '\0', 0);
+    parse_items(b, '\0', 0);
     return b;
   }
 
@@ -68,12 +68,12 @@ class TextParser {
   }
 
   void count() {
-    if (++items_ > limits_.maxItems) fail("too many items", pos_);
+    if (++items_ > limits_.max_items) fail("too many items", pos_);
   }
 
-  void parseItems(Bottle& out, char close, std::size_t open_at) {
+  void parse_items(Bottle& out, char close, std::size_t open_at) {
     for (;;) {
-      while (pos_ < s_.size() && isSeparator(s_[pos_])) ++pos_;
+      while (pos_ < s_.size() && is_separator(s_[pos_])) ++pos_;
       if (pos_ >= s_.size()) {
         if (close != '\0')
           fail(std::string("unbalanced '") + (close == ')' ? '(' : '{') + "'", open_at);
@@ -87,46 +87,46 @@ class TextParser {
       if (c == ')' || c == '}' || c == ']') fail(std::string("unexpected '") + c + "'", pos_);
       count();
       if (c == '(') {
-        if (depth_ + 1 > limits_.maxDepth) fail("lists nested too deeply", pos_);
+        if (depth_ + 1 > limits_.max_depth) fail("lists nested too deeply", pos_);
         std::size_t at = pos_++;
         ++depth_;
         Bottle sub;
-        parseItems(sub, ')', at);
+        parse_items(sub, ')', at);
         --depth_;
         out.add(Value::makeList(std::move(sub)));
       } else if (c == '{') {
-        out.add(parseBlob());
+        out.add(parse_blob());
       } else if (c == '[') {
-        out.add(parseVocab());
+        out.add(parse_vocab());
       } else if (c == '"') {
-        out.add(Value::makeString(parseQuoted()));
+        out.add(Value::makeString(parse_quoted()));
       } else {
-        out.add(parseBare());
+        out.add(parse_bare());
       }
     }
   }
 
-  Value parseBlob() {
+  Value parse_blob() {
     std::size_t at = pos_++;
     std::string bytes;
     for (;;) {
-      while (pos_ < s_.size() && isSeparator(s_[pos_])) ++pos_;
+      while (pos_ < s_.size() && is_separator(s_[pos_])) ++pos_;
       if (pos_ >= s_.size()) fail("unbalanced '{'", at);
       if (s_[pos_] == '}') {
         ++pos_;
         return Value::makeBlob(std::move(bytes));
       }
       std::size_t start = pos_;
-      while (pos_ < s_.size() && !isSeparator(s_[pos_]) && s_[pos_] != '}') ++pos_;
+      while (pos_ < s_.size() && !is_separator(s_[pos_]) && s_[pos_] != '}') ++pos_;
       std::string tok(s_.substr(start, pos_ - start));
       std::int64_t v = 0;
-      if (!parseInteger(tok, v) || v < -128 || v > 255)
+      if (!parse_integer(tok, v) || v < -128 || v > 255)
         fail("blob byte '" + tok + "' is not 0..255", start);
       bytes.push_back(static_cast<char>(v & 0xFF));
     }
   }
 
-  Value parseVocab() {
+  Value parse_vocab() {
     std::size_t at = pos_++;
     std::size_t end = s_.find(']', pos_);
     if (end == std::string_view::npos) fail("unbalanced '['", at);
@@ -139,7 +139,7 @@ class TextParser {
     return Value::makeVocab32(word);
   }
 
-  std::string parseQuoted() {
+  std::string parse_quoted() {
     std::size_t at = pos_++;
     std::string out;
     while (pos_ < s_.size()) {
@@ -171,7 +171,7 @@ class TextParser {
     fail("unterminated string", at);
   }
 
-  Value parseBare() {
+  Value parse_bare() {
     std::string tok;
     bool escaped = false;
     while (pos_ < s_.size()) {
@@ -182,7 +182,7 @@ class TextParser {
         escaped = true;
         continue;
       }
-      if (isSeparator(c) || c == '(' || c == ')' || c == '{' || c == '}' || c == '"') break;
+      if (is_separator(c) || c == '(' || c == ')' || c == '{' || c == '}' || c == '"') break;
       tok.push_back(c);
       ++pos_;
     }
@@ -191,12 +191,12 @@ class TextParser {
       if (tok == "false") return Value::makeVocab32Code(0);
       if (tok == "null") return Value::makeVocab32("null");
       std::int64_t i = 0;
-      if (parseInteger(tok, i)) {
+      if (parse_integer(tok, i)) {
         if (i >= INT32_MIN && i <= INT32_MAX) return Value::makeInt32(static_cast<std::int32_t>(i));
         return Value::makeInt64(i);
       }
       double f = 0;
-      if (parseFloat(tok, f)) return Value::makeFloat64(f);
+      if (parse_float(tok, f)) return Value::makeFloat64(f);
     }
     return Value::makeString(std::move(tok));
   }
@@ -209,7 +209,7 @@ class TextParser {
   std::size_t items_ = 0;
 };
 
-std::string formatFloat(double v, int digits) {
+std::string format_float(double v, int digits) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.*g", digits, v);
   std::string s(buf);
@@ -218,8 +218,8 @@ std::string formatFloat(double v, int digits) {
   return s;
 }
 
-bool plainChar(char c) {
-  return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || isDigit(c) || c == '_' || c == '.' ||
+bool plain_char(char c) {
+  return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || is_digit(c) || c == '_' || c == '.' ||
          c == '-';
 }
 
@@ -239,10 +239,10 @@ Bottle Bottle::fromString(std::string_view text, Dialect d, const BottleLimits& 
   return TextParser(text, d, limits).parse();
 }
 
-std::string quoteIfNeeded(std::string_view s) {
+std::string quote_if_needed(std::string_view s) {
   bool quote = s.empty() || s == "true" || s == "false" || s == "null" || s == "inf" ||
-               s == "nan" || isDigit(s[0]) || s[0] == '.' || s[0] == '-';
-  for (char c : s) quote = quote || !plainChar(c);
+               s == "nan" || is_digit(s[0]) || s[0] == '.' || s[0] == '-';
+  for (char c : s) quote = quote || !plain_char(c);
   if (!quote) return std::string(s);
   std::string out = "\"";
   for (char c : s) {
@@ -280,17 +280,17 @@ std::string Value::toString() const {
     case Kind::int64:
       return std::to_string(i_);
     case Kind::float32:
-      return formatFloat(f_, FLT_DECIMAL_DIG);
+      return format_float(f_, FLT_DECIMAL_DIG);
     case Kind::float64:
-      return formatFloat(f_, DECIMAL_DIG);
+      return format_float(f_, DECIMAL_DIG);
     case Kind::vocab32:
       if (i_ == '1') return "true";
       if (i_ == 0) return "false";
-      return bracket('[', decodeVocab(i_), ']');
+      return bracket('[', decode_vocab(i_), ']');
     case Kind::vocab64:
-      return bracket('[', decodeVocab(i_), ']');
+      return bracket('[', decode_vocab(i_), ']');
     case Kind::string:
-      return quoteIfNeeded(s_);
+      return quote_if_needed(s_);
     case Kind::blob: {
       std::string out = "{";
       for (std::size_t k = 0; k < s_.size(); ++k) {
@@ -316,7 +316,7 @@ std::string Bottle::toString() const {
   return out;
 }
 
-bool bottleTextNeedsMore(std::string_view text) {
+bool bottle_text_needs_more(std::string_view text) {
   int depth = 0;
   bool quoted = false;
   for (std::size_t i = 0; i < text.size(); ++i) {

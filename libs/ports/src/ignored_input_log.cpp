@@ -11,7 +11,7 @@ void IgnoredInputLog::ignored(const std::string& reason) {
     const std::lock_guard<std::mutex> lock(mutex_);
     if (!limiter_.allow(LogRateLimiter::Clock::now())) return;
     line = prefix_ + reason;
-    if (const std::uint64_t n = limiter_.takeSuppressed(); n > 0)
+    if (const std::uint64_t n = limiter_.take_suppressed(); n > 0)
       line += " (and " + std::to_string(n) + " more since the last report)";
   }
   line.push_back('\n');

@@ -11,7 +11,7 @@ namespace {
                     "argument " + std::to_string(index + 1) + ": " + problem);
 }
 
-void appendArgument(Bottle& values, const std::string& arg, std::size_t index) {
+void append_argument(Bottle& values, const std::string& arg, std::size_t index) {
   const bool structured =
       !arg.empty() && std::string("({\"[").find(arg.front()) != std::string::npos;
   if (!structured && arg.find_first_of(" \t\r\n") != std::string::npos) {
@@ -44,7 +44,7 @@ IniProperty& target(IniProperty& top, std::string& key, std::size_t index) {
 
 }  // namespace
 
-IniProperty parseCommandLine(const std::vector<std::string>& args) {
+IniProperty parse_command_line(const std::vector<std::string>& args) {
   IniProperty top;
   for (std::size_t i = 0; i < args.size();) {
     const std::string& arg = args[i];
@@ -56,11 +56,11 @@ IniProperty parseCommandLine(const std::vector<std::string>& args) {
     Bottle values;
     const std::size_t option_index = i;
     if (const auto eq = key.find('='); eq != std::string::npos) {
-      appendArgument(values, key.substr(eq + 1), i);
+      append_argument(values, key.substr(eq + 1), i);
       key.resize(eq);
     }
     for (++i; i < args.size() && args[i].rfind("--", 0) != 0; ++i) {
-      appendArgument(values, args[i], i);
+      append_argument(values, args[i], i);
     }
     IniProperty& where = target(top, key, option_index);
     where.put(key, std::move(values), {kCommandLineOrigin, 0});

@@ -10,11 +10,11 @@
 namespace vtloc::ports {
 namespace {
 
-bool isBlank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n'; }
+bool is_blank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n'; }
 
 std::string_view trim(std::string_view s) {
-  while (!s.empty() && isBlank(s.front())) s.remove_prefix(1);
-  while (!s.empty() && isBlank(s.back())) s.remove_suffix(1);
+  while (!s.empty() && is_blank(s.front())) s.remove_prefix(1);
+  while (!s.empty() && is_blank(s.back())) s.remove_suffix(1);
   return s;
 }
 
@@ -24,8 +24,8 @@ struct LogicalLine {
 };
 
 // Joins physical lines while a bracket or quote is open and removes comments.
-std::vector<LogicalLine> logicalLines(std::string_view text, const std::string& file,
-                                      const IniLimits& limits) {
+std::vector<LogicalLine> logical_lines(std::string_view text, const std::string& file,
+                                       const IniLimits& limits) {
   std::vector<LogicalLine> out;
   std::string cur;
   int line = 1;
@@ -34,12 +34,12 @@ std::vector<LogicalLine> logicalLines(std::string_view text, const std::string& 
   bool in_quote = false;
   bool escape = false;
   auto append = [&](char c) {
-    if (cur.empty() && !isBlank(c)) start = line;
-    if (cur.size() >= limits.maxLineBytes) {
+    if (cur.empty() && !is_blank(c)) start = line;
+    if (cur.size() >= limits.max_line_bytes) {
       throw ConfigError(file, start,
-                        "line longer than " + std::to_string(limits.maxLineBytes) + " bytes");
+                        "line longer than " + std::to_string(limits.max_line_bytes) + " bytes");
     }
-    if (!cur.empty() || !isBlank(c)) cur += c;
+    if (!cur.empty() || !is_blank(c)) cur += c;
   };
   auto emit = [&] {
     const std::string_view t = trim(cur);
@@ -70,15 +70,15 @@ std::vector<LogicalLine> logicalLines(std::string_view text, const std::string& 
       continue;
     }
     const bool slash_comment = c == '/' && i + 1 < text.size() && text[i + 1] == '/';
-    const bool hash_comment = c == '#' && (cur.empty() || isBlank(cur.back()));
+    const bool hash_comment = c == '#' && (cur.empty() || is_blank(cur.back()));
     if (slash_comment || hash_comment) {
       while (i + 1 < text.size() && text[i + 1] != '\n') ++i;
       continue;
     }
     if (c == '(' || c == '{') {
-      if (++depth > limits.maxDepth) {
+      if (++depth > limits.max_depth) {
         throw ConfigError(file, line,
-                          "lists nested deeper than " + std::to_string(limits.maxDepth));
+                          "lists nested deeper than " + std::to_string(limits.max_depth));
       }
     } else if ((c == ')' || c == '}') && depth > 0) {
       --depth;
@@ -100,11 +100,11 @@ std::vector<LogicalLine> logicalLines(std::string_view text, const std::string& 
   return out;
 }
 
-std::vector<std::string> headerTokens(std::string_view inner) {
+std::vector<std::string> header_tokens(std::string_view inner) {
   std::vector<std::string> tokens;
   std::size_t i = 0;
   while (i < inner.size()) {
-    while (i < inner.size() && isBlank(inner[i])) ++i;
+    while (i < inner.size() && is_blank(inner[i])) ++i;
     if (i >= inner.size()) break;
     std::string token;
     if (inner[i] == '"') {
@@ -113,18 +113,18 @@ std::vector<std::string> headerTokens(std::string_view inner) {
       token = std::string(inner.substr(i + 1, end - i - 1));
       i = end + 1;
     } else {
-      while (i < inner.size() && !isBlank(inner[i])) token += inner[i++];
+      while (i < inner.size() && !is_blank(inner[i])) token += inner[i++];
     }
     tokens.push_back(std::move(token));
   }
   return tokens;
 }
 
-bool isVarChar(char c) {
+bool is_var_char(char c) {
   return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_';
 }
 
-std::string valueText(const IniEntry& e) {
+std::string value_text(const IniEntry& e) {
   if (e.values.size() == 1 && e.values.get(0).isString()) return e.values.get(0).asString();
   return e.values.toString();
 }
@@ -140,12 +140,12 @@ class Parser {
     dir_ = parent.empty() ? std::string(".") : parent.string();
     IniProperty top;
     IniProperty* current = &top;
-    for (const auto& l : logicalLines(text, file, options_.limits)) {
+    for (const auto& l : logical_lines(text, file, options_.limits)) {
       line_ = l.line;
       if (l.text.front() == '[') {
         current = header(top, l.text);
       } else {
-        keyLine(*current, expand(l.text, top, *current));
+        key_line(*current, expand(l.text, top, *current));
       }
     }
     return top;
@@ -158,12 +158,12 @@ class Parser {
 
   IniOrigin here() const { return {file_, line_}; }
 
-  std::string lookupVar(const std::string& name, const IniProperty& top,
-                        const IniProperty& current) const {
+  std::string lookup_var(const std::string& name, const IniProperty& top,
+                         const IniProperty& current) const {
     if (const char* env = std::getenv(name.c_str())) return env;
     if (name == "CONFIG_PATH") return dir_;
-    if (const IniEntry* e = current.lookup(name); e && !e->group) return valueText(*e);
-    if (const IniEntry* e = top.lookup(name); e && !e->group) return valueText(*e);
+    if (const IniEntry* e = current.lookup(name); e && !e->group) return value_text(*e);
+    if (const IniEntry* e = top.lookup(name); e && !e->group) return value_text(*e);
     fail("undefined variable '$" + name + "' (not in the environment nor defined above)");
   }
 
@@ -188,22 +188,22 @@ class Parser {
         name = std::string(s.substr(i + 2, end - i - 2));
       } else {
         end = i + 1;
-        while (end < s.size() && isVarChar(s[end])) name += s[end++];
+        while (end < s.size() && is_var_char(s[end])) name += s[end++];
         --end;
       }
       if (name.empty()) {
         out += '$';  // a lone '$' is literal
         continue;
       }
-      out += lookupVar(name, top, current);
+      out += lookup_var(name, top, current);
       i = end;
     }
     return out;
   }
 
-  void keyLine(IniProperty& current, std::string_view text) {
+  void key_line(IniProperty& current, std::string_view text) {
     std::size_t k = 0;
-    while (k < text.size() && !isBlank(text[k]) && text[k] != '=') ++k;
+    while (k < text.size() && !is_blank(text[k]) && text[k] != '=') ++k;
     const std::string key(text.substr(0, k));
     if (key.empty() || std::string_view("(){}\"[]").find(key.front()) != std::string_view::npos) {
       fail("expected `key value...` or `[group]`, found '" + std::string(text.substr(0, 40)) + "'");
@@ -211,17 +211,17 @@ class Parser {
     std::string_view rest = trim(text.substr(k));
     if (!rest.empty() && rest.front() == '=') rest = trim(rest.substr(1));
     BottleLimits limits;
-    limits.maxDepth = options_.limits.maxDepth;
+    limits.max_depth = options_.limits.max_depth;
     Bottle values;
     try {
-      values = Bottle::fromString(rest, defaultDialect(), limits);
+      values = Bottle::fromString(rest, default_dialect(), limits);
     } catch (const ParseError& e) {
       fail("bad value for key '" + key + "': " + e.what());
     }
     current.put(key, std::move(values), here());
   }
 
-  std::string findInclude(const std::string& context, const std::string& name) const {
+  std::string find_include(const std::string& context, const std::string& name) const {
     std::error_code ec;
     if (context.empty()) {
       const std::filesystem::path p(name);
@@ -238,21 +238,21 @@ class Parser {
                           : " in context '" + context + "'"));
   }
 
-  IniProperty includeFile(const std::string& context, const std::string& name) const {
-    if (depth_ + 1 > options_.limits.maxIncludeDepth) {
-      fail("includes nested deeper than " + std::to_string(options_.limits.maxIncludeDepth) +
+  IniProperty include_file(const std::string& context, const std::string& name) const {
+    if (depth_ + 1 > options_.limits.max_include_depth) {
+      fail("includes nested deeper than " + std::to_string(options_.limits.max_include_depth) +
            " levels (an include cycle?)");
     }
-    return Parser(options_, depth_ + 1).parseFile(findInclude(context, name));
+    return Parser(options_, depth_ + 1).parse_file(find_include(context, name));
   }
 
  public:
-  IniProperty parseFile(const std::string& path) {
-    return parse(readConfigFile(path, options_.limits.maxFileBytes), path);
+  IniProperty parse_file(const std::string& path) {
+    return parse(read_config_file(path, options_.limits.max_file_bytes), path);
   }
 
  private:
-  void appendToList(IniProperty& top, const std::string& type, const std::string& name) {
+  void append_to_list(IniProperty& top, const std::string& type, const std::string& name) {
     Bottle list;
     if (const IniEntry* e = top.lookup(type)) {
       if (e->group) fail("[" + type + " " + name + "]: '" + type + "' is already a group");
@@ -268,21 +268,21 @@ class Parser {
                                                     : "text after ']' in a section header");
     }
     const std::string inner = expand(text.substr(1, text.size() - 2), top, top);
-    const std::vector<std::string> t = headerTokens(inner);
+    const std::vector<std::string> t = header_tokens(inner);
     if (t.empty()) fail("empty section header []");
     if (t[0] == "include" && t.size() >= 2 && t.size() <= 4) {
-      IniProperty sub = includeFile("", t.back());
+      IniProperty sub = include_file("", t.back());
       if (t.size() == 2) {
         top.merge(sub);
       } else {
         const std::string& section = t[t.size() - 2];
-        if (t.size() == 4) appendToList(top, t[1], section);
+        if (t.size() == 4) append_to_list(top, t[1], section);
         top.group(section, here()).merge(sub);
       }
       return &top;
     }
     if (t[0] == "import" && t.size() == 3) {
-      top.merge(includeFile(t[1], t[2]));
+      top.merge(include_file(t[1], t[2]));
       return &top;
     }
     if (t[0] == "include" || t[0] == "import") {
@@ -292,7 +292,7 @@ class Parser {
     }
     if (t.size() == 1) return &top.group(t[0], here());
     if (t.size() == 2) {
-      appendToList(top, t[0], t[1]);
+      append_to_list(top, t[0], t[1]);
       return &top.group(t[1], here());
     }
     fail("section header with more than two words: [" + inner + "]");
@@ -307,17 +307,17 @@ class Parser {
 
 }  // namespace
 
-IniProperty parseIniText(std::string_view text, const std::string& file,
-                         const IniParseOptions& options) {
-  if (text.size() > options.limits.maxFileBytes) {
-    throw ConfigError(file, 0,
-                      "file larger than " + std::to_string(options.limits.maxFileBytes) + " bytes");
+IniProperty parse_ini_text(std::string_view text, const std::string& file,
+                           const IniParseOptions& options) {
+  if (text.size() > options.limits.max_file_bytes) {
+    throw ConfigError(
+        file, 0, "file larger than " + std::to_string(options.limits.max_file_bytes) + " bytes");
   }
   return Parser(options, 0).parse(text, file);
 }
 
-IniProperty parseIniFile(const std::filesystem::path& file, const IniParseOptions& options) {
-  return Parser(options, 0).parseFile(file.string());
+IniProperty parse_ini_file(const std::filesystem::path& file, const IniParseOptions& options) {
+  return Parser(options, 0).parse_file(file.string());
 }
 
 }  // namespace vtloc::ports

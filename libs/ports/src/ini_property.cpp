@@ -62,20 +62,20 @@ std::vector<std::string> IniProperty::keys() const {
   return out;
 }
 
-Bottle IniProperty::entryBottle(const IniEntry& e) {
+Bottle IniProperty::entry_bottle(const IniEntry& e) {
   Bottle b;
   b.addString(e.key);
   if (e.group) {
-    for (const auto& sub : e.group->entries_) b.add(Value::makeList(entryBottle(sub)));
+    for (const auto& sub : e.group->entries_) b.add(Value::makeList(entry_bottle(sub)));
   } else {
     b.append(e.values);
   }
   return b;
 }
 
-Bottle IniProperty::toBottle() const {
+Bottle IniProperty::to_bottle() const {
   Bottle b;
-  for (const auto& e : entries_) b.add(Value::makeList(entryBottle(e)));
+  for (const auto& e : entries_) b.add(Value::makeList(entry_bottle(e)));
   return b;
 }
 

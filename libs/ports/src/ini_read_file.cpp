@@ -7,7 +7,7 @@
 
 namespace vtloc::ports {
 
-std::string readConfigFile(const std::string& path, std::size_t max_bytes) {
+std::string read_config_file(const std::string& path, std::size_t max_bytes) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) {
     throw ConfigError(path, 0, "not a readable regular file");

@@ -8,6 +8,6 @@ namespace vtloc::ports {
 
 // The bytes of `path`; ConfigError when it is not a regular file, cannot be read, or is larger
 // than max_bytes (detected while reading, so a huge file is never held in memory).
-std::string readConfigFile(const std::string& path, std::size_t max_bytes);
+std::string read_config_file(const std::string& path, std::size_t max_bytes);
 
 }  // namespace vtloc::ports

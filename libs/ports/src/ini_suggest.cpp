@@ -6,7 +6,7 @@
 
 namespace vtloc::ports {
 
-std::size_t editDistance(std::string_view a, std::string_view b) {
+std::size_t edit_distance(std::string_view a, std::string_view b) {
   std::vector<std::size_t> row(b.size() + 1);
   for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
   for (std::size_t i = 1; i <= a.size(); ++i) {
@@ -23,7 +23,7 @@ std::size_t editDistance(std::string_view a, std::string_view b) {
 }
 
 namespace {
-bool equalsIgnoringCase(std::string_view a, std::string_view b) {
+bool equals_ignoring_case(std::string_view a, std::string_view b) {
   return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](char x, char y) {
            return std::tolower(static_cast<unsigned char>(x)) ==
                   std::tolower(static_cast<unsigned char>(y));
@@ -31,13 +31,13 @@ bool equalsIgnoringCase(std::string_view a, std::string_view b) {
 }
 }  // namespace
 
-std::string closestMatch(std::string_view word, const std::vector<std::string>& candidates) {
+std::string closest_match(std::string_view word, const std::vector<std::string>& candidates) {
   const std::size_t limit = std::max<std::size_t>(1, word.size() / 3);
   std::string best;
   std::size_t best_distance = std::numeric_limits<std::size_t>::max();
   for (const auto& candidate : candidates) {
-    if (equalsIgnoringCase(word, candidate)) return candidate;
-    const std::size_t d = editDistance(word, candidate);
+    if (equals_ignoring_case(word, candidate)) return candidate;
+    const std::size_t d = edit_distance(word, candidate);
     if (d <= limit && d < best_distance) {
       best = candidate;
       best_distance = d;
@@ -46,8 +46,8 @@ std::string closestMatch(std::string_view word, const std::vector<std::string>& 
   return best;
 }
 
-std::string didYouMean(std::string_view word, const std::vector<std::string>& candidates) {
-  const std::string match = closestMatch(word, candidates);
+std::string did_you_mean(std::string_view word, const std::vector<std::string>& candidates) {
+  const std::string match = closest_match(word, candidates);
   return match.empty() ? std::string() : "; did you mean '" + match + "'?";
 }
 

@@ -10,7 +10,7 @@
 
 namespace vtloc::ports {
 namespace {
-LogLevel fromEnv() {
+LogLevel from_env() {
   const char* v = std::getenv("VTLOC_PORTS_LOG");
   if (v == nullptr) return LogLevel::warn;
   std::string s(v);
@@ -19,7 +19,7 @@ LogLevel fromEnv() {
   return LogLevel::warn;
 }
 std::atomic<LogLevel>& level() {
-  static std::atomic<LogLevel> l{fromEnv()};
+  static std::atomic<LogLevel> l{from_env()};
   return l;
 }
 void emit(std::string_view msg) {
@@ -30,9 +30,9 @@ void emit(std::string_view msg) {
 }
 }  // namespace
 
-void setLogLevel(LogLevel l) { level() = l; }
-LogLevel logLevel() { return level(); }
-void logWarn(std::string_view msg) {
+void set_log_level(LogLevel l) { level() = l; }
+LogLevel log_level() { return level(); }
+void log_warn(std::string_view msg) {
   if (level() < LogLevel::warn) return;
   // Warnings are mostly about what peers send; a flood of garbage must not flood stderr.
   static std::mutex mutex;
@@ -41,7 +41,7 @@ void logWarn(std::string_view msg) {
   {
     const std::lock_guard<std::mutex> lock(mutex);
     if (!limiter.allow(LogRateLimiter::Clock::now())) return;
-    suppressed = limiter.takeSuppressed();
+    suppressed = limiter.take_suppressed();
   }
   if (suppressed > 0) {
     std::string note = std::to_string(suppressed);  // appended, not "(" + ...: GCC 12 -Wrestrict
@@ -50,7 +50,7 @@ void logWarn(std::string_view msg) {
   }
   emit(msg);
 }
-void logDebug(std::string_view msg) {
+void log_debug(std::string_view msg) {
   if (level() >= LogLevel::debug) emit(msg);
 }
 

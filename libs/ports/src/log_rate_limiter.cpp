@@ -26,7 +26,7 @@ bool LogRateLimiter::allow(Clock::time_point now) {
   return false;
 }
 
-std::uint64_t LogRateLimiter::takeSuppressed() {
+std::uint64_t LogRateLimiter::take_suppressed() {
   const std::uint64_t n = suppressed_;
   suppressed_ = 0;
   return n;

@@ -25,7 +25,7 @@ std::optional<Contact> Contact::fromRegistration(std::string_view line) {
   return c;
 }
 
-NameServerAddress NameClient::server() const { return server_ ? *server_ : findNameServer(); }
+NameServerAddress NameClient::server() const { return server_ ? *server_ : find_name_server(); }
 
 std::vector<std::string> NameClient::command(std::string_view line, bool bottle_mode) const {
   NameServerAddress s = server();
@@ -34,10 +34,10 @@ std::vector<std::string> NameClient::command(std::string_view line, bool bottle_
   try {
     stream = TcpStream::connect(ep, timeout_);
   } catch (const std::exception& e) {
-    throw std::runtime_error("name server at " + ep.toString() + " is not reachable (" + e.what() +
+    throw std::runtime_error("name server at " + ep.to_string() + " is not reachable (" + e.what() +
                              ")");
   }
-  stream->setTimeout(timeout_);
+  stream->set_timeout(timeout_);
   std::string out = "NAME_SERVER ";
   out += line;
   out += bottle_mode ? "\r\n" : "\n";
@@ -46,7 +46,7 @@ std::vector<std::string> NameClient::command(std::string_view line, bool bottle_
   for (;;) {
     std::string l;
     try {
-      l = stream->readLine();
+      l = stream->read_line();
     } catch (const ConnectionClosed&) {
       break;  // a server that closes first: take what we have
     }
@@ -59,7 +59,7 @@ std::vector<std::string> NameClient::command(std::string_view line, bool bottle_
 }
 
 std::optional<Contact> NameClient::query(std::string_view name) const {
-  if (name == yarpNamespace()) {
+  if (name == yarp_namespace()) {
     NameServerAddress s = server();
     return Contact{std::string(name), s.host, s.port, "tcp"};
   }

@@ -17,13 +17,13 @@ std::string env(const char* name) {
 }
 }  // namespace
 
-fs::path yarpConfigHome() {
+fs::path yarp_config_home() {
   if (std::string v = env("YARP_CONFIG_HOME"); !v.empty()) return v;
   if (std::string v = env("XDG_CONFIG_HOME"); !v.empty()) return fs::path(v) / "yarp";
   return fs::path(env("HOME")) / ".config" / "yarp";
 }
 
-std::string yarpNamespace() {
+std::string yarp_namespace() {
   if (std::string v = env("YARP_NAMESPACE"); !v.empty()) {
     try {
       Bottle b = Bottle::fromString(v);
@@ -31,22 +31,22 @@ std::string yarpNamespace() {
     } catch (const std::exception&) {
     }
   }
-  std::ifstream in(yarpConfigHome() / "yarp_namespace.conf");
+  std::ifstream in(yarp_config_home() / "yarp_namespace.conf");
   std::string word;
   if (in >> word) return word;
   return "/root";
 }
 
-std::string nameServerFileName(std::string_view ns) {
+std::string name_server_file_name(std::string_view ns) {
   if (ns == "/root") return "yarp.conf";
   std::string s;
   for (char c : ns) s.push_back(std::isalnum(static_cast<unsigned char>(c)) ? c : '_');
   return s + ".conf";
 }
 
-fs::path nameServerFile() { return yarpConfigHome() / nameServerFileName(yarpNamespace()); }
+fs::path name_server_file() { return yarp_config_home() / name_server_file_name(yarp_namespace()); }
 
-NameServerAddress parseNameServerConfig(std::string_view text, const std::string& origin) {
+NameServerAddress parse_name_server_config(std::string_view text, const std::string& origin) {
   std::istringstream in{std::string(text)};
   std::string first;
   in >> first;
@@ -84,24 +84,24 @@ NameServerAddress parseNameServerConfig(std::string_view text, const std::string
   return a;
 }
 
-std::optional<NameServerAddress> readNameServerFile(const fs::path& file) {
+std::optional<NameServerAddress> read_name_server_file(const fs::path& file) {
   std::ifstream in(file);
   if (!in) return std::nullopt;
   std::stringstream ss;
   ss << in.rdbuf();
-  return parseNameServerConfig(ss.str(), file.string());
+  return parse_name_server_config(ss.str(), file.string());
 }
 
-NameServerAddress findNameServer() {
-  fs::path f = nameServerFile();
-  auto a = readNameServerFile(f);
+NameServerAddress find_name_server() {
+  fs::path f = name_server_file();
+  auto a = read_name_server_file(f);
   if (!a)
     throw std::runtime_error("no name server configured: " + f.string() +
                              " does not exist (run vtloc-server --write, or set YARP_CONFIG_HOME)");
   return *a;
 }
 
-void writeNameServerFile(const fs::path& file, const NameServerAddress& a) {
+void write_name_server_file(const fs::path& file, const NameServerAddress& a) {
   if (file.has_parent_path()) fs::create_directories(file.parent_path());
   fs::path tmp = file;
   tmp += ".tmp";
@@ -113,7 +113,7 @@ void writeNameServerFile(const fs::path& file, const NameServerAddress& a) {
   fs::rename(tmp, file);  // readers never see a half-written file
 }
 
-bool isValidPortName(std::string_view name) {
+bool is_valid_port_name(std::string_view name) {
   if (name.size() < 2 || name[0] != '/' || name.back() == '/') return false;
   for (char c : name)
     if (std::isspace(static_cast<unsigned char>(c)) || c == '\0') return false;

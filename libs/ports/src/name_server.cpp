@@ -36,8 +36,8 @@ void NameServer::start() {
       auto it = records_.find(arg(cmd, 1));
       if (it != records_.end()) {
         const Contact& c = it->second.contact;
-        *reply = Bottle::fromString("port (name " + quoteIfNeeded(c.name) + ") (ip " +
-                                    quoteIfNeeded(c.host) + ") (port_number " +
+        *reply = Bottle::fromString("port (name " + quote_if_needed(c.name) + ") (ip " +
+                                    quote_if_needed(c.host) + ") (port_number " +
                                     std::to_string(c.port) + ") (carrier " + c.carrier + ")");
       }
       return;
@@ -45,12 +45,12 @@ void NameServer::start() {
     for (auto& l : r.lines) reply->addString(l);
   });
   PortOptions po;
-  po.bindAddress = opts_.ip;
-  po.portNumber = opts_.port;
-  po.registerName = false;
-  po.allowOutputs = false;
+  po.bind_address = opts_.ip;
+  po.port_number = opts_.port;
+  po.register_name = false;
+  po.allow_outputs = false;
   po.timeout = std::chrono::milliseconds(60000);
-  port_.open(opts_.nameSpace, po);
+  port_.open(opts_.name_space, po);
   std::lock_guard<std::mutex> lk(m_);
   Contact self = port_.contact();
   records_[self.name].contact = self;
@@ -152,7 +152,7 @@ std::string NameServer::replyText(std::string_view line, const std::string& peer
     if (cmd.get(0).asString() == "NAME_SERVER") cmd = cmd.tail();
     r = handle(cmd, peer);
   } catch (const ParseError& e) {
-    logWarn(opts_.nameSpace + ": malformed name-server request: " + e.what());
+    log_warn(opts_.name_space + ": malformed name-server request: " + e.what());
   }
   std::string out;
   for (auto& l : r.lines) out += l + "\r\n";
@@ -165,10 +165,10 @@ void NameServer::serveLines(TcpStream& s) {
   try {
     s.skip(4);  // "VER ": the rest of "NAME_SERVER ", never checked (§1.5)
     for (;;) {
-      std::string line = s.readLine(65536);
+      std::string line = s.read_line(65536);
       s.write(replyText(line, peer));
-      if (!s.waitReadable()) return;  // the client closes first
-      s.skip(12);                     // the next line's "NAME_SERVER " prefix
+      if (!s.wait_readable()) return;  // the client closes first
+      s.skip(12);                      // the next line's "NAME_SERVER " prefix
     }
   } catch (const ConnectionClosed&) {
   } catch (const TimeoutError&) {

@@ -7,12 +7,12 @@
 namespace vtloc::ports {
 
 namespace {
-std::string commandHeader(char cmd, const std::string& envelope) {
-  if (envelope.empty()) return encodePortCommand(cmd);
+std::string command_header(char cmd, const std::string& envelope) {
+  if (envelope.empty()) return encode_port_command(cmd);
   std::string text(1, cmd);
   text.push_back(' ');
   text += envelope;
-  return encodePortCommandText(text);
+  return encode_port_command_text(text);
 }
 }  // namespace
 
@@ -23,49 +23,49 @@ OutputUnit::OutputUnit(std::string target, Contact contact, Carrier carrier,
 OutputUnit::~OutputUnit() { stop(); }
 
 void OutputUnit::open(const std::string& sender) {
-  stream_ = TcpStream::connect({contact_.host, contact_.port}, opts_.connectTimeout);
-  stream_->setTimeout(opts_.handshakeTimeout);
-  if (carrierIsText(carrier_)) {
-    stream_->write(carrierMagic(carrier_) + sender + "\r\n");
-    if (carrier_ == Carrier::text_ack) stream_->readLine(1000);  // "Welcome <name>"
+  stream_ = TcpStream::connect({contact_.host, contact_.port}, opts_.connect_timeout);
+  stream_->set_timeout(opts_.handshake_timeout);
+  if (carrier_is_text(carrier_)) {
+    stream_->write(carrier_magic(carrier_) + sender + "\r\n");
+    if (carrier_ == Carrier::text_ack) stream_->read_line(1000);  // "Welcome <name>"
   } else {
-    stream_->write(carrierMagic(carrier_) + encodeSenderName(sender));
-    std::string reply = stream_->readExact(8);
-    if (!isHeaderReply(reply)) throw ProtocolError("bad header reply from " + target_);
+    stream_->write(carrier_magic(carrier_) + encode_sender_name(sender));
+    std::string reply = stream_->read_exact(8);
+    if (!is_header_reply(reply)) throw ProtocolError("bad header reply from " + target_);
   }
-  stream_->setTimeout(opts_.timeout);
+  stream_->set_timeout(opts_.timeout);
 }
 
-void OutputUnit::readAck() {
-  auto extra = parseAck(stream_->readExact(kAckSize));
+void OutputUnit::read_ack() {
+  auto extra = parse_ack(stream_->read_exact(kAckSize));
   if (!extra) throw ProtocolError("expected an ack from " + target_);
   if (*extra > 0) stream_->skip(std::min<std::size_t>(static_cast<std::size_t>(*extra), 1u << 20));
 }
 
-Bottle OutputUnit::readBinaryReply() {
+Bottle OutputUnit::read_binary_reply() {
   BottleLimits limits;
-  limits.maxBytes = opts_.maxMessageBytes;
+  limits.max_bytes = opts_.max_message_bytes;
   for (;;) {
-    std::string head = stream_->readExact(4);
+    std::string head = stream_->read_exact(4);
     if (head[0] == 'Y' && head[1] == 'A') {  // a stray ack (tolerated, §2.6): skip it
       stream_->skip(4);
       continue;
     }
     StreamSource src(*stream_, head);
-    return readBinaryBottle(src, opts_.dialect, limits);
+    return read_binary_bottle(src, opts_.dialect, limits);
   }
 }
 
 void OutputUnit::send(std::string_view object, const std::string& envelope, Bottle* reply) {
   std::lock_guard<std::timed_mutex> lk(send_mutex_);
-  sendLocked(object, envelope, reply);
+  send_locked(object, envelope, reply);
 }
 
-void OutputUnit::sendLocked(std::string_view object, const std::string& envelope, Bottle* reply) {
+void OutputUnit::send_locked(std::string_view object, const std::string& envelope, Bottle* reply) {
   if (!stream_) throw ConnectionClosed("output to " + target_ + " is not open");
-  finishPrevious();
+  finish_previous();
   const char cmd = reply ? 'd' : 'D';
-  if (carrierIsText(carrier_)) {
+  if (carrier_is_text(carrier_)) {
     // Text carriers carry Bottle text; other objects cannot go this way.
     Bottle b = Bottle::fromBinary(object, opts_.dialect);
     std::string line(1, cmd);
@@ -79,24 +79,24 @@ void OutputUnit::sendLocked(std::string_view object, const std::string& envelope
     stream_->write(line);
     if (carrier_ == Carrier::text_ack) {
       if (reply) {
-        std::string text = stream_->readLine(opts_.maxMessageBytes);
-        while (bottleTextNeedsMore(text)) {
+        std::string text = stream_->read_line(opts_.max_message_bytes);
+        while (bottle_text_needs_more(text)) {
           text.push_back('\n');
-          text += stream_->readLine(opts_.maxMessageBytes);
+          text += stream_->read_line(opts_.max_message_bytes);
         }
         *reply = Bottle::fromString(text, opts_.dialect);
       }
-      std::string ack = stream_->readLine(1000);
+      std::string ack = stream_->read_line(1000);
       if (ack != "<ACK>") throw ProtocolError("expected <ACK> from " + target_ + ", got " + ack);
     } else if (reply) {
       throw ProtocolError("the text carrier cannot carry replies (use text_ack)");
     }
     return;
   }
-  FramedMessage m = frameMessage(commandHeader(cmd, envelope), object);
+  FramedMessage m = frame_message(command_header(cmd, envelope), object);
   stream_->write(m.head, m.body);
-  if (reply) *reply = readBinaryReply();
-  if (carrier_ == Carrier::tcp) readAck();
+  if (reply) *reply = read_binary_reply();
+  if (carrier_ == Carrier::tcp) read_ack();
 }
 
 void OutputUnit::fail(const std::exception& e) {
@@ -105,7 +105,7 @@ void OutputUnit::fail(const std::exception& e) {
   failed_ = true;
 }
 
-void OutputUnit::writeRest() {
+void OutputUnit::write_rest() {
   if (!rest_object_) return;
   stream_->write(rest_head_, rest_body_);
   rest_head_.clear();
@@ -113,19 +113,19 @@ void OutputUnit::writeRest() {
   rest_object_.reset();
 }
 
-void OutputUnit::finishPrevious() {
-  writeRest();
+void OutputUnit::finish_previous() {
+  write_rest();
   if (ack_owed_) {
     ack_owed_ = false;
-    readAck();
+    read_ack();
   }
 }
 
 bool OutputUnit::post(std::shared_ptr<const std::string> object, const std::string& envelope) {
-  if (!carrierIsText(carrier_)) return postDirect(std::move(object), envelope);
+  if (!carrier_is_text(carrier_)) return post_direct(std::move(object), envelope);
   std::lock_guard<std::mutex> lk(m_);
   if (busy_ || stopping_ || failed_) return false;
-  if (!thread_.joinable()) thread_ = std::thread([this] { backgroundLoop(); });
+  if (!thread_.joinable()) thread_ = std::thread([this] { background_loop(); });
   pending_ = std::move(object);
   pending_envelope_ = envelope;
   busy_ = true;
@@ -133,8 +133,8 @@ bool OutputUnit::post(std::shared_ptr<const std::string> object, const std::stri
   return true;
 }
 
-bool OutputUnit::postDirect(std::shared_ptr<const std::string> object,
-                            const std::string& envelope) {
+bool OutputUnit::post_direct(std::shared_ptr<const std::string> object,
+                             const std::string& envelope) {
   // Busy (skip) when another thread uses the connection, the previous message is not fully
   // written, or its ack has not arrived: nothing here waits for the reader.
   std::unique_lock<std::timed_mutex> io(send_mutex_, std::try_to_lock);
@@ -145,12 +145,12 @@ bool OutputUnit::postDirect(std::shared_ptr<const std::string> object,
   }
   try {
     if (ack_owed_) {
-      if (!stream_->readableNow(kAckSize)) return false;
+      if (!stream_->readable_now(kAckSize)) return false;
       ack_owed_ = false;
-      readAck();
+      read_ack();
     }
-    FramedMessage m = frameMessage(commandHeader('D', envelope), *object);
-    const std::size_t n = stream_->writeNow(m.head, m.body);
+    FramedMessage m = frame_message(command_header('D', envelope), *object);
+    const std::size_t n = stream_->write_now(m.head, m.body);
     ack_owed_ = carrier_ == Carrier::tcp;
     if (n == m.head.size() + m.body.size()) return true;
     const std::size_t kh = std::min(n, m.head.size());
@@ -163,27 +163,27 @@ bool OutputUnit::postDirect(std::shared_ptr<const std::string> object,
   }
   std::lock_guard<std::mutex> lk(m_);
   if (stopping_) return true;  // stop() finishes the remainder
-  if (!thread_.joinable()) thread_ = std::thread([this] { backgroundLoop(); });
+  if (!thread_.joinable()) thread_ = std::thread([this] { background_loop(); });
   flush_requested_ = true;
   cv_.notify_all();
   return true;
 }
 
-void OutputUnit::waitIdle() {
+void OutputUnit::wait_idle() {
   {
     std::unique_lock<std::mutex> lk(m_);
     cv_.wait(lk, [&] { return !busy_ || stopping_ || failed_; });
   }
   std::lock_guard<std::timed_mutex> io(send_mutex_);
-  if (failed_ || !stream_ || stream_->closeRequested()) return;
+  if (failed_ || !stream_ || stream_->close_requested()) return;
   try {
-    finishPrevious();
+    finish_previous();
   } catch (const std::exception& e) {
     fail(e);
   }
 }
 
-void OutputUnit::backgroundLoop() {
+void OutputUnit::background_loop() {
   std::unique_lock<std::mutex> lk(m_);
   for (;;) {
     cv_.wait(lk, [&] { return pending_ != nullptr || flush_requested_ || stopping_; });
@@ -196,9 +196,9 @@ void OutputUnit::backgroundLoop() {
       std::lock_guard<std::timed_mutex> io(send_mutex_);
       try {
         if (object) {
-          sendLocked(*object, envelope, nullptr);
+          send_locked(*object, envelope, nullptr);
         } else if (!failed_) {
-          writeRest();  // its ack is read by the next user of the connection
+          write_rest();  // its ack is read by the next user of the connection
         }
       } catch (const std::exception& e) {
         fail(e);
@@ -221,19 +221,19 @@ void OutputUnit::stop() {
   // Close politely (q, then its ack) if the connection is idle soon; otherwise abort it.
   std::unique_lock<std::timed_mutex> lk(send_mutex_, std::defer_lock);
   if (!lk.try_lock_for(std::chrono::milliseconds(500))) {
-    if (stream_) stream_->requestClose();
+    if (stream_) stream_->request_close();
     lk.lock();
   }
-  if (stream_ && !failed_ && !stream_->closeRequested()) {
+  if (stream_ && !failed_ && !stream_->close_requested()) {
     try {
-      stream_->setTimeout(std::chrono::milliseconds(500));
-      finishPrevious();
-      if (carrierIsText(carrier_)) {
+      stream_->set_timeout(std::chrono::milliseconds(500));
+      finish_previous();
+      if (carrier_is_text(carrier_)) {
         stream_->write("q\r\n");
-        if (carrier_ == Carrier::text_ack) stream_->readLine(1000);
+        if (carrier_ == Carrier::text_ack) stream_->read_line(1000);
       } else {
-        stream_->write(encodeQuitMessage());
-        if (carrier_ == Carrier::tcp) readAck();
+        stream_->write(encode_quit_message());
+        if (carrier_ == Carrier::tcp) read_ack();
       }
     } catch (const std::exception&) {
       // The peer may already be gone; closing anyway.

@@ -31,7 +31,7 @@ class OutputUnit {
   void send(std::string_view object, const std::string& envelope, Bottle* reply);
   // Background: true if it was idle and took the message.
   bool post(std::shared_ptr<const std::string> object, const std::string& envelope);
-  void waitIdle();
+  void wait_idle();
   // Graceful close: 'q' and its ack when the connection is idle, else abort. Joins the thread.
   void stop();
 
@@ -41,15 +41,15 @@ class OutputUnit {
   const std::string& failure() const { return failure_; }
 
  private:
-  void backgroundLoop();
-  void sendLocked(std::string_view object, const std::string& envelope, Bottle* reply);
-  bool postDirect(std::shared_ptr<const std::string> object, const std::string& envelope);
+  void background_loop();
+  void send_locked(std::string_view object, const std::string& envelope, Bottle* reply);
+  bool post_direct(std::shared_ptr<const std::string> object, const std::string& envelope);
   // Under send_mutex_: finish the previous posted message (its remainder, its owed ack).
-  void finishPrevious();
-  void writeRest();
+  void finish_previous();
+  void write_rest();
   void fail(const std::exception& e);  // under send_mutex_ or in the background thread
-  void readAck();
-  Bottle readBinaryReply();
+  void read_ack();
+  Bottle read_binary_reply();
 
   std::string target_;
   Contact contact_;

@@ -12,18 +12,18 @@ constexpr std::size_t kHeader = 13 + 8;  // packed header + vector tag and count
 constexpr std::size_t kPointBytes = 16;
 }  // namespace
 
-void writeWire(const PointCloudXYZ& c, std::string& out, Dialect d) {
+void write_wire(const PointCloudXYZ& c, std::string& out, Dialect d) {
   if (c.width < 0 || c.height < 0 ||
       c.points.size() != static_cast<std::size_t>(c.width) * static_cast<std::size_t>(c.height))
     throw std::invalid_argument("point cloud: points.size() != width*height");
   std::size_t start = out.size();
   out.reserve(start + kHeader + c.points.size() * kPointBytes);
-  putI32(out, c.width);
-  putI32(out, c.height);
-  putI32(out, PointCloudXYZ::kPointType);
-  putLE(out, static_cast<std::int8_t>(c.dense ? 1 : 0));
-  putI32(out, tag::list | tag::float64(d));  // YARP writes the double tag even for floats
-  putI32(out, static_cast<std::int32_t>(c.points.size()));
+  put_i32(out, c.width);
+  put_i32(out, c.height);
+  put_i32(out, PointCloudXYZ::kPointType);
+  put_le(out, static_cast<std::int8_t>(c.dense ? 1 : 0));
+  put_i32(out, tag::list | tag::float64(d));  // YARP writes the double tag even for floats
+  put_i32(out, static_cast<std::int32_t>(c.points.size()));
   out.resize(start + kHeader + c.points.size() * kPointBytes);
   char* p = out.data() + start + kHeader;
   for (const PointXYZ& q : c.points) {
@@ -32,24 +32,24 @@ void writeWire(const PointCloudXYZ& c, std::string& out, Dialect d) {
       std::memcpy(p, f, kPointBytes);
     } else {
       std::string tmp;
-      for (float v : f) putLE(tmp, v);
+      for (float v : f) put_le(tmp, v);
       std::memcpy(p, tmp.data(), kPointBytes);
     }
     p += kPointBytes;
   }
 }
 
-void readWire(PointCloudXYZ& c, std::string_view bytes, Dialect, const BottleLimits& limits) {
-  if (bytes.size() > limits.maxBytes) throw ParseError("point cloud: larger than the limit", 0);
+void read_wire(PointCloudXYZ& c, std::string_view bytes, Dialect, const BottleLimits& limits) {
+  if (bytes.size() > limits.max_bytes) throw ParseError("point cloud: larger than the limit", 0);
   if (bytes.size() < kHeader) throw ParseError("point cloud: truncated header", bytes.size());
   const char* p = bytes.data();
-  std::int32_t w = getI32(p), h = getI32(p + 4), type = getI32(p + 8);
+  std::int32_t w = get_i32(p), h = get_i32(p + 4), type = get_i32(p + 8);
   if (type != PointCloudXYZ::kPointType)
     throw ParseError("point cloud: point type " + std::to_string(type) + " is not XYZ (2)", 8);
-  std::int32_t t = getI32(p + 13);
+  std::int32_t t = get_i32(p + 13);
   if (t != (tag::list | tag::float64_v3) && t != (tag::list | tag::float64_v4))
     throw ParseError("point cloud: unexpected vector tag " + std::to_string(t), 13);
-  std::int32_t n = getI32(p + 17);
+  std::int32_t n = get_i32(p + 17);
   if (w < 0 || h < 0 || n < 0 || static_cast<std::int64_t>(w) * h != n)
     throw ParseError("point cloud: " + std::to_string(n) + " points for " + std::to_string(w) +
                          "x" + std::to_string(h),
@@ -64,9 +64,9 @@ void readWire(PointCloudXYZ& c, std::string_view bytes, Dialect, const BottleLim
   c.points.resize(static_cast<std::size_t>(n));
   const char* q = p + kHeader;
   for (PointXYZ& pt : c.points) {
-    pt.x = getLE<float>(q);
-    pt.y = getLE<float>(q + 4);
-    pt.z = getLE<float>(q + 8);
+    pt.x = get_le<float>(q);
+    pt.y = get_le<float>(q + 4);
+    pt.z = get_le<float>(q + 8);
     q += kPointBytes;
   }
 }

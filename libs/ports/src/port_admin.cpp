@@ -19,7 +19,7 @@ Bottle status(int code, const std::string& text) {
   return b;
 }
 
-Bottle connectionInfo(const std::string& from, const std::string& to, std::string_view carrier) {
+Bottle connection_info(const std::string& from, const std::string& to, std::string_view carrier) {
   Bottle b;
   Bottle& f = b.addList();
   f.addString("from");
@@ -60,16 +60,16 @@ Bottle PortCore::adminCommand(const Bottle& cmd) {
         std::string_view carrier = "tcp";
         std::lock_guard<std::mutex> lk(inputs_mutex_);
         for (auto& u : inputs_)
-          if (u->ready && !u->done && u->sender == who) carrier = carrierName(u->carrier);
-        return connectionInfo(who, name_, carrier);
+          if (u->ready && !u->done && u->sender == who) carrier = carrier_name(u->carrier);
+        return connection_info(who, name_, carrier);
       }
       std::string_view carrier = "tcp";
       {
         std::lock_guard<std::mutex> lk(outputs_mutex_);
         for (auto& u : outputs_)
-          if (u->target() == who) carrier = carrierName(u->carrier());
+          if (u->target() == who) carrier = carrier_name(u->carrier());
       }
-      return connectionInfo(name_, who, carrier);
+      return connection_info(name_, who, carrier);
     }
     return b;  // empty: no such connection
   }
@@ -77,7 +77,7 @@ Bottle PortCore::adminCommand(const Bottle& cmd) {
     std::string target = cmd.get(1).asString();
     std::optional<Carrier> carrier;
     if (cmd.size() > 2) {
-      carrier = carrierFromName(cmd.get(2).asString());
+      carrier = carrier_from_name(cmd.get(2).asString());
       if (!carrier) return status(-1, "Do not know how to connect to " + target + "\r\n");
     }
     std::string why;

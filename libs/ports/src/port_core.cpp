@@ -16,7 +16,7 @@
 namespace vtloc::ports {
 
 namespace {
-std::string safeName(const std::string& name) {
+std::string safe_name(const std::string& name) {
   std::string s;
   for (char c : name) s.push_back(std::isalnum(static_cast<unsigned char>(c)) ? c : '_');
   return s;
@@ -27,7 +27,7 @@ std::string env(const std::string& key) {
 }
 }  // namespace
 
-std::string defaultBindAddress() {
+std::string default_bind_address() {
   std::string ip = env("YARP_IP");
   return ip.empty() ? "127.0.0.1" : ip;
 }
@@ -43,21 +43,22 @@ void PortCore::open(const std::string& requested, const PortOptions& opts) {
   opts_ = opts;
   // Open-time environment, as Port::open: rename, then prefix; a fixed socket number.
   std::string name = requested;
-  if (std::string r = env("YARP_RENAME" + safeName(name)); !r.empty()) name = r;
+  if (std::string r = env("YARP_RENAME" + safe_name(name)); !r.empty()) name = r;
   name = env("YARP_PORT_PREFIX") + name;
-  if (std::string p = env("YARP_PORTNUMBER" + safeName(name)); !p.empty() && opts_.portNumber == 0)
-    opts_.portNumber = std::atoi(p.c_str());
-  if (!isValidPortName(name))
+  if (std::string p = env("YARP_PORTNUMBER" + safe_name(name));
+      !p.empty() && opts_.port_number == 0)
+    opts_.port_number = std::atoi(p.c_str());
+  if (!is_valid_port_name(name))
     throw std::runtime_error("invalid port name '" + name +
                              "' (must start with '/', not end with '/', have no spaces)");
   name_ = name;
-  listener_ = std::make_unique<TcpListener>(opts_.bindAddress, opts_.portNumber);
-  std::string host = opts_.advertiseHost;
+  listener_ = std::make_unique<TcpListener>(opts_.bind_address, opts_.port_number);
+  std::string host = opts_.advertise_host;
   if (host.empty()) host = listener_->address() == "0.0.0.0" ? "127.0.0.1" : listener_->address();
   contact_ = Contact{name_, host, listener_->port(), "tcp"};
-  if (opts_.registerName) {
+  if (opts_.register_name) {
     try {
-      NameClient nc = opts_.nameServer ? NameClient(*opts_.nameServer) : NameClient();
+      NameClient nc = opts_.name_server ? NameClient(*opts_.name_server) : NameClient();
       nc.registerName(contact_);
       registered_ = true;
     } catch (const std::exception& e) {
@@ -73,10 +74,10 @@ void PortCore::close() {
   if (!open_.exchange(false)) return;
   if (registered_) {
     try {
-      NameClient nc = opts_.nameServer ? NameClient(*opts_.nameServer) : NameClient();
+      NameClient nc = opts_.name_server ? NameClient(*opts_.name_server) : NameClient();
       nc.unregisterName(name_);
     } catch (const std::exception& e) {
-      logWarn(name_ + ": could not unregister: " + e.what());
+      log_warn(name_ + ": could not unregister: " + e.what());
     }
     registered_ = false;
   }
@@ -91,7 +92,7 @@ void PortCore::close() {
   waitForRepliesInFlight(std::chrono::seconds(2));
   {
     std::lock_guard<std::mutex> lk(inputs_mutex_);
-    for (auto& in : inputs_) in->stream->requestClose();
+    for (auto& in : inputs_) in->stream->request_close();
   }
   reapInputs(true);
   listener_.reset();
@@ -150,14 +151,14 @@ void PortCore::reapInputs(bool all) {
 
 bool PortCore::addOutput(const std::string& target, std::optional<Carrier> carrier,
                          std::string* why) {
-  if (!opts_.allowOutputs) {
+  if (!opts_.allow_outputs) {
     if (why) *why = "Outputs not allowed";
     return false;
   }
   std::string name = target;
   // A contact string "carrier:/name" (e.g. "tcp://r") names its carrier.
   if (auto pos = target.find(":/"); pos != std::string::npos && target[0] != '/') {
-    auto c = carrierFromName(target.substr(0, pos));
+    auto c = carrier_from_name(target.substr(0, pos));
     if (!c) {
       if (why) *why = "Do not know how to connect to " + target;
       return false;
@@ -167,7 +168,7 @@ bool PortCore::addOutput(const std::string& target, std::optional<Carrier> carri
   }
   std::optional<Contact> c;
   try {
-    NameClient nc = opts_.nameServer ? NameClient(*opts_.nameServer) : NameClient();
+    NameClient nc = opts_.name_server ? NameClient(*opts_.name_server) : NameClient();
     c = nc.query(name);
   } catch (const std::exception& e) {
     if (why) *why = e.what();
@@ -177,7 +178,7 @@ bool PortCore::addOutput(const std::string& target, std::optional<Carrier> carri
     if (why) *why = "Do not know how to connect to " + target;
     return false;
   }
-  if (!carrier) carrier = carrierFromName(c->carrier).value_or(Carrier::tcp);
+  if (!carrier) carrier = carrier_from_name(c->carrier).value_or(Carrier::tcp);
   return addOutput(*c, *carrier, why);
 }
 
@@ -186,12 +187,12 @@ bool PortCore::addOutput(const Contact& target, Carrier carrier, std::string* wh
     if (why) *why = "port is not open";
     return false;
   }
-  if (!opts_.allowOutputs) {
+  if (!opts_.allow_outputs) {
     if (why) *why = "Outputs not allowed";
     return false;
   }
   removeOutput(target.name);  // a new connection to the same target replaces the old one
-  if (outputCount() >= opts_.maxOutputs) {
+  if (outputCount() >= opts_.max_outputs) {
     if (why) *why = "RPC output already connected";
     return false;
   }
@@ -226,7 +227,7 @@ bool PortCore::removeInput(const std::string& source) {
   std::lock_guard<std::mutex> lk(inputs_mutex_);
   for (auto& in : inputs_) {
     if (in->ready && !in->done && in->sender == source) {
-      in->stream->requestClose();
+      in->stream->request_close();
       any = true;
     }
   }
@@ -260,14 +261,14 @@ std::vector<std::shared_ptr<OutputUnit>> PortCore::snapshotOutputs() {
     if (!failed.empty()) outputs_ = live;
   }
   for (auto& u : failed) {
-    logWarn(name_ + ": dropped output to " + u->target() + ": " + u->failure());
+    log_warn(name_ + ": dropped output to " + u->target() + ": " + u->failure());
     u->stop();
   }
   return live;
 }
 
 void PortCore::dropOutput(const std::shared_ptr<OutputUnit>& u, const std::string& reason) {
-  logWarn(name_ + ": dropped output to " + u->target() + ": " + reason);
+  log_warn(name_ + ": dropped output to " + u->target() + ": " + reason);
   {
     std::lock_guard<std::mutex> lk(outputs_mutex_);
     outputs_.erase(std::remove(outputs_.begin(), outputs_.end(), u), outputs_.end());
@@ -292,18 +293,18 @@ std::size_t PortCore::writeBackground(std::shared_ptr<const std::string> object,
                                       const std::string& envelope, bool strict) {
   std::size_t n = 0;
   for (auto& u : snapshotOutputs()) {
-    if (strict) u->waitIdle();
+    if (strict) u->wait_idle();
     if (u->post(object, envelope)) {
       ++n;
     } else {
-      logDebug(name_ + ": skipping " + u->target() + " (still sending the previous message)");
+      log_debug(name_ + ": skipping " + u->target() + " (still sending the previous message)");
     }
   }
   return n;
 }
 
 void PortCore::waitForWrites() {
-  for (auto& u : snapshotOutputs()) u->waitIdle();
+  for (auto& u : snapshotOutputs()) u->wait_idle();
 }
 
 bool PortCore::request(std::string_view object, const std::string& envelope, Bottle& reply,

@@ -13,7 +13,7 @@ struct InputServer {
   TcpStream& s;
 
   std::string who() const {
-    return core.name() + " <- " + (unit.sender.empty() ? s.remote().toString() : unit.sender);
+    return core.name() + " <- " + (unit.sender.empty() ? s.remote().to_string() : unit.sender);
   }
 
   // Hands a data message to the port; returns the reply (always one when it is wanted).
@@ -21,9 +21,9 @@ struct InputServer {
     Bottle reply;
     if (core.handler_) {
       try {
-        core.handler_(msg, msg.wantsReply ? &reply : nullptr);
+        core.handler_(msg, msg.wants_reply ? &reply : nullptr);
       } catch (const std::exception& e) {
-        logWarn(who() + ": message handler failed: " + e.what());
+        log_warn(who() + ": message handler failed: " + e.what());
       }
     }
     return reply;
@@ -35,39 +35,39 @@ struct InputServer {
                         : Bottle::fromBinary(object_or_text, core.opts_.dialect);
       return core.adminCommand(cmd);
     } catch (const ParseError& e) {
-      logWarn(who() + ": malformed admin command: " + e.what());
+      log_warn(who() + ": malformed admin command: " + e.what());
       return Bottle::fromString("[fail] \"malformed command\"");
     }
   }
 
-  void serveBinary(Carrier carrier) {
-    std::string len4 = s.readExact(4);
-    unit.sender = decodeSenderName(s.readExact(senderNameLength(len4)));
-    s.write(encodeHeaderReply(core.contact().port));
-    s.setTimeout(core.opts_.timeout);
+  void serve_binary(Carrier carrier) {
+    std::string len4 = s.read_exact(4);
+    unit.sender = decode_sender_name(s.read_exact(sender_name_length(len4)));
+    s.write(encode_header_reply(core.contact().port));
+    s.set_timeout(core.opts_.timeout);
     unit.ready = true;
     const bool acks = carrier == Carrier::tcp;
     for (;;) {
       std::string prefix(kIndexPrefixSize, '\0');
-      if (!s.waitReadable()) return;  // EOF between messages: a normal close
-      s.readExact(prefix.data(), prefix.size());
-      IndexPrefix ip = parseIndexPrefix(prefix);
+      if (!s.wait_readable()) return;  // EOF between messages: a normal close
+      s.read_exact(prefix.data(), prefix.size());
+      IndexPrefix ip = parse_index_prefix(prefix);
       std::size_t total =
-          parseIndexLengths(s.readExact(ip.lengthsBytes()), core.opts_.maxMessageBytes);
-      std::string payload = s.readExact(total);  // consumed whole, even if it will not parse
+          parse_index_lengths(s.read_exact(ip.lengths_bytes()), core.opts_.max_message_bytes);
+      std::string payload = s.read_exact(total);  // consumed whole, even if it will not parse
       const BusyGuard busy(unit);
       PortCommand cmd;
       std::size_t used = 0;
       try {
-        cmd = parsePortCommand(payload, used);
+        cmd = parse_port_command(payload, used);
       } catch (const ProtocolError& e) {
-        logWarn(who() + ": message ignored: " + e.what());
-        if (acks) s.write(encodeAck());
+        log_warn(who() + ": message ignored: " + e.what());
+        if (acks) s.write(encode_ack());
         continue;
       }
       std::string_view object = std::string_view(payload).substr(used);
       if (cmd.ch == 'q') {
-        if (acks) s.write(encodeAck());
+        if (acks) s.write(encode_ack());
         return;
       }
       if (cmd.ch == 'a') {
@@ -76,41 +76,41 @@ struct InputServer {
         s.write(out);
       } else if (cmd.ch == 'd' || cmd.ch == 'D') {
         payload.erase(0, used);  // the object, without copying 100 kB clouds again
-        Message msg{std::move(payload), cmd.envelope(), unit.sender, carrier, cmd.wantsReply()};
+        Message msg{std::move(payload), cmd.envelope(), unit.sender, carrier, cmd.wants_reply()};
         Bottle reply = deliver(msg);
-        if (msg.wantsReply) {
+        if (msg.wants_reply) {
           std::string out;
           reply.appendBinary(out, core.opts_.dialect);  // raw, no index (§2.7)
           s.write(out);
         }
       } else {
-        logWarn(who() + ": port command '" + cmd.text + "' not understood");
+        log_warn(who() + ": port command '" + cmd.text + "' not understood");
       }
-      if (acks) s.write(encodeAck());
+      if (acks) s.write(encode_ack());
     }
   }
 
-  std::string readBottleText() {
-    std::string text = s.readLine(core.opts_.maxMessageBytes);
-    while (bottleTextNeedsMore(text)) {
+  std::string read_bottle_text() {
+    std::string text = s.read_line(core.opts_.max_message_bytes);
+    while (bottle_text_needs_more(text)) {
       text += "\n";
-      text += s.readLine(core.opts_.maxMessageBytes);
-      if (text.size() > core.opts_.maxMessageBytes)
+      text += s.read_line(core.opts_.max_message_bytes);
+      if (text.size() > core.opts_.max_message_bytes)
         throw ProtocolError("text message exceeds the limit of " +
-                            std::to_string(core.opts_.maxMessageBytes) + " bytes");
+                            std::to_string(core.opts_.max_message_bytes) + " bytes");
     }
     return text;
   }
 
-  void serveText(Carrier carrier) {
-    unit.sender = s.readLine(1000);
+  void serve_text(Carrier carrier) {
+    unit.sender = s.read_line(1000);
     s.write("Welcome " + unit.sender + "\r\n");
-    s.setTimeout(core.opts_.timeout);
+    s.set_timeout(core.opts_.timeout);
     unit.ready = true;
     const bool acks = carrier == Carrier::text_ack;
     for (;;) {
-      if (!s.waitReadable()) return;
-      std::string line = s.readLine(1000);
+      if (!s.wait_readable()) return;
+      std::string line = s.read_line(1000);
       if (line.empty()) continue;
       const BusyGuard busy(unit);
       const char ch = line[0];
@@ -119,12 +119,12 @@ struct InputServer {
         return;
       }
       if (ch == 'a') {
-        Bottle reply = admin(readBottleText(), true);
+        Bottle reply = admin(read_bottle_text(), true);
         if (acks) s.write(reply.toString() + "\r\n<ACK>\r\n");
         continue;
       }
       if (ch == 'd' || ch == 'D') {
-        std::string text = readBottleText();
+        std::string text = read_bottle_text();
         Message msg{
             {}, line.size() > 2 ? line.substr(2) : std::string(), unit.sender, carrier, ch == 'd'};
         Bottle reply;
@@ -132,13 +132,13 @@ struct InputServer {
           msg.object = Bottle::fromString(text, core.opts_.dialect).toBinary(core.opts_.dialect);
           reply = deliver(msg);
         } catch (const ParseError& e) {
-          logWarn(who() + ": malformed text message ignored: " + e.what());
+          log_warn(who() + ": malformed text message ignored: " + e.what());
         }
         if (acks)
-          s.write((msg.wantsReply ? reply.toString() + "\r\n" : std::string()) + "<ACK>\r\n");
+          s.write((msg.wants_reply ? reply.toString() + "\r\n" : std::string()) + "<ACK>\r\n");
         continue;
       }
-      logWarn(who() + ": port command '" + line + "' not understood");
+      log_warn(who() + ": port command '" + line + "' not understood");
       if (acks) s.write("<ACK>\r\n");
     }
   }
@@ -148,26 +148,26 @@ void PortCore::serve(std::shared_ptr<InputUnit> unit) {
   TcpStream& s = *unit->stream;
   InputServer server{*this, *unit, s};
   try {
-    s.setTimeout(opts_.handshakeTimeout);
+    s.set_timeout(opts_.handshake_timeout);
     std::string magic(kMagicSize, '\0');
-    if (s.waitReadable()) {  // a probe connects and closes without a byte (yarp exists)
-      s.readExact(magic.data(), magic.size());
-      std::optional<Carrier> c = carrierFromMagic(magic);
+    if (s.wait_readable()) {  // a probe connects and closes without a byte (yarp exists)
+      s.read_exact(magic.data(), magic.size());
+      std::optional<Carrier> c = carrier_from_magic(magic);
       if (!c) throw ProtocolError("unknown carrier (first bytes are not a YARP header)");
       unit->carrier = *c;
       if (*c == Carrier::name_server) {
         if (!raw_handler_) throw ProtocolError("name-server request sent to a port");
         raw_handler_(s);
-      } else if (carrierIsText(*c)) {
-        server.serveText(*c);
+      } else if (carrier_is_text(*c)) {
+        server.serve_text(*c);
       } else {
-        server.serveBinary(*c);
+        server.serve_binary(*c);
       }
     }
   } catch (const ConnectionClosed& e) {
-    if (!s.closeRequested()) logDebug(server.who() + ": connection ended: " + e.what());
+    if (!s.close_requested()) log_debug(server.who() + ": connection ended: " + e.what());
   } catch (const std::exception& e) {
-    logWarn(server.who() + ": dropping connection: " + e.what());
+    log_warn(server.who() + ": dropping connection: " + e.what());
   }
   s.close();
   unit->done = true;

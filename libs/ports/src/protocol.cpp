@@ -10,18 +10,18 @@ namespace {
 
 std::string yaRp(std::int32_t v) {
   std::string s = "YA";
-  putI32(s, v);
+  put_i32(s, v);
   s += "RP";
   return s;
 }
 
-bool looksYaRp(std::string_view s) {
+bool looks_yarp(std::string_view s) {
   return s.size() == 8 && s[0] == 'Y' && s[1] == 'A' && s[6] == 'R' && s[7] == 'P';
 }
 
 }  // namespace
 
-std::string_view carrierName(Carrier c) {
+std::string_view carrier_name(Carrier c) {
   switch (c) {
     case Carrier::tcp:
       return "tcp";
@@ -37,7 +37,7 @@ std::string_view carrierName(Carrier c) {
   return "?";
 }
 
-std::optional<Carrier> carrierFromName(std::string_view n) {
+std::optional<Carrier> carrier_from_name(std::string_view n) {
   if (n == "tcp") return Carrier::tcp;
   if (n == "fast_tcp") return Carrier::fast_tcp;
   if (n == "text") return Carrier::text;
@@ -45,10 +45,10 @@ std::optional<Carrier> carrierFromName(std::string_view n) {
   return std::nullopt;
 }
 
-bool carrierHasAcks(Carrier c) { return c == Carrier::tcp || c == Carrier::text_ack; }
-bool carrierIsText(Carrier c) { return c == Carrier::text || c == Carrier::text_ack; }
+bool carrier_has_acks(Carrier c) { return c == Carrier::tcp || c == Carrier::text_ack; }
+bool carrier_is_text(Carrier c) { return c == Carrier::text || c == Carrier::text_ack; }
 
-std::string carrierMagic(Carrier c) {
+std::string carrier_magic(Carrier c) {
   switch (c) {
     case Carrier::tcp:
       return yaRp(7777 + 3 + 128);
@@ -64,57 +64,57 @@ std::string carrierMagic(Carrier c) {
   return {};
 }
 
-std::optional<Carrier> carrierFromMagic(std::string_view m) {
+std::optional<Carrier> carrier_from_magic(std::string_view m) {
   if (m.size() != kMagicSize) return std::nullopt;
   if (m == "CONNECT ") return Carrier::text;
   if (m == "CONNACK ") return Carrier::text_ack;
   if (m == "NAME_SER") return Carrier::name_server;
-  if (!looksYaRp(m)) return std::nullopt;
+  if (!looks_yarp(m)) return std::nullopt;
   // In 64 bits: a hostile header near INT32_MIN must not overflow.
-  std::int64_t code = std::int64_t{getI32(m.data() + 2)} - 7777;
+  std::int64_t code = std::int64_t{get_i32(m.data() + 2)} - 7777;
   if (code < 0 || code % 16 != 3) return std::nullopt;  // udp (2), mcast (1), ...
   if (code & 128) return Carrier::tcp;
   if (code == 3) return Carrier::fast_tcp;
   return std::nullopt;
 }
 
-std::string encodeSenderName(std::string_view name) {
+std::string encode_sender_name(std::string_view name) {
   std::string s;
-  putI32(s, static_cast<std::int32_t>(name.size() + 1));
+  put_i32(s, static_cast<std::int32_t>(name.size() + 1));
   s += name;
   s.push_back('\0');
   return s;
 }
 
-std::size_t senderNameLength(std::string_view four) {
-  std::int32_t len = getI32(four.data());
+std::size_t sender_name_length(std::string_view four) {
+  std::int32_t len = get_i32(four.data());
   if (len < 1) return 1;
   if (len > 1000) return 1000;
   return static_cast<std::size_t>(len);
 }
 
-std::string decodeSenderName(std::string_view bytes) {
+std::string decode_sender_name(std::string_view bytes) {
   std::size_t nul = bytes.find('\0');
   std::string_view s = bytes.substr(0, nul);
   std::size_t sp = s.find(' ');
   return std::string(s.substr(0, sp));
 }
 
-std::string encodeHeaderReply(int local_port) { return yaRp(local_port); }
-bool isHeaderReply(std::string_view eight) { return looksYaRp(eight); }
+std::string encode_header_reply(int local_port) { return yaRp(local_port); }
+bool is_header_reply(std::string_view eight) { return looks_yarp(eight); }
 
-std::string encodeIndex(const std::vector<std::size_t>& blocks) {
+std::string encode_index(const std::vector<std::size_t>& blocks) {
   std::string s = yaRp(10);
   s.push_back(static_cast<char>(blocks.size()));
   s.push_back(1);
   s.append(8, '\xFF');
-  for (std::size_t b : blocks) putI32(s, static_cast<std::int32_t>(b));
-  putI32(s, 0);
+  for (std::size_t b : blocks) put_i32(s, static_cast<std::int32_t>(b));
+  put_i32(s, 0);
   return s;
 }
 
-IndexPrefix parseIndexPrefix(std::string_view p) {
-  if (p.size() < kIndexPrefixSize || !looksYaRp(p.substr(0, 8)) || getI32(p.data() + 2) != 10)
+IndexPrefix parse_index_prefix(std::string_view p) {
+  if (p.size() < kIndexPrefixSize || !looks_yarp(p.substr(0, 8)) || get_i32(p.data() + 2) != 10)
     throw ProtocolError("bad message index (expected YA 10 RP)");
   IndexPrefix ip;
   ip.blocks = static_cast<std::uint8_t>(p[8]);
@@ -122,10 +122,10 @@ IndexPrefix parseIndexPrefix(std::string_view p) {
   return ip;
 }
 
-std::size_t parseIndexLengths(std::string_view lengths, std::size_t max_total) {
+std::size_t parse_index_lengths(std::string_view lengths, std::size_t max_total) {
   std::size_t total = 0;
   for (std::size_t i = 0; i + 4 <= lengths.size(); i += 4) {
-    std::int32_t len = getI32(lengths.data() + i);
+    std::int32_t len = get_i32(lengths.data() + i);
     if (len < 0) throw ProtocolError("negative block length " + std::to_string(len) + " in index");
     total += static_cast<std::size_t>(len);
     if (total > max_total)
@@ -140,9 +140,9 @@ std::string PortCommand::envelope() const {
   return {};
 }
 
-std::string encodePortCommand(char ch) {
+std::string encode_port_command(char ch) {
   std::string s;
-  putI32(s, 0);
+  put_i32(s, 0);
   s.push_back('~');
   s.push_back(ch);
   s.push_back('\0');
@@ -150,9 +150,9 @@ std::string encodePortCommand(char ch) {
   return s;
 }
 
-std::string encodePortCommandText(std::string_view text) {
+std::string encode_port_command_text(std::string_view text) {
   std::string s;
-  putI32(s, static_cast<std::int32_t>(text.size() + 1));
+  put_i32(s, static_cast<std::int32_t>(text.size() + 1));
   s.push_back('~');
   s.push_back('\0');
   s.push_back('\0');
@@ -162,7 +162,7 @@ std::string encodePortCommandText(std::string_view text) {
   return s;
 }
 
-PortCommand parsePortCommand(std::string_view p, std::size_t& consumed) {
+PortCommand parse_port_command(std::string_view p, std::size_t& consumed) {
   if (p.size() < 8) throw ProtocolError("message too short for a port command header");
   if (p[4] != '~') throw ProtocolError("port command header lacks '~'");
   PortCommand c;
@@ -172,7 +172,7 @@ PortCommand parsePortCommand(std::string_view p, std::size_t& consumed) {
     consumed = 8;
     return c;
   }
-  std::int32_t len = getI32(p.data());
+  std::int32_t len = get_i32(p.data());
   if (len < 0 || static_cast<std::size_t>(len) > p.size() - 8)
     throw ProtocolError("port command string of length " + std::to_string(len) +
                         " exceeds the message");
@@ -183,24 +183,24 @@ PortCommand parsePortCommand(std::string_view p, std::size_t& consumed) {
   return c;
 }
 
-std::string encodeAck() { return yaRp(0); }
+std::string encode_ack() { return yaRp(0); }
 
-std::optional<std::int32_t> parseAck(std::string_view eight) {
-  if (!looksYaRp(eight)) return std::nullopt;
-  return getI32(eight.data() + 2);
+std::optional<std::int32_t> parse_ack(std::string_view eight) {
+  if (!looks_yarp(eight)) return std::nullopt;
+  return get_i32(eight.data() + 2);
 }
 
-FramedMessage frameMessage(std::string_view command_header, std::string_view object) {
+FramedMessage frame_message(std::string_view command_header, std::string_view object) {
   FramedMessage m;
-  m.head = encodeIndex({command_header.size(), object.size()});
+  m.head = encode_index({command_header.size(), object.size()});
   m.head += command_header;
   m.body = object;
   return m;
 }
 
-std::string encodeQuitMessage() {
-  std::string header = encodePortCommandText("q");
-  return encodeIndex({header.size()}) + header;
+std::string encode_quit_message() {
+  std::string header = encode_port_command_text("q");
+  return encode_index({header.size()}) + header;
 }
 
 }  // namespace vtloc::ports

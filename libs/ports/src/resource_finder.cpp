@@ -9,11 +9,11 @@
 namespace vtloc::ports {
 namespace {
 
-bool isReservedTopKey(const std::string& key) {
+bool is_reserved_top_key(const std::string& key) {
   return key == "from" || key == "context" || key == "policy";
 }
 
-std::string optionText(const IniEntry& e) {
+std::string option_text(const IniEntry& e) {
   if (e.group) return "a group";
   if (e.values.empty()) return "no value";
   return "'" + e.values.toString() + "'";
@@ -35,7 +35,7 @@ bool ResourceFinder::configure(int argc, const char* const argv[], bool skip_fir
 
 bool ResourceFinder::configure(const std::vector<std::string>& args) {
   last_error_.clear();
-  const IniProperty cmd = parseCommandLine(args);
+  const IniProperty cmd = parse_command_line(args);
   if (const IniEntry* e = cmd.lookup("context")) {
     if (e->group || e->values.size() != 1 || e->values.get(0).asString().empty()) {
       throw ConfigError(kCommandLineOrigin, 0, "--context needs one name");
@@ -72,7 +72,7 @@ bool ResourceFinder::configure(const std::vector<std::string>& args) {
     other.context_ = context;
     return other.findFile(name);
   };
-  const IniProperty file = parseIniFile(path, options);
+  const IniProperty file = parse_ini_file(path, options);
   config_file_ = path;
   config_dir_ = std::filesystem::path(path).parent_path().string();
   config_.merge(file);
@@ -94,12 +94,12 @@ Value ResourceFinder::check(std::string_view key, const Value& fallback) const {
 Value ResourceFinder::find(std::string_view key) const {
   const IniEntry* e = entry(key);
   if (e == nullptr) return Value();
-  return e->group ? IniProperty::entryBottle(*e).get(1) : e->values.get(0);
+  return e->group ? IniProperty::entry_bottle(*e).get(1) : e->values.get(0);
 }
 
 Bottle ResourceFinder::findGroup(std::string_view name) const {
   const IniEntry* e = entry(name);
-  return e ? IniProperty::entryBottle(*e) : Bottle();
+  return e ? IniProperty::entry_bottle(*e) : Bottle();
 }
 
 ResourceFinder ResourceFinder::findNestedResourceFinder(std::string_view group) const {
@@ -126,7 +126,7 @@ std::string ResourceFinder::where() const {
 void ResourceFinder::typeError(const IniEntry& e, const std::string& expected) const {
   throw ConfigError(
       e.origin.file, e.origin.line,
-      "key '" + e.key + "'" + where() + ": expected " + expected + ", got " + optionText(e));
+      "key '" + e.key + "'" + where() + ": expected " + expected + ", got " + option_text(e));
 }
 
 void ResourceFinder::missing(std::string_view key) const {
@@ -219,12 +219,12 @@ std::vector<double> ResourceFinder::requireDoubles(std::string_view key, int siz
 
 void ResourceFinder::validateKeys(const std::vector<std::string>& known) const {
   for (const IniEntry& e : config_.entries()) {
-    if (group_path_.empty() && isReservedTopKey(e.key)) continue;
+    if (group_path_.empty() && is_reserved_top_key(e.key)) continue;
     if (std::find(known.begin(), known.end(), e.key) != known.end()) continue;
     std::string list;
     for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
     throw ConfigError(e.origin.file, e.origin.line,
-                      "unknown key '" + e.key + "'" + where() + didYouMean(e.key, known) +
+                      "unknown key '" + e.key + "'" + where() + did_you_mean(e.key, known) +
                           " (known keys: " + (list.empty() ? "none" : list) + ")");
   }
 }

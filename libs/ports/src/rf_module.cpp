@@ -126,8 +126,8 @@ std::string RFModule::getName(const std::string& sub) const {
   return name_ + (sub.front() == '/' ? "" : "/") + sub;
 }
 
-int runModuleMain(RFModule& module, ResourceFinder& rf, int argc, const char* const argv[],
-                  const std::string& help) {
+int run_module_main(RFModule& module, ResourceFinder& rf, int argc, const char* const argv[],
+                    const std::string& help) {
   const std::string program = argc > 0 ? std::filesystem::path(argv[0]).filename().string() : "";
   try {
     if (!rf.configure(argc, argv)) {

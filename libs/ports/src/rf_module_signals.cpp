@@ -26,7 +26,7 @@ constexpr char kQuit = 'q';
 static_assert(std::atomic<int>::is_always_lock_free,
               "the signal handler needs a lock-free counter");
 
-extern "C" void onStopSignal(int sig) {
+extern "C" void on_stop_signal(int sig) {
   const int saved_errno = errno;
   if (g_signals.fetch_add(1) >= 1) {
     // Second signal: the graceful stop is taking too long; die the way the signal says.
@@ -70,7 +70,7 @@ SignalStopper::SignalStopper(RFModule* module) {
     }
   });
   struct sigaction sa {};
-  sa.sa_handler = onStopSignal;
+  sa.sa_handler = on_stop_signal;
   sigemptyset(&sa.sa_mask);
   sa.sa_flags = SA_RESTART;
   ::sigaction(SIGINT, &sa, &g_old_int);

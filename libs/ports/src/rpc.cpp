@@ -10,9 +10,9 @@ void RpcServer::setHandler(RpcHandler h) {
   port_.setReader([h = std::move(h)](const Message& msg, Bottle* reply) {
     Bottle request;
     try {
-      request = Bottle::fromBinary(msg.object, defaultDialect());
+      request = Bottle::fromBinary(msg.object, default_dialect());
     } catch (const std::exception& e) {
-      logWarn("rpc request from " + msg.sender + " ignored: " + e.what());
+      log_warn("rpc request from " + msg.sender + " ignored: " + e.what());
       return;
     }
     Bottle out;
@@ -22,12 +22,12 @@ void RpcServer::setHandler(RpcHandler h) {
 }
 
 void RpcServer::open(const std::string& name, PortOptions opts) {
-  opts.allowOutputs = false;
+  opts.allow_outputs = false;
   port_.open(name, opts);
 }
 
 void RpcClient::open(const std::string& name, PortOptions opts) {
-  opts.maxOutputs = 1;
+  opts.max_outputs = 1;
   port_.open(name, opts);
 }
 

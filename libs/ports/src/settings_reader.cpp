@@ -16,8 +16,8 @@ std::string num(double v) {
 
 }  // namespace
 
-void throwSettingError(const ResourceFinder& rf, const std::string& group, const std::string& key,
-                       const std::string& problem) {
+void throw_setting_error(const ResourceFinder& rf, const std::string& group, const std::string& key,
+                         const std::string& problem) {
   std::string file = rf.configFile().empty() ? "<command line>" : rf.configFile();
   int line = 0;
   if (const IniEntry* e = key.empty() ? nullptr : rf.property().lookup(key)) {
@@ -35,14 +35,14 @@ double SettingsReader::positive(const std::string& key, double fallback) const {
   return v;
 }
 
-double SettingsReader::nonNegative(const std::string& key, double fallback) const {
+double SettingsReader::non_negative(const std::string& key, double fallback) const {
   const double v = rf_.getDouble(key, fallback);
   if (!(v >= 0) || !std::isfinite(v)) fail(key, "must be >= 0, got " + num(v));
   return v;
 }
 
-double SettingsReader::inRange(const std::string& key, double fallback, double lo,
-                               double hi) const {
+double SettingsReader::in_range(const std::string& key, double fallback, double lo,
+                                double hi) const {
   const double v = rf_.getDouble(key, fallback);
   if (!(v >= lo && v <= hi))
     fail(key, "must be in [" + num(lo) + ", " + num(hi) + "], got " + num(v));
@@ -69,8 +69,8 @@ std::string SettingsReader::choice(const std::string& key, const std::string& fa
   fail(key, "must be one of " + list + ", got '" + v + "'");
 }
 
-std::vector<double> SettingsReader::finiteNumbers(const std::string& key,
-                                                  const std::vector<double>& fallback) const {
+std::vector<double> SettingsReader::finite_numbers(const std::string& key,
+                                                   const std::vector<double>& fallback) const {
   const std::vector<double> v = rf_.getDoubles(key, fallback, static_cast<int>(fallback.size()));
   for (double x : v)
     if (!std::isfinite(x))
@@ -78,8 +78,8 @@ std::vector<double> SettingsReader::finiteNumbers(const std::string& key,
   return v;
 }
 
-std::vector<double> SettingsReader::nonNegativeNumbers(const std::string& key,
-                                                       const std::vector<double>& fallback) const {
+std::vector<double> SettingsReader::non_negative_numbers(
+    const std::string& key, const std::vector<double>& fallback) const {
   const std::vector<double> v = rf_.getDoubles(key, fallback, static_cast<int>(fallback.size()));
   for (double x : v)
     if (!(x >= 0) || !std::isfinite(x))

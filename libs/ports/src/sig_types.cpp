@@ -9,13 +9,13 @@
 namespace vtloc::ports {
 namespace {
 
-void putDoubles(std::string& out, const std::vector<double>& v, Dialect d) {
-  putI32(out, tag::list | tag::float64(d));
-  putI32(out, static_cast<std::int32_t>(v.size()));
-  for (double x : v) putLE(out, x);
+void put_doubles(std::string& out, const std::vector<double>& v, Dialect d) {
+  put_i32(out, tag::list | tag::float64(d));
+  put_i32(out, static_cast<std::int32_t>(v.size()));
+  for (double x : v) put_le(out, x);
 }
 
-std::vector<double> numbersOf(const Bottle& b, const char* what) {
+std::vector<double> numbers_of(const Bottle& b, const char* what) {
   std::vector<double> v;
   v.reserve(b.size());
   for (std::size_t i = 0; i < b.size(); ++i) {
@@ -28,30 +28,30 @@ std::vector<double> numbersOf(const Bottle& b, const char* what) {
 
 }  // namespace
 
-void writeWire(const Vector& v, std::string& out, Dialect d) { putDoubles(out, v.values, d); }
+void write_wire(const Vector& v, std::string& out, Dialect d) { put_doubles(out, v.values, d); }
 
-void readWire(Vector& v, std::string_view bytes, Dialect d, const BottleLimits& limits) {
-  v.values = numbersOf(Bottle::fromBinary(bytes, d, limits), "vector");
+void read_wire(Vector& v, std::string_view bytes, Dialect d, const BottleLimits& limits) {
+  v.values = numbers_of(Bottle::fromBinary(bytes, d, limits), "vector");
 }
 
-void writeWire(const Matrix& m, std::string& out, Dialect d) {
+void write_wire(const Matrix& m, std::string& out, Dialect d) {
   if (m.rows < 0 || m.cols < 0 || m.values.size() != static_cast<std::size_t>(m.rows) * m.cols)
     throw std::invalid_argument("matrix: values.size() != rows*cols");
-  putI32(out, tag::list);
-  putI32(out, 3);
-  putI32(out, tag::int32);
-  putI32(out, m.rows);
-  putI32(out, tag::int32);
-  putI32(out, m.cols);
-  putDoubles(out, m.values, d);
+  put_i32(out, tag::list);
+  put_i32(out, 3);
+  put_i32(out, tag::int32);
+  put_i32(out, m.rows);
+  put_i32(out, tag::int32);
+  put_i32(out, m.cols);
+  put_doubles(out, m.values, d);
 }
 
-void readWire(Matrix& m, std::string_view bytes, Dialect d, const BottleLimits& limits) {
+void read_wire(Matrix& m, std::string_view bytes, Dialect d, const BottleLimits& limits) {
   Bottle b = Bottle::fromBinary(bytes, d, limits);
   if (b.size() != 3 || !b.get(0).isInteger() || !b.get(1).isInteger() || !b.get(2).isList())
     throw ParseError("matrix: expected (rows cols (data...))", 0);
   std::int64_t r = b.get(0).asInt64(), c = b.get(1).asInt64();
-  std::vector<double> vals = numbersOf(*b.get(2).asList(), "matrix");
+  std::vector<double> vals = numbers_of(*b.get(2).asList(), "matrix");
   if (r < 0 || c < 0 || r > INT32_MAX || c > INT32_MAX ||
       static_cast<std::uint64_t>(r) * static_cast<std::uint64_t>(c) != vals.size())
     throw ParseError("matrix: " + std::to_string(vals.size()) + " values for " + std::to_string(r) +
@@ -75,16 +75,16 @@ Stamp Stamp::fromText(std::string_view text) {
   return Stamp{b.get(0).asInt32(), b.get(1).asFloat64()};
 }
 
-void writeWire(const Stamp& s, std::string& out, Dialect d) {
-  putI32(out, tag::list);
-  putI32(out, 2);
-  putI32(out, tag::int32);
-  putI32(out, s.seq);
-  putI32(out, tag::float64(d));
-  putLE(out, s.time);
+void write_wire(const Stamp& s, std::string& out, Dialect d) {
+  put_i32(out, tag::list);
+  put_i32(out, 2);
+  put_i32(out, tag::int32);
+  put_i32(out, s.seq);
+  put_i32(out, tag::float64(d));
+  put_le(out, s.time);
 }
 
-void readWire(Stamp& s, std::string_view bytes, Dialect d, const BottleLimits& limits) {
+void read_wire(Stamp& s, std::string_view bytes, Dialect d, const BottleLimits& limits) {
   Bottle b = Bottle::fromBinary(bytes, d, limits);
   if (b.size() != 2 || !b.get(0).isInteger() || !b.get(1).isNumber())
     throw ParseError("stamp: expected (seq time)", 0);

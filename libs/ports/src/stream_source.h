@@ -15,7 +15,7 @@ class StreamSource : public ByteSource {
     std::size_t from_prefix = std::min(n, prefix_.size() - ppos_);
     scratch_.replace(0, from_prefix, prefix_, ppos_, from_prefix);
     ppos_ += from_prefix;
-    if (n > from_prefix) s_.readExact(scratch_.data() + from_prefix, n - from_prefix);
+    if (n > from_prefix) s_.read_exact(scratch_.data() + from_prefix, n - from_prefix);
     pos_ += n;
     return scratch_.data();
   }

@@ -28,8 +28,8 @@ void tune(asio::ip::tcp::socket& s) {
 }
 
 // Runs the context until `done` or the timeout; on timeout cancels and throws.
-void runUntil(asio::io_context& ctx, asio::ip::tcp::socket& s, const bool& done,
-              std::chrono::milliseconds timeout, const char* what) {
+void run_until(asio::io_context& ctx, asio::ip::tcp::socket& s, const bool& done,
+               std::chrono::milliseconds timeout, const char* what) {
   ctx.restart();
   if (timeout.count() > 0) {
     ctx.run_for(timeout);
@@ -71,9 +71,9 @@ std::unique_ptr<TcpStream> TcpStream::connect(const Endpoint& to, Duration timeo
                             result = e;
                             done = true;
                           });
-  runUntil(im.ctx, im.socket, done, timeout, ("connect to " + to.toString()).c_str());
+  run_until(im.ctx, im.socket, done, timeout, ("connect to " + to.to_string()).c_str());
   if (result)
-    throw ConnectionClosed("cannot connect to " + to.toString() + ": " + result.message());
+    throw ConnectionClosed("cannot connect to " + to.to_string() + ": " + result.message());
   tune(im.socket);
   return stream;
 }
@@ -86,12 +86,12 @@ std::size_t TcpStream::fill() {
     rend_ -= rpos_;
     rpos_ = 0;
   }
-  std::size_t n = readSome(buf_.data() + rend_, buf_.size() - rend_);
+  std::size_t n = read_some(buf_.data() + rend_, buf_.size() - rend_);
   rend_ += n;
   return n;
 }
 
-std::size_t TcpStream::readSome(char* dst, std::size_t cap) {
+std::size_t TcpStream::read_some(char* dst, std::size_t cap) {
   Impl& im = *impl_;
   for (;;) {
     if (close_requested_) throw ConnectionClosed("connection closed locally");
@@ -107,17 +107,17 @@ std::size_t TcpStream::readSome(char* dst, std::size_t cap) {
       wait_ec = e;
       done = true;
     });
-    runUntil(im.ctx, im.socket, done, timeout_, "read");
+    run_until(im.ctx, im.socket, done, timeout_, "read");
     if (close_requested_) throw ConnectionClosed("connection closed locally");
     if (wait_ec) throw ConnectionClosed("read failed: " + wait_ec.message());
   }
 }
 
-void TcpStream::readExact(char* dst, std::size_t n) {
+void TcpStream::read_exact(char* dst, std::size_t n) {
   while (n > 0) {
     if (rpos_ == rend_) {
       if (n >= kBufferSize / 2) {  // large payloads go straight to their destination
-        std::size_t k = readSome(dst, n);
+        std::size_t k = read_some(dst, n);
         dst += k;
         n -= k;
         continue;
@@ -132,9 +132,9 @@ void TcpStream::readExact(char* dst, std::size_t n) {
   }
 }
 
-std::string TcpStream::readExact(std::size_t n) {
+std::string TcpStream::read_exact(std::size_t n) {
   std::string s(n, '\0');
-  readExact(s.data(), n);
+  read_exact(s.data(), n);
   return s;
 }
 
@@ -147,7 +147,7 @@ void TcpStream::skip(std::size_t n) {
   }
 }
 
-std::string TcpStream::readLine(std::size_t max_len) {
+std::string TcpStream::read_line(std::size_t max_len) {
   std::string line;
   for (;;) {
     if (rpos_ == rend_) fill();
@@ -166,7 +166,7 @@ std::string TcpStream::readLine(std::size_t max_len) {
   }
 }
 
-bool TcpStream::waitReadable() {
+bool TcpStream::wait_readable() {
   if (rpos_ < rend_) return true;
   try {
     fill();
@@ -201,12 +201,12 @@ void TcpStream::write(std::string_view a, std::string_view b) {
       wait_ec = e;
       done = true;
     });
-    runUntil(im.ctx, im.socket, done, timeout_, "write");
+    run_until(im.ctx, im.socket, done, timeout_, "write");
     if (wait_ec) throw ConnectionClosed("write failed: " + wait_ec.message());
   }
 }
 
-std::size_t TcpStream::writeNow(std::string_view a, std::string_view b) {
+std::size_t TcpStream::write_now(std::string_view a, std::string_view b) {
   if (close_requested_) throw ConnectionClosed("connection closed locally");
   std::array<asio::const_buffer, 2> bufs{asio::buffer(a.data(), a.size()),
                                          asio::buffer(b.data(), b.size())};
@@ -218,8 +218,8 @@ std::size_t TcpStream::writeNow(std::string_view a, std::string_view b) {
   return 0;
 }
 
-bool TcpStream::readableNow(std::size_t n) {
-  if (n > kBufferSize) throw std::invalid_argument("readableNow: more bytes than the buffer");
+bool TcpStream::readable_now(std::size_t n) {
+  if (n > kBufferSize) throw std::invalid_argument("readable_now: more bytes than the buffer");
   while (rend_ - rpos_ < n) {
     if (close_requested_) throw ConnectionClosed("connection closed locally");
     if (buf_.size() < kBufferSize) buf_.resize(kBufferSize);
@@ -239,7 +239,7 @@ bool TcpStream::readableNow(std::size_t n) {
   return true;
 }
 
-void TcpStream::requestClose() {
+void TcpStream::request_close() {
   close_requested_ = true;
   Impl* im = impl_.get();
   asio::post(im->ctx, [im] {
@@ -255,7 +255,7 @@ void TcpStream::close() {
   impl_->socket.close(ec);
 }
 
-int TcpStream::localPort() const {
+int TcpStream::local_port() const {
   asio::error_code ec;
   auto ep = impl_->socket.local_endpoint(ec);
   return ec ? 0 : ep.port();

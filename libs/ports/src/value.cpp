@@ -4,21 +4,21 @@
 
 namespace vtloc::ports {
 
-std::int32_t encodeVocab32(std::string_view word) {
+std::int32_t encode_vocab32(std::string_view word) {
   std::uint32_t code = 0;
   for (std::size_t i = 0; i < word.size() && i < 4; ++i)
     code |= std::uint32_t(static_cast<unsigned char>(word[i])) << (8 * i);
   return static_cast<std::int32_t>(code);
 }
 
-std::int64_t encodeVocab64(std::string_view word) {
+std::int64_t encode_vocab64(std::string_view word) {
   std::uint64_t code = 0;
   for (std::size_t i = 0; i < word.size() && i < 8; ++i)
     code |= std::uint64_t(static_cast<unsigned char>(word[i])) << (8 * i);
   return static_cast<std::int64_t>(code);
 }
 
-std::string decodeVocab(std::int64_t code) {
+std::string decode_vocab(std::int64_t code) {
   std::string s;
   auto u = static_cast<std::uint64_t>(code);
   for (int i = 0; i < 8; ++i) {
@@ -60,14 +60,14 @@ Value Value::makeBlob(std::string bytes) {
   r.s_ = std::move(bytes);
   return r;
 }
-Value Value::makeVocab32(std::string_view word) { return makeVocab32Code(encodeVocab32(word)); }
+Value Value::makeVocab32(std::string_view word) { return makeVocab32Code(encode_vocab32(word)); }
 Value Value::makeVocab32Code(std::int32_t code) {
   Value r;
   r.kind_ = Kind::vocab32;
   r.i_ = static_cast<std::uint32_t>(code);  // zero-extended: 4 characters, not 8
   return r;
 }
-Value Value::makeVocab64(std::string_view word) { return makeVocab64Code(encodeVocab64(word)); }
+Value Value::makeVocab64(std::string_view word) { return makeVocab64Code(encode_vocab64(word)); }
 Value Value::makeVocab64Code(std::int64_t code) {
   Value r;
   r.kind_ = Kind::vocab64;
@@ -136,7 +136,7 @@ bool Value::asBool(bool fallback) const {
 
 std::string Value::asString() const {
   if (isString()) return s_;
-  if (isVocab()) return decodeVocab(i_);
+  if (isVocab()) return decode_vocab(i_);
   return {};
 }
 

@@ -12,8 +12,8 @@
 namespace vtloc::ports {
 
 // Sends one admin Bottle to the port at `c` and returns its reply; throws on I/O failure.
-Bottle adminRequest(const Contact& c, const Bottle& cmd,
-                    std::chrono::milliseconds timeout = std::chrono::milliseconds(5000));
+Bottle admin_request(const Contact& c, const Bottle& cmd,
+                     std::chrono::milliseconds timeout = std::chrono::milliseconds(5000));
 
 struct AdminResult {
   bool ok = false;
@@ -22,12 +22,12 @@ struct AdminResult {
 
 // yarp connect SRC DST [carrier]: [add] "<carrier>:/<dst>" to SRC; the carrier defaults to
 // DST's registered type.
-AdminResult connectPorts(const NameClient& nc, const std::string& src, const std::string& dst,
-                         const std::string& carrier = "");
+AdminResult connect_ports(const NameClient& nc, const std::string& src, const std::string& dst,
+                          const std::string& carrier = "");
 // yarp disconnect SRC DST: [del] "DST" to SRC.
-AdminResult disconnectPorts(const NameClient& nc, const std::string& src, const std::string& dst);
+AdminResult disconnect_ports(const NameClient& nc, const std::string& src, const std::string& dst);
 // yarp wait / isConnected: the carrier of SRC's output to DST, if connected.
-std::optional<std::string> connectionCarrier(const NameClient& nc, const std::string& src,
-                                             const std::string& dst);
+std::optional<std::string> connection_carrier(const NameClient& nc, const std::string& src,
+                                              const std::string& dst);
 
 }  // namespace vtloc::ports

@@ -77,19 +77,19 @@ struct Application {
   std::vector<AppModule> modules;
   std::vector<AppConnection> connections;
   std::vector<AppInclude> applications;
-  std::string file;  // the file it was loaded from (or the label given to parseApplication)
+  std::string file;  // the file it was loaded from (or the label given to parse_application)
 };
 
 // Hard limit on the size of an application file.
 inline constexpr std::size_t kMaxApplicationFileBytes = 4u << 20;
 
-Application loadApplication(const std::filesystem::path& file);
-Application parseApplication(std::string_view xml, const std::string& file_label);
+Application load_application(const std::filesystem::path& file);
+Application parse_application(std::string_view xml, const std::string& file_label);
 
 // Replaces every nested application by its modules and connections: the include's prefix is
 // prepended to each module prefix and to every non-external connection endpoint (mgr/kbase.cpp).
 // `resolve` maps an application name to the loaded application; depth is bounded.
-Application flattenApplication(const Application& app,
-                               const std::function<Application(const std::string&)>& resolve);
+Application flatten_application(const Application& app,
+                                const std::function<Application(const std::string&)>& resolve);
 
 }  // namespace vtloc::ports

@@ -15,9 +15,9 @@ namespace vtloc::ports {
 
 // Hard limits that protect decoders from hostile input.
 struct BottleLimits {
-  std::size_t maxDepth = 64;          // nesting of lists
-  std::size_t maxItems = 16u << 20;   // items in total
-  std::size_t maxBytes = 256u << 20;  // bytes of binary input a decoder may consume
+  std::size_t max_depth = 64;          // nesting of lists
+  std::size_t max_items = 16u << 20;   // items in total
+  std::size_t max_bytes = 256u << 20;  // bytes of binary input a decoder may consume
 };
 
 class Bottle {
@@ -64,15 +64,15 @@ class Bottle {
 
   // ---- text form
   std::string toString() const;
-  static Bottle fromString(std::string_view text, Dialect d = defaultDialect(),
+  static Bottle fromString(std::string_view text, Dialect d = default_dialect(),
                            const BottleLimits& limits = {});
 
   // ---- binary form (YARP "synch" form: int32 256+S, int32 count, items)
-  std::string toBinary(Dialect d = defaultDialect()) const;
-  void appendBinary(std::string& out, Dialect d = defaultDialect()) const;
+  std::string toBinary(Dialect d = default_dialect()) const;
+  void appendBinary(std::string& out, Dialect d = default_dialect()) const;
   // Decodes exactly one Bottle from the start of `bytes`; `consumed` (if given) receives the
   // number of bytes used. Without `consumed`, trailing bytes are an error.
-  static Bottle fromBinary(std::string_view bytes, Dialect d = defaultDialect(),
+  static Bottle fromBinary(std::string_view bytes, Dialect d = default_dialect(),
                            const BottleLimits& limits = {}, std::size_t* consumed = nullptr);
 
   friend bool operator==(const Bottle& a, const Bottle& b) { return a.items_ == b.items_; }
@@ -84,16 +84,16 @@ class Bottle {
 
 // True while a text Bottle is incomplete: brackets or quotes unbalanced, or a trailing
 // backslash (how YARP's text carriers decide to read another line).
-bool bottleTextNeedsMore(std::string_view text);
+bool bottle_text_needs_more(std::string_view text);
 
 // Quotes a string as YARP prints it inside a Bottle (quoted only if needed).
-std::string quoteIfNeeded(std::string_view s);
+std::string quote_if_needed(std::string_view s);
 
 }  // namespace vtloc::ports
 
 namespace vtloc::ports {
 class ByteSource;
 // Decodes one binary Bottle from a byte source (e.g. a socket) under the given limits.
-Bottle readBinaryBottle(ByteSource& src, Dialect d = defaultDialect(),
-                        const BottleLimits& limits = {});
+Bottle read_binary_bottle(ByteSource& src, Dialect d = default_dialect(),
+                          const BottleLimits& limits = {});
 }  // namespace vtloc::ports

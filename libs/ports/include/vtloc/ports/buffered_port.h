@@ -2,7 +2,7 @@
 // BufferedPort<T>: YARP's buffered port. Writes go out in the background (one sender per
 // output; a busy output skips the message, so a slow reader never blocks the writer). The
 // reader acks at once and keeps only the newest message unless strict, in which case it
-// queues up to PortOptions::maxPending messages (then the connection waits: no loss).
+// queues up to PortOptions::max_pending messages (then the connection waits: no loss).
 
 #include <atomic>
 #include <condition_variable>
@@ -67,7 +67,7 @@ class BufferedPort {
     if (!wire_ || wire_.use_count() != 1) wire_ = std::make_shared<std::string>();
     std::atomic_thread_fence(std::memory_order_acquire);  // after the last holder's release
     wire_->clear();
-    writeWire(prepared_, *wire_, core_.options().dialect);
+    write_wire(prepared_, *wire_, core_.options().dialect);
     core_.writeBackground(wire_, nextEnvelope(), strict);
   }
   void writeStrict() { write(true); }
@@ -145,16 +145,16 @@ class BufferedPort {
     Item item;
     try {
       BottleLimits limits;
-      limits.maxBytes = core_.options().maxMessageBytes;
-      readWire(item.value, msg.object, core_.options().dialect, limits);
+      limits.max_bytes = core_.options().max_message_bytes;
+      read_wire(item.value, msg.object, core_.options().dialect, limits);
     } catch (const std::exception& e) {
-      logWarn(core_.name() + ": message from " + msg.sender + " ignored: " + e.what());
+      log_warn(core_.name() + ": message from " + msg.sender + " ignored: " + e.what());
       return;
     }
     item.envelope = std::move(msg.envelope);
     std::unique_lock<std::mutex> lk(m_);
     if (strict_) {
-      cv_.wait(lk, [&] { return queue_.size() < core_.options().maxPending || closing_; });
+      cv_.wait(lk, [&] { return queue_.size() < core_.options().max_pending || closing_; });
       if (closing_) return;
     } else {
       queue_.clear();  // latest wins

@@ -12,7 +12,7 @@
 namespace vtloc::ports {
 
 template <typename T>
-inline void putLE(std::string& out, T v) {
+inline void put_le(std::string& out, T v) {
   static_assert(std::is_trivially_copyable_v<T>);
   unsigned char b[sizeof(T)];
   std::memcpy(b, &v, sizeof(T));
@@ -23,7 +23,7 @@ inline void putLE(std::string& out, T v) {
 }
 
 template <typename T>
-inline T getLE(const void* p) {
+inline T get_le(const void* p) {
   unsigned char b[sizeof(T)];
   std::memcpy(b, p, sizeof(T));
   if constexpr (std::endian::native == std::endian::big) {
@@ -34,7 +34,7 @@ inline T getLE(const void* p) {
   return v;
 }
 
-inline void putI32(std::string& out, std::int32_t v) { putLE(out, v); }
-inline std::int32_t getI32(const void* p) { return getLE<std::int32_t>(p); }
+inline void put_i32(std::string& out, std::int32_t v) { put_le(out, v); }
+inline std::int32_t get_i32(const void* p) { return get_le<std::int32_t>(p); }
 
 }  // namespace vtloc::ports

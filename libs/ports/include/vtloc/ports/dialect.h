@@ -9,8 +9,8 @@ namespace vtloc::ports {
 enum class Dialect : std::uint8_t { yarp3 = 3, yarp4 = 4 };
 
 // Process-wide default: $VTLOC_YARP_DIALECT ("3" or "4", read once), else yarp3.
-Dialect defaultDialect();
-void setDefaultDialect(Dialect d);
+Dialect default_dialect();
+void set_default_dialect(Dialect d);
 
 // Bottle type tags (YARP os/Bottle.h); the float ones depend on the dialect.
 namespace tag {

@@ -17,6 +17,6 @@ namespace vtloc::ports {
 inline constexpr const char* kCommandLineOrigin = "<command line>";
 
 // `args` excludes the program name.
-IniProperty parseCommandLine(const std::vector<std::string>& args);
+IniProperty parse_command_line(const std::vector<std::string>& args);
 
 }  // namespace vtloc::ports

@@ -28,10 +28,10 @@
 namespace vtloc::ports {
 
 struct IniLimits {
-  std::size_t maxFileBytes = 4u << 20;   // one file
-  std::size_t maxLineBytes = 64u << 10;  // one logical line
-  std::size_t maxDepth = 32;             // nesting of ( and {
-  int maxIncludeDepth = 8;               // include chains (also stops include cycles)
+  std::size_t max_file_bytes = 4u << 20;   // one file
+  std::size_t max_line_bytes = 64u << 10;  // one logical line
+  std::size_t max_depth = 32;              // nesting of ( and {
+  int max_include_depth = 8;               // include chains (also stops include cycles)
 };
 
 struct IniParseOptions {
@@ -40,8 +40,8 @@ struct IniParseOptions {
   std::function<std::string(const std::string& context, const std::string& name)> resolve;
 };
 
-IniProperty parseIniText(std::string_view text, const std::string& file,
-                         const IniParseOptions& options = {});
-IniProperty parseIniFile(const std::filesystem::path& file, const IniParseOptions& options = {});
+IniProperty parse_ini_text(std::string_view text, const std::string& file,
+                           const IniParseOptions& options = {});
+IniProperty parse_ini_file(const std::filesystem::path& file, const IniParseOptions& options = {});
 
 }  // namespace vtloc::ports

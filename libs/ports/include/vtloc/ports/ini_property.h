@@ -2,7 +2,7 @@
 // The parsed content of .ini files and command lines: an ordered set of `key values...` entries
 // and named groups (which nest), each remembering the file and line it came from so that errors
 // about a value can say where the value was written. The YARP view of it is a Bottle:
-// `(key v1 v2) ... (GROUP (k v) ...)` (toBottle).
+// `(key v1 v2) ... (GROUP (k v) ...)` (to_bottle).
 
 #include <memory>
 #include <string>
@@ -44,9 +44,9 @@ class IniProperty {
   bool empty() const { return entries_.empty(); }
 
   // YARP form: each entry as a list `(key values...)`, a group as `(name (k v) ...)`.
-  Bottle toBottle() const;
+  Bottle to_bottle() const;
   // The entry as YARP's findGroup returns it: `key values...` or `name (k v) ...`.
-  static Bottle entryBottle(const IniEntry& e);
+  static Bottle entry_bottle(const IniEntry& e);
 
  private:
   std::vector<IniEntry> entries_;

@@ -6,9 +6,9 @@
 namespace vtloc::ports {
 
 enum class LogLevel { quiet = 0, warn = 1, debug = 2 };
-void setLogLevel(LogLevel l);
-LogLevel logLevel();
-void logWarn(std::string_view msg);
-void logDebug(std::string_view msg);
+void set_log_level(LogLevel l);
+LogLevel log_level();
+void log_warn(std::string_view msg);
+void log_debug(std::string_view msg);
 
 }  // namespace vtloc::ports

@@ -15,7 +15,7 @@ class LogRateLimiter {
   /// Whether a line may be written at `now` (counts it as suppressed otherwise).
   bool allow(Clock::time_point now);
   /// Lines suppressed since the last call; resets the count.
-  std::uint64_t takeSuppressed();
+  std::uint64_t take_suppressed();
 
  private:
   double per_second_, burst_, tokens_;

@@ -27,7 +27,7 @@ struct Contact {
 
 class NameClient {
  public:
-  // Uses findNameServer() (config file) at each command.
+  // Uses find_name_server() (config file) at each command.
   NameClient() = default;
   explicit NameClient(NameServerAddress server) : server_(std::move(server)) {}
 

@@ -18,7 +18,7 @@ namespace vtloc::ports {
 struct NameServerOptions {
   std::string ip = "127.0.0.1";  // bind address; loopback unless asked
   int port = 10000;              // 0: the OS picks
-  std::string nameSpace = "/root";
+  std::string name_space = "/root";
 };
 
 class NameServer {

@@ -26,8 +26,8 @@ struct PointCloudXYZ {
   friend bool operator==(const PointCloudXYZ&, const PointCloudXYZ&) = default;
 };
 
-void writeWire(const PointCloudXYZ& c, std::string& out, Dialect d);
+void write_wire(const PointCloudXYZ& c, std::string& out, Dialect d);
 // Throws ParseError on a wrong point type, size mismatch or truncated data.
-void readWire(PointCloudXYZ& c, std::string_view bytes, Dialect d, const BottleLimits& limits);
+void read_wire(PointCloudXYZ& c, std::string_view bytes, Dialect d, const BottleLimits& limits);
 
 }  // namespace vtloc::ports

@@ -47,7 +47,7 @@ class Port {
   template <Portable T>
   bool write(const T& v) {
     std::string bytes;
-    writeWire(v, bytes, core_.options().dialect);
+    write_wire(v, bytes, core_.options().dialect);
     // True when some output took it, or there was none to take it (as YARP's write).
     const std::size_t outputs = core_.outputCount();
     return core_.write(bytes, nextEnvelope()) > 0 || outputs == 0;
@@ -56,7 +56,7 @@ class Port {
   template <Portable T>
   bool write(const T& v, Bottle& reply, std::string* why = nullptr) {
     std::string bytes;
-    writeWire(v, bytes, core_.options().dialect);
+    write_wire(v, bytes, core_.options().dialect);
     return core_.request(bytes, nextEnvelope(), reply, why);
   }
 
@@ -67,10 +67,10 @@ class Port {
     if (m == nullptr) return false;
     try {
       BottleLimits limits;
-      limits.maxBytes = core_.options().maxMessageBytes;
-      readWire(v, m->object, core_.options().dialect, limits);
+      limits.max_bytes = core_.options().max_message_bytes;
+      read_wire(v, m->object, core_.options().dialect, limits);
     } catch (const std::exception& e) {
-      logWarn(name() + ": message from " + m->sender + " ignored: " + e.what());
+      log_warn(name() + ": message from " + m->sender + " ignored: " + e.what());
       release();
       return false;
     }

@@ -1,7 +1,7 @@
 #pragma once
 // What a port can carry: a type T with wire functions found by argument-dependent lookup,
-//   void writeWire(const T&, std::string& out, Dialect);
-//   void readWire(T&, std::string_view bytes, Dialect, const BottleLimits&);  // throws ParseError
+//   void write_wire(const T&, std::string& out, Dialect);
+//   void read_wire(T&, std::string_view bytes, Dialect, const BottleLimits&);  // throws ParseError
 // Bottle, Vector, Matrix, Stamp and PointCloudXYZ provide them.
 
 #include <string>
@@ -11,16 +11,16 @@
 
 namespace vtloc::ports {
 
-inline void writeWire(const Bottle& b, std::string& out, Dialect d) { b.appendBinary(out, d); }
-inline void readWire(Bottle& b, std::string_view bytes, Dialect d, const BottleLimits& limits) {
+inline void write_wire(const Bottle& b, std::string& out, Dialect d) { b.appendBinary(out, d); }
+inline void read_wire(Bottle& b, std::string_view bytes, Dialect d, const BottleLimits& limits) {
   b = Bottle::fromBinary(bytes, d, limits);
 }
 
 template <typename T>
 concept Portable = requires(const T& c, T& m, std::string& out, std::string_view in, Dialect d,
                             const BottleLimits& l) {
-  writeWire(c, out, d);
-  readWire(m, in, d, l);
+  write_wire(c, out, d);
+  read_wire(m, in, d, l);
 };
 
 }  // namespace vtloc::ports

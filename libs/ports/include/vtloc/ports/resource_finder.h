@@ -102,7 +102,7 @@ class ResourceFinder {
   const std::string& configFile() const { return config_file_; }  // "" when none was loaded
 
   const IniProperty& property() const { return config_; }
-  std::string toString() const { return config_.toBottle().toString(); }
+  std::string toString() const { return config_.to_bottle().toString(); }
 
  private:
   const IniEntry* entry(std::string_view key) const;

@@ -92,7 +92,7 @@ class RFModule {
 // `--help` prints `help` to stdout and returns 0 without running the module (when help is
 // non-empty). A bad command line or config file prints one line "<program>: <reason>" to
 // stderr and returns 1.
-int runModuleMain(RFModule& module, ResourceFinder& rf, int argc, const char* const argv[],
-                  const std::string& help = "");
+int run_module_main(RFModule& module, ResourceFinder& rf, int argc, const char* const argv[],
+                    const std::string& help = "");
 
 }  // namespace vtloc::ports

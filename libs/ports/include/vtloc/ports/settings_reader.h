@@ -13,8 +13,8 @@ namespace vtloc::ports {
 
 /// Throws ConfigError "<file>:<line>: [group] key problem" for `key` as found in `rf` (an empty
 /// key names only the group; an empty group only the key).
-[[noreturn]] void throwSettingError(const ResourceFinder& rf, const std::string& group,
-                                    const std::string& key, const std::string& problem);
+[[noreturn]] void throw_setting_error(const ResourceFinder& rf, const std::string& group,
+                                      const std::string& key, const std::string& problem);
 
 class SettingsReader {
  public:
@@ -25,14 +25,14 @@ class SettingsReader {
   const ResourceFinder& finder() const { return rf_; }
   const std::string& group() const { return group_; }
   [[noreturn]] void fail(const std::string& key, const std::string& problem) const {
-    throwSettingError(rf_, group_, key, problem);
+    throw_setting_error(rf_, group_, key, problem);
   }
 
-  double positive(const std::string& key, double fallback) const;     ///< finite, > 0
-  double nonNegative(const std::string& key, double fallback) const;  ///< finite, >= 0
-  double inRange(const std::string& key, double fallback, double lo, double hi) const;
+  double positive(const std::string& key, double fallback) const;      ///< finite, > 0
+  double non_negative(const std::string& key, double fallback) const;  ///< finite, >= 0
+  double in_range(const std::string& key, double fallback, double lo, double hi) const;
   double fraction(const std::string& key, double fallback) const {
-    return inRange(key, fallback, 0.0, 1.0);
+    return in_range(key, fallback, 0.0, 1.0);
   }
   std::int64_t integer(const std::string& key, std::int64_t fallback, std::int64_t lo,
                        std::int64_t hi) const;
@@ -40,11 +40,11 @@ class SettingsReader {
   std::string choice(const std::string& key, const std::string& fallback,
                      const std::vector<std::string>& options) const;
   /// Exactly fallback.size() finite numbers (a list "(a b c)" or "a b c").
-  std::vector<double> finiteNumbers(const std::string& key,
-                                    const std::vector<double>& fallback) const;
-  /// As finiteNumbers(), each >= 0.
-  std::vector<double> nonNegativeNumbers(const std::string& key,
-                                         const std::vector<double>& fallback) const;
+  std::vector<double> finite_numbers(const std::string& key,
+                                     const std::vector<double>& fallback) const;
+  /// As finite_numbers(), each >= 0.
+  std::vector<double> non_negative_numbers(const std::string& key,
+                                           const std::vector<double>& fallback) const;
 
  private:
   ResourceFinder rf_;

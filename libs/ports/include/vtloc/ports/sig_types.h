@@ -16,9 +16,9 @@ struct Vector {
   std::vector<double> values;
   friend bool operator==(const Vector&, const Vector&) = default;
 };
-void writeWire(const Vector& v, std::string& out, Dialect d);
+void write_wire(const Vector& v, std::string& out, Dialect d);
 // Also accepts any Bottle of numbers (e.g. typed on a text connection).
-void readWire(Vector& v, std::string_view bytes, Dialect d, const BottleLimits& limits);
+void read_wire(Vector& v, std::string_view bytes, Dialect d, const BottleLimits& limits);
 
 // yarp::sig::Matrix, row-major: (int32 rows) (int32 cols) (LIST|FLOAT64 data).
 struct Matrix {
@@ -29,8 +29,8 @@ struct Matrix {
   double operator()(int r, int c) const { return values[static_cast<std::size_t>(r * cols + c)]; }
   friend bool operator==(const Matrix&, const Matrix&) = default;
 };
-void writeWire(const Matrix& m, std::string& out, Dialect d);
-void readWire(Matrix& m, std::string_view bytes, Dialect d, const BottleLimits& limits);
+void write_wire(const Matrix& m, std::string& out, Dialect d);
+void read_wire(Matrix& m, std::string_view bytes, Dialect d, const BottleLimits& limits);
 
 // yarp::os::Stamp: a sequence number and a time in seconds. Travels as envelope text
 // "seq time" (%d %.15g) or as the Bottle (int32 seq) (float64 time).
@@ -41,7 +41,7 @@ struct Stamp {
   static Stamp fromText(std::string_view text);  // throws ParseError
   friend bool operator==(const Stamp&, const Stamp&) = default;
 };
-void writeWire(const Stamp& s, std::string& out, Dialect d);
-void readWire(Stamp& s, std::string_view bytes, Dialect d, const BottleLimits& limits);
+void write_wire(const Stamp& s, std::string& out, Dialect d);
+void read_wire(Stamp& s, std::string_view bytes, Dialect d, const BottleLimits& limits);
 
 }  // namespace vtloc::ports

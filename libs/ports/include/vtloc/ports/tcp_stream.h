@@ -1,7 +1,7 @@
 #pragma once
 // A buffered TCP stream with per-operation timeouts, on standalone Asio. Each stream owns its
 // io_context and is used by one thread (YARP runs one thread per connection); only
-// requestClose() may be called from another thread, and it wakes a blocked operation.
+// request_close() may be called from another thread, and it wakes a blocked operation.
 
 #include <atomic>
 #include <chrono>
@@ -15,7 +15,7 @@ namespace vtloc::ports {
 struct Endpoint {
   std::string host;
   int port = 0;
-  std::string toString() const { return host + ":" + std::to_string(port); }
+  std::string to_string() const { return host + ":" + std::to_string(port); }
 };
 
 class TcpStream {
@@ -31,41 +31,41 @@ class TcpStream {
   // Connects (throws ConnectionClosed / TimeoutError with the address in the message).
   static std::unique_ptr<TcpStream> connect(const Endpoint& to, Duration timeout);
 
-  void setTimeout(Duration t) { timeout_ = t; }  // for every later read and write; 0 = none
+  void set_timeout(Duration t) { timeout_ = t; }  // for every later read and write; 0 = none
   Duration timeout() const { return timeout_; }
 
   // Reads exactly n bytes; throws ConnectionClosed on EOF, TimeoutError on timeout.
-  void readExact(char* dst, std::size_t n);
-  std::string readExact(std::size_t n);
+  void read_exact(char* dst, std::size_t n);
+  std::string read_exact(std::size_t n);
   // Discards n bytes.
   void skip(std::size_t n);
   // Reads a line up to '\n' (dropped, and a preceding '\r' too); ProtocolError past max_len.
-  std::string readLine(std::size_t max_len = 65536);
+  std::string read_line(std::size_t max_len = 65536);
   // True when at least one byte can be read; false at EOF (waits under the timeout).
-  bool waitReadable();
+  bool wait_readable();
 
   void write(std::string_view data);
   void write(std::string_view a, std::string_view b);  // gathered, one syscall when possible
   // Without waiting: writes what the socket takes now and returns how many bytes of a then b
   // went out (0 when it would block). Throws ConnectionClosed on failure.
-  std::size_t writeNow(std::string_view a, std::string_view b);
+  std::size_t write_now(std::string_view a, std::string_view b);
   // Without waiting: true when at least n bytes can be read at once (reads what has arrived
   // into the buffer). Throws ConnectionClosed at EOF or on failure.
-  bool readableNow(std::size_t n);
+  bool readable_now(std::size_t n);
 
   // Thread-safe: marks the stream closed and wakes any blocked operation.
-  void requestClose();
-  bool closeRequested() const { return close_requested_.load(); }
+  void request_close();
+  bool close_requested() const { return close_requested_.load(); }
   void close();  // owner thread only
 
-  int localPort() const;
+  int local_port() const;
   Endpoint remote() const;
 
  private:
   friend class TcpListener;
   struct Impl;
   std::size_t fill();  // reads more into the buffer; returns bytes added (0 never: throws)
-  std::size_t readSome(char* dst, std::size_t cap);  // at least 1 byte, or throws
+  std::size_t read_some(char* dst, std::size_t cap);  // at least 1 byte, or throws
   std::unique_ptr<Impl> impl_;
   Duration timeout_ = kNoTimeout;
   std::atomic<bool> close_requested_{false};

@@ -11,9 +11,9 @@ namespace vtloc::ports {
 class Bottle;
 
 // Vocabs are short words packed into an integer, first character in the lowest byte.
-std::int32_t encodeVocab32(std::string_view word);  // first 4 characters
-std::int64_t encodeVocab64(std::string_view word);  // first 8 characters
-std::string decodeVocab(std::int64_t code);         // zero bytes are skipped
+std::int32_t encode_vocab32(std::string_view word);  // first 4 characters
+std::int64_t encode_vocab64(std::string_view word);  // first 8 characters
+std::string decode_vocab(std::int64_t code);         // zero bytes are skipped
 
 class Value {
  public:
