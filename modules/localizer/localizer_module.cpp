@@ -8,9 +8,9 @@
 
 namespace vtloc::localizer {
 
-void log_line(const std::string& message) {
-  std::fprintf(stderr, "vtloc-localizer: %s\n", message.c_str());
-  std::fflush(stderr);
+const ports::LogComponent& localizer_log() {
+  static const ports::LogComponent log("vtloc-localizer");
+  return log;
 }
 
 LocalizerModule::LocalizerModule() { setName(settings_.name); }
@@ -23,9 +23,10 @@ bool LocalizerModule::configure(ports::ResourceFinder& rf) {
   particles_ = settings_.filter.particles;
   build_backend();
   open_ports();
-  log_line("ready: " + rpc_.name() + " (and cloud:i, contacts:i, velocity:i, estimate:o), mesh " +
-           settings_.mesh + ", " + std::to_string(particles_) + " particles, " + backend_->name() +
-           " backend");
+  localizer_log().info("ready: " + rpc_.name() +
+                       " (and cloud:i, contacts:i, velocity:i, estimate:o), mesh " +
+                       settings_.mesh + ", " + std::to_string(particles_) + " particles, " +
+                       backend_->name() + " backend");
   return true;
 }
 
@@ -46,7 +47,8 @@ void LocalizerModule::build_backend() {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.2f s",
                 std::chrono::duration<double>(Clock::now() - t0).count());
-  log_line("mesh " + settings_.mesh + " and " + backend_->name() + " backend ready in " + buf);
+  localizer_log().info("mesh " + settings_.mesh + " and " + backend_->name() +
+                       " backend ready in " + buf);
 }
 
 void LocalizerModule::open_ports() {
@@ -140,7 +142,7 @@ bool LocalizerModule::updateModule() {
           changed = estimate_;
         }
       } catch (const std::exception& e) {
-        log_line(std::string("tactile tracking stopped: ") + e.what());
+        localizer_log().warn(std::string("tactile tracking stopped: ") + e.what());
         tracker_.reset();
       }
     }

@@ -25,13 +25,14 @@
 #include "vtloc/geometry/grid_backend.h"
 #include "vtloc/ports/buffered_port.h"
 #include "vtloc/ports/ignored_input_log.h"
+#include "vtloc/ports/log.h"
 #include "vtloc/ports/rf_module.h"
 #include "vtloc/ports/rpc.h"
 
 namespace vtloc::localizer {
 
-/// Logs "vtloc-localizer: <message>" on stderr.
-void log_line(const std::string& message);
+/// The daemon's log component: "vtloc-localizer: <message>" on stderr.
+const ports::LogComponent& localizer_log();
 
 class LocalizerModule : public ports::RFModule {
  public:
@@ -85,9 +86,9 @@ class LocalizerModule : public ports::RFModule {
   std::mutex publish_mutex_;
   Clock::time_point last_publish_{};
 
-  ports::IgnoredInputLog cloud_log_{"vtloc-localizer", "cloud:i"};
-  ports::IgnoredInputLog contacts_log_{"vtloc-localizer", "contacts:i"};
-  ports::IgnoredInputLog velocity_log_{"vtloc-localizer", "velocity:i"};
+  ports::IgnoredInputLog cloud_log_{localizer_log(), "cloud:i"};
+  ports::IgnoredInputLog contacts_log_{localizer_log(), "contacts:i"};
+  ports::IgnoredInputLog velocity_log_{localizer_log(), "velocity:i"};
 
   std::atomic<bool> localizing_{false};
   std::mutex mutex_;  // guards everything below

@@ -89,7 +89,7 @@ void LocalizerModule::rpc_localize(ports::Bottle& reply) {
     }
     if (tracker_) {
       tracker_.reset();
-      log_line("tactile tracking stopped for the visual localisation");
+      localizer_log().info("tactile tracking stopped for the visual localisation");
     }
     cloud = cloud_;
     particles = particles_;
@@ -129,24 +129,24 @@ void LocalizerModule::rpc_localize(ports::Bottle& reply) {
       };
     }
   }
-  log_line("localize: " + std::to_string(cloud.size()) + " of " + std::to_string(received) +
-           " points, " + std::to_string(particles) + " particles, " +
-           std::to_string(options.steps) + " steps");
+  localizer_log().info("localize: " + std::to_string(cloud.size()) + " of " +
+                       std::to_string(received) + " points, " + std::to_string(particles) +
+                       " particles, " + std::to_string(options.steps) + " steps");
   const auto t0 = Clock::now();
   const mupf::ProgressFn progress = [this](int k, int n) {
     if (isStopping()) throw Stopped{};
     if (k == n || k % 10 == 0)
-      log_line("localize: step " + std::to_string(k) + "/" + std::to_string(n));
+      localizer_log().info("localize: step " + std::to_string(k) + "/" + std::to_string(n));
   };
   mupf::LocalizationResult result;
   try {
     result = mupf::localize(config, backend_, cloud, {}, options, progress);
   } catch (const Stopped&) {
-    log_line("localize: abandoned, the module is stopping");
+    localizer_log().info("localize: abandoned, the module is stopping");
     fail(reply, "stopped: the module is shutting down");
     return;
   } catch (const std::exception& e) {
-    log_line(std::string("localize failed: ") + e.what());
+    localizer_log().warn(std::string("localize failed: ") + e.what());
     fail(reply, std::string("localisation failed: ") + e.what());
     return;
   }
@@ -165,7 +165,7 @@ void LocalizerModule::rpc_localize(ports::Bottle& reply) {
   std::snprintf(buf, sizeof buf,
                 "localize: done in %.2f s, position %.4f %.4f %.4f, performance index %.4f m",
                 seconds, p.x(), p.y(), p.z(), result.performance_index);
-  log_line(buf);
+  localizer_log().info(buf);
   ok(reply);
   append_estimate(reply, estimate.pose, estimate.steps);
   add_pair(reply, "performance_index", result.performance_index);
@@ -197,7 +197,8 @@ void LocalizerModule::rpc_tactile_on(ports::Bottle& reply) {
   steps_offset_ = estimate_->steps;
   contacts_used_seq_ = contacts_seq_;  // only contacts that arrive from now on
   last_cycle_ = Clock::time_point{};
-  log_line("tactile tracking on (" + std::to_string(tracker_->particles()) + " particles)");
+  localizer_log().info("tactile tracking on (" + std::to_string(tracker_->particles()) +
+                       " particles)");
   ok(reply);
   reply.addString("tactile tracking on");
   add_pair(reply, "particles", tracker_->particles());
@@ -207,7 +208,7 @@ void LocalizerModule::rpc_tactile_off(ports::Bottle& reply) {
   std::lock_guard<std::mutex> lock(mutex_);
   const bool was_on = tracker_ != nullptr;
   tracker_.reset();
-  if (was_on) log_line("tactile tracking off");
+  if (was_on) localizer_log().info("tactile tracking off");
   ok(reply);
   reply.addString(was_on ? "tactile tracking off" : "tactile tracking was not on");
 }
@@ -217,7 +218,7 @@ void LocalizerModule::rpc_reset(ports::Bottle& reply) {
   tracker_.reset();
   estimate_.reset();
   steps_offset_ = 0;
-  log_line("reset");
+  localizer_log().info("reset");
   ok(reply);
   reply.addString("filter reset");
 }

@@ -7,8 +7,9 @@
 
 namespace vtloc::simulator {
 
-void log_line(const std::string& message) {
-  std::fprintf(stderr, "vtloc-simulator: %s\n", message.c_str());
+const ports::LogComponent& simulator_log() {
+  static const ports::LogComponent log("vtloc-simulator");
+  return log;
 }
 
 SimulatorModule::SimulatorModule() = default;
@@ -28,11 +29,11 @@ bool SimulatorModule::configure(ports::ResourceFinder& rf) {
   rpc_.open(getName("rpc"));
   wall_start_ = Clock::now();
   sim_start_ = sim_->time();
-  log_line("running " + settings_.object + " (seed " + std::to_string(settings_.seed) +
-           ", real-time factor " +
-           (settings_.real_time_factor > 0 ? std::to_string(settings_.real_time_factor)
-                                           : std::string("as fast as possible")) +
-           ")");
+  simulator_log().info("running " + settings_.object + " (seed " + std::to_string(settings_.seed) +
+                       ", real-time factor " +
+                       (settings_.real_time_factor > 0 ? std::to_string(settings_.real_time_factor)
+                                                       : std::string("as fast as possible")) +
+                       ")");
   return true;
 }
 
@@ -50,7 +51,8 @@ bool SimulatorModule::updateModule() {
     // More than half a second behind: drop the backlog instead of bursting through it.
     const double backlog = target - sim_->time();
     if (backlog > 0.5) {
-      log_line("falling behind real time by " + std::to_string(backlog) + " s; resynchronising");
+      simulator_log().warn("falling behind real time by " + std::to_string(backlog) +
+                           " s; resynchronising");
       wall_start_ = Clock::now();
       sim_start_ = sim_->time();
       target = sim_->time() + settings_.control_period;
@@ -63,8 +65,8 @@ bool SimulatorModule::updateModule() {
       const std::string name = sim_->phase_name();
       if (name != last_phase_) {
         std::string note = sim_->controller_message();
-        log_line("t=" + std::to_string(out.time) + " s: phase " + name +
-                 (note.empty() ? "" : " (" + note + ")"));
+        simulator_log().info("t=" + std::to_string(out.time) + " s: phase " + name +
+                             (note.empty() ? "" : " (" + note + ")"));
         last_phase_ = name;
       }
     }

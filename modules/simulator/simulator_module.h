@@ -14,6 +14,7 @@
 
 #include "simulation.h"
 #include "vtloc/ports/buffered_port.h"
+#include "vtloc/ports/log.h"
 #include "vtloc/ports/point_cloud.h"
 #include "vtloc/ports/rf_module.h"
 #include "vtloc/ports/rpc.h"
@@ -21,8 +22,8 @@
 
 namespace vtloc::simulator {
 
-/// Logs "vtloc-simulator: <message>" on stderr.
-void log_line(const std::string& message);
+/// The daemon's log component: "vtloc-simulator: <message>" on stderr.
+const ports::LogComponent& simulator_log();
 
 class SimulatorModule : public ports::RFModule {
  public:

@@ -9,9 +9,9 @@
 
 namespace vtloc::viewer {
 
-void log_line(const std::string& message) {
-  std::fprintf(stderr, "vtloc-viewer: %s\n", message.c_str());
-  std::fflush(stderr);
+const ports::LogComponent& viewer_log() {
+  static const ports::LogComponent log("vtloc-viewer");
+  return log;
 }
 
 ViewerModule::ViewerModule() { setName(settings_.name); }
@@ -41,11 +41,12 @@ bool ViewerModule::configure(ports::ResourceFinder& rf) {
   contacts_in_.useCallback([this](ports::Bottle& b) { on_contacts(b); });
   attach(rpc_);
   rpc_.open(getName("rpc"), rpc_opts);  // last: once it exists, everything is ready
-  log_line("ready: " + rpc_.name() + " (and estimate:i, truth:i, cloud:i, contacts:i), mesh " +
-           settings_.mesh + ", output " + settings_.output_dir.string() +
-           (display_->started_xvfb() ? ", private Xvfb" : ", DISPLAY") +
-           (settings_.period > 0 ? ", recording every " + std::to_string(settings_.period) + " s"
-                                 : std::string()));
+  viewer_log().info(
+      "ready: " + rpc_.name() + " (and estimate:i, truth:i, cloud:i, contacts:i), mesh " +
+      settings_.mesh + ", output " + settings_.output_dir.string() +
+      (display_->started_xvfb() ? ", private Xvfb" : ", DISPLAY") +
+      (settings_.period > 0 ? ", recording every " + std::to_string(settings_.period) + " s"
+                            : std::string()));
   return true;
 }
 
@@ -106,8 +107,8 @@ bool ViewerModule::updateModule() {
     if (estimates_ + truths_ + clouds_ + contact_messages_ == 0) return true;  // nothing yet
     if (frames_ >= settings_.max_frames) {
       recording_stopped_ = true;
-      log_line("recording stopped: max_frames " + std::to_string(settings_.max_frames) +
-               " frames written");
+      viewer_log().info("recording stopped: max_frames " + std::to_string(settings_.max_frames) +
+                        " frames written");
       return true;
     }
   }
@@ -122,8 +123,8 @@ bool ViewerModule::updateModule() {
   } catch (const std::exception& e) {
     std::lock_guard<std::mutex> lock(mutex_);
     if (++render_failures_ <= 3 || render_failures_ % 100 == 0)
-      log_line("frame not written (" + std::to_string(render_failures_) +
-               " failures): " + e.what());
+      viewer_log().warn("frame not written (" + std::to_string(render_failures_) +
+                        " failures): " + e.what());
   }
   return true;
 }

@@ -23,14 +23,15 @@
 #include "viewer_settings.h"
 #include "vtloc/ports/buffered_port.h"
 #include "vtloc/ports/ignored_input_log.h"
+#include "vtloc/ports/log.h"
 #include "vtloc/ports/rf_module.h"
 #include "vtloc/ports/rpc.h"
 #include "vtloc/render/offscreen_display.h"
 
 namespace vtloc::viewer {
 
-/// Logs "vtloc-viewer: <message>" on stderr.
-void log_line(const std::string& message);
+/// The daemon's log component: "vtloc-viewer: <message>" on stderr.
+const ports::LogComponent& viewer_log();
 
 class ViewerModule : public ports::RFModule {
  public:
@@ -63,10 +64,10 @@ class ViewerModule : public ports::RFModule {
   ports::BufferedPort<ports::Bottle> contacts_in_;
   ports::RpcServer rpc_;
 
-  ports::IgnoredInputLog estimate_log_{"vtloc-viewer", "estimate:i"};
-  ports::IgnoredInputLog truth_log_{"vtloc-viewer", "truth:i"};
-  ports::IgnoredInputLog cloud_log_{"vtloc-viewer", "cloud:i"};
-  ports::IgnoredInputLog contacts_log_{"vtloc-viewer", "contacts:i"};
+  ports::IgnoredInputLog estimate_log_{viewer_log(), "estimate:i"};
+  ports::IgnoredInputLog truth_log_{viewer_log(), "truth:i"};
+  ports::IgnoredInputLog cloud_log_{viewer_log(), "cloud:i"};
+  ports::IgnoredInputLog contacts_log_{viewer_log(), "contacts:i"};
 
   std::mutex mutex_;  // guards the scene and the counters below
   Scene scene_;

@@ -1,57 +1,83 @@
 #include "vtloc/ports/log.h"
 
-#include <atomic>
 #include <cstdio>
 #include <cstdlib>
 #include <mutex>
-#include <string>
 
 #include "vtloc/ports/log_rate_limiter.h"
 
 namespace vtloc::ports {
+
+struct LogComponent::Limiter {
+  std::mutex mutex;
+  LogRateLimiter limiter;
+  double per_second;
+};
+
+LogComponent::LogComponent(std::string name, std::optional<LogRate> warn_rate, LogLevel level)
+    : name_(std::move(name)), level_(level) {
+  if (warn_rate) {
+    limiter_.reset(new Limiter{
+        {}, LogRateLimiter(warn_rate->per_second, warn_rate->burst), warn_rate->per_second});
+  }
+}
+
+LogComponent::~LogComponent() = default;
+
+void LogComponent::emit(std::string_view msg) const {
+  std::string line = name_;
+  line += ": ";
+  line += msg;
+  line.push_back('\n');
+  std::fwrite(line.data(), 1, line.size(), stderr);  // one write per line: no interleaving
+  std::fflush(stderr);
+}
+
+void LogComponent::info(std::string_view msg) const {
+  if (level() >= LogLevel::warn) emit(msg);
+}
+
+void LogComponent::warn(std::string_view msg) const {
+  if (level() < LogLevel::warn) return;
+  if (limiter_) {
+    std::uint64_t suppressed = 0;
+    {
+      const std::lock_guard<std::mutex> lock(limiter_->mutex);
+      if (!limiter_->limiter.allow(LogRateLimiter::Clock::now())) return;
+      suppressed = limiter_->limiter.take_suppressed();
+    }
+    if (suppressed > 0) {
+      std::string note = std::to_string(suppressed);  // appended, not "(" + ...: GCC 12 -Wrestrict
+      note.append(" warnings suppressed (more than ");
+      note.append(std::to_string(static_cast<long long>(limiter_->per_second)));
+      note.append(" per second)");
+      emit(note);
+    }
+  }
+  emit(msg);
+}
+
+void LogComponent::debug(std::string_view msg) const {
+  if (level() >= LogLevel::debug) emit(msg);
+}
+
 namespace {
-LogLevel from_env() {
+LogLevel level_from_env() {
   const char* v = std::getenv("VTLOC_PORTS_LOG");
   if (v == nullptr) return LogLevel::warn;
-  std::string s(v);
+  const std::string s(v);
   if (s == "quiet") return LogLevel::quiet;
   if (s == "debug") return LogLevel::debug;
   return LogLevel::warn;
 }
-std::atomic<LogLevel>& level() {
-  static std::atomic<LogLevel> l{from_env()};
-  return l;
-}
-void emit(std::string_view msg) {
-  std::string line = "[ports] ";
-  line += msg;
-  line.push_back('\n');
-  std::fwrite(line.data(), 1, line.size(), stderr);  // one write per line: no interleaving
+LogComponent& ports_component() {
+  static LogComponent c("vtloc-ports", LogRate{20.0, 50.0}, level_from_env());
+  return c;
 }
 }  // namespace
 
-void set_log_level(LogLevel l) { level() = l; }
-LogLevel log_level() { return level(); }
-void log_warn(std::string_view msg) {
-  if (level() < LogLevel::warn) return;
-  // Warnings are mostly about what peers send; a flood of garbage must not flood stderr.
-  static std::mutex mutex;
-  static LogRateLimiter limiter(/*per_second=*/20.0, /*burst=*/50.0);
-  std::uint64_t suppressed = 0;
-  {
-    const std::lock_guard<std::mutex> lock(mutex);
-    if (!limiter.allow(LogRateLimiter::Clock::now())) return;
-    suppressed = limiter.take_suppressed();
-  }
-  if (suppressed > 0) {
-    std::string note = std::to_string(suppressed);  // appended, not "(" + ...: GCC 12 -Wrestrict
-    note.append(" warnings suppressed (more than 20 per second)");
-    emit(note);
-  }
-  emit(msg);
-}
-void log_debug(std::string_view msg) {
-  if (level() >= LogLevel::debug) emit(msg);
-}
+const LogComponent& ports_log() { return ports_component(); }
+void set_log_level(LogLevel l) { ports_component().set_level(l); }
+LogLevel log_level() { return ports_log().level(); }
 
 }  // namespace vtloc::ports
