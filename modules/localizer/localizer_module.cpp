@@ -171,6 +171,7 @@ void LocalizerModule::publish(const Estimate& e) {
 }
 
 bool LocalizerModule::interruptModule() {
+  cancel_localization("the module is stopping");
   cloud_in_.interrupt();
   contacts_in_.interrupt();
   velocity_in_.interrupt();

@@ -5,17 +5,19 @@
 //   /<name>/contacts:i   Bottle of (x y z) contact points (root frame)
 //   /<name>/velocity:i   hand (fingertip) velocity: vx vy vz [wx wy wz [px py pz]]
 //   /<name>/estimate:o   x y z qx qy qz qw phi theta psi steps, with an envelope stamp
-//   /<name>/rpc          help, localize, tactile-on, tactile-off, reset, get-estimate,
+//   /<name>/rpc          help, localize, stop, tactile-on, tactile-off, reset, get-estimate,
 //                        set-particles N, status, quit
 //
 // Inputs are decoded in their ports' callback threads and only the newest message of each is
 // kept; a malformed one is logged (rate-limited) and dropped. `localize` runs in the RPC thread
-// that asked (other clients are still answered); tactile tracking steps in updateModule().
+// that asked (other clients are still answered) with a std::stop_token: `stop`, `reset`, `quit`
+// and the module stopping cancel it at its next step. Tactile tracking steps in updateModule().
 #include <atomic>
 #include <chrono>
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <stop_token>
 #include <string>
 
 #include "localizer_settings.h"
@@ -62,12 +64,17 @@ class LocalizerModule : public ports::RFModule {
   // RPC commands (localizer_rpc.cpp), each filling `reply`.
   void rpc_help(ports::Bottle& reply) const;
   void rpc_localize(ports::Bottle& reply);
+  void rpc_stop(ports::Bottle& reply);
   void rpc_tactile_on(ports::Bottle& reply);
   void rpc_tactile_off(ports::Bottle& reply);
   void rpc_reset(ports::Bottle& reply);
   void rpc_get_estimate(ports::Bottle& reply);
   void rpc_set_particles(const ports::Bottle& command, ports::Bottle& reply);
   void rpc_status(ports::Bottle& reply);
+
+  /// Requests the running localisation (if any) to stop; it replies [fail] "cancelled (why) ...".
+  /// Returns whether one was running. Takes mutex_.
+  bool cancel_localization(const std::string& why);
 
   void publish(const Estimate& e);
   void build_backend();
@@ -91,7 +98,8 @@ class LocalizerModule : public ports::RFModule {
   ports::IgnoredInputLog velocity_log_{localizer_log(), "velocity:i"};
 
   std::atomic<bool> localizing_{false};
-  std::mutex mutex_;  // guards everything below
+  std::atomic<int> localize_step_{0};  // steps done by the running (or last) localisation
+  std::mutex mutex_;                   // guards everything below
   Points cloud_;
   bool cloud_from_point_cloud_ = false;
   std::uint64_t clouds_received_ = 0;
@@ -104,6 +112,8 @@ class LocalizerModule : public ports::RFModule {
   std::uint64_t steps_offset_ = 0;  // steps before the current tracker started
   std::unique_ptr<TactileTracker> tracker_;
   Clock::time_point last_cycle_{};
+  std::stop_source localize_stop_;  // of the running localisation
+  std::string cancel_reason_;
   int particles_ = 0;
   std::uint64_t localizations_ = 0, tracking_starts_ = 0;
 };

@@ -17,9 +17,6 @@ using ports::rpc::add_pair;
 using ports::rpc::fail;
 using ports::rpc::ok;
 
-/// Thrown from the progress callback to abandon a localisation when the module stops.
-struct Stopped {};
-
 struct Command {
   const char* name;
   const char* text;
@@ -27,6 +24,7 @@ struct Command {
 constexpr Command kCommands[] = {
     {"help", "help: this list"},
     {"localize", "localize: visual localisation on the latest cloud; replies with the pose"},
+    {"stop", "stop: cancel a running localisation (the previous estimate is kept)"},
     {"tactile-on", "tactile-on: track with contacts:i and velocity:i from the current estimate"},
     {"tactile-off", "tactile-off: stop tactile tracking (the estimate is kept)"},
     {"reset", "reset: stop tracking and forget the estimate"},
@@ -45,6 +43,8 @@ bool LocalizerModule::respond(const ports::Bottle& command, ports::Bottle& reply
     rpc_help(reply);
   } else if (cmd == "localize") {
     rpc_localize(reply);
+  } else if (cmd == "stop") {
+    rpc_stop(reply);
   } else if (cmd == "tactile-on") {
     rpc_tactile_on(reply);
   } else if (cmd == "tactile-off") {
@@ -70,9 +70,22 @@ void LocalizerModule::rpc_help(ports::Bottle& reply) const {
 }
 
 void LocalizerModule::rpc_localize(ports::Bottle& reply) {
-  if (localizing_.exchange(true)) {
-    fail(reply, "busy: a localisation is already running");
-    return;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (localizing_.load()) {
+      fail(reply, "busy: a localisation is already running");
+      return;
+    }
+    localizing_ = true;
+    localize_step_ = 0;
+    // A fresh source per run, made under the same lock as the flag so that no cancel is lost;
+    // a stop that came before it existed (quit while this request was on its way) still counts.
+    localize_stop_ = std::stop_source();
+    cancel_reason_.clear();
+    if (isStopping()) {
+      cancel_reason_ = "the module is stopping";
+      localize_stop_.request_stop();
+    }
   }
   struct Clear {
     std::atomic<bool>& flag;
@@ -81,8 +94,10 @@ void LocalizerModule::rpc_localize(ports::Bottle& reply) {
 
   Points cloud;
   int particles = 0;
+  std::stop_token stop;
   {
     std::lock_guard<std::mutex> lock(mutex_);
+    stop = localize_stop_.get_token();
     if (clouds_received_ == 0) {
       fail(reply, "no cloud received on " + cloud_in_.name() + " yet");
       return;
@@ -134,23 +149,31 @@ void LocalizerModule::rpc_localize(ports::Bottle& reply) {
                        " particles, " + std::to_string(options.steps) + " steps");
   const auto t0 = Clock::now();
   const mupf::ProgressFn progress = [this](int k, int n) {
-    if (isStopping()) throw Stopped{};
+    localize_step_ = k;
     if (k == n || k % 10 == 0)
       localizer_log().info("localize: step " + std::to_string(k) + "/" + std::to_string(n));
   };
   mupf::LocalizationResult result;
   try {
-    result = mupf::localize(config, backend_, cloud, {}, options, progress);
-  } catch (const Stopped&) {
-    localizer_log().info("localize: abandoned, the module is stopping");
-    fail(reply, "stopped: the module is shutting down");
-    return;
+    result = mupf::localize(config, backend_, cloud, {}, options, progress, stop);
   } catch (const std::exception& e) {
     localizer_log().warn(std::string("localize failed: ") + e.what());
     fail(reply, std::string("localisation failed: ") + e.what());
     return;
   }
   const double seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+  if (result.cancelled) {
+    std::string why;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      why = cancel_reason_;
+    }
+    const std::string text = "cancelled (" + why + ") after " + std::to_string(result.steps_done) +
+                             " of " + std::to_string(options.steps) + " steps";
+    localizer_log().info("localize: " + text);
+    fail(reply, text);
+    return;
+  }
   Estimate estimate;
   {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -172,6 +195,20 @@ void LocalizerModule::rpc_localize(ports::Bottle& reply) {
   add_pair(reply, "points", cloud.size());
   add_pair(reply, "particles", particles);
   add_pair(reply, "time_s", seconds);
+}
+
+bool LocalizerModule::cancel_localization(const std::string& why) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (!localizing_.load() || localize_stop_.stop_requested()) return false;
+  cancel_reason_ = why;
+  localize_stop_.request_stop();
+  return true;
+}
+
+void LocalizerModule::rpc_stop(ports::Bottle& reply) {
+  const bool was_running = cancel_localization("stop");
+  ok(reply);
+  reply.addString(was_running ? "localisation cancelled" : "no localisation was running");
 }
 
 void LocalizerModule::rpc_tactile_on(ports::Bottle& reply) {
@@ -214,6 +251,7 @@ void LocalizerModule::rpc_tactile_off(ports::Bottle& reply) {
 }
 
 void LocalizerModule::rpc_reset(ports::Bottle& reply) {
+  cancel_localization("reset");
   std::lock_guard<std::mutex> lock(mutex_);
   tracker_.reset();
   estimate_.reset();
@@ -259,6 +297,7 @@ void LocalizerModule::rpc_status(ports::Bottle& reply) {
            std::string(localizing_.load() ? "localizing"
                        : tracker_         ? "tracking"
                                           : "idle"));
+  add_pair(reply, "localize_step", localize_step_.load());
   add_pair(reply, "estimate", std::string(estimate_ ? "yes" : "no"));
   add_pair(reply, "steps", estimate_ ? estimate_->steps : 0);
   add_pair(reply, "particles", particles_);

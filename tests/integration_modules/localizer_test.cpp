@@ -1,8 +1,11 @@
 // vtloc-localizer as a process: visual localisation of a simulated thesis-box cloud against its
 // ground truth, the estimate port, tactile tracking, hostile input and configuration errors.
 #include <algorithm>
+#include <cstdlib>
 #include <cstring>
 #include <limits>
+#include <thread>
+#include <utility>
 
 #include "module_fixture.h"
 
@@ -314,4 +317,62 @@ TEST_F(ModuleEnv, ConfigurationErrorsExitNonZeroNamingTheKey) {
   std::tie(rc, out) = run_captured(bin + " --help");
   EXPECT_EQ(rc, 0);
   EXPECT_NE(out.find("estimate:o"), std::string::npos) << out;
+}
+
+// A long localisation (10000 steps) is cancelled by `stop` from a second client, then another by
+// `reset` and a third by `quit`: each replies [fail] "cancelled (...) after K of 10000 steps"
+// with K far below 10000 (counted in steps, not seconds), and no estimate is kept.
+TEST_F(ModuleEnv, StopResetAndQuitCancelARunningLocalisation) {
+  auto loc = start({"vtloc-localizer", "--filter::particles", "50", "--localize::steps", "10000"});
+  ASSERT_TRUE(wait_registered(kRpc));
+  auto rpc = rpc_client(kRpc);
+  auto control = rpc_client(kRpc);
+  vp::Port out;
+  out.open("/test/cloud:o", port_options());
+  ASSERT_TRUE(connect("/test/cloud:o", "/vtloc-localizer/cloud:i"));
+  ASSERT_TRUE(out.write(to_point_cloud(visible_box_cloud(box_truth(), 300, 0.005, 3))));
+  ASSERT_TRUE(wait_status(*control, "clouds", 1));
+
+  // Runs `localize` on `rpc` while `command` is sent on `control` once two steps are done.
+  auto cancelled_by = [&](const std::string& command) {
+    vp::Bottle reply;
+    std::thread worker([&] { reply = call(*rpc, "localize"); });
+    // This run, two steps in (the step count is reset with the mode, under one lock).
+    bool running = false;
+    for (int i = 0; i < 800 && !running; ++i) {
+      const vp::Bottle s = call(*control, "status");
+      running = s.find("mode").asString() == "localizing" && s.find("localize_step").asInt64() >= 2;
+      if (!running) std::this_thread::sleep_for(25ms);
+    }
+    const vp::Bottle answer = call(*control, command);
+    worker.join();
+    EXPECT_TRUE(running);
+    return std::pair{reply, answer};
+  };
+  auto steps_done = [](const vp::Bottle& reply) {
+    const std::string text = reply.get(1).asString();
+    const auto at = text.find(") after ");
+    return at == std::string::npos ? -1 : std::atoi(text.c_str() + at + 8);
+  };
+
+  auto [stopped, stop_answer] = cancelled_by("stop");
+  ASSERT_TRUE(is_fail(stopped)) << stopped.toString();
+  EXPECT_EQ(stopped.get(1).asString().rfind("cancelled (stop) after ", 0), 0u)
+      << stopped.toString();
+  EXPECT_GE(steps_done(stopped), 2);
+  EXPECT_LT(steps_done(stopped), 10000);
+  EXPECT_EQ(stop_answer.get(1).asString(), "localisation cancelled") << stop_answer.toString();
+  EXPECT_EQ(call(*control, "status").find("estimate").asString(), "no");
+  EXPECT_EQ(call(*control, "stop").get(1).asString(), "no localisation was running");
+
+  auto [reset, reset_answer] = cancelled_by("reset");
+  EXPECT_EQ(reset.get(1).asString().rfind("cancelled (reset) after ", 0), 0u) << reset.toString();
+  EXPECT_LT(steps_done(reset), 10000);
+
+  auto [quit, bye] = cancelled_by("quit");
+  EXPECT_EQ(bye.toString(), "[bye]");
+  EXPECT_EQ(quit.get(1).asString().rfind("cancelled (the module is stopping) after ", 0), 0u)
+      << quit.toString();
+  EXPECT_LT(steps_done(quit), 10000);
+  EXPECT_EQ(loc->wait(), 0);
 }

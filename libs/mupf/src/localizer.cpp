@@ -37,7 +37,8 @@ LocalizationResult localize(const FilterConfig& config,
                             std::shared_ptr<const geometry::NearestPointBackend> backend,
                             const std::vector<geometry::Vector3>& cloud,
                             const std::vector<geometry::Vector3>& contacts,
-                            const LocalizerOptions& o, const ProgressFn& progress) {
+                            const LocalizerOptions& o, const ProgressFn& progress,
+                            std::stop_token stop) {
   if (cloud.empty() && contacts.empty())
     throw std::invalid_argument("localize: no cloud points and no contact points");
   if (o.steps < 1) throw std::invalid_argument("localize: steps must be >= 1");
@@ -54,7 +55,18 @@ LocalizationResult localize(const FilterConfig& config,
   filter.initialise();
   LocalizationResult result;
   const int anneal = std::max(1, static_cast<int>(std::lround(o.anneal_fraction * o.steps)));
+  // A cancelled call returns the filter's current estimates, unrefined.
+  auto cancelled = [&] {
+    if (!stop.stop_requested()) return false;
+    result.cancelled = true;
+    result.map = filter.map_estimate();
+    result.unrefined_map = result.map;
+    result.mean = filter.mean_estimate();
+    result.steps = filter_steps;
+    return true;
+  };
   for (int k = 0; k < o.steps; ++k) {
+    if (cancelled()) return result;
     const double f = std::min(1.0, static_cast<double>(k) / anneal);
     Rng rng(stream_seed(cfg.seed, 1u << 20, static_cast<std::uint64_t>(k)));
     // Ratio of the start to the end noise, per axis; one common time factor (geometric mean).
@@ -75,8 +87,10 @@ LocalizationResult localize(const FilterConfig& config,
     };
     if (!cloud.empty()) run(cloud, Modality::visual, o.points_per_step);
     if (!contacts.empty()) run(contacts, Modality::tactile, o.contacts_per_step);
+    result.steps_done = k + 1;
     if (progress) progress(k + 1, o.steps);
   }
+  if (cancelled()) return result;
   result.map = filter.map_estimate();
   result.unrefined_map = result.map;
   result.mean = filter.mean_estimate();
@@ -97,11 +111,12 @@ LocalizationResult localize(const FilterConfig& config,
     const UnscentedTransform local(6, {a, 1.0 / (a * a) - 2.0 + a * a, 0.0});
     // Levenberg-Marquardt-like: the prior covariance is the trust region; a pass that lowers
     // the likelihood is rejected and the region shrinks, an accepted one widens it again.
+    // Each pass checks the stop token (the hypotheses cost up to 3·(k−1) refinements).
     auto refine = [&](const ProximityModel& with, geometry::Pose pose) {
       geometry::Vector6 d;
       d << 2.5e-5, 2.5e-5, 2.5e-5, 2e-4, 2e-4, 2e-4;  // about 5 mm and 0.8 degrees
       double best = with.log_likelihood_at(pose);
-      for (int it = 0; it < o.refine_iterations; ++it) {
+      for (int it = 0; it < o.refine_iterations && !stop.stop_requested(); ++it) {
         const PoseGaussian g = ukf_correct({pose, d.asDiagonal()}, with, local, ws);
         const double ll = with.log_likelihood_at(g.mean);
         if (ll > best) {
@@ -120,7 +135,7 @@ LocalizationResult localize(const FilterConfig& config,
     // Nearly symmetric objects (a bottle's yaw about its axis) can leave every particle in a
     // wrong basin that a rotation about one of the object's axes escapes: refine the estimate
     // turned about each axis by every multiple of 360°/k and keep the best fit, if better.
-    for (int axis = 0; axis < 3 && o.rotation_hypotheses > 1; ++axis) {
+    for (int axis = 0; axis < 3 && o.rotation_hypotheses > 1 && !stop.stop_requested(); ++axis) {
       for (int i = 1; i < o.rotation_hypotheses; ++i) {
         const double angle = 2.0 * std::numbers::pi * i / o.rotation_hypotheses;
         geometry::Pose start = refined;
@@ -134,12 +149,14 @@ LocalizationResult localize(const FilterConfig& config,
         }
       }
     }
+    if (cancelled()) return result;
     // The last polish on the accurate backend, when one is given.
     if (o.refine_backend && o.refine_backend != backend) {
       const ProximityModel accurate(o.refine_backend, points, filter.noise(m), free_space);
       result.map = refine(accurate, result.map).first;
     }
   }
+  if (cancelled()) return result;
   result.performance_index = filter.performance_index(all, result.map);
   return result;
 }

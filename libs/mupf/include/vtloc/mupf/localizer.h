@@ -6,8 +6,14 @@
 // the burn-in the weights are reset every step (the particles are independent local optimisers);
 // afterwards the weights accumulate, with the memory window, and resampling concentrates the
 // particles on the best basins. The result is the Saha MAP of the last step.
+//
+// Cancellation: localize() takes a std::stop_token and checks it before every step and before
+// every refinement pass. A requested stop ends the call at the next check without an exception:
+// the result has cancelled = true, steps_done the schedule steps completed, and map / mean are
+// the filter's estimates at that point (not refined; a caller should normally discard them).
 #include <functional>
 #include <memory>
+#include <stop_token>
 #include <vector>
 
 #include "vtloc/mupf/filter_config.h"
@@ -50,8 +56,10 @@ struct LocalizationResult {
   geometry::Pose mean;
   geometry::Pose unrefined_map;    // the filter's MAP before the final refinement
   double performance_index = 0.0;  // mean point-to-surface distance of all points at the MAP
-  int steps = 0;
+  int steps = 0;                   // filter steps of the whole schedule (2 per step with both)
   double final_effective_sample_size = 0.0;
+  bool cancelled = false;  // the stop token was requested before the end (see the top)
+  int steps_done = 0;      // schedule steps completed (options.steps when not cancelled)
 };
 
 /// Progress callback: (step done, total steps).
@@ -59,10 +67,12 @@ using ProgressFn = std::function<void(int, int)>;
 
 /// Uses config.particles, seed, prior, noise and robust settings; overrides process noise,
 /// burn-in, resampling step and memory as the schedule requires. Throws on empty input.
+/// `progress` is called after each schedule step; `stop` cancels (see the top of this file).
 LocalizationResult localize(const FilterConfig& config,
                             std::shared_ptr<const geometry::NearestPointBackend> backend,
                             const std::vector<geometry::Vector3>& cloud,
                             const std::vector<geometry::Vector3>& contacts,
-                            const LocalizerOptions& options = {}, const ProgressFn& progress = {});
+                            const LocalizerOptions& options = {}, const ProgressFn& progress = {},
+                            std::stop_token stop = {});
 
 }  // namespace vtloc::mupf
