@@ -30,6 +30,7 @@
 #include "vtloc/ports/log.h"
 #include "vtloc/ports/rf_module.h"
 #include "vtloc/ports/rpc.h"
+#include "vtloc/ports/rpc_commands.h"
 
 namespace vtloc::localizer {
 
@@ -61,8 +62,8 @@ class LocalizerModule : public ports::RFModule {
   void on_contacts(ports::Bottle& b);
   void on_velocity(ports::Vector& v);
 
-  // RPC commands (localizer_rpc.cpp), each filling `reply`.
-  void rpc_help(ports::Bottle& reply) const;
+  // RPC commands (localizer_rpc.cpp), each filling `reply`, dispatched by commands_.
+  ports::rpc::CommandTable make_commands();
   void rpc_localize(ports::Bottle& reply);
   void rpc_stop(ports::Bottle& reply);
   void rpc_tactile_on(ports::Bottle& reply);
@@ -90,6 +91,7 @@ class LocalizerModule : public ports::RFModule {
   ports::BufferedPort<ports::Vector> velocity_in_;
   ports::BufferedPort<ports::Bottle> estimate_out_;
   ports::RpcServer rpc_;
+  ports::rpc::CommandTable commands_ = make_commands();
   std::mutex publish_mutex_;
   Clock::time_point last_publish_{};
 

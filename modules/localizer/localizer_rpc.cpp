@@ -7,6 +7,7 @@
 #include "localizer_module.h"
 #include "vtloc/mupf/localizer.h"
 #include "vtloc/mupf/preprocessing.h"
+#include "vtloc/ports/rpc_commands.h"
 #include "vtloc/ports/rpc_reply.h"
 
 namespace vtloc::localizer {
@@ -17,56 +18,33 @@ using ports::rpc::add_pair;
 using ports::rpc::fail;
 using ports::rpc::ok;
 
-struct Command {
-  const char* name;
-  const char* text;
-};
-constexpr Command kCommands[] = {
-    {"help", "help: this list"},
-    {"localize", "localize: visual localisation on the latest cloud; replies with the pose"},
-    {"stop", "stop: cancel a running localisation (the previous estimate is kept)"},
-    {"tactile-on", "tactile-on: track with contacts:i and velocity:i from the current estimate"},
-    {"tactile-off", "tactile-off: stop tactile tracking (the estimate is kept)"},
-    {"reset", "reset: stop tracking and forget the estimate"},
-    {"get-estimate", "get-estimate: x y z qx qy qz qw phi theta psi steps"},
-    {"set-particles", "set-particles N: particles of the next localisation and tracking"},
-    {"status", "status: mode, estimate, inputs and counters"},
-    {"quit", "quit: stop the module"},
-};
-
 }  // namespace
 
-bool LocalizerModule::respond(const ports::Bottle& command, ports::Bottle& reply) {
-  const std::string cmd = ports::rpc::command_word(command);
-  if (ports::rpc::is_stop_word(cmd)) return false;  // basicRespond: [bye] and stop
-  if (cmd == "help") {
-    rpc_help(reply);
-  } else if (cmd == "localize") {
-    rpc_localize(reply);
-  } else if (cmd == "stop") {
-    rpc_stop(reply);
-  } else if (cmd == "tactile-on") {
-    rpc_tactile_on(reply);
-  } else if (cmd == "tactile-off") {
-    rpc_tactile_off(reply);
-  } else if (cmd == "reset") {
-    rpc_reset(reply);
-  } else if (cmd == "get-estimate") {
-    rpc_get_estimate(reply);
-  } else if (cmd == "set-particles") {
-    rpc_set_particles(command, reply);
-  } else if (cmd == "status") {
-    rpc_status(reply);
-  } else {
-    ports::rpc::fail_unknown(reply, command);
-  }
-  return true;
+// One row per command: the help list and the dispatch come from the same table.
+ports::rpc::CommandTable LocalizerModule::make_commands() {
+  using ports::Bottle;
+  return ports::rpc::CommandTable({
+      {"localize", "localize: visual localisation on the latest cloud; replies with the pose",
+       [this](const Bottle&, Bottle& reply) { rpc_localize(reply); }},
+      {"stop", "stop: cancel a running localisation (the previous estimate is kept)",
+       [this](const Bottle&, Bottle& reply) { rpc_stop(reply); }},
+      {"tactile-on", "tactile-on: track with contacts:i and velocity:i from the current estimate",
+       [this](const Bottle&, Bottle& reply) { rpc_tactile_on(reply); }},
+      {"tactile-off", "tactile-off: stop tactile tracking (the estimate is kept)",
+       [this](const Bottle&, Bottle& reply) { rpc_tactile_off(reply); }},
+      {"reset", "reset: cancel a localisation, stop tracking and forget the estimate",
+       [this](const Bottle&, Bottle& reply) { rpc_reset(reply); }},
+      {"get-estimate", "get-estimate: x y z qx qy qz qw phi theta psi steps",
+       [this](const Bottle&, Bottle& reply) { rpc_get_estimate(reply); }},
+      {"set-particles", "set-particles N: particles of the next localisation and tracking",
+       [this](const Bottle& command, Bottle& reply) { rpc_set_particles(command, reply); }},
+      {"status", "status: mode, estimate, inputs and counters",
+       [this](const Bottle&, Bottle& reply) { rpc_status(reply); }},
+  });
 }
 
-void LocalizerModule::rpc_help(ports::Bottle& reply) const {
-  reply.clear();
-  reply.addVocab32("many");
-  for (const Command& c : kCommands) reply.addString(c.text);
+bool LocalizerModule::respond(const ports::Bottle& command, ports::Bottle& reply) {
+  return commands_.dispatch(command, reply);  // false for a stop word: basicRespond says [bye]
 }
 
 void LocalizerModule::rpc_localize(ports::Bottle& reply) {

@@ -26,6 +26,7 @@
 #include "vtloc/ports/log.h"
 #include "vtloc/ports/rf_module.h"
 #include "vtloc/ports/rpc.h"
+#include "vtloc/ports/rpc_commands.h"
 #include "vtloc/render/offscreen_display.h"
 
 namespace vtloc::viewer {
@@ -50,7 +51,9 @@ class ViewerModule : public ports::RFModule {
   void on_cloud(localizer::CloudMessage& m);
   void on_contacts(ports::Bottle& b);
 
+  ports::rpc::CommandTable make_commands();  // viewer_rpc.cpp, dispatched by commands_
   void rpc_snapshot(const ports::Bottle& command, ports::Bottle& reply);
+  void rpc_clear(ports::Bottle& reply);
   void rpc_status(ports::Bottle& reply);
   Scene current_scene();
 
@@ -63,6 +66,7 @@ class ViewerModule : public ports::RFModule {
   ports::BufferedPort<localizer::CloudMessage> cloud_in_;
   ports::BufferedPort<ports::Bottle> contacts_in_;
   ports::RpcServer rpc_;
+  ports::rpc::CommandTable commands_ = make_commands();
 
   ports::IgnoredInputLog estimate_log_{viewer_log(), "estimate:i"};
   ports::IgnoredInputLog truth_log_{viewer_log(), "truth:i"};

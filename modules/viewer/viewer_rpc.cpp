@@ -4,6 +4,7 @@
 
 #include "output_path.h"
 #include "viewer_module.h"
+#include "vtloc/ports/rpc_commands.h"
 #include "vtloc/ports/rpc_reply.h"
 
 namespace vtloc::viewer {
@@ -22,36 +23,33 @@ void add_pose(ports::Bottle& reply, const std::string& key,
   for (double v : {p.x(), p.y(), p.z(), q.x(), q.y(), q.z(), q.w()}) l.addFloat64(v);
 }
 
-constexpr const char* kCommands[] = {
-    "help: this list",
-    "snapshot [FILE.png]: render the scene to FILE.png inside the output directory (default "
-    "snapshot-NNNNNN.png); replies with the absolute path",
-    "clear: forget the estimate, the ground truth, the cloud and the contacts",
-    "status: inputs received, what is drawn, snapshots and recorded frames",
-    "quit: stop the module",
-};
-
 }  // namespace
 
+// One row per command: the help list and the dispatch come from the same table.
+ports::rpc::CommandTable ViewerModule::make_commands() {
+  using ports::Bottle;
+  return ports::rpc::CommandTable({
+      {"snapshot",
+       "snapshot [FILE.png]: render the scene to FILE.png inside the output directory (default "
+       "snapshot-NNNNNN.png); replies with the absolute path",
+       [this](const Bottle& command, Bottle& reply) { rpc_snapshot(command, reply); }},
+      {"clear", "clear: forget the estimate, the ground truth, the cloud and the contacts",
+       [this](const Bottle&, Bottle& reply) { rpc_clear(reply); }},
+      {"status", "status: inputs received, what is drawn, snapshots and recorded frames",
+       [this](const Bottle&, Bottle& reply) { rpc_status(reply); }},
+  });
+}
+
 bool ViewerModule::respond(const ports::Bottle& command, ports::Bottle& reply) {
-  const std::string cmd = ports::rpc::command_word(command);
-  if (ports::rpc::is_stop_word(cmd)) return false;  // basicRespond: [bye] and stop
-  if (cmd == "help") {
-    ports::rpc::many(reply, kCommands);
-  } else if (cmd == "snapshot") {
-    rpc_snapshot(command, reply);
-  } else if (cmd == "clear") {
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      scene_ = Scene{};
-    }
-    ports::rpc::ok(reply);
-  } else if (cmd == "status") {
-    rpc_status(reply);
-  } else {
-    ports::rpc::fail_unknown(reply, command);
+  return commands_.dispatch(command, reply);  // false for a stop word: basicRespond says [bye]
+}
+
+void ViewerModule::rpc_clear(ports::Bottle& reply) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    scene_ = Scene{};
   }
-  return true;
+  ports::rpc::ok(reply);
 }
 
 void ViewerModule::rpc_snapshot(const ports::Bottle& command, ports::Bottle& reply) {

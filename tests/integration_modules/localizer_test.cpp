@@ -139,7 +139,16 @@ TEST_F(ModuleEnv, MalformedInputAndUnknownCommandsLeaveTheModuleRunning) {
   }
   const vp::Bottle help = call(*rpc, "help");
   EXPECT_EQ(help.get(0).asString(), "many");
-  EXPECT_GE(help.size(), 9u);
+  // help, the 8 commands of the table, quit; each listed word is a command the module knows
+  // (none is answered as unknown: "usage" or another [fail] reason is fine).
+  ASSERT_EQ(help.size(), 11u) << help.toString();
+  for (std::size_t i = 1; i < help.size(); ++i) {
+    const std::string line = help.get(i).asString();
+    const std::string word = line.substr(0, line.find_first_of(" :"));
+    if (word == "quit" || word == "localize" || word == "reset" || word == "tactile-on") continue;
+    const vp::Bottle r = call(*rpc, word);
+    EXPECT_EQ(r.get(1).asString().find("unknown command"), std::string::npos) << line;
+  }
   // An oversize request drops the connection; the client reconnects and is answered again.
   {
     vp::Bottle huge;
