@@ -96,12 +96,16 @@ TEST(ResourceFinder, MissingUserConfigFails) {
   TempDir dir;
   IsolatedEnv env(dir.path());
   vp::ResourceFinder rf;
-  EXPECT_FALSE(rf.configure({"--from", "absent.ini"}));
-  EXPECT_EQ(rf.lastError().rfind("cannot find config file 'absent.ini'; searched: ", 0), 0u)
-      << rf.lastError();
+  // A configuration error like any other: ConfigError, not false (ports' one error style).
+  const std::string why = error_of([&] { rf.configure({"--from", "absent.ini"}); });
+  EXPECT_EQ(why.rfind("<command line>: cannot find config file 'absent.ini'; searched: ", 0), 0u)
+      << why;
   std::filesystem::create_directories(dir.path() / "cwd" / "adir.ini");
-  vp::ResourceFinder not_a_file;
-  EXPECT_FALSE(not_a_file.configure({"--from", "adir.ini"}));  // a directory is not a config file
+  vp::ResourceFinder not_a_file;  // a directory is not a config file
+  EXPECT_NE(error_of([&] {
+              not_a_file.configure({"--from", "adir.ini"});
+            }).find("cannot find config file 'adir.ini'"),
+            std::string::npos);
   vp::ResourceFinder with_default;  // a missing default config file is fine
   with_default.setDefaultConfigFile("absent.ini");
   EXPECT_TRUE(with_default.configure({"--a", "1"}));

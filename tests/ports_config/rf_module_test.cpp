@@ -340,7 +340,7 @@ TEST(RFModule, RunModuleMainExplainsBadInputInOneLine) {
     EXPECT_EQ(vp::run_module_main(m, rf, 3, argv), 1);
     EXPECT_EQ(
         testing::internal::GetCapturedStderr(),
-        "vtloc-x: cannot find config file '/nonexistent/vtloc/x.ini'; searched: " +
+        "vtloc-x: <command line>: cannot find config file '/nonexistent/vtloc/x.ini'; searched: " +
             [&] {
               std::string dirs;
               for (const auto& d : rf.searchPath()) {

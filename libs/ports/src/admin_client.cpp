@@ -94,7 +94,12 @@ std::optional<std::string> connection_carrier(const NameClient& nc, const std::s
   cmd.addVocab32("list");
   cmd.addVocab32("out");
   cmd.addString(dst);
-  Bottle reply = admin_request(*a, cmd);
+  Bottle reply;
+  try {
+    reply = admin_request(*a, cmd);
+  } catch (const std::exception&) {
+    return std::nullopt;  // SRC unreachable, as an unreachable name server above: not connected
+  }
   const Value& c = reply.find("carrier");
   if (c.isNull()) return std::nullopt;
   return c.asString();

@@ -34,7 +34,6 @@ bool ResourceFinder::configure(int argc, const char* const argv[], bool skip_fir
 }
 
 bool ResourceFinder::configure(const std::vector<std::string>& args) {
-  last_error_.clear();
   const IniProperty cmd = parse_command_line(args);
   if (const IniEntry* e = cmd.lookup("context")) {
     if (e->group || e->values.size() != 1 || e->values.get(0).asString().empty()) {
@@ -55,14 +54,14 @@ bool ResourceFinder::configure(const std::vector<std::string>& args) {
   if (path.empty()) {
     config_.merge(cmd);
     if (!user_given) return true;  // no or a missing default config file is not an error
-    last_error_ = "cannot find config file '" + from + "'" +
-                  (context_.empty() ? std::string() : " (context '" + context_ + "')") +
-                  "; searched:";
+    std::string why = "cannot find config file '" + from + "'" +
+                      (context_.empty() ? std::string() : " (context '" + context_ + "')") +
+                      "; searched:";
     for (const auto& dir : searchPath()) {
-      last_error_ += ' ';  // not `" " + string`: GCC 12 -O3 reports a false -Wrestrict on it
-      last_error_ += dir.string();
+      why += ' ';  // not `" " + string`: GCC 12 -O3 reports a false -Wrestrict on it
+      why += dir.string();
     }
-    return false;
+    throw ConfigError(kCommandLineOrigin, 0, why);
   }
   IniParseOptions options;
   options.limits = limits_;

@@ -130,10 +130,7 @@ int run_module_main(RFModule& module, ResourceFinder& rf, int argc, const char* 
                     const std::string& help) {
   const std::string program = argc > 0 ? std::filesystem::path(argv[0]).filename().string() : "";
   try {
-    if (!rf.configure(argc, argv)) {
-      std::fprintf(stderr, "%s: %s\n", program.c_str(), rf.lastError().c_str());
-      return 1;
-    }
+    rf.configure(argc, argv);  // throws ConfigError
   } catch (const std::exception& e) {
     std::fprintf(stderr, "%s: %s\n", program.c_str(), e.what());
     return 1;

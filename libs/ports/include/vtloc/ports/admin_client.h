@@ -26,7 +26,8 @@ AdminResult connect_ports(const NameClient& nc, const std::string& src, const st
                           const std::string& carrier = "");
 // yarp disconnect SRC DST: [del] "DST" to SRC.
 AdminResult disconnect_ports(const NameClient& nc, const std::string& src, const std::string& dst);
-// yarp wait / isConnected: the carrier of SRC's output to DST, if connected.
+// yarp wait / isConnected: the carrier of SRC's output to DST, if connected; nullopt also when
+// the name server or SRC cannot be reached (never throws for them, as connect_ports).
 std::optional<std::string> connection_carrier(const NameClient& nc, const std::string& src,
                                               const std::string& dst);
 

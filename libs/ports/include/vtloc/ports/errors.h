@@ -37,3 +37,15 @@ class ConnectionClosed : public std::runtime_error {
 };
 
 }  // namespace vtloc::ports
+
+// The port layer's one error style per kind of failure:
+// - Exceptions for what the caller cannot sensibly go on from: malformed data (ParseError), a
+//   peer breaking the protocol (ProtocolError), configuration (ConfigError, ini_error.h, also a
+//   missing --from in ResourceFinder::configure), misuse (std::invalid_argument), failing to set
+//   up a local resource (Port::open: bind, registration), and, inside the transport, socket
+//   timeouts and closed connections (TimeoutError, ConnectionClosed).
+// - bool + reason (`std::string* why`, AdminResult) for the calls YARP's API answers with a bool,
+//   where a peer that is absent or gone is an expected outcome: connecting and asking a peer
+//   (addOutput, RpcClient::connect/write, Port::write, connect_ports, disconnect_ports). They
+//   never throw for an unreachable or vanished peer; the transport's exceptions stop there.
+// - std::optional where "not there" is an answer (NameClient::query, connection_carrier).

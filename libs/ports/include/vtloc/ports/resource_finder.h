@@ -9,8 +9,9 @@
 //      parsed (ini_parser.h); [include]s are looked up next to it, then with findFile;
 //   3. the command line is applied again on top, so `--key v` and `--GROUP::key v` win over the
 //      file. Keys set by setDefault() are used only when neither defines the key.
-//   configure returns false (lastError() says why) only when a user-given --from cannot be
-//   found; a malformed file or command line throws ConfigError naming file and line.
+//   Every configuration error throws ConfigError (ports' error style, errors.h): a user-given
+//   --from that cannot be found ("<command line>: cannot find config file ..."), a malformed
+//   file or command line (naming file and line). configure returns true (YARP's signature).
 //
 // findFile(name) search order, first existing regular file wins (findPath: first directory):
 //   0. `name` itself if absolute;
@@ -58,7 +59,6 @@ class ResourceFinder {
 
   bool configure(int argc, const char* const argv[], bool skip_first = true);
   bool configure(const std::vector<std::string>& args);  // args exclude the program name
-  const std::string& lastError() const { return last_error_; }
 
   // ---- YARP lookups
   bool check(std::string_view key) const;
@@ -119,7 +119,6 @@ class ResourceFinder {
   std::string config_file_;
   std::string config_dir_;
   std::string group_path_;  // for nested finders
-  std::string last_error_;
 };
 
 }  // namespace vtloc::ports
