@@ -23,14 +23,16 @@
 #include "viewer_settings.h"
 #include "vtloc/ports/buffered_port.h"
 #include "vtloc/ports/ignored_input_log.h"
+#include "vtloc/ports/log.h"
 #include "vtloc/ports/rf_module.h"
 #include "vtloc/ports/rpc.h"
+#include "vtloc/ports/rpc_commands.h"
 #include "vtloc/render/offscreen_display.h"
 
 namespace vtloc::viewer {
 
-/// Logs "vtloc-viewer: <message>" on stderr.
-void log_line(const std::string& message);
+/// The daemon's log component: "vtloc-viewer: <message>" on stderr.
+const ports::LogComponent& viewer_log();
 
 class ViewerModule : public ports::RFModule {
  public:
@@ -45,13 +47,15 @@ class ViewerModule : public ports::RFModule {
   bool close() override;
 
  private:
-  void onPose(ports::Bottle& b, bool truth);
-  void onCloud(localizer::CloudMessage& m);
-  void onContacts(ports::Bottle& b);
+  void on_pose(ports::Bottle& b, bool truth);
+  void on_cloud(localizer::CloudMessage& m);
+  void on_contacts(ports::Bottle& b);
 
-  void rpcSnapshot(const ports::Bottle& command, ports::Bottle& reply);
-  void rpcStatus(ports::Bottle& reply);
-  Scene currentScene();
+  ports::rpc::CommandTable make_commands();  // viewer_rpc.cpp, dispatched by commands_
+  void rpc_snapshot(const ports::Bottle& command, ports::Bottle& reply);
+  void rpc_clear(ports::Bottle& reply);
+  void rpc_status(ports::Bottle& reply);
+  Scene current_scene();
 
   ViewerSettings settings_;
   std::unique_ptr<render::OffscreenDisplay> display_;  // outlives renderer_
@@ -62,11 +66,12 @@ class ViewerModule : public ports::RFModule {
   ports::BufferedPort<localizer::CloudMessage> cloud_in_;
   ports::BufferedPort<ports::Bottle> contacts_in_;
   ports::RpcServer rpc_;
+  ports::rpc::CommandTable commands_ = make_commands();
 
-  ports::IgnoredInputLog estimate_log_{"vtloc-viewer", "estimate:i"};
-  ports::IgnoredInputLog truth_log_{"vtloc-viewer", "truth:i"};
-  ports::IgnoredInputLog cloud_log_{"vtloc-viewer", "cloud:i"};
-  ports::IgnoredInputLog contacts_log_{"vtloc-viewer", "contacts:i"};
+  ports::IgnoredInputLog estimate_log_{viewer_log(), "estimate:i"};
+  ports::IgnoredInputLog truth_log_{viewer_log(), "truth:i"};
+  ports::IgnoredInputLog cloud_log_{viewer_log(), "cloud:i"};
+  ports::IgnoredInputLog contacts_log_{viewer_log(), "contacts:i"};
 
   std::mutex mutex_;  // guards the scene and the counters below
   Scene scene_;

@@ -1,8 +1,11 @@
 // vtloc-localizer as a process: visual localisation of a simulated thesis-box cloud against its
 // ground truth, the estimate port, tactile tracking, hostile input and configuration errors.
 #include <algorithm>
+#include <cstdlib>
 #include <cstring>
 #include <limits>
+#include <thread>
+#include <utility>
 
 #include "module_fixture.h"
 
@@ -21,8 +24,8 @@ bool is_fail(const vp::Bottle& r) {
 
 TEST_F(ModuleEnv, LocalizesTheBoxFromAPointCloudAndPublishesTheEstimate) {
   auto loc = start({"vtloc-localizer", "--filter::particles", "100"});
-  ASSERT_TRUE(waitRegistered(kRpc));
-  auto rpc = rpcClient(kRpc);
+  ASSERT_TRUE(wait_registered(kRpc));
+  auto rpc = rpc_client(kRpc);
   EXPECT_TRUE(is_fail(call(*rpc, "localize")));  // no cloud yet
   EXPECT_TRUE(is_fail(call(*rpc, "get-estimate")));
 
@@ -30,16 +33,16 @@ TEST_F(ModuleEnv, LocalizesTheBoxFromAPointCloudAndPublishesTheEstimate) {
   const auto cloud = visible_box_cloud(truth, 1000, 0.005, 7);
   ASSERT_EQ(cloud.size(), 1000u);
   vp::Port out;
-  out.open("/test/cloud:o", portOptions());
+  out.open("/test/cloud:o", port_options());
   ASSERT_TRUE(connect("/test/cloud:o", "/vtloc-localizer/cloud:i"));
   ASSERT_TRUE(out.write(to_point_cloud(cloud)));
-  ASSERT_TRUE(waitStatus(*rpc, "clouds", 1));
+  ASSERT_TRUE(wait_status(*rpc, "clouds", 1));
   vp::Bottle status = call(*rpc, "status");
   EXPECT_EQ(status.find("cloud_format").asString(), "pointcloud");
   EXPECT_EQ(status.find("cloud_points").asInt64(), 1000);
 
   vp::BufferedPort<vp::Bottle> estimates;
-  estimates.open("/test/estimate:i", portOptions());
+  estimates.open("/test/estimate:i", port_options());
   ASSERT_TRUE(connect("/vtloc-localizer/estimate:o", "/test/estimate:i"));
 
   const vp::Bottle r = call(*rpc, "localize");
@@ -54,7 +57,7 @@ TEST_F(ModuleEnv, LocalizesTheBoxFromAPointCloudAndPublishesTheEstimate) {
   EXPECT_GT(r.get(11).asInt64(), 0);  // steps
 
   // The estimate port carries the same pose, stamped.
-  vp::Bottle* published = readWithin(estimates);
+  vp::Bottle* published = read_within(estimates);
   ASSERT_NE(published, nullptr);
   const auto p2 = pose_from(*published, 0);
   ASSERT_TRUE(p2) << published->toString();
@@ -71,17 +74,17 @@ TEST_F(ModuleEnv, LocalizesTheBoxFromAPointCloudAndPublishesTheEstimate) {
 
   EXPECT_EQ(call(*rpc, "quit").toString(), "[bye]");
   EXPECT_EQ(loc->wait(), 0);
-  EXPECT_TRUE(waitUnregistered(kRpc));
+  EXPECT_TRUE(wait_unregistered(kRpc));
 }
 
 TEST_F(ModuleEnv, MalformedInputAndUnknownCommandsLeaveTheModuleRunning) {
   auto loc = start({"vtloc-localizer", "--max_cloud_points", "2000", "--max_contacts", "8"});
-  ASSERT_TRUE(waitRegistered(kRpc));
-  auto rpc = rpcClient(kRpc);
+  ASSERT_TRUE(wait_registered(kRpc));
+  auto rpc = rpc_client(kRpc);
   vp::Port cloud_out, contacts_out, velocity_out;
-  cloud_out.open("/test/cloud:o", portOptions());
-  contacts_out.open("/test/contacts:o", portOptions());
-  velocity_out.open("/test/velocity:o", portOptions());
+  cloud_out.open("/test/cloud:o", port_options());
+  contacts_out.open("/test/contacts:o", port_options());
+  velocity_out.open("/test/velocity:o", port_options());
   ASSERT_TRUE(connect("/test/cloud:o", "/vtloc-localizer/cloud:i"));
   ASSERT_TRUE(connect("/test/contacts:o", "/vtloc-localizer/contacts:i"));
   ASSERT_TRUE(connect("/test/velocity:o", "/vtloc-localizer/velocity:i"));
@@ -136,7 +139,16 @@ TEST_F(ModuleEnv, MalformedInputAndUnknownCommandsLeaveTheModuleRunning) {
   }
   const vp::Bottle help = call(*rpc, "help");
   EXPECT_EQ(help.get(0).asString(), "many");
-  EXPECT_GE(help.size(), 9u);
+  // help, the 8 commands of the table, quit; each listed word is a command the module knows
+  // (none is answered as unknown: "usage" or another [fail] reason is fine).
+  ASSERT_EQ(help.size(), 11u) << help.toString();
+  for (std::size_t i = 1; i < help.size(); ++i) {
+    const std::string line = help.get(i).asString();
+    const std::string word = line.substr(0, line.find_first_of(" :"));
+    if (word == "quit" || word == "localize" || word == "reset" || word == "tactile-on") continue;
+    const vp::Bottle r = call(*rpc, word);
+    EXPECT_EQ(r.get(1).asString().find("unknown command"), std::string::npos) << line;
+  }
   // An oversize request drops the connection; the client reconnects and is answered again.
   {
     vp::Bottle huge;
@@ -158,7 +170,7 @@ TEST_F(ModuleEnv, MalformedInputAndUnknownCommandsLeaveTheModuleRunning) {
   cloud.push_back(vg::Vector3(nan, 0, 0));
   cloud.push_back(vg::Vector3(1e6, 0, 0));  // beyond max_coordinate
   ASSERT_TRUE(cloud_out.write(to_bottle(cloud)));
-  ASSERT_TRUE(waitStatus(*rpc, "clouds", 1));
+  ASSERT_TRUE(wait_status(*rpc, "clouds", 1));
   status = call(*rpc, "status");
   EXPECT_EQ(status.find("cloud_format").asString(), "bottle");
   EXPECT_EQ(status.find("cloud_points").asInt64(), 300);
@@ -166,10 +178,10 @@ TEST_F(ModuleEnv, MalformedInputAndUnknownCommandsLeaveTheModuleRunning) {
   // A message larger than the port's bound is refused before it is read; later ones still work.
   cloud_out.write(to_point_cloud(visible_box_cloud(box_truth(), 20000, 0.0, 2)));
   vp::Port again;
-  again.open("/test/cloud2:o", portOptions());
+  again.open("/test/cloud2:o", port_options());
   ASSERT_TRUE(connect("/test/cloud2:o", "/vtloc-localizer/cloud:i"));
   ASSERT_TRUE(again.write(to_point_cloud(visible_box_cloud(box_truth(), 200, 0.005, 4))));
-  ASSERT_TRUE(waitStatus(*rpc, "clouds", 2));
+  ASSERT_TRUE(wait_status(*rpc, "clouds", 2));
   EXPECT_EQ(call(*rpc, "status").find("cloud_points").asInt64(), 200);
   EXPECT_EQ(call(*rpc, "set-particles 50").toString(), "[ok] 50");
 
@@ -178,7 +190,7 @@ TEST_F(ModuleEnv, MalformedInputAndUnknownCommandsLeaveTheModuleRunning) {
   EXPECT_EQ(call(*rpc, "set-particles 4000").toString(), "[ok] 4000");
   vp::Bottle interrupted;
   std::thread caller([&] {
-    auto other = rpcClient(kRpc);
+    auto other = rpc_client(kRpc);
     other->write(vp::Bottle::fromString("localize"), interrupted);  // may lose the connection
   });
   bool localizing = false;
@@ -197,19 +209,19 @@ TEST_F(ModuleEnv, MalformedInputAndUnknownCommandsLeaveTheModuleRunning) {
 TEST_F(ModuleEnv, TactileTrackingFollowsContactsAndHandVelocity) {
   auto loc = start(
       {"vtloc-localizer", "--filter::particles", "100", "--tracking::velocity_timeout", "0.2"});
-  ASSERT_TRUE(waitRegistered(kRpc));
-  auto rpc = rpcClient(kRpc);
+  ASSERT_TRUE(wait_registered(kRpc));
+  auto rpc = rpc_client(kRpc);
   EXPECT_TRUE(is_fail(call(*rpc, "tactile-on")));  // no estimate yet
   const vg::Pose truth = box_truth();
   vp::Port cloud_out, contacts_out, velocity_out;
-  cloud_out.open("/test/cloud:o", portOptions());
-  contacts_out.open("/test/contacts:o", portOptions());
-  velocity_out.open("/test/velocity:o", portOptions());
+  cloud_out.open("/test/cloud:o", port_options());
+  contacts_out.open("/test/contacts:o", port_options());
+  velocity_out.open("/test/velocity:o", port_options());
   ASSERT_TRUE(connect("/test/cloud:o", "/vtloc-localizer/cloud:i"));
   ASSERT_TRUE(connect("/test/contacts:o", "/vtloc-localizer/contacts:i"));
   ASSERT_TRUE(connect("/test/velocity:o", "/vtloc-localizer/velocity:i"));
   ASSERT_TRUE(cloud_out.write(to_point_cloud(visible_box_cloud(truth, 800, 0.005, 11))));
-  ASSERT_TRUE(waitStatus(*rpc, "clouds", 1));
+  ASSERT_TRUE(wait_status(*rpc, "clouds", 1));
   const vp::Bottle located = call(*rpc, "localize");
   ASSERT_EQ(located.get(0).asString(), "ok") << located.toString();
   const std::int64_t visual_steps = located.get(11).asInt64();
@@ -225,7 +237,7 @@ TEST_F(ModuleEnv, TactileTrackingFollowsContactsAndHandVelocity) {
     ASSERT_TRUE(contacts_out.write(to_bottle(contacts)));
     std::this_thread::sleep_for(40ms);
   }
-  ASSERT_TRUE(waitStatus(*rpc, "steps", static_cast<double>(visual_steps + 3)));
+  ASSERT_TRUE(wait_status(*rpc, "steps", static_cast<double>(visual_steps + 3)));
   vp::Bottle g = call(*rpc, "get-estimate");
   const vg::Pose touched = *pose_from(g, 1);
   EXPECT_LT(pose_error(touched, truth).translation_m, 0.01);
@@ -289,8 +301,8 @@ TEST_F(ModuleEnv, TactileTrackingFollowsContactsAndHandVelocity) {
 
 TEST_F(ModuleEnv, ConfigurationErrorsExitNonZeroNamingTheKey) {
   const std::string bin = (bin_ / "vtloc-localizer").string();
-  const auto ini = writeFile("bad.ini", "mesh thesis_box\n[filter]\nparticels 100\n");
-  auto [rc, out] = runCaptured(bin + " --from " + ini.string());
+  const auto ini = write_file("bad.ini", "mesh thesis_box\n[filter]\nparticels 100\n");
+  auto [rc, out] = run_captured(bin + " --from " + ini.string());
   EXPECT_NE(rc, 0);
   EXPECT_NE(out.find("particels"), std::string::npos) << out;
   EXPECT_NE(out.find("bad.ini:3"), std::string::npos) << out;
@@ -305,13 +317,71 @@ TEST_F(ModuleEnv, ConfigurationErrorsExitNonZeroNamingTheKey) {
       {"--mesh no_such_mesh.off", "no_such_mesh"},
   };
   for (const auto& [args, named] : cases) {
-    std::tie(rc, out) = runCaptured(bin + " " + args);
+    std::tie(rc, out) = run_captured(bin + " " + args);
     EXPECT_NE(rc, 0) << args;
     EXPECT_NE(out.find(named), std::string::npos) << args << ": " << out;
     EXPECT_EQ(std::count(out.begin(), out.end(), '\n'), 1) << args << ": " << out;  // one line
   }
 
-  std::tie(rc, out) = runCaptured(bin + " --help");
+  std::tie(rc, out) = run_captured(bin + " --help");
   EXPECT_EQ(rc, 0);
   EXPECT_NE(out.find("estimate:o"), std::string::npos) << out;
+}
+
+// A long localisation (10000 steps) is cancelled by `stop` from a second client, then another by
+// `reset` and a third by `quit`: each replies [fail] "cancelled (...) after K of 10000 steps"
+// with K far below 10000 (counted in steps, not seconds), and no estimate is kept.
+TEST_F(ModuleEnv, StopResetAndQuitCancelARunningLocalisation) {
+  auto loc = start({"vtloc-localizer", "--filter::particles", "50", "--localize::steps", "10000"});
+  ASSERT_TRUE(wait_registered(kRpc));
+  auto rpc = rpc_client(kRpc);
+  auto control = rpc_client(kRpc);
+  vp::Port out;
+  out.open("/test/cloud:o", port_options());
+  ASSERT_TRUE(connect("/test/cloud:o", "/vtloc-localizer/cloud:i"));
+  ASSERT_TRUE(out.write(to_point_cloud(visible_box_cloud(box_truth(), 300, 0.005, 3))));
+  ASSERT_TRUE(wait_status(*control, "clouds", 1));
+
+  // Runs `localize` on `rpc` while `command` is sent on `control` once two steps are done.
+  auto cancelled_by = [&](const std::string& command) {
+    vp::Bottle reply;
+    std::thread worker([&] { reply = call(*rpc, "localize"); });
+    // This run, two steps in (the step count is reset with the mode, under one lock).
+    bool running = false;
+    for (int i = 0; i < 800 && !running; ++i) {
+      const vp::Bottle s = call(*control, "status");
+      running = s.find("mode").asString() == "localizing" && s.find("localize_step").asInt64() >= 2;
+      if (!running) std::this_thread::sleep_for(25ms);
+    }
+    const vp::Bottle answer = call(*control, command);
+    worker.join();
+    EXPECT_TRUE(running);
+    return std::pair{reply, answer};
+  };
+  auto steps_done = [](const vp::Bottle& reply) {
+    const std::string text = reply.get(1).asString();
+    const auto at = text.find(") after ");
+    return at == std::string::npos ? -1 : std::atoi(text.c_str() + at + 8);
+  };
+
+  auto [stopped, stop_answer] = cancelled_by("stop");
+  ASSERT_TRUE(is_fail(stopped)) << stopped.toString();
+  EXPECT_EQ(stopped.get(1).asString().rfind("cancelled (stop) after ", 0), 0u)
+      << stopped.toString();
+  EXPECT_GE(steps_done(stopped), 2);
+  EXPECT_LT(steps_done(stopped), 10000);
+  EXPECT_EQ(stop_answer.get(1).asString(), "localisation cancelled") << stop_answer.toString();
+  EXPECT_EQ(call(*control, "status").find("estimate").asString(), "no");
+  EXPECT_EQ(call(*control, "stop").get(1).asString(), "no localisation was running");
+
+  auto [reset, reset_answer] = cancelled_by("reset");
+  EXPECT_EQ(reset.get(1).asString().rfind("cancelled (reset) after ", 0), 0u) << reset.toString();
+  EXPECT_LT(steps_done(reset), 10000);
+
+  auto [quit, bye] = cancelled_by("quit");
+  EXPECT_EQ(bye.toString(), "[bye]");
+  EXPECT_EQ(quit.get(1).asString().rfind("cancelled (the module is stopping) after ", 0), 0u)
+      << quit.toString();
+  EXPECT_LT(steps_done(quit), 10000);
+  EXPECT_EQ(loc->wait(), 0);
 }

@@ -31,12 +31,12 @@ class NameServerTest : public ::testing::Test {
   }
   std::unique_ptr<TcpStream> dial() {
     auto s = TcpStream::connect({addr_.host, addr_.port}, 2000ms);
-    s->setTimeout(5000ms);
+    s->set_timeout(5000ms);
     return s;
   }
   PortOptions port_options() {
     PortOptions p;
-    p.nameServer = addr_;
+    p.name_server = addr_;
     return p;
   }
   std::unique_ptr<NameServer> server_;
@@ -99,7 +99,7 @@ TEST_F(NameServerTest, PortsRegisterAndConnectLikeYarpConnect) {
 
   // The admin exchange of §8 E, byte for byte.
   auto a = TcpStream::connect({q->host, q->port}, 2000ms);
-  a->setTimeout(5000ms);
+  a->set_timeout(5000ms);
   a->write("CONNACK admin\r\n");
   EXPECT_EQ(a->read_line(), "Welcome admin");
   a->write("a\r\n[list] [out] \"/r\"\r\n");
@@ -159,7 +159,7 @@ TEST(NameConfig, FilesAndNamespaces) {
   ::setenv("YARP_CONFIG_HOME", dir.c_str(), 1);
   ::unsetenv("YARP_NAMESPACE");
   EXPECT_EQ(yarp_config_home(), dir);
-  EXPECT_EQ(yarpNamespace(), "/root");
+  EXPECT_EQ(yarp_namespace(), "/root");
   EXPECT_EQ(name_server_file(), dir / "yarp.conf");
   EXPECT_THROW(find_name_server(), std::runtime_error);
   write_name_server_file(name_server_file(), {"127.0.0.1", 10000, "yarp"});
@@ -168,7 +168,7 @@ TEST(NameConfig, FilesAndNamespaces) {
   EXPECT_EQ(content, "127.0.0.1 10000 yarp\n");
   EXPECT_EQ(find_name_server().port, 10000);
   ::setenv("YARP_NAMESPACE", "/my/ns", 1);
-  EXPECT_EQ(yarpNamespace(), "/my/ns");
+  EXPECT_EQ(yarp_namespace(), "/my/ns");
   EXPECT_EQ(name_server_file_name("/my/ns"), "_my_ns.conf");
   ::unsetenv("YARP_NAMESPACE");
   EXPECT_EQ(parse_name_server_config("[name]\nhost 10.0.0.2\nport 10005\n", "x").port, 10005);

@@ -34,10 +34,10 @@ std::vector<std::string> NameClient::command(std::string_view line, bool bottle_
   try {
     stream = TcpStream::connect(ep, timeout_);
   } catch (const std::exception& e) {
-    throw std::runtime_error("name server at " + ep.toString() + " is not reachable (" + e.what() +
+    throw std::runtime_error("name server at " + ep.to_string() + " is not reachable (" + e.what() +
                              ")");
   }
-  stream->setTimeout(timeout_);
+  stream->set_timeout(timeout_);
   std::string out = "NAME_SERVER ";
   out += line;
   out += bottle_mode ? "\r\n" : "\n";
@@ -59,7 +59,7 @@ std::vector<std::string> NameClient::command(std::string_view line, bool bottle_
 }
 
 std::optional<Contact> NameClient::query(std::string_view name) const {
-  if (name == yarpNamespace()) {
+  if (name == yarp_namespace()) {
     NameServerAddress s = server();
     return Contact{std::string(name), s.host, s.port, "tcp"};
   }

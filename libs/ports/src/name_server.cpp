@@ -78,9 +78,9 @@ void NameServer::start() {
     }
   });
   PortOptions po;
-  po.bindAddress = opts_.ip;
-  po.portNumber = opts_.port;
-  po.registerName = false;
+  po.bind_address = opts_.ip;
+  po.port_number = opts_.port;
+  po.register_name = false;
   po.allow_outputs = false;
   po.timeout = std::chrono::milliseconds(60000);
   port_.open(opts_.name_space, po);

@@ -45,19 +45,20 @@ void PortCore::open(const std::string& requested, const PortOptions& opts) {
   std::string name = requested;
   if (std::string r = env("YARP_RENAME" + safe_name(name)); !r.empty()) name = r;
   name = env("YARP_PORT_PREFIX") + name;
-  if (std::string p = env("YARP_PORTNUMBER" + safe_name(name)); !p.empty() && opts_.portNumber == 0)
-    opts_.portNumber = std::atoi(p.c_str());
+  if (std::string p = env("YARP_PORTNUMBER" + safe_name(name));
+      !p.empty() && opts_.port_number == 0)
+    opts_.port_number = std::atoi(p.c_str());
   if (!is_valid_port_name(name))
     throw std::runtime_error("invalid port name '" + name +
                              "' (must start with '/', not end with '/', have no spaces)");
   name_ = name;
-  listener_ = std::make_unique<TcpListener>(opts_.bindAddress, opts_.portNumber);
+  listener_ = std::make_unique<TcpListener>(opts_.bind_address, opts_.port_number);
   std::string host = opts_.advertise_host;
   if (host.empty()) host = listener_->address() == "0.0.0.0" ? "127.0.0.1" : listener_->address();
   contact_ = Contact{name_, host, listener_->port(), "tcp"};
-  if (opts_.registerName) {
+  if (opts_.register_name) {
     try {
-      NameClient nc = opts_.nameServer ? NameClient(*opts_.nameServer) : NameClient();
+      NameClient nc = opts_.name_server ? NameClient(*opts_.name_server) : NameClient();
       nc.registerName(contact_);
       registered_ = true;
     } catch (const std::exception& e) {
@@ -74,7 +75,7 @@ void PortCore::announce() {
   // As Port::open: the properties yarpmanager and yarpviz read, then announce (the name server
   // restores persistent connections to an announced port). Failures cost nothing but those.
   try {
-    NameClient nc = opts_.nameServer ? NameClient(*opts_.nameServer) : NameClient();
+    NameClient nc = opts_.name_server ? NameClient(*opts_.name_server) : NameClient();
     const std::vector<std::string> carriers{"tcp", "fast_tcp", "text", "text_ack"};
     nc.set_property(name_, "offers", carriers);
     nc.set_property(name_, "accepts", carriers);
@@ -90,7 +91,7 @@ void PortCore::close() {
   if (!open_.exchange(false)) return;
   if (registered_) {
     try {
-      NameClient nc = opts_.nameServer ? NameClient(*opts_.nameServer) : NameClient();
+      NameClient nc = opts_.name_server ? NameClient(*opts_.name_server) : NameClient();
       nc.unregisterName(name_);
     } catch (const std::exception& e) {
       log_warn(name_ + ": could not unregister: " + e.what());
@@ -184,7 +185,7 @@ bool PortCore::addOutput(const std::string& target, std::optional<Carrier> carri
   }
   std::optional<Contact> c;
   try {
-    NameClient nc = opts_.nameServer ? NameClient(*opts_.nameServer) : NameClient();
+    NameClient nc = opts_.name_server ? NameClient(*opts_.name_server) : NameClient();
     c = nc.query(name);
   } catch (const std::exception& e) {
     if (why) *why = e.what();

@@ -13,7 +13,7 @@ struct InputServer {
   TcpStream& s;
 
   std::string who() const {
-    return core.name() + " <- " + (unit.sender.empty() ? s.remote().toString() : unit.sender);
+    return core.name() + " <- " + (unit.sender.empty() ? s.remote().to_string() : unit.sender);
   }
 
   // Hands a data message to the port; returns the reply (always one when it is wanted).
@@ -44,7 +44,7 @@ struct InputServer {
     std::string len4 = s.read_exact(4);
     unit.sender = decode_sender_name(s.read_exact(sender_name_length(len4)));
     s.write(encode_header_reply(core.contact().port));
-    s.setTimeout(core.opts_.timeout);
+    s.set_timeout(core.opts_.timeout);
     unit.ready = true;
     const bool acks = carrier == Carrier::tcp;
     for (;;) {
@@ -106,7 +106,7 @@ struct InputServer {
   void serve_text(Carrier carrier) {
     unit.sender = s.read_line(1000);
     s.write("Welcome " + unit.sender + "\r\n");
-    s.setTimeout(core.opts_.timeout);
+    s.set_timeout(core.opts_.timeout);
     unit.ready = true;
     const bool acks = carrier == Carrier::text_ack;
     for (;;) {
@@ -150,7 +150,7 @@ void PortCore::serve(std::shared_ptr<InputUnit> unit) {
   TcpStream& s = *unit->stream;
   InputServer server{*this, *unit, s};
   try {
-    s.setTimeout(opts_.handshake_timeout);
+    s.set_timeout(opts_.handshake_timeout);
     std::string magic(kMagicSize, '\0');
     if (s.wait_readable()) {  // a probe connects and closes without a byte (yarp exists)
       s.read_exact(magic.data(), magic.size());

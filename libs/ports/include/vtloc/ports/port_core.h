@@ -31,17 +31,17 @@ struct InputUnit;
 std::string default_bind_address();
 
 struct PortOptions {
-  std::string bindAddress = default_bind_address();
-  std::string advertise_host;             // host registered with the name server (default: bind)
-  int portNumber = 0;                    // 0: the OS picks
+  std::string bind_address = default_bind_address();
+  std::string advertise_host;            // host registered with the name server (default: bind)
+  int port_number = 0;                   // 0: the OS picks
   std::chrono::milliseconds timeout{0};  // reads/writes on established connections; 0 = none
   std::chrono::milliseconds handshake_timeout{10000};
-  std::chrono::milliseconds connectTimeout{5000};
+  std::chrono::milliseconds connect_timeout{5000};
   std::size_t max_message_bytes = 64u << 20;  // larger messages are rejected before allocating
-  std::size_t maxPending = 1024;            // strict BufferedPort readers: queue bound
+  std::size_t max_pending = 1024;             // strict BufferedPort readers: queue bound
   Dialect dialect = default_dialect();
-  bool registerName = true;                     // with the name server at open / close
-  std::optional<NameServerAddress> nameServer;  // default: found from the YARP config
+  bool register_name = true;                     // with the name server at open / close
+  std::optional<NameServerAddress> name_server;  // default: found from the YARP config
   bool allow_outputs = true;                     // false for RPC servers
   std::size_t max_outputs = std::numeric_limits<std::size_t>::max();  // 1 for RPC clients
 };
