@@ -5,9 +5,9 @@ find_package(CGAL REQUIRED GLOBAL)
 find_package(assimp REQUIRED GLOBAL)
 find_package(TBB REQUIRED GLOBAL)
 
-# The CGAL translation unit is compiled apart: CGAL's usage requirements (-frounding-math)
+# The CGAL translation units are compiled apart: CGAL's usage requirements (-frounding-math)
 # would otherwise slow down the hot loops of every other file of the library.
-add_library(vtloc_geometry_cgal OBJECT cgal/cgal_mesh_tree.cpp)
+add_library(vtloc_geometry_cgal OBJECT cgal/cgal_mesh_tree.cpp cgal/cgal_self_intersection.cpp)
 target_include_directories(vtloc_geometry_cgal PRIVATE include src)
 target_link_libraries(vtloc_geometry_cgal PRIVATE Eigen3::Eigen CGAL::CGAL)
 

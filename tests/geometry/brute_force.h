@@ -86,4 +86,21 @@ inline bool brute_inside(const TriangleMesh& m, const Vector3& p) {
   return votes >= 2;
 }
 
+// Winding number by signed ray crossings over all faces (+1 leaving along the outward normal,
+// -1 entering), in three fixed directions; empty when they disagree (a ray grazing an edge).
+inline std::optional<int> brute_winding(const TriangleMesh& m, const Vector3& p) {
+  const Vector3 dirs[3] = {Vector3(0.4472, -0.3015, 0.8427).normalized(),
+                           Vector3(-0.7303, 0.5477, 0.4082).normalized(),
+                           Vector3(0.1925, 0.9623, -0.1925).normalized()};
+  int w[3] = {0, 0, 0};
+  for (int k = 0; k < 3; ++k) {
+    for (const auto& f : m.faces) {
+      const Vector3 &a = m.vertices[f[0]], &b = m.vertices[f[1]], &c = m.vertices[f[2]];
+      if (ray_triangle(p, dirs[k], a, b, c)) w[k] += dirs[k].dot((b - a).cross(c - a)) > 0 ? 1 : -1;
+    }
+  }
+  if (w[0] != w[1] || w[1] != w[2]) return std::nullopt;
+  return w[0];
+}
+
 }  // namespace vtloc::geometry::test

@@ -1,5 +1,6 @@
-// Grid backend against the exact backend: the stated distance bound, exact fallback outside,
-// exactness in single-face regions, thread-count independence of the build.
+// Grid backend against the exact backend and brute force: the stated distance bound with the
+// cell size derived here from the options, the blend of independently computed node values,
+// exact fallback outside, exactness in single-face regions, thread-count independence.
 #include "vtloc/geometry/grid_backend.h"
 
 #include <gtest/gtest.h>
@@ -11,6 +12,7 @@
 #include "test_util.h"
 #include "vtloc/geometry/mesh_io.h"
 #include "vtloc/geometry/mesh_ops.h"
+#include "vtloc/geometry/object_library.h"
 #include "vtloc/geometry/primitives.h"
 
 namespace vtloc::geometry {
@@ -41,26 +43,69 @@ std::vector<Vector3> near_surface(const TriangleMesh& m, int n, double band, uns
   return q;
 }
 
+// The node lattice GridOptions ask for, derived here and not read from the backend: the
+// vertices' box grown by the margin, h = cell_size or (largest side) / (resolution - 1), as many
+// whole cells as cover the box, centred on it.
+struct Layout {
+  Vector3 origin;
+  double h;
+  Eigen::Vector3i nodes;
+  double bound;  // (sqrt(3)/2) h + 1e-6 of the largest grid side (the stated guarantee)
+};
+Layout expected_layout(const TriangleMesh& m, const GridOptions& o) {
+  Vector3 lo = Vector3::Constant(INFINITY), hi = -lo;
+  for (const auto& f : m.faces) {
+    for (const auto i : f) {
+      lo = lo.cwiseMin(m.vertices[i]);
+      hi = hi.cwiseMax(m.vertices[i]);
+    }
+  }
+  lo.array() -= o.margin;
+  hi.array() += o.margin;
+  const Vector3 size = hi - lo;
+  Layout l;
+  l.h = o.cell_size > 0.0 ? o.cell_size : size.maxCoeff() / (o.resolution - 1);
+  Vector3 cells;
+  for (int k = 0; k < 3; ++k) cells[k] = std::ceil(size[k] / l.h);
+  l.nodes = cells.cast<int>().array() + 1;
+  l.origin = 0.5 * (lo + hi) - 0.5 * l.h * cells;
+  l.bound = 0.5 * std::sqrt(3.0) * l.h + 1e-6 * l.h * cells.maxCoeff();
+  return l;
+}
+
+// The backend's lattice and bound are the ones the options ask for.
+void expect_layout(const GridBackend& grid, const Layout& l) {
+  EXPECT_NEAR(grid.cell_size(), l.h, 1e-15 * l.h);
+  EXPECT_EQ(grid.node_counts(), l.nodes);
+  EXPECT_LT((grid.bounds().min() - l.origin).norm(), 1e-12);
+  EXPECT_NEAR(grid.distance_error_bound(), l.bound, 1e-12 * l.bound);
+}
+
 struct Stats {
   double max_distance_error = 0.0;
   double mean_point_error = 0.0;
 };
 
-Stats check_bound(const GridBackend& grid, const std::vector<Vector3>& queries) {
-  const double bound = grid.distance_error_bound();
+// |d_grid - d_exact| within the bound derived from the options, for every query in the grid.
+Stats check_bound(const GridBackend& grid, const GridOptions& options,
+                  const std::vector<Vector3>& queries) {
+  const Layout layout = expected_layout(grid.exact().mesh(), options);
+  expect_layout(grid, layout);
   Stats st;
-  int inside = 0;
+  int inside = 0, exceeding = 0;
   for (const Vector3& q : queries) {
     const ClosestPoint e = grid.exact().closest(q);
     const ClosestPoint c = grid.closest(q);
     if (!grid.in_grid(q)) continue;
     ++inside;
     const double err = std::abs(std::sqrt(c.squared_distance) - std::sqrt(e.squared_distance));
-    EXPECT_LE(err, bound) << q.transpose();
+    if (err > layout.bound) ++exceeding;
     EXPECT_NEAR(c.squared_distance, (c.point - q).squaredNorm(), 1e-12);
     st.max_distance_error = std::max(st.max_distance_error, err);
     st.mean_point_error += (c.point - e.point).norm();
   }
+  EXPECT_EQ(exceeding, 0) << "of " << inside << " queries exceed the bound " << layout.bound
+                          << " m (worst " << st.max_distance_error << " m)";
   EXPECT_GT(inside, static_cast<int>(queries.size()) * 9 / 10);
   st.mean_point_error /= std::max(inside, 1);
   return st;
@@ -73,7 +118,7 @@ TEST(GridBackend, BoxWithinBoundAndExactOnFaces) {
   const GridBackend grid(make_box(0.24, 0.17, 0.055), opt);
   EXPECT_TRUE(grid.is_signed());
   EXPECT_EQ(grid.name(), "grid");
-  const Stats st = check_bound(grid, near_surface(grid.exact().mesh(), 5000, 0.03, 21));
+  const Stats st = check_bound(grid, opt, near_surface(grid.exact().mesh(), 5000, 0.03, 21));
   RecordProperty("box_max_distance_error_m", std::to_string(st.max_distance_error));
   RecordProperty("box_mean_point_error_m", std::to_string(st.mean_point_error));
   // Points over the middle of the top face: single-face region, interpolation is exact.
@@ -94,11 +139,35 @@ TEST(GridBackend, MeshesWithinBound) {
     opt.margin = 0.02;
     const GridBackend grid(load_scaled(name, 0.2), opt);
     EXPECT_TRUE(grid.is_signed()) << name;
-    const Stats st = check_bound(grid, near_surface(grid.exact().mesh(), 3000, 0.02, 23));
+    const Stats st = check_bound(grid, opt, near_surface(grid.exact().mesh(), 3000, 0.02, 23));
     RecordProperty(std::string(name) + "_max_distance_error_m",
                    std::to_string(st.max_distance_error));
     RecordProperty(std::string(name) + "_mean_point_error_m", std::to_string(st.mean_point_error));
-    EXPECT_LT(st.max_distance_error, grid.distance_error_bound());
+  }
+}
+
+// The accuracy suite's meshes (the thesis box, the elephant and the self-intersecting cow) at the
+// tools' 3 mm cells (a 3 cm margin instead of 12 cm: the nodes near the surface are the same
+// kind). Issue 12: with pseudo-normal signs, 198 of 120,788 cow queries within 1 cm exceeded the
+// bound (worst 9.43 mm).
+TEST(GridBackend, AccuracyMeshesWithinBoundAtToolCells) {
+  for (const std::string name : {"thesis_box", "elephant", "cow"}) {
+    const TriangleMesh mesh =
+        is_preset(name) ? make_preset(name) : resolve_object(test::data_mesh(name + ".off"), 0.2);
+    GridOptions opt;
+    opt.cell_size = 0.003;
+    opt.margin = 0.03;
+    const GridBackend grid(mesh, opt);
+    EXPECT_TRUE(grid.is_signed()) << name;
+    SCOPED_TRACE(name);
+    const auto queries = near_surface(grid.exact().mesh(), 20000, 0.01, 33);
+    check_bound(grid, opt, queries);
+    const double bound = expected_layout(mesh, opt).bound;
+    int wrong = 0;
+    for (const Vector3& q : queries) {
+      if (std::abs(grid.signed_distance(q) - grid.exact().signed_distance(q)) > bound) ++wrong;
+    }
+    EXPECT_EQ(wrong, 0) << "signed distances off by more than the bound";
   }
 }
 
@@ -111,16 +180,16 @@ TEST(GridBackend, UnsignedGridForOpenMeshWithinBound) {
   const GridBackend grid(open, opt);
   EXPECT_FALSE(grid.is_signed());
   EXPECT_THROW(grid.signed_distance(Vector3::Zero()), std::logic_error);
-  check_bound(grid, near_surface(open, 2000, 0.02, 24));
+  check_bound(grid, opt, near_surface(open, 2000, 0.02, 24));
 }
 
 TEST(GridBackend, SignedDistanceWithinBound) {
   GridOptions opt;
   opt.resolution = 20;
   const GridBackend grid(make_bottle(24), opt);
+  const double bound = expected_layout(grid.exact().mesh(), opt).bound;
   for (const Vector3& q : near_surface(grid.exact().mesh(), 2000, 0.02, 25)) {
-    EXPECT_NEAR(grid.signed_distance(q), grid.exact().signed_distance(q),
-                grid.distance_error_bound());
+    EXPECT_NEAR(grid.signed_distance(q), grid.exact().signed_distance(q), bound);
   }
 }
 
@@ -152,7 +221,7 @@ TEST(GridBackend, BatchEqualsSingleAndOptionsValidated) {
   GridOptions opt;
   opt.cell_size = 0.01;
   const GridBackend grid(make_box(0.1, 0.1, 0.1), opt);
-  EXPECT_DOUBLE_EQ(grid.cell_size(), 0.01);
+  expect_layout(grid, expected_layout(grid.exact().mesh(), opt));
   EXPECT_TRUE(grid.bounds().contains(Vector3::Constant(0.09)));
   const auto q = near_surface(grid.exact().mesh(), 200, 0.06, 27);
   std::vector<ClosestPoint> out(q.size());
@@ -164,6 +233,71 @@ TEST(GridBackend, BatchEqualsSingleAndOptionsValidated) {
   bad = GridOptions{};
   bad.margin = -1;
   EXPECT_THROW(GridBackend(make_box(1, 1, 1), bad), std::invalid_argument);
+}
+
+// Analytic signed distance and closest point of the box make_box(2e) (axis-aligned, centred).
+std::pair<Vector3, double> box_closest(const Vector3& e, const Vector3& q) {
+  const Vector3 d = q.cwiseAbs() - e;
+  if (d.maxCoeff() > 0.0) {
+    const Vector3 c = q.cwiseMax(-e).cwiseMin(e);
+    return {c, (q - c).norm()};
+  }
+  int k = 0;
+  d.maxCoeff(&k);  // the nearest face
+  Vector3 c = q;
+  c[k] = q[k] < 0.0 ? -e[k] : e[k];
+  return {c, d[k]};
+}
+
+// closest() against a trilinear blend, computed here, of node values computed here (the
+// analytic offset to the closest point and signed distance of a rotated box at each node of
+// the expected lattice), where the blend is not the exact answer (near edges and corners, where
+// every fraction matters).
+TEST(GridBackend, BlendOfIndependentNodeValues) {
+  const Vector3 e(0.12, 0.085, 0.0275);
+  const Pose pose = Pose::from_euler_zyx(Vector3(0.01, -0.02, 0.005), 0.4, -0.3, 0.7);
+  const TriangleMesh mesh = transformed(make_box(2 * e.x(), 2 * e.y(), 2 * e.z()), pose);
+  GridOptions opt;
+  opt.resolution = 24;
+  opt.margin = 0.03;
+  const GridBackend grid(mesh, opt);
+  const Layout l = expected_layout(mesh, opt);
+  expect_layout(grid, l);
+  // Offset and signed distance at a point, from the box's own frame.
+  const auto node_value = [&](const Vector3& x) {
+    const auto [c, s] = box_closest(e, pose.inverse_transform(x));
+    Eigen::Vector4d v;
+    v << pose.transform(c) - x, s;
+    return v;
+  };
+  int compared = 0;
+  for (const Vector3& q : near_surface(mesh, 4000, 0.02, 35)) {
+    const Vector3 g = (q - l.origin) / l.h;
+    if ((g.array() < 0.0).any() || (g.array() > (l.nodes.cast<double>().array() - 1.0)).any())
+      continue;
+    Eigen::Vector4d blend = Eigen::Vector4d::Zero();
+    for (int corner = 0; corner < 8; ++corner) {
+      double w = 1.0;
+      Vector3 node;
+      for (int k = 0; k < 3; ++k) {
+        const int i = std::min(static_cast<int>(g[k]), l.nodes[k] - 2);
+        const double t = g[k] - i;
+        const int bit = (corner >> k) & 1;
+        w *= bit ? t : 1.0 - t;
+        node[k] = l.origin[k] + l.h * (i + bit);
+      }
+      blend += w * node_value(node);
+    }
+    const double d = std::abs(blend[3]);
+    const Vector3 point = q + d * blend.head<3>().normalized();
+    const double exact = std::abs(node_value(q)[3]);
+    if (std::abs(d - exact) < 1e-4) continue;  // (nearly) a single-face cell
+    ++compared;
+    const ClosestPoint c = grid.closest(q);
+    EXPECT_NEAR(std::sqrt(c.squared_distance), d, 2e-6) << q.transpose();
+    EXPECT_LT((c.point - point).norm(), 2e-6) << q.transpose();
+  }
+  EXPECT_GT(compared, 300);
 }
 
 TEST(GridBackend, GradientAgainstBoxGeometry) {

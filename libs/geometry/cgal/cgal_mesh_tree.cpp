@@ -1,17 +1,21 @@
-// The only translation unit with CGAL: an AABB tree over the mesh triangles, answering
-// closest-point queries (ExactBackend) and ray queries (RayCaster).
+// The AABB tree over the mesh triangles (one of the two CGAL units), answering closest-point
+// queries (ExactBackend), ray queries (RayCaster) and the ray traversals of winding numbers.
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
 #include <CGAL/AABB_triangle_primitive.h>
 #include <CGAL/Simple_cartesian.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <utility>
 
 #include "pseudo_normals.h"
+#include "surface_check.h"
 #include "vtloc/geometry/exact_backend.h"
 #include "vtloc/geometry/mesh_ops.h"
 #include "vtloc/geometry/ray_caster.h"
+#include "winding_number.h"
 
 namespace vtloc::geometry {
 namespace detail {
@@ -23,7 +27,13 @@ using Tree = CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive>>;
 
 struct MeshTree {
   explicit MeshTree(const TriangleMesh& m)
-      : mesh(validated(m)), closed(is_closed_and_oriented(m)), normals(m) {
+      : mesh(validated(m)), closed(is_closed_and_oriented(m)), normals(m), box(bounding_box(m)) {
+    if (closed) {
+      const SurfaceCheck check = check_surface(mesh);
+      self_intersecting = check.self_intersecting;
+      rule = self_intersecting || !check.vertex_manifold ? SignRule::winding_number
+                                                         : SignRule::pseudo_normals;
+    }
     triangles.reserve(mesh.faces.size());
     for (const auto& f : mesh.faces) {
       triangles.emplace_back(point(mesh.vertices[f[0]]), point(mesh.vertices[f[1]]),
@@ -43,10 +53,48 @@ struct MeshTree {
   std::size_t face_of(Triangles::const_iterator it) const {
     return static_cast<std::size_t>(it - triangles.cbegin());
   }
+  void require_closed() const {
+    if (!closed)
+      throw std::logic_error("signed distance needs a closed, consistently oriented mesh");
+  }
+
+  // Signed crossings of the ray q + t d, t > 0, sorted by t; false when the ray grazes an edge.
+  bool crossings(const Vector3& q, const Vector3& d,
+                 std::vector<std::pair<double, int>>& out) const {
+    thread_local std::vector<Triangles::const_iterator> hits;
+    hits.clear();
+    out.clear();
+    tree.all_intersected_primitives(K::Ray_3(point(q), K::Vector_3(d.x(), d.y(), d.z())),
+                                    std::back_inserter(hits));
+    for (const auto it : hits) {
+      const auto& f = mesh.faces[face_of(it)];
+      const RayCrossing c =
+          ray_crossing(q, d, mesh.vertices[f[0]], mesh.vertices[f[1]], mesh.vertices[f[2]]);
+      if (c.kind == Crossing::ambiguous) return false;
+      if (c.kind != Crossing::none) out.emplace_back(c.t, c.kind == Crossing::leaving ? 1 : -1);
+    }
+    std::sort(out.begin(), out.end());
+    return true;
+  }
+
+  int winding(const Vector3& q) const {
+    if (!box.contains(q)) return 0;  // a closed surface winds around no point outside its box
+    thread_local std::vector<std::pair<double, int>> found;
+    for (const auto& d : kWindingDirections) {
+      if (!crossings(q, Vector3(d[0], d[1], d[2]), found)) continue;
+      int w = 0;
+      for (const auto& c : found) w += c.second;
+      return w;
+    }
+    return solid_angle_winding_number(mesh, q);
+  }
 
   TriangleMesh mesh;
   bool closed;
+  bool self_intersecting = false;
+  SignRule rule = SignRule::none;
   PseudoNormals normals;
+  Eigen::AlignedBox3d box;
   Triangles triangles;
   Tree tree;
 };
@@ -82,10 +130,38 @@ ClosestPoint ExactBackend::closest_from_hint(const Vector3& query, const Vector3
 }
 
 double ExactBackend::side(const Vector3& query, const Vector3& c, std::size_t face) const {
-  if (!tree_->closed) {
-    throw std::logic_error("signed distance needs a closed, consistently oriented mesh");
-  }
+  tree_->require_closed();
+  if (tree_->rule == SignRule::winding_number) return tree_->winding(query) != 0 ? -1.0 : 1.0;
   return tree_->normals.sign(tree_->mesh, face, c, query) < 0.0 ? -1.0 : 1.0;
+}
+
+bool ExactBackend::self_intersecting() const { return tree_->self_intersecting; }
+
+SignRule ExactBackend::sign_rule() const { return tree_->rule; }
+
+int ExactBackend::winding_number(const Vector3& query) const {
+  tree_->require_closed();
+  return tree_->winding(query);
+}
+
+void ExactBackend::winding_numbers_along_x(const Vector3& start, double step,
+                                           std::span<int> out) const {
+  tree_->require_closed();
+  if (out.empty()) return;
+  thread_local std::vector<std::pair<double, int>> found;
+  if (!tree_->crossings(start, Vector3::UnitX(), found)) {
+    for (std::size_t i = 0; i < out.size(); ++i) {
+      out[i] = tree_->winding(start + step * static_cast<double>(i) * Vector3::UnitX());
+    }
+    return;
+  }
+  int w = tree_->winding(start);
+  std::size_t next = 0;  // first crossing not yet passed
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    const double t = step * static_cast<double>(i);
+    for (; next < found.size() && found[next].first < t; ++next) w += found[next].second;
+    out[i] = w;
+  }
 }
 
 ClosestPoint ExactBackend::closest(const Vector3& query) const {
@@ -96,9 +172,7 @@ ClosestPoint ExactBackend::closest(const Vector3& query) const {
 bool ExactBackend::is_closed() const { return tree_->closed; }
 
 ClosestPoint ExactBackend::closest_signed(const Vector3& query, double& signed_distance) const {
-  if (!tree_->closed) {
-    throw std::logic_error("signed distance needs a closed, consistently oriented mesh");
-  }
+  tree_->require_closed();
   std::size_t face = 0;
   const ClosestPoint c = closest(query, face);
   signed_distance = side(query, c.point, face) * std::sqrt(c.squared_distance);

@@ -44,21 +44,29 @@ GridBackend::GridBackend(std::shared_ptr<const ExactBackend> exact, const GridOp
   signed_ = options.signed_distance && exact_->is_closed();
   nodes_.resize(static_cast<std::size_t>(nx_) * ny_ * nz_);
 
-  // One z-slab per task; each node is computed independently, so any schedule gives the same
-  // bits.
   // One z-slab per task. Along each x row the previous node's answer seeds the tree search
   // (a large speed-up); rows start unseeded, so the values do not depend on the schedule.
+  // Self-intersecting meshes are signed by winding numbers, one ray per row.
+  const bool by_winding = signed_ && exact_->sign_rule() == SignRule::winding_number;
   tbb::parallel_for(tbb::blocked_range<int>(0, nz_), [&](const tbb::blocked_range<int>& r) {
+    std::vector<int> winding(by_winding ? nx_ : 0);
     for (int iz = r.begin(); iz != r.end(); ++iz) {
       for (int iy = 0; iy < ny_; ++iy) {
         ClosestPoint c;
         std::size_t face = 0;
+        if (by_winding)
+          exact_->winding_numbers_along_x(origin_ + h_ * Vector3(0, iy, iz), h_, winding);
         for (int ix = 0; ix < nx_; ++ix) {
           const Vector3 x = origin_ + h_ * Vector3(ix, iy, iz);
           c = ix == 0 ? exact_->closest(x, face)
                       : exact_->closest_from_hint(x, c.point, face, face);
           const double d = std::sqrt(c.squared_distance);
-          const double s = signed_ ? exact_->side(x, c.point, face) * d : d;
+          double s = d;
+          if (by_winding) {
+            s = winding[static_cast<std::size_t>(ix)] != 0 ? -d : d;
+          } else if (signed_) {
+            s = exact_->side(x, c.point, face) * d;
+          }
           const Vector3 o = c.point - x;
           nodes_[(static_cast<std::size_t>(iz) * ny_ + iy) * nx_ + ix] = {
               static_cast<float>(o.x()), static_cast<float>(o.y()), static_cast<float>(o.z()),
