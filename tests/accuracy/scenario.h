@@ -15,6 +15,7 @@
 #include "vtloc/geometry/object_library.h"
 #include "vtloc/geometry/ray_caster.h"
 #include "vtloc/geometry/sampling.h"
+#include "vtloc/mupf/free_space.h"
 #include "vtloc/mupf/localizer.h"
 
 namespace vtloc::test {
@@ -33,15 +34,13 @@ inline std::string data_dir() {
   return d ? d : "data";
 }
 
-/// `spec` is a preset name or a libcgal-demo mesh name (rescaled to 0.2 m largest side).
-inline std::unique_ptr<Object> load_object(const std::string& spec) {
+/// An object from its mesh: the exact backend, the tools' grid (3 mm cells, 12 cm margin) and a
+/// ray caster.
+inline std::unique_ptr<Object> make_object(const std::string& name, geometry::TriangleMesh mesh,
+                                           geometry::SymmetryGroup symmetries) {
   auto o = std::make_unique<Object>();
-  o->name = spec;
-  if (geometry::is_preset(spec)) {
-    o->mesh = geometry::make_preset(spec);
-  } else {
-    o->mesh = geometry::resolve_object(data_dir() + "/meshes/" + spec + ".off", 0.2);
-  }
+  o->name = name;
+  o->mesh = std::move(mesh);
   o->exact = std::make_shared<geometry::ExactBackend>(o->mesh);
   geometry::GridOptions g;
   // A wide margin keeps far-away particles on the grid (outside it the exact backend answers).
@@ -49,28 +48,31 @@ inline std::unique_ptr<Object> load_object(const std::string& spec) {
   g.margin = 0.12;
   o->grid = std::make_shared<geometry::GridBackend>(o->exact, g);
   o->caster = std::make_unique<geometry::RayCaster>(*o->exact);
-  o->symmetries = geometry::symmetries_for_object(spec);
+  o->symmetries = std::move(symmetries);
   return o;
+}
+
+/// `spec` is a preset name or a libcgal-demo mesh name (rescaled to 0.2 m largest side).
+inline std::unique_ptr<Object> load_object(const std::string& spec) {
+  return make_object(spec,
+                     geometry::is_preset(spec)
+                         ? geometry::make_preset(spec)
+                         : geometry::resolve_object(data_dir() + "/meshes/" + spec + ".off", 0.2),
+                     geometry::symmetries_for_object(spec));
 }
 
 /// The camera of every visual trial (root frame).
 inline const geometry::Vector3 kCamera(0.0, 0.0, 0.3);
 
-/// Localiser options for a visual trial: free-space term from the grid's signed distance, and
-/// the final refinement on the exact backend.
+/// Localiser options for a visual trial: free-space term (the grid's signed distance, or rays
+/// for an open mesh), and the final refinement on the exact backend.
 inline mupf::LocalizerOptions visual_options(const Object& o) {
   mupf::LocalizerOptions opt;
   opt.steps =
       24;  // fewer than the CLI's 30 to keep the suite short; VTLOC_ACCURACY_STEPS overrides
   if (const char* s = std::getenv("VTLOC_ACCURACY_STEPS")) opt.steps = std::atoi(s);
   opt.refine_backend = o.exact;
-  if (o.grid->is_signed()) {
-    auto grid = o.grid;
-    opt.free_space.signed_distance = [grid](const geometry::Vector3& q) {
-      return grid->signed_distance(q);
-    };
-    opt.free_space.viewpoint = kCamera;
-  }
+  opt.free_space = mupf::make_free_space(o.exact, o.grid, kCamera);
   return opt;
 }
 

@@ -11,6 +11,7 @@
 
 #include "tool_runner.h"
 #include "vtloc/geometry/exact_backend.h"
+#include "vtloc/geometry/mesh_io.h"
 #include "vtloc/geometry/metrics.h"
 #include "vtloc/geometry/object_library.h"
 #include "vtloc/geometry/point_cloud.h"
@@ -113,6 +114,46 @@ TEST(LocalizeTool, ThesisBoxTiltedSeed2) {
       sample_and_localize("thesis_box", {-0.35, 0.05, -0.06}, {0.7, 0.15, -0.1}, 0.002, 2, 200);
   EXPECT_LT(o.position_error, 0.01) << o.describe();
   EXPECT_LT(o.rotation_error, 5 * kDeg) << o.describe();
+}
+
+// An open mesh (the thesis box without its two +x end triangles, as a scan that missed a side)
+// with --viewpoint: the free-space term works by rays (it used to exit "needs a closed mesh").
+TEST(LocalizeTool, OpenMeshWithViewpoint) {
+  ScratchDir dir("localize-open-mesh");
+  geometry::TriangleMesh mesh = geometry::make_preset("thesis_box");
+  std::erase_if(mesh.faces, [&](const auto& f) {
+    for (const auto i : f)
+      if (mesh.vertices[i].x() < 0.12 - 1e-9) return false;
+    return true;
+  });
+  ASSERT_EQ(mesh.faces.size(), 10u);
+  geometry::save_mesh(mesh, dir.file("open_box.off"));
+  const std::string viewpoint = "0,-0.07,0.33";
+  auto s = run_tool("vtloc-sample-cloud",
+                    {"--object", dir.file("open_box.off"), "--pose",
+                     "-0.40,0.05,-0.08,2.17,0.05,-0.03", "--viewpoint", viewpoint, "--points",
+                     "300", "--noise", "0.002", "--seed", "3", "--out", dir.file("cloud.ply")},
+                    dir.path());
+  ASSERT_TRUE(s.exited_with(0)) << s.err;
+  auto r = run_tool(
+      "vtloc-localize",
+      {"--mesh", dir.file("open_box.off"), "--cloud", dir.file("cloud.ply"), "--viewpoint",
+       viewpoint, "--particles", "200", "--seed", "3", "--threads", "2", "--json", "--quiet"},
+      dir.path());
+  ASSERT_TRUE(r.exited_with(0)) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  Pose estimate;
+  estimate.position = vec(j.at("position"));
+  const auto& q = j.at("quaternion_xyzw");
+  estimate.orientation = Eigen::Quaterniond(q[3].get<double>(), q[0].get<double>(),
+                                            q[1].get<double>(), q[2].get<double>())
+                             .normalized();
+  const Pose truth = Pose::from_euler_zyx({-0.40, 0.05, -0.08}, 2.17, 0.05, -0.03);
+  EXPECT_LT(geometry::translation_error(estimate, truth), 0.01) << r.out;
+  EXPECT_LT(geometry::symmetric_rotation_error(estimate, truth,
+                                               geometry::symmetries_for_object("thesis_box")),
+            5 * kDeg)
+      << r.out;
 }
 
 // The bottle: position and the direction of its axis are well determined by one view.

@@ -16,6 +16,7 @@
 #include "vtloc/geometry/grid_backend.h"
 #include "vtloc/geometry/object_library.h"
 #include "vtloc/geometry/point_cloud.h"
+#include "vtloc/mupf/free_space.h"
 #include "vtloc/mupf/localizer.h"
 #include "vtloc/mupf/preprocessing.h"
 
@@ -48,7 +49,8 @@ Localises a static object with the memory unscented particle filter and prints i
   --backend grid|exact     nearest-point backend (default grid, 3 mm cells, 0.12 m margin); the
                            final refinement always uses the exact backend
   --viewpoint x,y,z        camera position of the cloud (root frame): enables the free-space
-                           term (the ray from each point to the camera must not cross the object)
+                           term (the ray from each point to the camera must not cross the object;
+                           open meshes too)
   --seed S                 random seed (default 1)
   --threads T              worker threads (default: all cores)
   --json                   print one JSON object instead of text
@@ -195,20 +197,8 @@ int main(int argc, char** argv) {
     opt.steps = static_cast<int>(steps);
     opt.rotation_hypotheses = static_cast<int>(hypotheses);
     opt.refine_backend = exact;
-    if (viewpoint) {
-      if (grid && grid->is_signed()) {
-        opt.free_space.signed_distance = [grid](const geometry::Vector3& q) {
-          return grid->signed_distance(q);
-        };
-      } else if (exact->is_closed()) {
-        opt.free_space.signed_distance = [exact](const geometry::Vector3& q) {
-          return exact->signed_distance(q);
-        };
-      } else {
-        throw std::runtime_error("--viewpoint needs a closed mesh (inside/outside undefined)");
-      }
-      opt.free_space.viewpoint = *viewpoint;
-    }
+    // Closed meshes: the probes' signed distance; open ones: rays from the probes to the camera.
+    if (viewpoint) opt.free_space = mupf::make_free_space(exact, grid, *viewpoint);
     mupf::ProgressFn progress;
     if (!quiet)
       progress = [](int k, int n) {

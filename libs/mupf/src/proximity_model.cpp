@@ -8,6 +8,7 @@
 #include <string>
 
 #include "vtloc/geometry/grid_backend.h"
+#include "vtloc/mupf/free_space.h"
 
 namespace vtloc::mupf {
 namespace {
@@ -192,9 +193,10 @@ double ProximityModel::log_likelihood_at(const geometry::Pose& x) const {
     // Capped at 3σ so that the probe of a stray (outlier) point cannot dominate the weight.
     const double inv2var = 0.5 / (noise_.sigma * noise_.sigma);
     const double cap = 3.0 * noise_.sigma;
+    const geometry::Vector3 camera = rt * (free_space_.viewpoint - x.position);
     for (const auto& probe : probes_) {
-      const double depth = free_space_.signed_distance(rt * (probe - x.position));
-      if (depth < 0.0) ll -= std::min(depth * depth, cap * cap) * inv2var;
+      const double depth = free_space_depth(free_space_, rt * (probe - x.position), camera);
+      ll -= std::min(depth * depth, cap * cap) * inv2var;
     }
   }
   return ll;

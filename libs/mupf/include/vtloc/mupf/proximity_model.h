@@ -9,20 +9,29 @@
 
 #include "vtloc/geometry/grid_backend.h"
 #include "vtloc/geometry/nearest_point.h"
+#include "vtloc/geometry/ray_caster.h"
 #include "vtloc/mupf/measurement_model.h"
 
 namespace vtloc::mupf {
 
 /// Optional free-space (visibility) term for visual points: the segment from each measured point
-/// towards the camera is free space, so a probe `offset` metres along it must lie outside the
-/// object. A hypothesis that places object material there (e.g. the box flipped so that the
-/// observed face becomes its far side) loses −½ (depth/σ)² per violating point. Used in the
-/// weights only, not in the UKF update. Needs the object's signed distance (negative inside).
+/// to the camera is free space, so a probe `offset` metres along it must lie outside the object
+/// and see the camera. A hypothesis that places object material there (e.g. the box flipped so
+/// that the observed face becomes its far side) loses −½ (depth/σ)² per violating point (depth
+/// capped at 3σ). Used in the weights only, not in the UKF update. Two ways to tell (object
+/// frame; make_free_space in free_space.h picks one for a mesh):
+/// - `signed_distance` (negative inside): depth = −s at the probe. Needs a closed mesh.
+/// - `rays` and `distance` (unsigned): when the probe's way to the camera crosses the surface,
+///   depth = min(distance to that first crossing, distance of the probe to the surface), else 0.
+///   No inside/outside needed: works for open meshes (scans with holes). The min keeps a probe
+///   just behind a face seen at a grazing angle as cheap as with the signed rule.
 struct FreeSpace {
   std::function<double(const geometry::Vector3&)> signed_distance;  // object frame
+  std::shared_ptr<const geometry::RayCaster> rays;                  // used without signed_distance
+  std::function<double(const geometry::Vector3&)> distance;         // unsigned, with rays
   geometry::Vector3 viewpoint = geometry::Vector3::Zero();          // camera, root frame
   double offset = 0.02;                                             // m along the ray
-  explicit operator bool() const { return static_cast<bool>(signed_distance); }
+  explicit operator bool() const { return signed_distance || rays; }
 };
 
 struct ProximityNoise {
