@@ -339,3 +339,23 @@ TEST_F(NameServerTest, PersistToExpiresWhenItsInputCloses) {
   }
   EXPECT_EQ(server_->apply(Bottle("subscribe /pt/out"), "127.0.0.1").toString(), "subscriptions");
 }
+
+// One error style for one kind of failure (errors.h): an unreachable peer or name server is an
+// answer of the admin client (false + why, or nullopt), never an exception.
+TEST_F(NameServerTest, UnreachablePeersAreAnswersNotExceptions) {
+  NameClient nc(addr_);
+  nc.registerName(Contact{"/ghost", "127.0.0.1", 1, "tcp"});  // nothing listens on port 1
+  nc.registerName(Contact{"/sink", "127.0.0.1", 1, "tcp"});
+  std::optional<std::string> carrier = std::string("unset");
+  EXPECT_NO_THROW(carrier = connection_carrier(nc, "/ghost", "/sink"));
+  EXPECT_FALSE(carrier.has_value()) << *carrier;
+  const AdminResult r = connect_ports(nc, "/ghost", "/sink");
+  EXPECT_FALSE(r.ok);
+  EXPECT_EQ(r.message.rfind("cannot reach /ghost: ", 0), 0u) << r.message;
+
+  const NameClient no_server(NameServerAddress{"127.0.0.1", 1});
+  carrier = std::string("unset");
+  EXPECT_NO_THROW(carrier = connection_carrier(no_server, "/ghost", "/sink"));
+  EXPECT_FALSE(carrier.has_value()) << *carrier;
+  EXPECT_FALSE(connect_ports(no_server, "/ghost", "/sink").ok);
+}
