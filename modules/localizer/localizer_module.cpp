@@ -7,6 +7,7 @@
 
 #include "estimate_message.h"
 #include "vtloc/geometry/object_library.h"
+#include "vtloc/mupf/free_space.h"
 
 namespace vtloc::localizer {
 
@@ -44,8 +45,9 @@ void LocalizerModule::build_backend() {
     grid_ = std::make_shared<geometry::GridBackend>(exact_, g);
     backend_ = grid_;
   }
-  if (settings_.viewpoint && !(grid_ && grid_->is_signed()) && !exact_->is_closed())
-    throw std::invalid_argument("[localize] viewpoint needs a closed mesh (inside/outside)");
+  // The free-space term: signed distance for closed meshes, rays to the camera for open ones;
+  // built once (the ray caster is a tree over the mesh).
+  if (settings_.viewpoint) free_space_ = mupf::make_free_space(exact_, grid_, *settings_.viewpoint);
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.2f s",
                 std::chrono::duration<double>(Clock::now() - t0).count());

@@ -26,6 +26,7 @@
 #include "tactile_tracker.h"
 #include "vtloc/geometry/exact_backend.h"
 #include "vtloc/geometry/grid_backend.h"
+#include "vtloc/mupf/proximity_model.h"
 #include "vtloc/ports/buffered_port.h"
 #include "vtloc/ports/ignored_input_log.h"
 #include "vtloc/ports/log.h"
@@ -85,6 +86,7 @@ class LocalizerModule : public ports::RFModule {
   LocalizerSettings settings_;
   std::shared_ptr<const geometry::ExactBackend> exact_;
   std::shared_ptr<const geometry::GridBackend> grid_;
+  std::optional<mupf::FreeSpace> free_space_;  // with a [localize] viewpoint
   std::shared_ptr<const geometry::NearestPointBackend> backend_;
 
   ports::BufferedPort<CloudMessage> cloud_in_;

@@ -108,19 +108,10 @@ void LocalizerModule::rpc_localize(ports::Bottle& reply) {
   }
   mupf::LocalizerOptions options = settings_.localize;
   options.refine_backend = exact_;
-  if (settings_.viewpoint) {
-    options.free_space.viewpoint = *settings_.viewpoint;
-    if (grid_ && grid_->is_signed()) {
-      auto g = grid_;
-      options.free_space.signed_distance = [g](const geometry::Vector3& q) {
-        return g->signed_distance(q);
-      };
-    } else {
-      auto e = exact_;
-      options.free_space.signed_distance = [e](const geometry::Vector3& q) {
-        return e->signed_distance(q);
-      };
-    }
+  if (free_space_) {
+    const double offset = options.free_space.offset;  // configured; the rest is the mesh's
+    options.free_space = *free_space_;
+    options.free_space.offset = offset;
   }
   localizer_log().info("localize: " + std::to_string(cloud.size()) + " of " +
                        std::to_string(received) + " points, " + std::to_string(particles) +
