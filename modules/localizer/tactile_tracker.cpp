@@ -2,29 +2,9 @@
 
 #include <algorithm>
 
-#include "vtloc/mupf/random.h"
+#include "vtloc/mupf/prior.h"
 
 namespace vtloc::localizer {
-
-mupf::ParticleSet particles_around(const geometry::Pose& center, int count, double sigma_position,
-                                   double sigma_rotation, std::uint64_t seed) {
-  mupf::ParticleSet set(static_cast<std::size_t>(count));
-  geometry::Matrix6 cov = geometry::Matrix6::Zero();
-  for (int i = 0; i < 6; ++i) {
-    const double s = i < 3 ? sigma_position : sigma_rotation;
-    cov(i, i) = s * s;
-  }
-  for (std::size_t i = 0; i < set.size(); ++i) {
-    mupf::Rng rng(mupf::stream_seed(seed, 0, i));
-    geometry::Vector6 d = rng.normal6();
-    d.head<3>() *= sigma_position;
-    d.tail<3>() *= sigma_rotation;
-    set[i].state = center.oplus(d);
-    set[i].covariance = cov;
-    set[i].log_weight = 0.0;
-  }
-  return set;
-}
 
 namespace {
 
@@ -33,8 +13,20 @@ mupf::FilterConfig tracking_config(mupf::FilterConfig c, const TrackingSettings&
   c.process_noise = t.process_noise;
   c.burn_in_steps = 0;
   c.resample_min_step = 0;
-  c.carry_covariance = false;  // particles are point samples while tracking
   return c;
+}
+
+mupf::TactileTracker make_tracker(const mupf::FilterConfig& c, const TrackingSettings& t,
+                                  std::shared_ptr<const geometry::NearestPointBackend> backend,
+                                  const geometry::Pose& start) {
+  mupf::TactileTrackerOptions options;
+  // The MAP picks one particle, which jumps along directions the contacts do not observe; the
+  // mean is smoother (measured in the simulated push: 3.4 mm instead of 8.8 mm RMSE).
+  options.mean_estimate = t.mean_estimate;
+  return mupf::TactileTracker(c, std::move(backend), start,
+                              mupf::particles_around(start, c.particles, t.init_position_sigma,
+                                                     t.init_rotation_sigma, c.seed),
+                              options);
 }
 
 }  // namespace
@@ -42,21 +34,16 @@ mupf::FilterConfig tracking_config(mupf::FilterConfig c, const TrackingSettings&
 TactileTracker::TactileTracker(mupf::FilterConfig config, const TrackingSettings& tracking,
                                std::shared_ptr<const geometry::NearestPointBackend> backend,
                                const geometry::Pose& start)
-    : filter_(tracking_config(std::move(config), tracking), std::move(backend)),
-      estimate_(start),
-      max_dt_(tracking.max_dt),
-      mean_estimate_(tracking.mean_estimate) {
-  const auto& c = filter_.core().config();
-  filter_.initialise(particles_around(start, c.particles, tracking.init_position_sigma,
-                                      tracking.init_rotation_sigma, c.seed));
-}
+    : tracker_(make_tracker(tracking_config(std::move(config), tracking), tracking,
+                            std::move(backend), start)),
+      max_dt_(tracking.max_dt) {}
 
 TactileTracker::Step TactileTracker::cycle(double dt, const HandVelocity* velocity,
                                            const Points* contacts) {
   dt = std::clamp(dt, 0.0, max_dt_);
   if (velocity != nullptr) {
     input_.set_velocity(velocity->linear, velocity->angular,
-                        velocity->has_pivot ? velocity->pivot : estimate_.position);
+                        velocity->has_pivot ? velocity->pivot : estimate().position);
   } else {
     input_.set_velocity(geometry::Vector3::Zero());
   }
@@ -69,14 +56,7 @@ TactileTracker::Step TactileTracker::cycle(double dt, const HandVelocity* veloci
     input_.take();  // a still, untouched object does not diffuse: idle time is not process time
     return Step::none;
   }
-  mupf::PointStep step;
-  step.modality = mupf::Modality::tactile;
-  step.input = input_.take();
-  if (touching) step.points = *contacts;
-  filter_.step(step);
-  // The MAP picks one particle, which jumps along directions the contacts do not observe; the
-  // mean is smoother (measured in the simulated push: 3.4 mm instead of 8.8 mm RMSE).
-  estimate_ = mean_estimate_ ? filter_.mean_estimate() : filter_.map_estimate();
+  tracker_.track(touching ? *contacts : std::vector<geometry::Vector3>{}, input_.take());
   return touching ? Step::contacts : Step::prediction;
 }
 

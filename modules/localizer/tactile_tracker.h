@@ -1,8 +1,9 @@
 #pragma once
 // Tactile tracking as the module runs it, once per cycle: the hand velocity (held, or zero when
-// it went stale) is integrated into the known displacement, and the filter steps with the fresh
-// contact points when there are some, or predicts only when the hand moved without touching.
-// Time comes in as an argument; the module owns the clock.
+// it went stale) is integrated into the known displacement, and the library's tracker
+// (mupf::TactileTracker, the one vtloc-experiment uses) steps with the fresh contact points when
+// there are some, or predicts only when the hand moved without touching. Time comes in as an
+// argument; the module owns the clock.
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -10,14 +11,9 @@
 #include "localizer_settings.h"
 #include "point_messages.h"
 #include "vtloc/mupf/motion_model.h"
-#include "vtloc/mupf/point_filter.h"
+#include "vtloc/mupf/tactile_tracker.h"
 
 namespace vtloc::localizer {
-
-/// N particles around `center`: tangent offsets N(0, diag(σ_p², σ_p², σ_p², σ_r², σ_r², σ_r²)),
-/// each with that covariance; particle i draws from stream (seed, 0, i).
-mupf::ParticleSet particles_around(const geometry::Pose& center, int count, double sigma_position,
-                                   double sigma_rotation, std::uint64_t seed);
 
 class TactileTracker {
  public:
@@ -30,16 +26,14 @@ class TactileTracker {
   /// empty = no new contacts this cycle.
   Step cycle(double dt, const HandVelocity* velocity, const Points* contacts);
 
-  const geometry::Pose& estimate() const { return estimate_; }
-  std::uint64_t steps() const { return filter_.core().step_count(); }
-  int particles() const { return filter_.core().config().particles; }
+  const geometry::Pose& estimate() const { return tracker_.estimate(); }
+  std::uint64_t steps() const { return tracker_.main().core().step_count(); }
+  int particles() const { return tracker_.main().core().config().particles; }
 
  private:
-  mupf::PointFilter filter_;
+  mupf::TactileTracker tracker_;
   mupf::InputAccumulator input_;
-  geometry::Pose estimate_;
   double max_dt_;
-  bool mean_estimate_;
 };
 
 }  // namespace vtloc::localizer

@@ -101,3 +101,49 @@ TEST(ProcessNoise, PerStepOverrideIsTheDrawnCovariance) {
   input.process_noise = asymmetric;
   EXPECT_THROW(filter.step(nullptr, {}, input), std::invalid_argument);
 }
+
+// Perturbations move with the motion: f(x ⊕ δ) = f(x) ⊕ Aδ exactly, A = tangent_transport(u).
+TEST(TangentTransport, PerturbationsMoveWithTheDisplacement) {
+  const mupf::MotionInput u{mupf::rigid_motion({0.02, -0.01, 0.005}, {0.3, -0.2, 1.1}, {0.4, 0, 0}),
+                            0.1, std::nullopt};
+  const geometry::Pose x = geometry::Pose::from_euler_zyx({0.4, 0.1, -0.05}, 2.1, 0.2, -0.3);
+  const geometry::Matrix6 a = mupf::tangent_transport(u);
+  for (int k = 0; k < 5; ++k) {
+    const geometry::Vector6 d = 0.1 * geometry::Vector6::Random();
+    const geometry::Pose lhs = mupf::apply_motion(x.oplus(d), u);
+    const geometry::Pose rhs = mupf::apply_motion(x, u).oplus(a * d);
+    EXPECT_LT((lhs.position - rhs.position).norm(), 1e-12);
+    EXPECT_LT(geometry::rotation_angle_between(lhs.orientation, rhs.orientation), 1e-12);
+  }
+}
+
+// A carried covariance is rotated with the motion: after a quarter turn about z (through a
+// pivot), P⁻ = A P Aᵀ + QΔt, worked out by hand: x ← −y, y ← x, z ← z for both the translation
+// and the rotation vector.
+TEST(TangentTransport, CarriedCovarianceTurnsWithTheMotion) {
+  mupf::FilterConfig config;
+  config.particles = 3;
+  config.correction = false;
+  config.carry_covariance = true;
+  config.compute_map = false;
+  config.process_noise.setConstant(1e-6);
+  mupf::UnscentedParticleFilter filter(config);
+  mupf::ParticleSet set(3);
+  geometry::Matrix6 p = geometry::Matrix6::Zero();
+  p.diagonal() << 1e-4, 4e-4, 9e-4, 16e-4, 25e-4, 36e-4;
+  p(0, 2) = p(2, 0) = 2e-4;  // x–z correlation: becomes y–z
+  p(3, 4) = p(4, 3) = 3e-4;  // rotation x–y correlation: changes sign
+  for (auto& particle : set) particle.covariance = p;
+  filter.initialise(set);
+  mupf::MotionInput u;
+  u.displacement = mupf::rigid_motion({0.01, 0, 0}, {0, 0, M_PI / 2}, {0.3, 0.1, 0});
+  u.dt = 1.0;
+  filter.step(nullptr, {}, u);
+  geometry::Matrix6 want = geometry::Matrix6::Zero();
+  want.diagonal() << 4e-4, 1e-4, 9e-4, 25e-4, 16e-4, 36e-4;
+  want(1, 2) = want(2, 1) = 2e-4;
+  want(3, 4) = want(4, 3) = -3e-4;
+  want.diagonal().array() += 1e-6;  // QΔt
+  for (const mupf::Particle& particle : filter.particles())
+    EXPECT_LT((particle.covariance - want).cwiseAbs().maxCoeff(), 1e-15) << particle.covariance;
+}

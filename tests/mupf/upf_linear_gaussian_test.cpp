@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/LU>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <random>
@@ -34,7 +35,14 @@ Moments particle_moments(const mupf::UnscentedParticleFilter& f) {
   return m;
 }
 
-void run_case(std::uint64_t seed, bool resample) {
+/// One filter run against the Kalman filter. `carried`: every particle carries the prior
+/// covariance P0, so its UKF proposal starts from P0 + Q (far wider than the optimal proposal from
+/// Q): the weights must then correct for a proposal that is not the target. `neff_floor[k]` is a
+/// fixed fraction of N that N_eff must exceed at step k (about half of what a correct filter
+/// gives); the Monte Carlo tolerances are derived from that floor, not from the N_eff the filter
+/// reports (a broken weight that collapses N_eff must not widen its own tolerance).
+void run_case(std::uint64_t seed, bool resample, bool carried,
+              const std::array<double, 3>& neff_floor) {
   geometry::Vector6 s0;
   s0 << 0.10, -0.05, 0.20, 0.004, -0.003, 0.002;
   geometry::Vector6 p0d;
@@ -67,7 +75,7 @@ void run_case(std::uint64_t seed, bool resample) {
     set[i].state.orientation = geometry::exp_so3(s.tail<3>());
     // The particles are exact point draws of the prior, so their own covariance is (almost) zero:
     // P⁻ = QΔt and the UKF proposal is then the optimal proposal p(x_k | x_{k-1}, y_k).
-    set[i].covariance = 1e-12 * geometry::Matrix6::Identity();
+    set[i].covariance = carried ? p0 : geometry::Matrix6(1e-12 * geometry::Matrix6::Identity());
     set[i].log_weight = 0.0;
   }
   filter.initialise(set);
@@ -92,10 +100,10 @@ void run_case(std::uint64_t seed, bool resample) {
     mupf::MotionInput u;
     u.dt = 1.0;
     const mupf::StepResult res = filter.step(&model, models, u);
-    EXPECT_GT(res.effective_sample_size, cfg.particles / 200.0);
-    // Monte Carlo tolerances from the effective sample size: E‖mean error‖²_P⁻¹ ≈ 6/N_eff and the
-    // whitened covariance entries have standard deviation about √(2/N_eff).
-    const double neff = res.effective_sample_size;
+    const double neff = neff_floor[static_cast<std::size_t>(k)] * cfg.particles;
+    EXPECT_GT(res.effective_sample_size, neff) << "step " << k << " seed " << seed;
+    // Monte Carlo tolerances from the N_eff floor: E‖mean error‖²_P⁻¹ ≈ 6/N_eff and the whitened
+    // covariance entries have standard deviation about √(2/N_eff).
     // Kalman filter for x_k = x_{k−1} + w, y = H x + v.
     const geometry::Matrix6 pp = p + q;
     const Eigen::MatrixXd s = h * pp * h.transpose() + r * Eigen::MatrixXd::Identity(dim, dim);
@@ -110,8 +118,8 @@ void run_case(std::uint64_t seed, bool resample) {
     const geometry::Matrix6 lk = p.llt().matrixL();
     const geometry::Matrix6 li = lk.inverse();
     const geometry::Matrix6 white = li * est.cov * li.transpose() - geometry::Matrix6::Identity();
-    std::printf("step %d N_eff %.0f mean error %.3f (Mahalanobis) cov error %.3f\n", k, neff, mahal,
-                white.cwiseAbs().maxCoeff());
+    std::printf("step %d N_eff %.0f (floor %.0f) mean error %.3f (Mahalanobis) cov error %.3f\n", k,
+                res.effective_sample_size, neff, mahal, white.cwiseAbs().maxCoeff());
     EXPECT_LT(white.cwiseAbs().maxCoeff(), 4.0 * std::sqrt(2.0 / neff))
         << "step " << k << " seed " << seed << "\n"
         << white;
@@ -120,5 +128,14 @@ void run_case(std::uint64_t seed, bool resample) {
 
 }  // namespace
 
-TEST(UpfLinearGaussian, PosteriorMatchesKalmanWithoutResampling) { run_case(7, false); }
-TEST(UpfLinearGaussian, PosteriorMatchesKalmanWithResampling) { run_case(8, true); }
+// Without resampling N_eff decays from step to step (the weights keep every step's spread).
+TEST(UpfLinearGaussian, PosteriorMatchesKalmanWithoutResampling) {
+  run_case(7, false, false, {0.1, 0.0075, 0.004});
+}
+TEST(UpfLinearGaussian, PosteriorMatchesKalmanWithResampling) {
+  run_case(8, true, false, {0.03, 0.03, 0.03});
+}
+// A proposal that is not the optimal one (each particle's UKF starts from P0 + Q).
+TEST(UpfLinearGaussian, PosteriorMatchesKalmanWithCarriedCovariances) {
+  run_case(10, true, true, {0.025, 0.025, 0.025});
+}

@@ -1,7 +1,8 @@
 #pragma once
-// The filters compared by the experiments, as thin adapters over vtloc::mupf. Every tracking
-// filter starts from the same particle set, drawn around the visual estimate, as the thesis's
-// companion filters started from copies of the main one.
+// The filters compared by the experiments. Every tracking filter is the library's tactile tracker
+// (mupf::TactileTracker) started from the same particle set drawn around the visual estimate, as
+// the thesis's companion filters started from copies of the main one; vision-only is the frozen
+// visual estimate.
 #include <memory>
 #include <optional>
 #include <vector>
@@ -9,6 +10,7 @@
 #include "options.h"
 #include "vtloc/mupf/motion_model.h"
 #include "vtloc/mupf/point_filter.h"
+#include "vtloc/mupf/tactile_tracker.h"
 
 namespace vtloc::experiment {
 
@@ -28,11 +30,10 @@ class TrackingFilter {
   /// only): T_vis · T_tac⁻¹ at the end of matching.
   virtual std::optional<Pose> matched_correction() const { return std::nullopt; }
   /// Points handed to the filter in the last step (after any correction).
-  const std::vector<Vector3>& last_points() const { return last_points_; }
+  virtual const std::vector<Vector3>& last_points() const = 0;
 
  protected:
   explicit TrackingFilter(FilterKind kind) : kind_(kind) {}
-  std::vector<Vector3> last_points_;
 
  private:
   FilterKind kind_;
@@ -42,8 +43,8 @@ struct TrackingStart {
   mupf::ParticleSet particles;
   Pose visual_estimate;
   std::shared_ptr<const geometry::NearestPointBackend> backend;
-  mupf::FilterConfig config;  // tactile settings of the tracking filters
-  bool mean_estimate = true;  // report the weighted mean (true) or the Saha MAP (false)
+  mupf::FilterConfig config;            // tactile settings of the tracking filters
+  mupf::TactileTrackerOptions tracker;  // estimate (mean/MAP) and mismatch frame
 };
 
 std::unique_ptr<TrackingFilter> make_tracking_filter(FilterKind kind, const TrackingStart& start);

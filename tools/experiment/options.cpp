@@ -41,6 +41,9 @@ options:
   --object-size L    rescale the object so that its largest side is L metres (mesh files often
                      come in other units)
   --mismatch-deg A   kinematic offset of the wrist yaw encoder (deg) (default 0)
+  --mismatch-frame hand|root
+                     corrected filter: the offset moves with the hand (default) or is fixed in
+                     the root frame (camera or torso calibration)
   --trials K         number of trials (default 1)
   --seed S           seed of trial 0; trial k uses S + k (default 1)
   --out DIR          output directory (default experiment-out)
@@ -71,6 +74,8 @@ options:
   --q-across F       push: horizontal process noise across the pushing direction is F * q-xy
                      (along it q-xy; default 0.01; 1 is isotropic, as in the thesis); not used
                      in the rotation
+  --tactile-outliers P
+                     outlier probability of the tactile likelihood (default: the library's)
   --resample-threshold F
                      tracking resamples when N_eff < F * N (default 0.5; 0 never resamples)
   --planar           z, roll and pitch nearly constant in the motion model: the object slides on
@@ -157,6 +162,11 @@ std::optional<Options> parse_options(int argc, char** argv) {
       if (!(o.object_size > 0.01 && o.object_size < 1.0)) {
         throw std::invalid_argument("--object-size: must be in (0.01, 1) m");
       }
+    } else if (flag == "--mismatch-frame") {
+      const std::string v = value();
+      if (v != "hand" && v != "root")
+        throw std::invalid_argument("--mismatch-frame: expected hand or root, got '" + v + "'");
+      o.mismatch_frame = v == "hand" ? mupf::MismatchFrame::hand : mupf::MismatchFrame::root;
     } else if (flag == "--mismatch-deg") {
       o.mismatch_deg = parse_number<double>(flag, value());
       if (std::abs(o.mismatch_deg) > 45) throw std::invalid_argument("--mismatch-deg: |A| <= 45");
@@ -206,6 +216,10 @@ std::optional<Options> parse_options(int argc, char** argv) {
       o.q_across = parse_number<double>(flag, value());
       if (!(o.q_across > 0 && o.q_across <= 1e3))
         throw std::invalid_argument("--q-across: must be in (0, 1000]");
+    } else if (flag == "--tactile-outliers") {
+      o.tactile_outliers = parse_number<double>(flag, value());
+      if (!(*o.tactile_outliers >= 0 && *o.tactile_outliers < 1))
+        throw std::invalid_argument("--tactile-outliers: must be in [0, 1)");
     } else if (flag == "--resample-threshold") {
       o.resample_threshold = parse_number<double>(flag, value());
       if (!(o.resample_threshold >= 0 && o.resample_threshold <= 1))

@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "vtloc/mupf/mismatch_correction.h"
+
 namespace vtloc::experiment {
 
 enum class ScenarioKind { translation, rotation };
@@ -19,6 +21,9 @@ struct Options {
   std::string object = "box";
   double object_size = 0.0;   // > 0: rescale the object so its largest side has this length (m)
   double mismatch_deg = 0.0;  // encoder offset of the wrist yaw joint
+  /// The corrected filter's error model (mupf::MismatchFrame): moving with the hand (default; an
+  /// encoder offset is one) or fixed in the root frame.
+  mupf::MismatchFrame mismatch_frame = mupf::MismatchFrame::hand;
   int trials = 1;
   std::uint64_t seed = 1;
   std::string out = "experiment-out";
@@ -58,6 +63,9 @@ struct Options {
   /// 0.01 it does not (1.94 and 2.33 mm). Not used in the rotation (the box is dragged sideways
   /// there: 16.8 mm against 7.4 when applied).
   double q_across = 0.01;
+  /// Tactile outlier probability of the robust likelihood (FilterConfig::tactile); unset: the
+  /// library's default.
+  std::optional<double> tactile_outliers;
   /// Tracking resamples when N_eff < resample_threshold · N (FilterConfig::resample_threshold).
   double resample_threshold = 0.5;
 };

@@ -10,6 +10,7 @@
 #include "vtloc/geometry/exact_backend.h"
 #include "vtloc/geometry/object_library.h"
 #include "vtloc/mupf/localizer.h"
+#include "vtloc/mupf/prior.h"
 #include "vtloc/sim/contact_sensor.h"
 #include "vtloc/sim/depth_camera.h"
 #include "vtloc/sim/hand_controller.h"
@@ -137,6 +138,7 @@ TrialRecord run_trial(const Options& options, const ObjectModel& object, int ind
   config.particles = options.particles;
   config.seed = record.seed;
   config.visual.sigma = options.depth_camera ? 0.002 : 0.0055;
+  if (options.tactile_outliers) config.tactile.outlier_probability = *options.tactile_outliers;
   const std::string main_name = to_string(options.filters.front());
 
   // Settle, then take the clouds with the hand at home and localise from the thesis prior.
@@ -171,7 +173,8 @@ TrialRecord run_trial(const Options& options, const ObjectModel& object, int ind
   start.visual_estimate = estimate;
   start.backend = backend;
   start.config = config;
-  start.mean_estimate = options.mean_estimate;
+  start.tracker.mean_estimate = options.mean_estimate;
+  start.tracker.mismatch_frame = options.mismatch_frame;
   {
     const double small = 1e-9;  // planar: height, roll and pitch barely diffuse
     const double q_z = options.planar ? small : options.q_xy;
@@ -180,18 +183,10 @@ TrialRecord run_trial(const Options& options, const ObjectModel& object, int ind
     start.config.resample_threshold = options.resample_threshold;
   }
   {
-    std::normal_distribution<double> gauss(0.0, 1.0);
     const double st = options.start_from_truth ? 0.002 : 0.004;
     const double sr = (options.start_from_truth ? 1.0 : 2.0) * std::numbers::pi / 180.0;
-    start.particles.resize(static_cast<std::size_t>(options.particles));
-    for (auto& particle : start.particles) {
-      geometry::Vector6 d;
-      for (int i = 0; i < 6; ++i) d[i] = gauss(rng) * (i < 3 ? st : sr);
-      particle.state = estimate.oplus(d);
-      particle.covariance.setZero();
-      particle.covariance.diagonal() << st * st, st * st, st * st, sr * sr, sr * sr, sr * sr;
-      particle.log_weight = 0.0;
-    }
+    start.particles = mupf::particles_around(estimate, options.particles, st, sr,
+                                             record.seed ^ 0x2545f4914f6cdd1dULL);
   }
 
   // Approach the estimated object (the corner before a rotation).

@@ -2,12 +2,22 @@
 
 namespace vtloc::mupf {
 
+const char* to_string(MismatchFrame f) { return f == MismatchFrame::hand ? "hand" : "root"; }
+
 MismatchCorrection::MismatchCorrection(const geometry::Pose& tactile_estimate,
-                                       const geometry::Pose& visual_estimate)
-    : offset_(tactile_estimate.inverse() * visual_estimate), known_(true) {}
+                                       const geometry::Pose& visual_estimate, MismatchFrame frame)
+    : offset_(tactile_estimate.inverse() * visual_estimate),
+      matched_(visual_estimate * tactile_estimate.inverse()),
+      frame_(frame),
+      known_(true) {}
+
+geometry::Pose MismatchCorrection::matched() const {
+  return known_ ? matched_ : geometry::Pose::identity();
+}
 
 geometry::Pose MismatchCorrection::correction(const geometry::Pose& now) const {
   if (!known_) return geometry::Pose::identity();
+  if (frame_ == MismatchFrame::root) return matched_;
   return now * offset_ * now.inverse();
 }
 

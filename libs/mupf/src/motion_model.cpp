@@ -15,6 +15,14 @@ geometry::Pose rigid_motion(const geometry::Vector3& translation,
   return m;
 }
 
+geometry::Matrix6 tangent_transport(const MotionInput& u) {
+  const geometry::Matrix3 r = u.displacement.rotation();
+  geometry::Matrix6 a = geometry::Matrix6::Zero();
+  a.topLeftCorner<3, 3>() = r;
+  a.bottomRightCorner<3, 3>() = r;
+  return a;
+}
+
 void InputAccumulator::set_velocity(const geometry::Vector3& linear,
                                     const geometry::Vector3& angular,
                                     const geometry::Vector3& pivot) {

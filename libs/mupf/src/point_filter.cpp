@@ -38,7 +38,12 @@ StepResult PointFilter::step(const PointStep& s) {
   for (const auto& m : models) weight_models.push_back(&m);
   const MeasurementModel* update = s.points.empty() ? nullptr : &models.front();
   if (!update) weight_models.clear();
-  const StepResult r = core_.step(update, weight_models, s.input);
+  // Without tempering every term of the window counts 1/W, so that each set counts once over
+  // the W steps it stays (FilterConfig::memory_tempering).
+  std::vector<double> exponents;
+  if (!core_.config().memory_tempering && memory_.window() > 1 && memory_.mode() != MemoryMode::off)
+    exponents.assign(weight_models.size(), 1.0 / memory_.window());
+  const StepResult r = core_.step(update, weight_models, s.input, exponents);
   memory_.push(s.points, s.modality);
   return r;
 }

@@ -57,4 +57,27 @@ ParticleSet sample_prior(const PriorConfig& prior, int particles, std::uint64_t 
   return set;
 }
 
+ParticleSet particles_around(const geometry::Pose& center, int count, double sigma_position,
+                             double sigma_rotation, std::uint64_t seed) {
+  if (count < 1) throw std::invalid_argument("particles_around: count must be >= 1");
+  if (!(sigma_position >= 0.0) || !(sigma_rotation >= 0.0) || !std::isfinite(sigma_position) ||
+      !std::isfinite(sigma_rotation))
+    throw std::invalid_argument("particles_around: sigmas must be finite and >= 0");
+  geometry::Matrix6 cov = geometry::Matrix6::Zero();
+  cov.diagonal() << sigma_position * sigma_position, sigma_position * sigma_position,
+      sigma_position * sigma_position, sigma_rotation * sigma_rotation,
+      sigma_rotation * sigma_rotation, sigma_rotation * sigma_rotation;
+  ParticleSet set(static_cast<std::size_t>(count));
+  for (std::size_t i = 0; i < set.size(); ++i) {
+    Rng rng(stream_seed(seed, 0, i));
+    geometry::Vector6 d = rng.normal6();
+    d.head<3>() *= sigma_position;
+    d.tail<3>() *= sigma_rotation;
+    set[i].state = center.oplus(d);
+    set[i].covariance = cov;
+    set[i].log_weight = 0.0;
+  }
+  return set;
+}
+
 }  // namespace vtloc::mupf

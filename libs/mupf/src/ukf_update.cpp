@@ -75,6 +75,7 @@ PoseGaussian ukf_correct(const PoseGaussian& predicted, const MeasurementModel& 
     dx = k * ws.residual;
     reduction = k * pyy * k.transpose();
   }
+  ws.shift = dx;
   PoseGaussian out;
   out.mean = predicted.mean.oplus(dx);
   out.covariance = make_positive_definite(predicted.covariance - reduction, covariance_floor);

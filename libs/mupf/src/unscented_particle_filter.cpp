@@ -58,8 +58,11 @@ std::vector<double> UnscentedParticleFilter::weights() const {
 
 StepResult UnscentedParticleFilter::step(const MeasurementModel* update,
                                          std::span<const MeasurementModel* const> weight_models,
-                                         const MotionInput& input) {
+                                         const MotionInput& input,
+                                         std::span<const double> exponents) {
   if (particles_.empty()) throw std::logic_error("filter: step() before initialise()");
+  if (!exponents.empty() && exponents.size() != weight_models.size())
+    throw std::invalid_argument("filter: one exponent per weight model, or none");
   if (!(input.dt >= 0.0) || !std::isfinite(input.dt))
     throw std::invalid_argument("filter: input dt must be finite and >= 0");
   ++step_;
@@ -84,6 +87,7 @@ StepResult UnscentedParticleFilter::step(const MeasurementModel* update,
   normalise_log_weights(log_weights_of(particles_), prev_weights);
   std::vector<geometry::Pose> predicted(n);
   for (std::size_t i = 0; i < n; ++i) predicted[i] = apply_motion(particles_[i].state, input);
+  const geometry::Matrix6 transport = tangent_transport(input);  // carried P moves with the motion
 
   ParticleSet next(n);
   std::vector<double> log_lik(n, 0.0);
@@ -95,7 +99,10 @@ StepResult UnscentedParticleFilter::step(const MeasurementModel* update,
       const Particle& prev = particles_[i];
       Particle& out = next[i];
       const PoseGaussian prior{
-          predicted[i], config_.carry_covariance ? geometry::Matrix6(prev.covariance + q) : q};
+          predicted[i],
+          config_.carry_covariance
+              ? geometry::Matrix6(transport * prev.covariance * transport.transpose() + q)
+              : q};
       if (!correct) {
         out.state = prior.mean.oplus(transition.factor() * rng.normal6());
         out.covariance = prior.covariance;
@@ -104,14 +111,19 @@ StepResult UnscentedParticleFilter::step(const MeasurementModel* update,
       }
       const PoseGaussian post =
           ukf_correct(prior, *update, ut_, ws, UkfSolver::push_through, config_.covariance_floor);
+      // The UKF's mean shift dx and P⁺ live in the tangent space at x⁻; draw there,
+      // x = x⁻ ⊕ (dx + Lε), so that q and the transition density share one parameterisation.
       const Gaussian6 proposal(post.covariance);
       const geometry::Vector6 eps = rng.normal6();
-      out.state = post.mean.oplus(proposal.factor() * eps);
+      const geometry::Vector6 delta = ws.shift + proposal.factor() * eps;
+      out.state = predicted[i].oplus(delta);
       out.covariance = post.covariance;
       double ll = 0.0;
-      for (const MeasurementModel* m : weight_models) ll += m->log_likelihood_at(out.state);
+      for (std::size_t j = 0; j < weight_models.size(); ++j)
+        ll += (exponents.empty() ? 1.0 : exponents[j]) *
+              weight_models[j]->log_likelihood_at(out.state);
       const double log_q = proposal.log_normaliser() - 0.5 * eps.squaredNorm();
-      const double log_p = transition.log_density(out.state.ominus(predicted[i]));
+      const double log_p = transition.log_density(delta);
       log_lik[i] = ll;
       out.log_weight = prev.log_weight + ll + log_p - log_q;
     }

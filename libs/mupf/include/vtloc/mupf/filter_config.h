@@ -45,7 +45,7 @@ struct FilterConfig {
   geometry::Vector6 process_noise =
       (geometry::Vector6() << 1e-5, 1e-5, 1e-5, 1e-4, 1e-4, 1e-4).finished();
   ModalityNoise visual{0.005, 0.05, 1.0};
-  ModalityNoise tactile{0.003, 0.0, 1.0};
+  ModalityNoise tactile{0.003, 0.05, 1.0};
   /// Robust UKF update: points with residual > c·max(σ, median residual) have their variance
   /// scaled by (residual / that)². 0 disables.
   double robust_update_scale = 2.5;
@@ -67,7 +67,12 @@ struct FilterConfig {
   /// when false map_estimate() is the particle with the largest weight.
   bool compute_map = true;  // Musso et al. kernel jitter after resampling
   MemoryMode memory = MemoryMode::off;
-  int memory_window = 1;            // W >= 1 measurement sets, the current one included
+  int memory_window = 1;  // W >= 1 measurement sets, the current one included
+  /// true (the thesis's MUPF): every set of the window multiplies into the weights at every step,
+  /// so over its stay each set counts W times, a posterior tempered to the power W (sharper than
+  /// Bayes's). false: every term of the window enters with exponent 1/W, so each set counts once
+  /// in total (and a new set only 1/W at its first step).
+  bool memory_tempering = true;
   double covariance_floor = 1e-12;  // smallest eigenvalue kept in per-particle covariances
   PriorConfig prior{};
 

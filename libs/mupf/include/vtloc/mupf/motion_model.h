@@ -24,6 +24,12 @@ inline geometry::Pose apply_motion(const geometry::Pose& x, const MotionInput& u
   return u.displacement * x;
 }
 
+/// The map of tangent perturbations through f: f(x ⊕ δ, u) = f(x, u) ⊕ (A·δ), exactly, with
+/// A = blockdiag(R_u, R_u) for the left, root-frame perturbations of geometry::Pose (the rotation
+/// of the displacement turns both the translation and the rotation vector). A covariance carried
+/// through the motion becomes A·P·Aᵀ.
+geometry::Matrix6 tangent_transport(const MotionInput& u);
+
 /// Rigid motion of rotating by `rotation_vector` about `pivot` and then translating by
 /// `translation` (both root frame).
 geometry::Pose rigid_motion(const geometry::Vector3& translation,

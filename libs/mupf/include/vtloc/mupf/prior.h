@@ -22,4 +22,10 @@ Eigen::Quaterniond uniform_rotation(Rng& rng);
 /// N particles with equal log-weights; particle i draws from stream (seed, 0, i).
 ParticleSet sample_prior(const PriorConfig& prior, int particles, std::uint64_t seed);
 
+/// N particles around `center` (e.g. a visual estimate that tracking starts from): tangent
+/// offsets N(0, diag(σ_p², σ_p², σ_p², σ_r², σ_r², σ_r²)), each with that covariance and equal
+/// log-weights; particle i draws from stream (seed, 0, i).
+ParticleSet particles_around(const geometry::Pose& center, int count, double sigma_position,
+                             double sigma_rotation, std::uint64_t seed);
+
 }  // namespace vtloc::mupf

@@ -22,6 +22,7 @@ struct UkfWorkspace {
   Eigen::VectorXd y_mean;     // ŷ
   Eigen::VectorXd variances;  // V
   Eigen::VectorXd residual;   // y − h(x⁻)
+  geometry::Vector6 shift;  // the last correction's K(y − ŷ), tangent at x⁻: x⁺ = x⁻ ⊕ shift
 };
 
 enum class UkfSolver { push_through, dense };

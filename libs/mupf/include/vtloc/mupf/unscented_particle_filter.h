@@ -1,11 +1,14 @@
 #pragma once
 // The unscented particle filter on the pose manifold (thesis Algorithm 8, with the MUPF memory and
 // the Saha MAP), independent of where measurements come from. One step:
-//   predict   x⁻ᵢ = f(xᵢ, u), P⁻ᵢ = Pᵢ + QΔt
-//   propose   (x⁺ᵢ, P⁺ᵢ) = UKF correction of (x⁻ᵢ, P⁻ᵢ) with the update model; draw xᵢ ~ N(x⁺ᵢ,
-//   P⁺ᵢ) weigh     log wᵢ += Σ log ℓ(y | xᵢ) + log φ(xᵢ | x⁻ᵢ; QΔt) − log q(xᵢ | x⁺ᵢ, P⁺ᵢ) estimate
-//   Saha MAP and weighted mean, on the weighted set resample  systematic, when N_eff < threshold
-//   (optionally regularised)
+//   predict   x⁻ᵢ = f(xᵢ, u), P⁻ᵢ = A Pᵢ Aᵀ + QΔt (A = tangent_transport(u): the carried
+//             covariance turns with the motion)
+//   propose   x⁺ᵢ = x⁻ᵢ ⊕ dxᵢ, P⁺ᵢ = UKF correction of (x⁻ᵢ, P⁻ᵢ) with the update model, both in
+//             the tangent space at x⁻ᵢ; draw there: xᵢ = x⁻ᵢ ⊕ (dxᵢ + Lᵢε), Lᵢ Lᵢᵀ = P⁺ᵢ
+//   weigh     log wᵢ += Σ log ℓ(y | xᵢ) + log φ(dxᵢ + Lᵢε; 0, QΔt) − log φ(Lᵢε; 0, P⁺ᵢ)
+//             (transition and proposal in the same coordinates: no Jacobian ratio)
+//   estimate  Saha MAP and weighted mean, on the weighted set
+//   resample  systematic, when N_eff < threshold (optionally regularised)
 // Particles run in parallel (TBB); particle i of step k draws from stream (seed, k, i), so results
 // do not depend on the number of threads.
 #include <span>
@@ -41,8 +44,9 @@ class UnscentedParticleFilter {
   /// log-likelihoods enter the weights (usually `update` plus memory sets). A null `update`
   /// means prediction only: particles are drawn from the transition density N(x⁻, QΔt), which
   /// is then also the proposal, so the weights are unchanged (and P grows by QΔt).
+  /// `exponents`, if not empty, scales each weight model's log-likelihood (one per model).
   StepResult step(const MeasurementModel* update, std::span<const MeasurementModel* const> weights,
-                  const MotionInput& input);
+                  const MotionInput& input, std::span<const double> exponents = {});
 
   const ParticleSet& particles() const { return particles_; }
   /// Normalised weights of the current particles.

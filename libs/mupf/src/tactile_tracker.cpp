@@ -1,0 +1,63 @@
+#include "vtloc/mupf/tactile_tracker.h"
+
+#include <stdexcept>
+
+namespace vtloc::mupf {
+
+namespace {
+
+FilterConfig point_samples(FilterConfig c) {
+  c.carry_covariance = false;
+  return c;
+}
+
+PointStep tactile_step(const std::vector<geometry::Vector3>& points, const MotionInput& input) {
+  PointStep s;
+  s.points = points;
+  s.modality = Modality::tactile;
+  s.input = input;
+  return s;
+}
+
+}  // namespace
+
+TactileTracker::TactileTracker(FilterConfig config,
+                               std::shared_ptr<const geometry::NearestPointBackend> backend,
+                               const geometry::Pose& visual_estimate, ParticleSet particles,
+                               TactileTrackerOptions options)
+    : options_(options),
+      main_(point_samples(config), backend),
+      aux_(point_samples(config), backend),
+      visual_(visual_estimate),
+      estimate_(visual_estimate) {
+  if (options_.corrected) aux_.initialise(particles);
+  main_.initialise(std::move(particles));
+}
+
+const geometry::Pose& TactileTracker::estimate_of(const PointFilter& f) const {
+  return options_.mean_estimate ? f.mean_estimate() : f.map_estimate();
+}
+
+StepResult TactileTracker::match(const std::vector<geometry::Vector3>& raw,
+                                 const MotionInput& input) {
+  if (!options_.corrected) throw std::logic_error("tactile tracker: match() needs corrected");
+  const StepResult r = aux_.step(tactile_step(raw, input));
+  correction_ = MismatchCorrection(estimate_of(aux_), visual_, options_.mismatch_frame);
+  return r;
+}
+
+StepResult TactileTracker::track(const std::vector<geometry::Vector3>& raw,
+                                 const MotionInput& input) {
+  if (correction_.known()) {
+    // A root-frame correction does not depend on the auxiliary estimate any more.
+    if (correction_.frame() == MismatchFrame::hand) aux_.step(tactile_step(raw, input));
+    last_points_ = correction_.correct(raw, estimate_of(aux_));
+  } else {
+    last_points_ = raw;
+  }
+  const StepResult r = main_.step(tactile_step(last_points_, input));
+  estimate_ = estimate_of(main_);
+  return r;
+}
+
+}  // namespace vtloc::mupf
