@@ -84,6 +84,31 @@ TEST(TactileTracker, CorrectedContactsAgreeWithVisionWhileThePushMovesTheObject)
   EXPECT_EQ(tracker.estimate().position, tracker.main().mean_estimate().position);
 }
 
+TEST(TactileTracker, RootFrameCorrectionHoldsUnderACalibrationError) {
+  TrackingScene s;
+  // An error fixed in the root frame (camera calibration): E stays E₀ while the object moves.
+  const geometry::Pose e0 = geometry::Pose::from_euler_zyx({0.02, -0.01, 0.0}, 0.087, 0.0, 0.0);
+  mupf::TactileTracker tracker = s.tracker({true, true, mupf::MismatchFrame::root});
+  mupf::MotionInput still;
+  still.dt = 1.0;
+  for (int k = 0; k < 40; ++k) tracker.match(s.contacts(e0 * s.t_vis), still);
+  const std::uint64_t aux_steps = tracker.auxiliary().core().step_count();
+  geometry::Pose d = geometry::Pose::identity();
+  mupf::MotionInput step;
+  step.dt = 1.0;
+  step.displacement.position = geometry::Vector3(0.01, 0.0, 0.0);
+  for (int k = 0; k < 8; ++k) {
+    d = step.displacement * d;
+    tracker.track(s.contacts(e0 * d * s.t_vis), step);
+  }
+  const geometry::Pose truth = d * s.t_vis;
+  EXPECT_LT(position_error(tracker.estimate(), truth), 0.006);
+  EXPECT_LT(geometry::rotation_angle_between(tracker.estimate().orientation, truth.orientation),
+            0.03);
+  // The root-frame correction is fixed at matching: the auxiliary filter no longer steps.
+  EXPECT_EQ(tracker.auxiliary().core().step_count(), aux_steps);
+}
+
 TEST(TactileTracker, UncorrectedFollowsTheRawContactsAndReportsTheChosenEstimate) {
   TrackingScene s;
   const geometry::Pose off = geometry::Pose::from_euler_zyx({0.015, 0.0, 0.0}, 0.0, 0.0, 0.0);
