@@ -1,16 +1,19 @@
 #include "localizer_module.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <thread>
+#include <utility>
 
 #include "estimate_message.h"
 #include "vtloc/geometry/object_library.h"
+#include "vtloc/mupf/free_space.h"
 
 namespace vtloc::localizer {
 
-void log_line(const std::string& message) {
-  std::fprintf(stderr, "vtloc-localizer: %s\n", message.c_str());
-  std::fflush(stderr);
+const ports::LogComponent& localizer_log() {
+  static const ports::LogComponent log("vtloc-localizer");
+  return log;
 }
 
 LocalizerModule::LocalizerModule() { setName(settings_.name); }
@@ -21,15 +24,16 @@ bool LocalizerModule::configure(ports::ResourceFinder& rf) {
   settings_ = read_settings(rf);  // throws with the file, group and key
   setName(settings_.name);
   particles_ = settings_.filter.particles;
-  buildBackend();
-  openPorts();
-  log_line("ready: " + rpc_.name() + " (and cloud:i, contacts:i, velocity:i, estimate:o), mesh " +
-           settings_.mesh + ", " + std::to_string(particles_) + " particles, " + backend_->name() +
-           " backend");
+  build_backend();
+  open_ports();
+  localizer_log().info("ready: " + rpc_.name() +
+                       " (and cloud:i, contacts:i, velocity:i, estimate:o), mesh " +
+                       settings_.mesh + ", " + std::to_string(particles_) + " particles, " +
+                       backend_->name() + " backend");
   return true;
 }
 
-void LocalizerModule::buildBackend() {
+void LocalizerModule::build_backend() {
   const auto t0 = Clock::now();
   exact_ = std::make_shared<geometry::ExactBackend>(
       geometry::resolve_object(settings_.mesh, settings_.mesh_size));
@@ -41,35 +45,37 @@ void LocalizerModule::buildBackend() {
     grid_ = std::make_shared<geometry::GridBackend>(exact_, g);
     backend_ = grid_;
   }
-  if (settings_.viewpoint && !(grid_ && grid_->is_signed()) && !exact_->is_closed())
-    throw std::invalid_argument("[localize] viewpoint needs a closed mesh (inside/outside)");
+  // The free-space term: signed distance for closed meshes, rays to the camera for open ones;
+  // built once (the ray caster is a tree over the mesh).
+  if (settings_.viewpoint) free_space_ = mupf::make_free_space(exact_, grid_, *settings_.viewpoint);
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.2f s",
                 std::chrono::duration<double>(Clock::now() - t0).count());
-  log_line("mesh " + settings_.mesh + " and " + backend_->name() + " backend ready in " + buf);
+  localizer_log().info("mesh " + settings_.mesh + " and " + backend_->name() +
+                       " backend ready in " + buf);
 }
 
-void LocalizerModule::openPorts() {
+void LocalizerModule::open_ports() {
   // Message-size bounds: the port refuses larger messages before allocating. A point as a
   // nested Bottle list takes at most 44 bytes (tags, count, three float64), as a cloud point 16.
   ports::PortOptions cloud_opts, contacts_opts, velocity_opts, rpc_opts, out_opts;
-  cloud_opts.maxMessageBytes = settings_.max_cloud_points * 48 + 4096;
-  contacts_opts.maxMessageBytes = settings_.max_contacts * 48 + 4096;
-  velocity_opts.maxMessageBytes = 4096;
-  rpc_opts.maxMessageBytes = 64 * 1024;
+  cloud_opts.max_message_bytes = settings_.max_cloud_points * 48 + 4096;
+  contacts_opts.max_message_bytes = settings_.max_contacts * 48 + 4096;
+  velocity_opts.max_message_bytes = 4096;
+  rpc_opts.max_message_bytes = 64 * 1024;
   estimate_out_.setAutoStamp(true);
   estimate_out_.open(getName("estimate:o"), out_opts);
   cloud_in_.open(getName("cloud:i"), cloud_opts);
-  cloud_in_.useCallback([this](CloudMessage& m) { onCloud(m); });
+  cloud_in_.useCallback([this](CloudMessage& m) { on_cloud(m); });
   contacts_in_.open(getName("contacts:i"), contacts_opts);
-  contacts_in_.useCallback([this](ports::Bottle& b) { onContacts(b); });
+  contacts_in_.useCallback([this](ports::Bottle& b) { on_contacts(b); });
   velocity_in_.open(getName("velocity:i"), velocity_opts);
-  velocity_in_.useCallback([this](ports::Vector& v) { onVelocity(v); });
+  velocity_in_.useCallback([this](ports::Vector& v) { on_velocity(v); });
   attach(rpc_);
   rpc_.open(getName("rpc"), rpc_opts);  // last: once it exists, everything is ready
 }
 
-void LocalizerModule::onCloud(CloudMessage& m) {
+void LocalizerModule::on_cloud(CloudMessage& m) {
   ScreenedPoints s =
       screen_cloud(std::move(m.points), settings_.max_cloud_points, settings_.max_coordinate);
   if (!s.refused.empty()) {
@@ -89,7 +95,7 @@ void LocalizerModule::onCloud(CloudMessage& m) {
   ++clouds_received_;
 }
 
-void LocalizerModule::onContacts(ports::Bottle& b) {
+void LocalizerModule::on_contacts(ports::Bottle& b) {
   ScreenedPoints s = screen_contacts(b, settings_.max_contacts, settings_.max_coordinate);
   if (!s.refused.empty()) {
     contacts_log_.ignored(s.refused);
@@ -104,7 +110,7 @@ void LocalizerModule::onContacts(ports::Bottle& b) {
   ++contacts_seq_;
 }
 
-void LocalizerModule::onVelocity(ports::Vector& v) {
+void LocalizerModule::on_velocity(ports::Vector& v) {
   HandVelocity h;
   try {
     h = velocity_from_numbers(v.values);
@@ -112,9 +118,26 @@ void LocalizerModule::onVelocity(ports::Vector& v) {
     velocity_log_.ignored(e.what());
     return;
   }
+  // The message's time: its Stamp (the robot's clock, simulated time in simulation), so that the
+  // motion does not depend on when it arrived; a peer without stamps gets its arrival time.
+  const auto now = Clock::now();
+  ports::Stamp stamp;
+  const double time = velocity_in_.getEnvelope(stamp)
+                          ? stamp.time
+                          : std::chrono::duration<double>(now.time_since_epoch()).count();
   std::lock_guard<std::mutex> lock(mutex_);
   velocity_ = h;
-  velocity_time_ = Clock::now();
+  velocity_time_ = now;
+  const std::optional<double> previous = std::exchange(motion_time_, time);
+  if (!tracker_ || !previous) return;  // motion counts from the first message while tracking
+  // Each message's velocity over the interval it ends (the robot measured it at its time). A
+  // gap longer than velocity_timeout is not integrated: the hand's motion in it is unknown, and
+  // a robot that publishes its state does not fall silent while it moves.
+  const double dt = time - *previous;
+  if (!(dt > 0) || dt > settings_.tracking.velocity_timeout) return;  // or time went back
+  motion_.set_velocity(h.linear, h.angular,
+                       h.has_pivot ? h.pivot : (estimate_ ? estimate_->pose.position : h.pivot));
+  motion_.advance(std::min(dt, settings_.tracking.max_dt));
 }
 
 bool LocalizerModule::updateModule() {
@@ -122,25 +145,25 @@ bool LocalizerModule::updateModule() {
   std::optional<Estimate> changed, current;
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    const double dt = last_cycle_ == Clock::time_point{}
-                          ? 0.0
-                          : std::chrono::duration<double>(now - last_cycle_).count();
+    const double cycle_dt = last_cycle_ == Clock::time_point{}
+                                ? 0.0
+                                : std::chrono::duration<double>(now - last_cycle_).count();
     last_cycle_ = now;
+    mupf::MotionInput motion = motion_.take();
+    // No velocity message this cycle: the hand stood still for the cycle's (wall) time, which
+    // is the process time of contacts that arrive meanwhile.
+    if (motion.dt == 0.0) motion.dt = std::min(cycle_dt, settings_.tracking.max_dt);
     if (tracker_) {
-      const bool fresh_velocity =
-          velocity_ && std::chrono::duration<double>(now - velocity_time_).count() <=
-                           settings_.tracking.velocity_timeout;
       const Points* contacts = contacts_seq_ != contacts_used_seq_ ? &contacts_ : nullptr;
       contacts_used_seq_ = contacts_seq_;
       try {
-        if (tracker_->cycle(dt, fresh_velocity ? &*velocity_ : nullptr, contacts) !=
-            TactileTracker::Step::none) {
+        if (tracker_->cycle(motion, contacts) != TactileTracker::Step::none) {
           estimate_ = Estimate{tracker_->estimate(), steps_offset_ + tracker_->steps(),
                                estimate_ ? estimate_->performance_index : -1.0};
           changed = estimate_;
         }
       } catch (const std::exception& e) {
-        log_line(std::string("tactile tracking stopped: ") + e.what());
+        localizer_log().warn(std::string("tactile tracking stopped: ") + e.what());
         tracker_.reset();
       }
     }
@@ -169,6 +192,7 @@ void LocalizerModule::publish(const Estimate& e) {
 }
 
 bool LocalizerModule::interruptModule() {
+  cancel_localization("the module is stopping");
   cloud_in_.interrupt();
   contacts_in_.interrupt();
   velocity_in_.interrupt();

@@ -3,19 +3,22 @@
 //
 //   /<name>/cloud:i      yarp::sig::PointCloud<DataXYZ>, or a Bottle of (x y z) points
 //   /<name>/contacts:i   Bottle of (x y z) contact points (root frame)
-//   /<name>/velocity:i   hand (fingertip) velocity: vx vy vz [wx wy wz [px py pz]]
+//   /<name>/velocity:i   hand velocity: vx vy vz [wx wy wz [px py pz]], integrated over the
+//                        messages' envelope times (the robot's clock; arrival time without one)
 //   /<name>/estimate:o   x y z qx qy qz qw phi theta psi steps, with an envelope stamp
-//   /<name>/rpc          help, localize, tactile-on, tactile-off, reset, get-estimate,
+//   /<name>/rpc          help, localize, stop, tactile-on, tactile-off, reset, get-estimate,
 //                        set-particles N, status, quit
 //
 // Inputs are decoded in their ports' callback threads and only the newest message of each is
 // kept; a malformed one is logged (rate-limited) and dropped. `localize` runs in the RPC thread
-// that asked (other clients are still answered); tactile tracking steps in updateModule().
+// that asked (other clients are still answered) with a std::stop_token: `stop`, `reset`, `quit`
+// and the module stopping cancel it at its next step. Tactile tracking steps in updateModule().
 #include <atomic>
 #include <chrono>
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <stop_token>
 #include <string>
 
 #include "localizer_settings.h"
@@ -23,15 +26,18 @@
 #include "tactile_tracker.h"
 #include "vtloc/geometry/exact_backend.h"
 #include "vtloc/geometry/grid_backend.h"
+#include "vtloc/mupf/proximity_model.h"
 #include "vtloc/ports/buffered_port.h"
 #include "vtloc/ports/ignored_input_log.h"
+#include "vtloc/ports/log.h"
 #include "vtloc/ports/rf_module.h"
 #include "vtloc/ports/rpc.h"
+#include "vtloc/ports/rpc_commands.h"
 
 namespace vtloc::localizer {
 
-/// Logs "vtloc-localizer: <message>" on stderr.
-void log_line(const std::string& message);
+/// The daemon's log component: "vtloc-localizer: <message>" on stderr.
+const ports::LogComponent& localizer_log();
 
 class LocalizerModule : public ports::RFModule {
  public:
@@ -54,27 +60,33 @@ class LocalizerModule : public ports::RFModule {
   };
 
   // Input callbacks (their ports' threads).
-  void onCloud(CloudMessage& m);
-  void onContacts(ports::Bottle& b);
-  void onVelocity(ports::Vector& v);
+  void on_cloud(CloudMessage& m);
+  void on_contacts(ports::Bottle& b);
+  void on_velocity(ports::Vector& v);
 
-  // RPC commands (localizer_rpc.cpp), each filling `reply`.
-  void rpcHelp(ports::Bottle& reply) const;
-  void rpcLocalize(ports::Bottle& reply);
-  void rpcTactileOn(ports::Bottle& reply);
-  void rpcTactileOff(ports::Bottle& reply);
-  void rpcReset(ports::Bottle& reply);
-  void rpcGetEstimate(ports::Bottle& reply);
-  void rpcSetParticles(const ports::Bottle& command, ports::Bottle& reply);
-  void rpcStatus(ports::Bottle& reply);
+  // RPC commands (localizer_rpc.cpp), each filling `reply`, dispatched by commands_.
+  ports::rpc::CommandTable make_commands();
+  void rpc_localize(ports::Bottle& reply);
+  void rpc_stop(ports::Bottle& reply);
+  void rpc_tactile_on(ports::Bottle& reply);
+  void rpc_tactile_off(ports::Bottle& reply);
+  void rpc_reset(ports::Bottle& reply);
+  void rpc_get_estimate(ports::Bottle& reply);
+  void rpc_set_particles(const ports::Bottle& command, ports::Bottle& reply);
+  void rpc_status(ports::Bottle& reply);
+
+  /// Requests the running localisation (if any) to stop; it replies [fail] "cancelled (why) ...".
+  /// Returns whether one was running. Takes mutex_.
+  bool cancel_localization(const std::string& why);
 
   void publish(const Estimate& e);
-  void buildBackend();
-  void openPorts();
+  void build_backend();
+  void open_ports();
 
   LocalizerSettings settings_;
   std::shared_ptr<const geometry::ExactBackend> exact_;
   std::shared_ptr<const geometry::GridBackend> grid_;
+  std::optional<mupf::FreeSpace> free_space_;  // with a [localize] viewpoint
   std::shared_ptr<const geometry::NearestPointBackend> backend_;
 
   ports::BufferedPort<CloudMessage> cloud_in_;
@@ -82,15 +94,17 @@ class LocalizerModule : public ports::RFModule {
   ports::BufferedPort<ports::Vector> velocity_in_;
   ports::BufferedPort<ports::Bottle> estimate_out_;
   ports::RpcServer rpc_;
+  ports::rpc::CommandTable commands_ = make_commands();
   std::mutex publish_mutex_;
   Clock::time_point last_publish_{};
 
-  ports::IgnoredInputLog cloud_log_{"vtloc-localizer", "cloud:i"};
-  ports::IgnoredInputLog contacts_log_{"vtloc-localizer", "contacts:i"};
-  ports::IgnoredInputLog velocity_log_{"vtloc-localizer", "velocity:i"};
+  ports::IgnoredInputLog cloud_log_{localizer_log(), "cloud:i"};
+  ports::IgnoredInputLog contacts_log_{localizer_log(), "contacts:i"};
+  ports::IgnoredInputLog velocity_log_{localizer_log(), "velocity:i"};
 
   std::atomic<bool> localizing_{false};
-  std::mutex mutex_;  // guards everything below
+  std::atomic<int> localize_step_{0};  // steps done by the running (or last) localisation
+  std::mutex mutex_;                   // guards everything below
   Points cloud_;
   bool cloud_from_point_cloud_ = false;
   std::uint64_t clouds_received_ = 0;
@@ -99,10 +113,16 @@ class LocalizerModule : public ports::RFModule {
   std::uint64_t contacts_seq_ = 0, contacts_used_seq_ = 0;
   std::optional<HandVelocity> velocity_;
   Clock::time_point velocity_time_{};
+  /// The hand's motion since the last tracking cycle, integrated message by message over their
+  /// times (`motion_time_`: the last message's), while tracking.
+  mupf::InputAccumulator motion_;
+  std::optional<double> motion_time_;
   std::optional<Estimate> estimate_;
   std::uint64_t steps_offset_ = 0;  // steps before the current tracker started
   std::unique_ptr<TactileTracker> tracker_;
   Clock::time_point last_cycle_{};
+  std::stop_source localize_stop_;  // of the running localisation
+  std::string cancel_reason_;
   int particles_ = 0;
   std::uint64_t localizations_ = 0, tracking_starts_ = 0;
 };

@@ -7,6 +7,7 @@
 #include "localizer_module.h"
 #include "vtloc/mupf/localizer.h"
 #include "vtloc/mupf/preprocessing.h"
+#include "vtloc/ports/rpc_commands.h"
 #include "vtloc/ports/rpc_reply.h"
 
 namespace vtloc::localizer {
@@ -17,62 +18,52 @@ using ports::rpc::add_pair;
 using ports::rpc::fail;
 using ports::rpc::ok;
 
-/// Thrown from the progress callback to abandon a localisation when the module stops.
-struct Stopped {};
-
-struct Command {
-  const char* name;
-  const char* text;
-};
-constexpr Command kCommands[] = {
-    {"help", "help: this list"},
-    {"localize", "localize: visual localisation on the latest cloud; replies with the pose"},
-    {"tactile-on", "tactile-on: track with contacts:i and velocity:i from the current estimate"},
-    {"tactile-off", "tactile-off: stop tactile tracking (the estimate is kept)"},
-    {"reset", "reset: stop tracking and forget the estimate"},
-    {"get-estimate", "get-estimate: x y z qx qy qz qw phi theta psi steps"},
-    {"set-particles", "set-particles N: particles of the next localisation and tracking"},
-    {"status", "status: mode, estimate, inputs and counters"},
-    {"quit", "quit: stop the module"},
-};
-
 }  // namespace
 
+// One row per command: the help list and the dispatch come from the same table.
+ports::rpc::CommandTable LocalizerModule::make_commands() {
+  using ports::Bottle;
+  return ports::rpc::CommandTable({
+      {"localize", "localize: visual localisation on the latest cloud; replies with the pose",
+       [this](const Bottle&, Bottle& reply) { rpc_localize(reply); }},
+      {"stop", "stop: cancel a running localisation (the previous estimate is kept)",
+       [this](const Bottle&, Bottle& reply) { rpc_stop(reply); }},
+      {"tactile-on", "tactile-on: track with contacts:i and velocity:i from the current estimate",
+       [this](const Bottle&, Bottle& reply) { rpc_tactile_on(reply); }},
+      {"tactile-off", "tactile-off: stop tactile tracking (the estimate is kept)",
+       [this](const Bottle&, Bottle& reply) { rpc_tactile_off(reply); }},
+      {"reset", "reset: cancel a localisation, stop tracking and forget the estimate",
+       [this](const Bottle&, Bottle& reply) { rpc_reset(reply); }},
+      {"get-estimate", "get-estimate: x y z qx qy qz qw phi theta psi steps",
+       [this](const Bottle&, Bottle& reply) { rpc_get_estimate(reply); }},
+      {"set-particles", "set-particles N: particles of the next localisation and tracking",
+       [this](const Bottle& command, Bottle& reply) { rpc_set_particles(command, reply); }},
+      {"status", "status: mode, estimate, inputs and counters",
+       [this](const Bottle&, Bottle& reply) { rpc_status(reply); }},
+  });
+}
+
 bool LocalizerModule::respond(const ports::Bottle& command, ports::Bottle& reply) {
-  const std::string cmd = ports::rpc::command_word(command);
-  if (ports::rpc::is_stop_word(cmd)) return false;  // basicRespond: [bye] and stop
-  if (cmd == "help") {
-    rpcHelp(reply);
-  } else if (cmd == "localize") {
-    rpcLocalize(reply);
-  } else if (cmd == "tactile-on") {
-    rpcTactileOn(reply);
-  } else if (cmd == "tactile-off") {
-    rpcTactileOff(reply);
-  } else if (cmd == "reset") {
-    rpcReset(reply);
-  } else if (cmd == "get-estimate") {
-    rpcGetEstimate(reply);
-  } else if (cmd == "set-particles") {
-    rpcSetParticles(command, reply);
-  } else if (cmd == "status") {
-    rpcStatus(reply);
-  } else {
-    ports::rpc::fail_unknown(reply, command);
-  }
-  return true;
+  return commands_.dispatch(command, reply);  // false for a stop word: basicRespond says [bye]
 }
 
-void LocalizerModule::rpcHelp(ports::Bottle& reply) const {
-  reply.clear();
-  reply.addVocab32("many");
-  for (const Command& c : kCommands) reply.addString(c.text);
-}
-
-void LocalizerModule::rpcLocalize(ports::Bottle& reply) {
-  if (localizing_.exchange(true)) {
-    fail(reply, "busy: a localisation is already running");
-    return;
+void LocalizerModule::rpc_localize(ports::Bottle& reply) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (localizing_.load()) {
+      fail(reply, "busy: a localisation is already running");
+      return;
+    }
+    localizing_ = true;
+    localize_step_ = 0;
+    // A fresh source per run, made under the same lock as the flag so that no cancel is lost;
+    // a stop that came before it existed (quit while this request was on its way) still counts.
+    localize_stop_ = std::stop_source();
+    cancel_reason_.clear();
+    if (isStopping()) {
+      cancel_reason_ = "the module is stopping";
+      localize_stop_.request_stop();
+    }
   }
   struct Clear {
     std::atomic<bool>& flag;
@@ -81,15 +72,17 @@ void LocalizerModule::rpcLocalize(ports::Bottle& reply) {
 
   Points cloud;
   int particles = 0;
+  std::stop_token stop;
   {
     std::lock_guard<std::mutex> lock(mutex_);
+    stop = localize_stop_.get_token();
     if (clouds_received_ == 0) {
       fail(reply, "no cloud received on " + cloud_in_.name() + " yet");
       return;
     }
     if (tracker_) {
       tracker_.reset();
-      log_line("tactile tracking stopped for the visual localisation");
+      localizer_log().info("tactile tracking stopped for the visual localisation");
     }
     cloud = cloud_;
     particles = particles_;
@@ -115,42 +108,41 @@ void LocalizerModule::rpcLocalize(ports::Bottle& reply) {
   }
   mupf::LocalizerOptions options = settings_.localize;
   options.refine_backend = exact_;
-  if (settings_.viewpoint) {
-    options.free_space.viewpoint = *settings_.viewpoint;
-    if (grid_ && grid_->is_signed()) {
-      auto g = grid_;
-      options.free_space.signed_distance = [g](const geometry::Vector3& q) {
-        return g->signed_distance(q);
-      };
-    } else {
-      auto e = exact_;
-      options.free_space.signed_distance = [e](const geometry::Vector3& q) {
-        return e->signed_distance(q);
-      };
-    }
+  if (free_space_) {
+    const double offset = options.free_space.offset;  // configured; the rest is the mesh's
+    options.free_space = *free_space_;
+    options.free_space.offset = offset;
   }
-  log_line("localize: " + std::to_string(cloud.size()) + " of " + std::to_string(received) +
-           " points, " + std::to_string(particles) + " particles, " +
-           std::to_string(options.steps) + " steps");
+  localizer_log().info("localize: " + std::to_string(cloud.size()) + " of " +
+                       std::to_string(received) + " points, " + std::to_string(particles) +
+                       " particles, " + std::to_string(options.steps) + " steps");
   const auto t0 = Clock::now();
   const mupf::ProgressFn progress = [this](int k, int n) {
-    if (isStopping()) throw Stopped{};
+    localize_step_ = k;
     if (k == n || k % 10 == 0)
-      log_line("localize: step " + std::to_string(k) + "/" + std::to_string(n));
+      localizer_log().info("localize: step " + std::to_string(k) + "/" + std::to_string(n));
   };
   mupf::LocalizationResult result;
   try {
-    result = mupf::localize(config, backend_, cloud, {}, options, progress);
-  } catch (const Stopped&) {
-    log_line("localize: abandoned, the module is stopping");
-    fail(reply, "stopped: the module is shutting down");
-    return;
+    result = mupf::localize(config, backend_, cloud, {}, options, progress, stop);
   } catch (const std::exception& e) {
-    log_line(std::string("localize failed: ") + e.what());
+    localizer_log().warn(std::string("localize failed: ") + e.what());
     fail(reply, std::string("localisation failed: ") + e.what());
     return;
   }
   const double seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+  if (result.cancelled) {
+    std::string why;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      why = cancel_reason_;
+    }
+    const std::string text = "cancelled (" + why + ") after " + std::to_string(result.steps_done) +
+                             " of " + std::to_string(options.steps) + " steps";
+    localizer_log().info("localize: " + text);
+    fail(reply, text);
+    return;
+  }
   Estimate estimate;
   {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -165,7 +157,7 @@ void LocalizerModule::rpcLocalize(ports::Bottle& reply) {
   std::snprintf(buf, sizeof buf,
                 "localize: done in %.2f s, position %.4f %.4f %.4f, performance index %.4f m",
                 seconds, p.x(), p.y(), p.z(), result.performance_index);
-  log_line(buf);
+  localizer_log().info(buf);
   ok(reply);
   append_estimate(reply, estimate.pose, estimate.steps);
   add_pair(reply, "performance_index", result.performance_index);
@@ -174,7 +166,21 @@ void LocalizerModule::rpcLocalize(ports::Bottle& reply) {
   add_pair(reply, "time_s", seconds);
 }
 
-void LocalizerModule::rpcTactileOn(ports::Bottle& reply) {
+bool LocalizerModule::cancel_localization(const std::string& why) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (!localizing_.load() || localize_stop_.stop_requested()) return false;
+  cancel_reason_ = why;
+  localize_stop_.request_stop();
+  return true;
+}
+
+void LocalizerModule::rpc_stop(ports::Bottle& reply) {
+  const bool was_running = cancel_localization("stop");
+  ok(reply);
+  reply.addString(was_running ? "localisation cancelled" : "no localisation was running");
+}
+
+void LocalizerModule::rpc_tactile_on(ports::Bottle& reply) {
   if (localizing_.load()) {
     fail(reply, "busy: a localisation is running");
     return;
@@ -197,32 +203,34 @@ void LocalizerModule::rpcTactileOn(ports::Bottle& reply) {
   steps_offset_ = estimate_->steps;
   contacts_used_seq_ = contacts_seq_;  // only contacts that arrive from now on
   last_cycle_ = Clock::time_point{};
-  log_line("tactile tracking on (" + std::to_string(tracker_->particles()) + " particles)");
+  localizer_log().info("tactile tracking on (" + std::to_string(tracker_->particles()) +
+                       " particles)");
   ok(reply);
   reply.addString("tactile tracking on");
   add_pair(reply, "particles", tracker_->particles());
 }
 
-void LocalizerModule::rpcTactileOff(ports::Bottle& reply) {
+void LocalizerModule::rpc_tactile_off(ports::Bottle& reply) {
   std::lock_guard<std::mutex> lock(mutex_);
   const bool was_on = tracker_ != nullptr;
   tracker_.reset();
-  if (was_on) log_line("tactile tracking off");
+  if (was_on) localizer_log().info("tactile tracking off");
   ok(reply);
   reply.addString(was_on ? "tactile tracking off" : "tactile tracking was not on");
 }
 
-void LocalizerModule::rpcReset(ports::Bottle& reply) {
+void LocalizerModule::rpc_reset(ports::Bottle& reply) {
+  cancel_localization("reset");
   std::lock_guard<std::mutex> lock(mutex_);
   tracker_.reset();
   estimate_.reset();
   steps_offset_ = 0;
-  log_line("reset");
+  localizer_log().info("reset");
   ok(reply);
   reply.addString("filter reset");
 }
 
-void LocalizerModule::rpcGetEstimate(ports::Bottle& reply) {
+void LocalizerModule::rpc_get_estimate(ports::Bottle& reply) {
   std::lock_guard<std::mutex> lock(mutex_);
   if (!estimate_) {
     fail(reply, "no estimate yet: send localize first");
@@ -232,7 +240,7 @@ void LocalizerModule::rpcGetEstimate(ports::Bottle& reply) {
   append_estimate(reply, estimate_->pose, estimate_->steps);
 }
 
-void LocalizerModule::rpcSetParticles(const ports::Bottle& command, ports::Bottle& reply) {
+void LocalizerModule::rpc_set_particles(const ports::Bottle& command, ports::Bottle& reply) {
   const ports::Value& v = command.get(1);
   const double d = v.asFloat64(std::nan(""));
   const bool integral = v.isNumber() && std::isfinite(d) && d == std::floor(d);
@@ -247,7 +255,7 @@ void LocalizerModule::rpcSetParticles(const ports::Bottle& command, ports::Bottl
   reply.addInt32(particles_);
 }
 
-void LocalizerModule::rpcStatus(ports::Bottle& reply) {
+void LocalizerModule::rpc_status(ports::Bottle& reply) {
   const auto now = Clock::now();
   auto age = [&](Clock::time_point t) {
     return t == Clock::time_point{} ? -1.0 : std::chrono::duration<double>(now - t).count();
@@ -258,6 +266,7 @@ void LocalizerModule::rpcStatus(ports::Bottle& reply) {
            std::string(localizing_.load() ? "localizing"
                        : tracker_         ? "tracking"
                                           : "idle"));
+  add_pair(reply, "localize_step", localize_step_.load());
   add_pair(reply, "estimate", std::string(estimate_ ? "yes" : "no"));
   add_pair(reply, "steps", estimate_ ? estimate_->steps : 0);
   add_pair(reply, "particles", particles_);

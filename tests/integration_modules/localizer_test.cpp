@@ -2,8 +2,11 @@
 // ground truth, the estimate port, tactile tracking, hostile input and configuration errors.
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <limits>
+#include <thread>
+#include <utility>
 
 #include "module_fixture.h"
 
@@ -137,7 +140,16 @@ TEST_F(ModuleEnv, MalformedInputAndUnknownCommandsLeaveTheModuleRunning) {
   }
   const vp::Bottle help = call(*rpc, "help");
   EXPECT_EQ(help.get(0).asString(), "many");
-  EXPECT_GE(help.size(), 9u);
+  // help, the 8 commands of the table, quit; each listed word is a command the module knows
+  // (none is answered as unknown: "usage" or another [fail] reason is fine).
+  ASSERT_EQ(help.size(), 11u) << help.toString();
+  for (std::size_t i = 1; i < help.size(); ++i) {
+    const std::string line = help.get(i).asString();
+    const std::string word = line.substr(0, line.find_first_of(" :"));
+    if (word == "quit" || word == "localize" || word == "reset" || word == "tactile-on") continue;
+    const vp::Bottle r = call(*rpc, word);
+    EXPECT_EQ(r.get(1).asString().find("unknown command"), std::string::npos) << line;
+  }
   // An oversize request drops the connection; the client reconnects and is answered again.
   {
     vp::Bottle huge;
@@ -295,6 +307,71 @@ TEST_F(ModuleEnv, TactileTrackingFollowsContactsAndHandVelocity) {
   EXPECT_EQ(loc->wait(), 0);
 }
 
+// The hand's motion is integrated over the velocity messages' Stamps (the robot's clock), not
+// over their arrival: 0.5 s of stamps at 4 cm/s sent in about half of that wall time move the
+// estimate 2 cm (the wall clock would give about 1 cm). A rotation about a given pivot turns the
+// estimate about that pivot. The messages are those of vtloc-simulator's velocity:o: linear,
+// angular and pivot.
+TEST_F(ModuleEnv, HandMotionIsIntegratedOverTheMessagesStamps) {
+  auto loc = start({"vtloc-localizer", "--filter::particles", "100"});
+  ASSERT_TRUE(wait_registered(kRpc));
+  auto rpc = rpc_client(kRpc);
+  const vg::Pose truth = box_truth();
+  vp::Port cloud_out, velocity_out;
+  cloud_out.open("/test/cloud:o", port_options());
+  velocity_out.open("/test/velocity:o", port_options());
+  ASSERT_TRUE(connect("/test/cloud:o", "/vtloc-localizer/cloud:i"));
+  ASSERT_TRUE(connect("/test/velocity:o", "/vtloc-localizer/velocity:i"));
+  ASSERT_TRUE(cloud_out.write(to_point_cloud(visible_box_cloud(truth, 800, 0.005, 11))));
+  ASSERT_TRUE(wait_status(*rpc, "clouds", 1));
+  ASSERT_EQ(call(*rpc, "localize").get(0).asString(), "ok");
+  ASSERT_EQ(call(*rpc, "tactile-on").get(0).asString(), "ok");
+  const vg::Pose before = *pose_from(call(*rpc, "get-estimate"), 1);
+
+  auto send = [&](double t, std::initializer_list<double> values) {
+    vp::Bottle v;
+    for (double x : values) v.addFloat64(x);
+    velocity_out.setEnvelope(vp::Stamp{static_cast<std::int32_t>(1000 * t), t});
+    ASSERT_TRUE(velocity_out.write(v));
+  };
+  const double speed = 0.04, t0 = 100.0;
+  for (int k = 0; k <= 50; ++k) {
+    send(t0 + 0.01 * k, {speed, 0, 0, 0, 0, 0, 0, 0, 0});
+    std::this_thread::sleep_for(5ms);
+  }
+  send(t0 + 0.51, {0, 0, 0, 0, 0, 0, 0, 0, 0});
+  ASSERT_TRUE(wait_status(*rpc, "steps", 1.0));
+  std::this_thread::sleep_for(300ms);
+  const vg::Pose pushed = *pose_from(call(*rpc, "get-estimate"), 1);
+  const vg::Vector3 d = pushed.position - before.position;
+  std::printf("0.5 s of stamps at %.2f m/s: displacement %.4f %.4f %.4f m\n", speed, d.x(), d.y(),
+              d.z());
+  // Without contacts the particles diffuse with the process noise for 0.5 s (a few mm).
+  EXPECT_NEAR(d.x(), speed * 0.5, 0.006);
+  EXPECT_LT(std::abs(d.y()), 0.008);
+
+  // 0.3 rad/s about the vertical through a pivot 10 cm from the estimate, for 0.5 s of stamps:
+  // the estimate turns 0.15 rad and its centre swings about the pivot.
+  const vg::Vector3 pivot = pushed.position + vg::Vector3(0.1, 0.0, 0.0);
+  const double omega = 0.3, t1 = 200.0;
+  for (int k = 0; k <= 50; ++k) {
+    send(t1 + 0.01 * k, {0, 0, 0, 0, 0, omega, pivot.x(), pivot.y(), pivot.z()});
+    std::this_thread::sleep_for(5ms);
+  }
+  send(t1 + 0.51, {0, 0, 0, 0, 0, 0, pivot.x(), pivot.y(), pivot.z()});
+  std::this_thread::sleep_for(400ms);
+  const vg::Pose turned = *pose_from(call(*rpc, "get-estimate"), 1);
+  const vg::Vector3 expected =
+      pivot + Eigen::AngleAxisd(omega * 0.5, vg::Vector3::UnitZ()) * (pushed.position - pivot);
+  const double angle = vg::rotation_angle_between(pushed.orientation, turned.orientation);
+  std::printf("turned %.4f rad (expected %.4f), centre %.4f m from the expected\n", angle,
+              omega * 0.5, (turned.position - expected).norm());
+  EXPECT_NEAR(angle, omega * 0.5, 0.03);
+  EXPECT_LT((turned.position - expected).norm(), 0.008);
+  loc->signal(SIGTERM);
+  EXPECT_EQ(loc->wait(), 0);
+}
+
 TEST_F(ModuleEnv, ConfigurationErrorsExitNonZeroNamingTheKey) {
   const std::string bin = (bin_ / "vtloc-localizer").string();
   const auto ini = write_file("bad.ini", "mesh thesis_box\n[filter]\nparticels 100\n");
@@ -322,4 +399,62 @@ TEST_F(ModuleEnv, ConfigurationErrorsExitNonZeroNamingTheKey) {
   std::tie(rc, out) = run_captured(bin + " --help");
   EXPECT_EQ(rc, 0);
   EXPECT_NE(out.find("estimate:o"), std::string::npos) << out;
+}
+
+// A long localisation (10000 steps) is cancelled by `stop` from a second client, then another by
+// `reset` and a third by `quit`: each replies [fail] "cancelled (...) after K of 10000 steps"
+// with K far below 10000 (counted in steps, not seconds), and no estimate is kept.
+TEST_F(ModuleEnv, StopResetAndQuitCancelARunningLocalisation) {
+  auto loc = start({"vtloc-localizer", "--filter::particles", "50", "--localize::steps", "10000"});
+  ASSERT_TRUE(wait_registered(kRpc));
+  auto rpc = rpc_client(kRpc);
+  auto control = rpc_client(kRpc);
+  vp::Port out;
+  out.open("/test/cloud:o", port_options());
+  ASSERT_TRUE(connect("/test/cloud:o", "/vtloc-localizer/cloud:i"));
+  ASSERT_TRUE(out.write(to_point_cloud(visible_box_cloud(box_truth(), 300, 0.005, 3))));
+  ASSERT_TRUE(wait_status(*control, "clouds", 1));
+
+  // Runs `localize` on `rpc` while `command` is sent on `control` once two steps are done.
+  auto cancelled_by = [&](const std::string& command) {
+    vp::Bottle reply;
+    std::thread worker([&] { reply = call(*rpc, "localize"); });
+    // This run, two steps in (the step count is reset with the mode, under one lock).
+    bool running = false;
+    for (int i = 0; i < 800 && !running; ++i) {
+      const vp::Bottle s = call(*control, "status");
+      running = s.find("mode").asString() == "localizing" && s.find("localize_step").asInt64() >= 2;
+      if (!running) std::this_thread::sleep_for(25ms);
+    }
+    const vp::Bottle answer = call(*control, command);
+    worker.join();
+    EXPECT_TRUE(running);
+    return std::pair{reply, answer};
+  };
+  auto steps_done = [](const vp::Bottle& reply) {
+    const std::string text = reply.get(1).asString();
+    const auto at = text.find(") after ");
+    return at == std::string::npos ? -1 : std::atoi(text.c_str() + at + 8);
+  };
+
+  auto [stopped, stop_answer] = cancelled_by("stop");
+  ASSERT_TRUE(is_fail(stopped)) << stopped.toString();
+  EXPECT_EQ(stopped.get(1).asString().rfind("cancelled (stop) after ", 0), 0u)
+      << stopped.toString();
+  EXPECT_GE(steps_done(stopped), 2);
+  EXPECT_LT(steps_done(stopped), 10000);
+  EXPECT_EQ(stop_answer.get(1).asString(), "localisation cancelled") << stop_answer.toString();
+  EXPECT_EQ(call(*control, "status").find("estimate").asString(), "no");
+  EXPECT_EQ(call(*control, "stop").get(1).asString(), "no localisation was running");
+
+  auto [reset, reset_answer] = cancelled_by("reset");
+  EXPECT_EQ(reset.get(1).asString().rfind("cancelled (reset) after ", 0), 0u) << reset.toString();
+  EXPECT_LT(steps_done(reset), 10000);
+
+  auto [quit, bye] = cancelled_by("quit");
+  EXPECT_EQ(bye.toString(), "[bye]");
+  EXPECT_EQ(quit.get(1).asString().rfind("cancelled (the module is stopping) after ", 0), 0u)
+      << quit.toString();
+  EXPECT_LT(steps_done(quit), 10000);
+  EXPECT_EQ(loc->wait(), 0);
 }

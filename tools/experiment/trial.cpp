@@ -7,12 +7,14 @@
 #include <random>
 
 #include "filters.h"
+#include "vtloc/control/hand_controller.h"
 #include "vtloc/geometry/exact_backend.h"
 #include "vtloc/geometry/object_library.h"
 #include "vtloc/mupf/localizer.h"
+#include "vtloc/mupf/prior.h"
+#include "vtloc/robot/simulated_robot.h"
 #include "vtloc/sim/contact_sensor.h"
 #include "vtloc/sim/depth_camera.h"
-#include "vtloc/sim/hand_controller.h"
 #include "vtloc/sim/thesis_cloud.h"
 
 namespace vtloc::experiment {
@@ -46,21 +48,21 @@ constexpr double kControlPeriod = 0.01;  // s: controller, contacts and tactile 
 constexpr double kMatchingDuration = 0.5;
 
 /// The closed loop of world, contact sensor and controller, advanced one control period at a time.
+/// The controller sees the robot as vtloc-controller does: encoder state, touch flags.
 struct Loop {
   sim::World& world;
   sim::ContactSensor& sensor;
-  sim::HandController& controller;
+  control::HandController& controller;
   TrialRecord& record;
   double physics_s = 0.0;
-  sim::ControlOutput out;
+  control::ControlOutput out;
   sim::Contacts contacts;
 
   void period() {
     const auto t0 = Clock::now();
-    std::array<bool, sim::kFingerCount> touching{};
-    for (const auto& c : contacts.fingertips) touching[static_cast<std::size_t>(c.finger)] = true;
-    out = controller.update(world.time(), world.hand_joints(), touching);
-    world.set_hand_command(out.command);
+    const sim::HandJoints& offset = sensor.config().encoder_offset;
+    out = controller.update(robot::simulated_state(world, offset, contacts));
+    world.set_hand_command(robot::simulated_command(out.command, world, offset));
     world.run_until(world.time() + kControlPeriod);
     contacts = sensor.read(world);
     if (!contacts.fingertips.empty()) record.contacts.push_back(contacts);
@@ -106,9 +108,9 @@ TrialRecord run_trial(const Options& options, const ObjectModel& object, int ind
   sensing.include_thumb = false;  // as in the thesis: thumb excluded
   sensing.encoder_offset.yaw = options.mismatch_deg * std::numbers::pi / 180.0;
   sim::ContactSensor sensor(world, sensing);
-  sim::ControllerConfig control;
-  control.drag_along_face_normal = options.drag_along_normal;
-  sim::HandController controller(scenario.hand.geometry, control, object.mesh);
+  control::ControllerConfig control_config;
+  control_config.drag_along_face_normal = options.drag_along_normal;
+  control::HandController controller(scenario.hand.geometry, control_config, object.mesh);
   sim::ThesisCloud thesis_cloud({}, record.seed ^ 0x9e3779b97f4a7c15ULL);
   sim::DepthCamera depth_camera({}, record.seed ^ 0x5851f42d4c957f2dULL);
   Loop loop{world, sensor, controller, record, 0.0, {}, {}};
@@ -137,6 +139,7 @@ TrialRecord run_trial(const Options& options, const ObjectModel& object, int ind
   config.particles = options.particles;
   config.seed = record.seed;
   config.visual.sigma = options.depth_camera ? 0.002 : 0.0055;
+  if (options.tactile_outliers) config.tactile.outlier_probability = *options.tactile_outliers;
   const std::string main_name = to_string(options.filters.front());
 
   // Settle, then take the clouds with the hand at home and localise from the thesis prior.
@@ -171,7 +174,8 @@ TrialRecord run_trial(const Options& options, const ObjectModel& object, int ind
   start.visual_estimate = estimate;
   start.backend = backend;
   start.config = config;
-  start.mean_estimate = options.mean_estimate;
+  start.tracker.mean_estimate = options.mean_estimate;
+  start.tracker.mismatch_frame = options.mismatch_frame;
   {
     const double small = 1e-9;  // planar: height, roll and pitch barely diffuse
     const double q_z = options.planar ? small : options.q_xy;
@@ -180,18 +184,10 @@ TrialRecord run_trial(const Options& options, const ObjectModel& object, int ind
     start.config.resample_threshold = options.resample_threshold;
   }
   {
-    std::normal_distribution<double> gauss(0.0, 1.0);
     const double st = options.start_from_truth ? 0.002 : 0.004;
     const double sr = (options.start_from_truth ? 1.0 : 2.0) * std::numbers::pi / 180.0;
-    start.particles.resize(static_cast<std::size_t>(options.particles));
-    for (auto& particle : start.particles) {
-      geometry::Vector6 d;
-      for (int i = 0; i < 6; ++i) d[i] = gauss(rng) * (i < 3 ? st : sr);
-      particle.state = estimate.oplus(d);
-      particle.covariance.setZero();
-      particle.covariance.diagonal() << st * st, st * st, st * st, sr * sr, sr * sr, sr * sr;
-      particle.log_weight = 0.0;
-    }
+    start.particles = mupf::particles_around(estimate, options.particles, st, sr,
+                                             record.seed ^ 0x2545f4914f6cdd1dULL);
   }
 
   // Approach the estimated object (the corner before a rotation).
