@@ -304,7 +304,17 @@ TEST_F(NameServerTest, PersistentConnectionIsRestoredWhenAPortComesBack) {
     }
     EXPECT_TRUE(connected) << "subscribing two live ports connects them";
   }
-  // The input closed (and unregistered); the wish stays and is listed.
+  // The input closed (and unregistered); the output notices its peer is gone. The wish stays and
+  // is listed.
+  bool dropped = false;
+  for (int i = 0; i < 300 && !dropped; ++i) {
+    dropped = !connection_carrier(nc, "/persist/out", "/persist/in").has_value();
+    if (!dropped) {
+      (void)out.write(Bottle("probe"));  // a write to the closed input makes the output see it
+      std::this_thread::sleep_for(10ms);
+    }
+  }
+  ASSERT_TRUE(dropped);
   EXPECT_EQ(server_->apply(Bottle("subscribe"), "127.0.0.1").toString(),
             "subscriptions (subscription (src \"/persist/out\") (dest \"/persist/in\"))");
   BufferedPort<Bottle> again;
