@@ -27,7 +27,7 @@ constexpr double kMaxCoordinate = 10.0;
 
 vp::BottleLimits limits() {
   vp::BottleLimits l;
-  l.maxBytes = 1 << 20;
+  l.max_bytes = 1 << 20;
   l.max_items = 1 << 16;
   return l;
 }
