@@ -23,9 +23,17 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string_view xml(reinterpret_cast<const char*>(data), size);
   try {
     const vp::Application app = vp::parse_application(xml, "fuzz.xml");
-    // One nested application: it resolves to this one again, a cycle that must end at the depth
-    // bound with a ConfigError. Several: each resolves to a small leaf (resolving them all to
-    // this one would grow as n^8 by construction, which says nothing about the reader).
+    // Every nested application resolves to this one again: a cycle that must be refused.
+    if (!app.applications.empty()) {
+      bool refused = false;
+      try {
+        vp::flatten_application(app, [&](const std::string&) { return app; });
+      } catch (const vp::ConfigError&) {
+        refused = true;
+      }
+      if (!refused) std::abort();
+    }
+    // Each resolves to a small leaf instead: one module more per include.
     vp::Application leaf;
     leaf.name = "leaf";
     leaf.modules.push_back({});
@@ -33,10 +41,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     leaf.connections.push_back({});
     leaf.connections.back().from = "/leaf/out";
     leaf.connections.back().to = "/leaf/in";
-    const bool cycle = app.applications.size() == 1;
     const vp::Application flat =
-        vp::flatten_application(app, [&](const std::string&) { return cycle ? app : leaf; });
-    if (cycle) std::abort();  // the cycle was not refused
+        vp::flatten_application(app, [&](const std::string&) { return leaf; });
     if (flat.modules.size() != app.modules.size() + app.applications.size()) std::abort();
   } catch (const vp::ConfigError&) {
   }

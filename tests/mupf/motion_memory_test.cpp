@@ -2,6 +2,8 @@
 // process noise, and the memory.
 #include <gtest/gtest.h>
 
+#include <numbers>
+
 #include <cmath>
 
 #include "vtloc/mupf/measurement_memory.h"
@@ -54,6 +56,22 @@ TEST(MeasurementMemory, BoundedAndMotionCompensated) {
   fixed.push({geometry::Vector3(1, 0, 0)}, mupf::Modality::visual);
   fixed.apply_motion(shift);
   EXPECT_EQ(fixed.past().back().points[0], geometry::Vector3(1, 0, 0));
+  // A visual set keeps its camera, moved with it in the compensated mode only; a tactile set
+  // has no free-space term even if one is given.
+  mupf::FreeSpace camera;
+  camera.signed_distance = [](const geometry::Vector3&) { return 1.0; };
+  camera.viewpoint = {1, 0, 0};
+  geometry::Pose turn = geometry::Pose::from_euler_zyx({0, 0, 0.1}, std::numbers::pi / 2, 0, 0);
+  mupf::MeasurementMemory seen(mupf::MemoryMode::motion_compensated, 3);
+  seen.push({geometry::Vector3(0, 0, 0)}, mupf::Modality::visual, camera);
+  seen.push({geometry::Vector3(0, 0, 0)}, mupf::Modality::tactile, camera);
+  EXPECT_FALSE(seen.past().back().free_space);
+  seen.apply_motion(turn);
+  EXPECT_LT((seen.past().front().free_space.viewpoint - geometry::Vector3(0, 1, 0.1)).norm(),
+            1e-12);
+  fixed.push({geometry::Vector3(1, 0, 0)}, mupf::Modality::visual, camera);
+  fixed.apply_motion(turn);
+  EXPECT_EQ(fixed.past().back().free_space.viewpoint, geometry::Vector3(1, 0, 0));
   mupf::MeasurementMemory off(mupf::MemoryMode::off, 3);
   off.push({geometry::Vector3(1, 0, 0)}, mupf::Modality::visual);
   EXPECT_TRUE(off.past().empty());

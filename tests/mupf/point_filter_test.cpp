@@ -10,6 +10,7 @@
 #include <random>
 
 #include "brute_force_backend.h"
+#include "vtloc/mupf/free_space.h"
 #include "vtloc/geometry/primitives.h"
 
 using namespace vtloc;
@@ -113,4 +114,55 @@ TEST(PointFilter, LocalisesTheBoxFromANearbyPrior) {
   EXPECT_LT((filter.map_estimate().position - truth.position).norm(), 0.005);
   EXPECT_LT(geometry::rotation_angle_between(filter.map_estimate().orientation, truth.orientation),
             0.05);
+}
+
+// A past visual set is weighed with the free-space term of the camera that took it, whatever the
+// current step carries (a tactile step carries none; a later cloud may come from another camera).
+TEST(PointFilter, PastVisualSetKeepsItsOwnFreeSpace) {
+  const auto mesh = geometry::make_box(0.2, 0.2, 0.2);
+  const auto exact = std::make_shared<const geometry::ExactBackend>(mesh);
+  const geometry::Vector3 camera_a(1, 0, 0), camera_b(0, -1, 0.5);
+  std::vector<geometry::Vector3> cloud;  // the +x face, seen from camera_a
+  for (int i = 0; i < 5; ++i)
+    for (int j = 0; j < 5; ++j) cloud.emplace_back(0.1, -0.08 + 0.04 * i, -0.08 + 0.04 * j);
+  const std::vector<geometry::Vector3> contacts = {{0.0, 0.1, 0.0}, {0.0, 0.0, 0.1}};
+  // Particles and weights after the second (tactile) step.
+  auto run = [&](const mupf::FreeSpace& second_free_space) {
+    mupf::FilterConfig cfg;
+    cfg.particles = 21;
+    cfg.seed = 7;
+    cfg.memory = mupf::MemoryMode::static_object;
+    cfg.memory_window = 2;
+    cfg.resample_threshold = 0.0;  // keep the weights to compare
+    cfg.visual.sigma = 0.01;
+    mupf::PointFilter filter(cfg, exact);
+    // Near the truth (the identity), shifted along x by up to ±1 cm: the probes of camera_b
+    // (offset mostly along −y) fall inside the box by amounts that depend on the shift.
+    mupf::ParticleSet set(21);
+    for (std::size_t i = 0; i < set.size(); ++i) {
+      set[i].state.position.x() = 0.001 * (static_cast<double>(i) - 10.0);
+      set[i].covariance = geometry::Matrix6::Identity() * 1e-8;
+    }
+    filter.initialise(set);
+    mupf::PointStep first;
+    first.points = cloud;
+    first.input.dt = 0.1;
+    first.free_space = mupf::make_free_space(exact, nullptr, camera_a);
+    filter.step(first);
+    mupf::PointStep second;
+    second.points = contacts;
+    second.modality = mupf::Modality::tactile;
+    second.input.dt = 0.1;
+    second.free_space = second_free_space;
+    filter.step(second);
+    std::vector<double> out;
+    for (const auto& p : filter.core().particles()) {
+      for (int k = 0; k < 3; ++k) out.push_back(p.state.position[k]);
+      out.push_back(p.log_weight);
+    }
+    return out;
+  };
+  const auto reference = run({});
+  EXPECT_EQ(run(mupf::make_free_space(exact, nullptr, camera_b)), reference);
+  EXPECT_EQ(run(mupf::make_free_space(exact, nullptr, camera_a)), reference);
 }

@@ -5,6 +5,7 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <functional>
 #include <fstream>
 
 #include "vtloc/ports/ini_error.h"
@@ -175,12 +176,88 @@ TEST(Application, FlattenPrefixesNestedApplications) {
   EXPECT_EQ(flat.connections[0].to, "/r1/viewer:i");
   EXPECT_EQ(flat.connections[1].from, "/robot/state:o");  // external: not prefixed
   EXPECT_EQ(flat.connections[1].to, "/r1/left/cam/state:i");
-  // A self-including application is stopped by the depth bound.
+}
+
+// Expects flatten_application to throw a ConfigError whose message contains `needle`.
+void expect_flatten_error(const vp::Application& app,
+                          const std::function<vp::Application(const std::string&)>& resolve,
+                          const std::string& needle) {
+  try {
+    vp::flatten_application(app, resolve);
+    ADD_FAILURE() << "no ConfigError (wanted '" << needle << "')";
+  } catch (const vp::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+  }
+}
+
+TEST(Application, FlattenRefusesCycles) {
   const vp::Application loop = vp::parse_application(
       "<application><name>loop</name><application><name>loop</name></application></application>",
       "loop.xml");
-  EXPECT_THROW(vp::flatten_application(loop, [&](const std::string&) { return loop; }),
-               vp::ConfigError);
+  int calls = 0;
+  expect_flatten_error(
+      loop,
+      [&](const std::string&) {
+        ++calls;
+        return loop;
+      },
+      "includes itself: loop -> loop");
+  EXPECT_EQ(calls, 1);  // refused at the first repetition, not at the depth bound
+  // Through another application.
+  const vp::Application a = vp::parse_application(
+      "<application><name>a</name><application><name>b</name></application></application>",
+      "a.xml");
+  const vp::Application b = vp::parse_application(
+      "<application><name>b</name><application><name>a</name></application></application>",
+      "b.xml");
+  expect_flatten_error(
+      a, [&](const std::string& name) { return name == "a" ? a : b; },
+      "includes itself: a -> b -> a");
+}
+
+TEST(Application, FlattenBoundsDepthAndFanOut) {
+  // A chain a0 -> a1 -> ... deeper than the bound: no cycle, refused by depth.
+  auto chain = [](const std::string& name) {
+    const int level = std::stoi(name.substr(1));
+    vp::Application app;
+    app.name = name;
+    app.applications.push_back({});
+    app.applications.back().name = "a" + std::to_string(level + 1);
+    return app;
+  };
+  expect_flatten_error(chain("a0"), chain,
+                       "deeper than " + std::to_string(vp::kMaxApplicationNesting) + " levels");
+  // Each level includes the next one ten times and has one module: 10^k modules at level k, a
+  // DAG (no cycle) that is refused by the size bound instead of growing to 10^8.
+  int calls = 0;
+  auto fan = [&](const std::string& name) {
+    ++calls;
+    const int level = std::stoi(name.substr(1));
+    vp::Application app;
+    app.name = name;
+    app.modules.push_back({});
+    app.modules.back().name = "m";
+    if (level < 7) {
+      for (int i = 0; i < 10; ++i) {
+        app.applications.push_back({});
+        app.applications.back().name = "f" + std::to_string(level + 1);
+        app.applications.back().prefix = "/" + std::to_string(i);
+      }
+    }
+    return app;
+  };
+  expect_flatten_error(fan("f0"), fan,
+                       "more than " + std::to_string(vp::kMaxFlattenedEntries) + " modules");
+  EXPECT_LE(calls, 9);  // each name resolved once (f0 by the test, f1..f7 by the flattener)
+  // Three levels of ten (1 + 10 + 100 + 1000 modules) stay under the bound and are all there.
+  auto small = [&](const std::string& name) {
+    vp::Application app = fan(name);
+    if (std::stoi(name.substr(1)) >= 3) app.applications.clear();
+    return app;
+  };
+  const vp::Application flat = vp::flatten_application(small("f0"), small);
+  EXPECT_EQ(flat.modules.size(), 1111u);
+  EXPECT_EQ(flat.modules.back().prefix, "/9/9/9");
 }
 
 TEST(Application, CommittedExampleParses) {

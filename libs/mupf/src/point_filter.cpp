@@ -31,8 +31,7 @@ StepResult PointFilter::step(const PointStep& s) {
     // An annealing override applies to past sets of the same modality too, so that all terms of
     // one step share a temperature.
     const double sigma = e.modality == s.modality ? s.sigma : 0.0;
-    models.emplace_back(backend_, e.points, noise(e.modality, sigma),
-                        e.modality == Modality::visual ? s.free_space : FreeSpace{});
+    models.emplace_back(backend_, e.points, noise(e.modality, sigma), e.free_space);
   }
   std::vector<const MeasurementModel*> weight_models;
   for (const auto& m : models) weight_models.push_back(&m);
@@ -44,7 +43,7 @@ StepResult PointFilter::step(const PointStep& s) {
   if (!core_.config().memory_tempering && memory_.window() > 1 && memory_.mode() != MemoryMode::off)
     exponents.assign(weight_models.size(), 1.0 / memory_.window());
   const StepResult r = core_.step(update, weight_models, s.input, exponents);
-  memory_.push(s.points, s.modality);
+  memory_.push(s.points, s.modality, s.free_space);
   return r;
 }
 

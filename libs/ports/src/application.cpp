@@ -4,7 +4,9 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <map>
 #include <sstream>
+#include <vector>
 
 #include "ini_read_file.h"
 #include "vtloc/ports/ini_error.h"
@@ -269,24 +271,56 @@ class Loader {
   std::map<std::string, std::string> vars_;
 };
 
-void flatten_into(Application& out, const Application& app, const std::string& prefix,
-                  const std::function<Application(const std::string&)>& resolve, int depth) {
-  if (depth > 8) {
-    throw ConfigError(app.file, 0, "nested applications deeper than 8 levels (a cycle?)");
+// Expands nested applications depth first. `stack` holds the names being expanded, so an
+// application that includes itself (directly or through others) is refused at once; `loaded`
+// resolves each name once; the output is bounded, so a file whose includes fan out (A includes
+// B twice, B includes C twice, ...) is refused instead of growing exponentially.
+struct Flattener {
+  const std::function<Application(const std::string&)>& resolve;
+  std::map<std::string, Application> loaded;
+  std::vector<std::string> stack;
+  Application& out;
+
+  const Application& resolved(const std::string& name) {
+    auto it = loaded.find(name);
+    if (it == loaded.end()) it = loaded.emplace(name, resolve(name)).first;
+    return it->second;
   }
-  for (AppModule m : app.modules) {
-    m.prefix = prefix + m.prefix;
-    out.modules.push_back(std::move(m));
+
+  void expand(const Application& app, const std::string& prefix) {
+    if (std::find(stack.begin(), stack.end(), app.name) != stack.end()) {
+      std::string chain;
+      for (const auto& n : stack) chain += n + " -> ";
+      throw ConfigError(app.file, 0, "nested application includes itself: " + chain + app.name);
+    }
+    if (stack.size() >= kMaxApplicationNesting) {
+      throw ConfigError(app.file, 0,
+                        "nested applications deeper than " +
+                            std::to_string(kMaxApplicationNesting) + " levels");
+    }
+    if (out.modules.size() + app.modules.size() > kMaxFlattenedEntries ||
+        out.connections.size() + app.connections.size() > kMaxFlattenedEntries) {
+      throw ConfigError(app.file, 0,
+                        "nested applications expand to more than " +
+                            std::to_string(kMaxFlattenedEntries) + " modules or connections");
+    }
+    stack.push_back(app.name);
+    for (AppModule m : app.modules) {
+      m.prefix = prefix + m.prefix;
+      out.modules.push_back(std::move(m));
+    }
+    for (AppConnection c : app.connections) {
+      if (!c.from_external) c.from = prefix + c.from;
+      if (!c.to_external) c.to = prefix + c.to;
+      out.connections.push_back(std::move(c));
+    }
+    for (const auto& inc : app.applications) {
+      // A reference into std::map stays valid while expand() resolves further names.
+      expand(resolved(inc.name), prefix + inc.prefix);
+    }
+    stack.pop_back();
   }
-  for (AppConnection c : app.connections) {
-    if (!c.from_external) c.from = prefix + c.from;
-    if (!c.to_external) c.to = prefix + c.to;
-    out.connections.push_back(std::move(c));
-  }
-  for (const auto& inc : app.applications) {
-    flatten_into(out, resolve(inc.name), prefix + inc.prefix, resolve, depth + 1);
-  }
-}
+};
 
 }  // namespace
 
@@ -305,7 +339,8 @@ Application flatten_application(const Application& app,
   out.modules.clear();
   out.connections.clear();
   out.applications.clear();
-  flatten_into(out, app, "", resolve, 0);
+  Flattener flattener{resolve, {}, {}, out};
+  flattener.expand(app, "");
   return out;
 }
 

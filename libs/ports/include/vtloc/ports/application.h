@@ -86,9 +86,16 @@ inline constexpr std::size_t kMaxApplicationFileBytes = 4u << 20;
 Application load_application(const std::filesystem::path& file);
 Application parse_application(std::string_view xml, const std::string& file_label);
 
+// Bounds of flatten_application: nesting depth, and modules (or connections) after expansion.
+inline constexpr std::size_t kMaxApplicationNesting = 8;
+inline constexpr std::size_t kMaxFlattenedEntries = 10000;
+
 // Replaces every nested application by its modules and connections: the include's prefix is
 // prepended to each module prefix and to every non-external connection endpoint (mgr/kbase.cpp).
-// `resolve` maps an application name to the loaded application; depth is bounded.
+// `resolve` maps an application name to the loaded application; it is called once per name.
+// Throws ConfigError if an application includes itself (directly or through others), if the
+// nesting is deeper than kMaxApplicationNesting, or if the expansion exceeds
+// kMaxFlattenedEntries modules or connections.
 Application flatten_application(const Application& app,
                                 const std::function<Application(const std::string&)>& resolve);
 
