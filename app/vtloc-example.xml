@@ -23,7 +23,7 @@
     <parameters>read /demo/estimate:i</parameters>
     <node>localhost</node>
     <dependencies>
-      <port timeout="20.0">/vtloc-localizer/estimate:o</port>
+      <port timeout="60.0">/vtloc-localizer/estimate:o</port>
     </dependencies>
   </module>
 

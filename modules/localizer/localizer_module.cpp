@@ -23,35 +23,24 @@ LocalizerModule::~LocalizerModule() { close(); }
 bool LocalizerModule::configure(ports::ResourceFinder& rf) {
   settings_ = read_settings(rf);  // throws with the file, group and key
   setName(settings_.name);
-  particles_ = settings_.filter.particles;
+  particles_ = settings_.localization.filter.particles;
   build_backend();
   open_ports();
   localizer_log().info("ready: " + rpc_.name() +
                        " (and cloud:i, contacts:i, velocity:i, estimate:o), mesh " +
                        settings_.mesh + ", " + std::to_string(particles_) + " particles, " +
-                       backend_->name() + " backend");
+                       model_.backend->name() + " backend");
   return true;
 }
 
 void LocalizerModule::build_backend() {
   const auto t0 = Clock::now();
-  exact_ = std::make_shared<geometry::ExactBackend>(
-      geometry::resolve_object(settings_.mesh, settings_.mesh_size));
-  backend_ = exact_;
-  if (settings_.backend == "grid") {
-    geometry::GridOptions g;
-    g.cell_size = settings_.grid_cell;
-    g.margin = settings_.grid_margin;
-    grid_ = std::make_shared<geometry::GridBackend>(exact_, g);
-    backend_ = grid_;
-  }
-  // The free-space term: signed distance for closed meshes, rays to the camera for open ones;
-  // built once (the ray caster is a tree over the mesh).
-  if (settings_.viewpoint) free_space_ = mupf::make_free_space(exact_, grid_, *settings_.viewpoint);
+  model_ = mupf::build_object_model(geometry::resolve_object(settings_.mesh, settings_.mesh_size),
+                                    settings_.backend, settings_.localization.viewpoint);
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.2f s",
                 std::chrono::duration<double>(Clock::now() - t0).count());
-  localizer_log().info("mesh " + settings_.mesh + " and " + backend_->name() +
+  localizer_log().info("mesh " + settings_.mesh + " and " + model_.backend->name() +
                        " backend ready in " + buf);
 }
 

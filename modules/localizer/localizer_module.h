@@ -84,10 +84,7 @@ class LocalizerModule : public ports::RFModule {
   void open_ports();
 
   LocalizerSettings settings_;
-  std::shared_ptr<const geometry::ExactBackend> exact_;
-  std::shared_ptr<const geometry::GridBackend> grid_;
-  std::optional<mupf::FreeSpace> free_space_;  // with a [localize] viewpoint
-  std::shared_ptr<const geometry::NearestPointBackend> backend_;
+  mupf::ObjectModel model_;  // backends and free-space term, built once (build_backend)
 
   ports::BufferedPort<CloudMessage> cloud_in_;
   ports::BufferedPort<ports::Bottle> contacts_in_;

@@ -5,8 +5,7 @@
 
 #include "estimate_message.h"
 #include "localizer_module.h"
-#include "vtloc/mupf/localizer.h"
-#include "vtloc/mupf/preprocessing.h"
+#include "vtloc/mupf/localization_setup.h"
 #include "vtloc/ports/rpc_commands.h"
 #include "vtloc/ports/rpc_reply.h"
 
@@ -88,48 +87,28 @@ void LocalizerModule::rpc_localize(ports::Bottle& reply) {
     particles = particles_;
     ++localizations_;
   }
-  const CloudPreprocessing& pre = settings_.preprocessing;
   const std::size_t received = cloud.size();
-  if (pre.voxel > 0) cloud = mupf::voxel_downsample(cloud, pre.voxel);
-  if (pre.outlier_neighbours > 0 && cloud.size() > static_cast<std::size_t>(pre.outlier_neighbours))
-    cloud = mupf::remove_statistical_outliers(cloud, pre.outlier_neighbours, pre.outlier_std_ratio);
-  cloud = mupf::evenly_spaced_subset(cloud, pre.max_points);
-  if (cloud.empty()) {
-    fail(reply, "no points left after preprocessing");
-    return;
-  }
-
-  mupf::FilterConfig config = settings_.filter;
-  config.particles = particles;
-  if (settings_.prior_center_from_cloud) {
-    geometry::Vector3 c = geometry::Vector3::Zero();
-    for (const auto& p : cloud) c += p;
-    config.prior.center = c / static_cast<double>(cloud.size());
-  }
-  mupf::LocalizerOptions options = settings_.localize;
-  options.refine_backend = exact_;
-  if (free_space_) {
-    const double offset = options.free_space.offset;  // configured; the rest is the mesh's
-    options.free_space = *free_space_;
-    options.free_space.offset = offset;
-  }
-  localizer_log().info("localize: " + std::to_string(cloud.size()) + " of " +
-                       std::to_string(received) + " points, " + std::to_string(particles) +
-                       " particles, " + std::to_string(options.steps) + " steps");
+  mupf::LocalizationSetup setup = settings_.localization;
+  setup.filter.particles = particles;
   const auto t0 = Clock::now();
   const mupf::ProgressFn progress = [this](int k, int n) {
     localize_step_ = k;
     if (k == n || k % 10 == 0)
       localizer_log().info("localize: step " + std::to_string(k) + "/" + std::to_string(n));
   };
-  mupf::LocalizationResult result;
+  mupf::LocalizationRun run;
   try {
-    result = mupf::localize(config, backend_, cloud, {}, options, progress, stop);
+    run = mupf::run_localization(model_, setup, std::move(cloud), {}, progress, stop);
   } catch (const std::exception& e) {
     localizer_log().warn(std::string("localize failed: ") + e.what());
     fail(reply, std::string("localisation failed: ") + e.what());
     return;
   }
+  const mupf::LocalizationResult& result = run.result;
+  const mupf::LocalizerOptions& options = setup.schedule;
+  localizer_log().info("localize: " + std::to_string(run.cloud_points) + " of " +
+                       std::to_string(received) + " points, " + std::to_string(particles) +
+                       " particles, " + std::to_string(options.steps) + " steps");
   const double seconds = std::chrono::duration<double>(Clock::now() - t0).count();
   if (result.cancelled) {
     std::string why;
@@ -161,7 +140,7 @@ void LocalizerModule::rpc_localize(ports::Bottle& reply) {
   ok(reply);
   append_estimate(reply, estimate.pose, estimate.steps);
   add_pair(reply, "performance_index", result.performance_index);
-  add_pair(reply, "points", cloud.size());
+  add_pair(reply, "points", run.cloud_points);
   add_pair(reply, "particles", particles);
   add_pair(reply, "time_s", seconds);
 }
@@ -190,12 +169,13 @@ void LocalizerModule::rpc_tactile_on(ports::Bottle& reply) {
     fail(reply, "no estimate yet: send localize first");
     return;
   }
-  mupf::FilterConfig config = settings_.filter;
+  mupf::FilterConfig config = settings_.localization.filter;
   config.particles = particles_;
-  config.seed = settings_.filter.seed + 1000003ull * ++tracking_starts_;  // distinct, reproducible
+  config.seed = settings_.localization.filter.seed +
+                1000003ull * ++tracking_starts_;  // distinct, reproducible
   try {
-    tracker_ =
-        std::make_unique<TactileTracker>(config, settings_.tracking, backend_, estimate_->pose);
+    tracker_ = std::make_unique<TactileTracker>(config, settings_.tracking, model_.backend,
+                                                estimate_->pose);
   } catch (const std::exception& e) {
     fail(reply, std::string("cannot start tracking: ") + e.what());
     return;

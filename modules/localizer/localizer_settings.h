@@ -1,6 +1,7 @@
 #pragma once
 // Everything vtloc-localizer reads from its ResourceFinder, validated once into plain structs
-// (mupf's FilterConfig and LocalizerOptions plus the module's own limits). Unknown keys, wrong
+// (mupf's LocalizationSetup, the one assembly vtloc-localize uses too, plus the module's own
+// limits). Unknown keys, wrong
 // types and out-of-range values throw (ConfigError or std::invalid_argument) with one line that
 // names the file, the group and the key.
 #include <cstddef>
@@ -9,18 +10,10 @@
 #include <vector>
 
 #include "vtloc/mupf/filter_config.h"
-#include "vtloc/mupf/localizer.h"
+#include "vtloc/mupf/localization_setup.h"
 #include "vtloc/ports/resource_finder.h"
 
 namespace vtloc::localizer {
-
-/// Cloud preprocessing before a visual localisation ([localize] group).
-struct CloudPreprocessing {
-  double voxel = 0.0;          // m; voxel-grid downsampling, 0 = off
-  int outlier_neighbours = 0;  // statistical outlier removal: k, 0 = off
-  double outlier_std_ratio = 2.0;
-  std::size_t max_points = 1000;  // evenly spaced subset kept for the filter
-};
 
 /// Tactile tracking ([tracking] group): the filter restarted around the visual estimate.
 struct TrackingSettings {
@@ -43,9 +36,7 @@ struct LocalizerSettings {
   std::string name = "vtloc-localizer";   // port prefix: /<name>/cloud:i, ...
   std::string mesh = "thesis_box";        // preset name or mesh file
   std::optional<double> mesh_size;        // rescale a mesh file to this largest side (m)
-  std::string backend = "grid";           // grid | exact
-  double grid_cell = 0.003;               // m
-  double grid_margin = 0.12;              // m
+  mupf::BackendSetup backend;             // grid | exact, cell, margin
   double period = 0.02;                   // s between module cycles
   std::size_t max_cloud_points = 200000;  // larger clouds are refused (bounded memory)
   std::size_t max_contacts = 64;
@@ -53,11 +44,9 @@ struct LocalizerSettings {
   double max_coordinate = 10.0;  // m; points farther from the origin are dropped
   double publish_period = 0.1;   // s between repeated estimate:o writes (0: changes only)
 
-  mupf::FilterConfig filter;
-  bool prior_center_from_cloud = true;  // [filter] prior_center absent: centroid of the cloud
-  mupf::LocalizerOptions localize;
-  std::optional<geometry::Vector3> viewpoint;  // enables the free-space term
-  CloudPreprocessing preprocessing;
+  // [filter] and [localize]: the library's one localisation assembly (its defaults are the
+  // fallbacks); [filter] also seeds the tracking filter. prior_center_from_data: no prior_center.
+  mupf::LocalizationSetup localization;
   TrackingSettings tracking;
 };
 
@@ -65,10 +54,9 @@ struct LocalizerSettings {
 /// --group::key all go through the same validation.
 LocalizerSettings read_settings(const ports::ResourceFinder& rf);
 
-/// The keys accepted at the top level and in each group (for --help and tests).
+/// The keys accepted at the top level and in [tracking] ([filter] and [localize]:
+/// settings::filter_keys(), settings::localize_keys()).
 const std::vector<std::string>& top_level_keys();
-const std::vector<std::string>& filter_keys();
-const std::vector<std::string>& localize_keys();
 const std::vector<std::string>& tracking_keys();
 
 }  // namespace vtloc::localizer

@@ -24,7 +24,11 @@ std::string why(const vp::Bottle& b) { return b.get(1).asString(); }
 class ControllerEnv : public ModuleEnv {
  protected:
   void start_simulator() {
-    sim_ = start({"vtloc-simulator", "--seed", "3"});
+    // Instrumented daemons compute several times slower: the world runs as much slower, so
+    // that the filter gets as many steps per simulated second as in Release (the controller's
+    // phases and the localizer's integration follow the robot's time stamps).
+    const double factor = 1.0 / timeout_scale();
+    sim_ = start({"vtloc-simulator", "--seed", "3", "--real_time_factor", std::to_string(factor)});
     ASSERT_TRUE(wait_registered(kSimulator));
   }
   void start_localizer() {
@@ -172,7 +176,9 @@ TEST_F(ControllerEnv, LocalizerKilledDuringAPushStopsTheHand) {
   vp::Bottle pushed;
   std::thread push([&] { pushed = call(*ctl, "push"); });
   auto watcher = rpc_client(kController);
-  for (int i = 0; i < 400 && call(*watcher, "status").find("phase").asString() != "push"; ++i)
+  for (int i = 0; i < scaled_attempts(400) &&
+                  call(*watcher, "status").find("phase").asString() != "push";
+       ++i)
     std::this_thread::sleep_for(10ms);
   loc_->signal(SIGKILL);
   loc_->wait();

@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "module_fixture.h"
+#include "vtloc/geometry/point_cloud.h"
 
 using namespace vtloc::test;
 using namespace std::chrono_literals;
@@ -456,5 +457,77 @@ TEST_F(ModuleEnv, StopResetAndQuitCancelARunningLocalisation) {
   EXPECT_EQ(quit.get(1).asString().rfind("cancelled (the module is stopping) after ", 0), 0u)
       << quit.toString();
   EXPECT_LT(steps_done(quit), 10000);
+  EXPECT_EQ(loc->wait(), 0);
+}
+
+// One assembly (mupf::run_localization): the same cloud and configuration file through RPC
+// `localize` and through `vtloc-localize --config` give the same pose, to 1e-9 (the cloud is
+// rounded to float32 first, as the port carries it). The file changes defaults of every part
+// (filter, noise, prior, schedule, preprocessing) and turns the final refinement off, so that a
+// setting one side ignored would show in the pose.
+TEST_F(ModuleEnv, LocalizeOverRpcEqualsTheCommandLineTool) {
+  const std::string config = write_file("localizer.ini", R"(
+mesh thesis_box
+backend grid
+grid_cell 0.004
+[filter]
+particles 80
+seed 5
+visual_sigma 0.004
+visual_outlier_probability 0.05
+robust_update_scale 2.5
+prior_radius 0.15
+[localize]
+steps 12
+points_per_step 30
+sigma_start 0.02
+refine_iterations 0
+max_points 700
+[tracking]
+particles 50
+)")
+                                 .string();
+  auto loc = start({"vtloc-localizer", "--from", config});
+  ASSERT_TRUE(wait_registered(kRpc));
+  auto rpc = rpc_client(kRpc);
+
+  std::vector<vg::Vector3> cloud = visible_box_cloud(box_truth(), 1500, 0.004, 21);
+  for (auto& p : cloud)
+    p = vg::Vector3(static_cast<float>(p.x()), static_cast<float>(p.y()),
+                    static_cast<float>(p.z()));
+  vg::PointCloud ply;
+  ply.points = cloud;
+  const auto ply_path = home_ / "cloud.ply";
+  vg::write_ply_cloud(ply, ply_path.string());
+
+  vp::Port out;
+  out.open("/test/cloud:o", port_options());
+  ASSERT_TRUE(connect("/test/cloud:o", "/vtloc-localizer/cloud:i"));
+  ASSERT_TRUE(out.write(to_point_cloud(cloud)));
+  ASSERT_TRUE(wait_status(*rpc, "clouds", 1));
+  const vp::Bottle r = call(*rpc, "localize");
+  ASSERT_EQ(r.get(0).asString(), "ok") << r.toString();
+  const auto daemon_pose = pose_from(r, 1);
+  ASSERT_TRUE(daemon_pose) << r.toString();
+  EXPECT_EQ(r.find("points").asInt64(), 700);
+
+  const auto [rc, text] =
+      run_captured((bin_ / "vtloc-localize").string() + " --mesh thesis_box --config " + config +
+                   " --cloud " + ply_path.string() + " --quiet --json");
+  ASSERT_EQ(rc, 0) << text;
+  const auto j = nlohmann::json::parse(text);
+  EXPECT_EQ(j["cloud_points"].get<int>(), 700);
+  EXPECT_EQ(j["particles"].get<int>(), 80);
+  vg::Pose tool_pose;
+  tool_pose.position = vg::Vector3(j["position"][0].get<double>(), j["position"][1].get<double>(),
+                                   j["position"][2].get<double>());
+  const auto& q = j["quaternion_xyzw"];
+  tool_pose.orientation = Eigen::Quaterniond(q[3].get<double>(), q[0].get<double>(),
+                                             q[1].get<double>(), q[2].get<double>());
+  EXPECT_LT((tool_pose.position - daemon_pose->position).norm(), 1e-9);
+  EXPECT_LT(tool_pose.orientation.angularDistance(daemon_pose->orientation), 1e-9);
+  // Both are a real localisation, not two equal failures.
+  EXPECT_LT(pose_error(*daemon_pose, box_truth()).translation_m, 0.015);
+  EXPECT_EQ(call(*rpc, "quit").toString(), "[bye]");
   EXPECT_EQ(loc->wait(), 0);
 }

@@ -106,7 +106,7 @@ inline PoseError pose_error(const vg::Pose& estimate, const vg::Pose& truth) {
 /// Waits (bounded) until the name server lists the connection from -> to.
 inline bool wait_connected(const vp::NameServerAddress& addr, const std::string& from,
                            const std::string& to) {
-  for (int i = 0; i < 600; ++i) {
+  for (int i = 0; i < test::scaled_attempts(600); ++i) {
     if (vp::connection_carrier(vp::NameClient(addr), from, to)) return true;
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
@@ -134,7 +134,7 @@ class ModuleEnv : public YarpEnv {
 
   /// Polls `status` until `key` has at least `value` (bounded; a hang guard, not a timing test).
   bool wait_status(vp::RpcClient& c, const std::string& key, double value) {
-    for (int i = 0; i < 400; ++i) {
+    for (int i = 0; i < test::scaled_attempts(400); ++i) {
       const vp::Bottle s = call(c, "status");
       if (s.find(key).asFloat64(-1) >= value) return true;
       std::this_thread::sleep_for(std::chrono::milliseconds(25));
@@ -150,7 +150,7 @@ class ModuleEnv : public YarpEnv {
 
   /// The next message on `in` within a bounded wait.
   vp::Bottle* read_within(vp::BufferedPort<vp::Bottle>& in, int attempts = 400) {
-    for (int i = 0; i < attempts; ++i) {
+    for (int i = 0; i < test::scaled_attempts(attempts); ++i) {
       if (vp::Bottle* b = in.read(false)) return b;
       std::this_thread::sleep_for(std::chrono::milliseconds(25));
     }

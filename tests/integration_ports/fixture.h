@@ -5,11 +5,13 @@
 
 #include <chrono>
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <thread>
 
 #include "../support/child_process.h"
+#include "../support/timeout_scale.h"
 #include "vtloc/ports/name_client.h"
 #include "vtloc/ports/port_core.h"
 
@@ -37,16 +39,18 @@ class YarpEnv : public ::testing::Test {
     server_->wait();
     std::filesystem::remove_all(home_);
   }
-  std::unique_ptr<ChildProcess> start(std::vector<std::string> argv) {
+  std::unique_ptr<ChildProcess> start(std::vector<std::string> argv,
+                                      const std::map<std::string, std::string>& extra_env = {}) {
     argv[0] = (bin_ / argv[0]).string();
     ChildOptions options;
     options.env = {{"YARP_CONFIG_HOME", home_.string()}, {"VTLOC_PORTS_LOG", "warn"}};
+    for (const auto& [k, v] : extra_env) options.env[k] = v;
     return std::make_unique<ChildProcess>(argv, options);
   }
   // Waits (bounded) until `name` is registered.
   bool wait_registered(const std::string& name) {
     ports::NameClient nc(addr_);
-    for (int i = 0; i < 400; ++i) {
+    for (int i = 0; i < test::scaled_attempts(400); ++i) {
       if (nc.query(name)) return true;
       std::this_thread::sleep_for(std::chrono::milliseconds(25));
     }
@@ -54,7 +58,7 @@ class YarpEnv : public ::testing::Test {
   }
   bool wait_unregistered(const std::string& name) {
     ports::NameClient nc(addr_);
-    for (int i = 0; i < 400; ++i) {
+    for (int i = 0; i < test::scaled_attempts(400); ++i) {
       if (!nc.query(name)) return true;
       std::this_thread::sleep_for(std::chrono::milliseconds(25));
     }

@@ -3,7 +3,9 @@
 
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -12,51 +14,69 @@
 #include <vector>
 
 #include "../common/cli_numbers.h"
-#include "vtloc/geometry/exact_backend.h"
-#include "vtloc/geometry/grid_backend.h"
 #include "vtloc/geometry/object_library.h"
 #include "vtloc/geometry/point_cloud.h"
-#include "vtloc/mupf/free_space.h"
-#include "vtloc/mupf/localizer.h"
+#include "vtloc/mupf/localization_setup.h"
 #include "vtloc/mupf/preprocessing.h"
+#include "vtloc/ports/ini_error.h"
+#include "vtloc/ports/resource_finder.h"
+#include "vtloc/settings/localization_settings.h"
 
 using namespace vtloc;
 
 namespace {
 
-const char* kHelp = R"(usage: vtloc-localize --mesh FILE|PRESET --cloud FILE.ply [options]
+// The defaults shown are the library's (mupf::LocalizationSetup), the daemon's fallbacks too.
+std::string help_text() {
+  const mupf::LocalizationSetup d;
+  const mupf::BackendSetup b;
+  char buf[4096];
+  std::snprintf(
+      buf, sizeof buf, R"(usage: vtloc-localize --mesh FILE|PRESET --cloud FILE.ply [options]
        vtloc-localize --mesh FILE|PRESET --contacts FILE.csv [options]
 
-Localises a static object with the memory unscented particle filter and prints its pose.
+Localises a static object with the memory unscented particle filter and prints its pose. The
+filter is assembled as the localizer daemon assembles it for RPC `localize`
+(mupf::run_localization): the same cloud and settings give the same pose through either.
 
   --mesh FILE|PRESET       object mesh (OFF/OBJ/PLY/STL, recentred at its bounding-box centre) or
                            a preset: thesis_box, rice_box, book, bottle
   --mesh-size M            rescale the mesh file to this largest dimension (m)
   --cloud FILE.ply         visual point cloud (root frame, m)
   --contacts FILE.csv      contact points, one "x,y,z" per line (root frame, m)
+  --config FILE.ini        read the backend keys and the [filter] and [localize] groups of a
+                           vtloc-localizer configuration (conf/contexts/vtloc/localizer.ini); its
+                           other keys and groups are the daemon's and are ignored here; the
+                           options below override the file
   --prior-center x,y,z     centre of the position prior (default: centroid of the cloud, or of
                            the contacts when there is no cloud)
-  --prior-radius R         half side of the position prior cube (default 0.4 m)
+  --prior-radius R         half side of the position prior cube (default %g m)
   --prior-rotation thesis|full
                            thesis: Euler ZYX angles each uniform in +-pi/2 (default);
                            full: rotation uniform on SO(3)
-  --particles N            number of particles (default 400)
-  --steps K                localisation steps over the data (default 30)
+  --particles N            number of particles (default %d)
+  --steps K                localisation steps over the data (default %d)
   --rotation-hypotheses K  after refining, also refine the estimate turned about each of its
                            axes by multiples of 360/K degrees and keep a clearly better fit
-                           (default 12; 0 disables)
-  --sigma-visual S         visual noise (default 0.005 m); --sigma-tactile S (default 0.003 m)
-  --backend grid|exact     nearest-point backend (default grid, 3 mm cells, 0.12 m margin); the
+                           (default %d; 0 disables)
+  --max-points N           evenly spaced subset of the cloud given to the filter (default %zu)
+  --sigma-visual S         visual noise (default %g m); --sigma-tactile S (default %g m)
+  --backend grid|exact     nearest-point backend (default grid, %g mm cells, %g m margin); the
                            final refinement always uses the exact backend
   --viewpoint x,y,z        camera position of the cloud (root frame): enables the free-space
                            term (the ray from each point to the camera must not cross the object;
                            open meshes too)
-  --seed S                 random seed (default 1)
-  --threads T              worker threads (default: all cores)
+  --seed S                 random seed (default %llu)
+  --threads T              worker threads (default: all cores; the result does not depend on it)
   --json                   print one JSON object instead of text
   --quiet                  no progress on stderr
   --help                   this text
-)";
+)",
+      d.filter.prior.radius, d.filter.particles, d.schedule.steps, d.schedule.rotation_hypotheses,
+      d.preprocessing.max_points, d.filter.visual.sigma, d.filter.tactile.sigma, 1000 * b.grid_cell,
+      b.grid_margin, static_cast<unsigned long long>(d.filter.seed));
+  return buf;
+}
 
 [[noreturn]] void usage_error(const std::string& msg) {
   std::fprintf(stderr, "vtloc-localize: %s (see --help)\n", msg.c_str());
@@ -89,23 +109,28 @@ long parse_count(const std::string& flag, const std::string& v, long lo) {
   }
 }
 
-geometry::Vector3 centroid(const std::vector<geometry::Vector3>& pts) {
-  geometry::Vector3 c = geometry::Vector3::Zero();
-  for (const auto& p : pts) c += p;
-  return c / static_cast<double>(pts.size());
+// The setup a --config file describes, over the library's defaults.
+void read_config(const std::string& path, mupf::LocalizationSetup& setup,
+                 mupf::BackendSetup& backend) {
+  if (!std::filesystem::is_regular_file(path))
+    throw std::runtime_error(path + ": no such configuration file");
+  ports::ResourceFinder rf;
+  rf.configure({"--from", std::filesystem::absolute(path).string()});
+  backend = settings::read_backend(rf, backend);
+  settings::read_localization(rf, setup, std::numeric_limits<int>::max());
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string mesh_spec, cloud_path, contacts_path, backend_name = "grid", rotation = "thesis";
-  std::optional<double> mesh_size;
+  std::string mesh_spec, cloud_path, contacts_path, config_path;
+  std::optional<std::string> backend_name, rotation;
+  std::optional<double> mesh_size, prior_radius, sigma_visual, sigma_tactile;
   std::optional<geometry::Vector3> prior_center, viewpoint;
-  double prior_radius = 0.4;
-  long particles = 400, steps = 30, threads = 0, hypotheses = 12;
-  unsigned long long seed = 1;
+  std::optional<long> particles, steps, hypotheses, max_points;
+  std::optional<unsigned long long> seed;
+  long threads = 0;
   bool json = false, quiet = false;
-  mupf::FilterConfig cfg;
   std::vector<std::string> args(argv + 1, argv + argc);
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
@@ -115,7 +140,7 @@ int main(int argc, char** argv) {
     };
     auto integer = [&](long lo) { return parse_count(a, value(), lo); };
     if (a == "--help" || a == "-h") {
-      std::fputs(kHelp, stdout);
+      std::fputs(help_text().c_str(), stdout);
       return 0;
     } else if (a == "--mesh")
       mesh_spec = value();
@@ -125,6 +150,8 @@ int main(int argc, char** argv) {
       cloud_path = value();
     else if (a == "--contacts")
       contacts_path = value();
+    else if (a == "--config")
+      config_path = value();
     else if (a == "--prior-center")
       prior_center = parse_vec3(a, value());
     else if (a == "--viewpoint")
@@ -139,14 +166,16 @@ int main(int argc, char** argv) {
       steps = integer(1);
     else if (a == "--rotation-hypotheses")
       hypotheses = integer(0);
+    else if (a == "--max-points")
+      max_points = integer(1);
     else if (a == "--seed")
       seed = static_cast<unsigned long long>(integer(0));
     else if (a == "--threads")
       threads = integer(1);
     else if (a == "--sigma-visual")
-      cfg.visual.sigma = parse_double(a, value());
+      sigma_visual = parse_double(a, value());
     else if (a == "--sigma-tactile")
-      cfg.tactile.sigma = parse_double(a, value());
+      sigma_tactile = parse_double(a, value());
     else if (a == "--backend")
       backend_name = value();
     else if (a == "--json")
@@ -158,14 +187,39 @@ int main(int argc, char** argv) {
   }
   if (mesh_spec.empty()) usage_error("--mesh is required");
   if (cloud_path.empty() && contacts_path.empty()) usage_error("--cloud or --contacts is required");
-  if (rotation != "thesis" && rotation != "full")
-    usage_error("--prior-rotation must be thesis or full, got '" + rotation + "'");
-  if (backend_name != "grid" && backend_name != "exact")
-    usage_error("--backend must be grid or exact, got '" + backend_name + "'");
+  if (rotation && *rotation != "thesis" && *rotation != "full")
+    usage_error("--prior-rotation must be thesis or full, got '" + *rotation + "'");
+  if (backend_name && *backend_name != "grid" && *backend_name != "exact")
+    usage_error("--backend must be grid or exact, got '" + *backend_name + "'");
   std::optional<tbb::global_control> limit;
   if (threads > 0) limit.emplace(tbb::global_control::max_allowed_parallelism, threads);
   try {
     const auto t0 = std::chrono::steady_clock::now();
+    // The setup: the library's defaults, then the file, then the options.
+    mupf::LocalizationSetup setup;
+    mupf::BackendSetup backend;
+    if (!config_path.empty()) read_config(config_path, setup, backend);
+    mupf::FilterConfig& cfg = setup.filter;
+    if (backend_name)
+      backend.kind = *backend_name == "grid" ? mupf::BackendKind::grid : mupf::BackendKind::exact;
+    if (particles) cfg.particles = static_cast<int>(*particles);
+    if (seed) cfg.seed = *seed;
+    if (prior_radius) cfg.prior.radius = *prior_radius;
+    if (rotation)
+      cfg.prior.rotation =
+          *rotation == "full" ? mupf::PriorRotation::full : mupf::PriorRotation::thesis;
+    if (sigma_visual) cfg.visual.sigma = *sigma_visual;
+    if (sigma_tactile) cfg.tactile.sigma = *sigma_tactile;
+    if (prior_center) {
+      cfg.prior.center = *prior_center;
+      setup.prior_center_from_data = false;
+    }
+    if (steps) setup.schedule.steps = static_cast<int>(*steps);
+    if (hypotheses) setup.schedule.rotation_hypotheses = static_cast<int>(*hypotheses);
+    if (max_points) setup.preprocessing.max_points = static_cast<std::size_t>(*max_points);
+    if (viewpoint) setup.viewpoint = viewpoint;
+    cfg.validate();
+
     const geometry::TriangleMesh mesh = geometry::resolve_object(mesh_spec, mesh_size);
     std::vector<geometry::Vector3> cloud, contacts;
     if (!cloud_path.empty())
@@ -176,36 +230,18 @@ int main(int argc, char** argv) {
       throw std::runtime_error(cloud_path + ": no finite points");
     if (!contacts_path.empty() && contacts.empty())
       throw std::runtime_error(contacts_path + ": no finite points");
-    auto exact = std::make_shared<geometry::ExactBackend>(mesh);
-    std::shared_ptr<const geometry::NearestPointBackend> backend = exact;
-    std::shared_ptr<const geometry::GridBackend> grid;
-    if (backend_name == "grid") {
-      geometry::GridOptions g;
-      g.cell_size = 0.003;
-      g.margin = 0.12;  // far-away particles stay on the grid (outside it the exact one answers)
-      grid = std::make_shared<geometry::GridBackend>(exact, g);
-      backend = grid;
-    }
-    cfg.particles = static_cast<int>(particles);
-    cfg.seed = seed;
-    cfg.prior.center = prior_center ? *prior_center : centroid(cloud.empty() ? contacts : cloud);
-    cfg.prior.radius = prior_radius;
-    cfg.prior.rotation =
-        rotation == "full" ? mupf::PriorRotation::full : mupf::PriorRotation::thesis;
-    cfg.validate();
-    mupf::LocalizerOptions opt;
-    opt.steps = static_cast<int>(steps);
-    opt.rotation_hypotheses = static_cast<int>(hypotheses);
-    opt.refine_backend = exact;
+    const std::size_t cloud_received = cloud.size();
     // Closed meshes: the probes' signed distance; open ones: rays from the probes to the camera.
-    if (viewpoint) opt.free_space = mupf::make_free_space(exact, grid, *viewpoint);
+    const mupf::ObjectModel model = mupf::build_object_model(mesh, backend, setup.viewpoint);
     mupf::ProgressFn progress;
     if (!quiet)
       progress = [](int k, int n) {
         std::fprintf(stderr, "\rvtloc-localize: step %d/%d", k, n);
         if (k == n) std::fputc('\n', stderr);
       };
-    const mupf::LocalizationResult r = mupf::localize(cfg, backend, cloud, contacts, opt, progress);
+    const mupf::LocalizationRun run =
+        mupf::run_localization(model, setup, std::move(cloud), contacts, progress);
+    const mupf::LocalizationResult& r = run.result;
     const double time_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const auto& q = r.map.orientation;
@@ -220,9 +256,10 @@ int main(int argc, char** argv) {
       j["mean_position"] = {r.mean.position.x(), r.mean.position.y(), r.mean.position.z()};
       j["particles"] = cfg.particles;
       j["steps"] = r.steps;
-      j["backend"] = backend_name;
-      j["cloud_points"] = cloud.size();
-      j["contact_points"] = contacts.size();
+      j["backend"] = backend.kind == mupf::BackendKind::grid ? "grid" : "exact";
+      j["cloud_points"] = run.cloud_points;  // given to the filter (after preprocessing)
+      j["cloud_points_read"] = cloud_received;
+      j["contact_points"] = run.contact_points;
       std::cout << j.dump() << "\n";
     } else {
       std::printf("position (m):         %.6f %.6f %.6f\n", r.map.position.x(), r.map.position.y(),
