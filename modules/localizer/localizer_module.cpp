@@ -24,6 +24,7 @@ bool LocalizerModule::configure(ports::ResourceFinder& rf) {
   settings_ = read_settings(rf);  // throws with the file, group and key
   setName(settings_.name);
   particles_ = settings_.localization.filter.particles;
+  recorder_ = std::make_unique<Recorder>(settings_.output_dir, settings_.max_record_clouds);
   build_backend();
   open_ports();
   localizer_log().info("ready: " + rpc_.name() +
@@ -77,6 +78,7 @@ void LocalizerModule::on_cloud(CloudMessage& m) {
     return;
   }
   if (s.dropped > 0) cloud_log_.ignored(s.dropped_note() + " (the others are kept)");
+  record_input(s.points, true);
   std::lock_guard<std::mutex> lock(mutex_);
   cloud_ = std::move(s.points);
   cloud_from_point_cloud_ = m.from_point_cloud;
@@ -94,6 +96,7 @@ void LocalizerModule::on_contacts(ports::Bottle& b) {
     contacts_log_.ignored(s.dropped_note() + " (the whole set is ignored)");
     return;  // one bad contact makes the whole set suspect
   }
+  record_input(s.points, false);
   std::lock_guard<std::mutex> lock(mutex_);
   contacts_ = std::move(s.points);
   ++contacts_seq_;
@@ -146,10 +149,15 @@ bool LocalizerModule::updateModule() {
       const Points* contacts = contacts_seq_ != contacts_used_seq_ ? &contacts_ : nullptr;
       contacts_used_seq_ = contacts_seq_;
       try {
-        if (tracker_->cycle(motion, contacts) != TactileTracker::Step::none) {
+        const TactileTracker::Step step = tracker_->cycle(motion, contacts);
+        if (step != TactileTracker::Step::none) {
           estimate_ = Estimate{tracker_->estimate(), steps_offset_ + tracker_->steps(),
                                estimate_ ? estimate_->performance_index : -1.0};
           changed = estimate_;
+          const bool touched = step == TactileTracker::Step::contacts;
+          record_step(touched ? "contacts" : "prediction", estimate_->pose,
+                      tracker_->last_effective_sample_size(), 0, touched ? contacts->size() : 0,
+                      motion_time_);
         }
       } catch (const std::exception& e) {
         localizer_log().warn(std::string("tactile tracking stopped: ") + e.what());
@@ -171,6 +179,37 @@ bool LocalizerModule::updateModule() {
   return true;
 }
 
+void LocalizerModule::record_input(const Points& points, bool cloud) {
+  std::lock_guard<std::mutex> lock(record_mutex_);
+  if (!recorder_ || !recorder_->active()) return;
+  const double t = std::chrono::duration<double>(Clock::now() - record_start_).count();
+  try {
+    if (cloud)
+      recorder_->cloud(t, points);
+    else
+      recorder_->contacts(t, points);
+  } catch (const std::exception& e) {
+    localizer_log().warn(std::string("recording stopped: ") + e.what());
+    recorder_->stop();
+  }
+}
+
+void LocalizerModule::record_step(const std::string& mode, const geometry::Pose& estimate,
+                                  double n_eff, std::size_t points, std::size_t contacts,
+                                  std::optional<double> robot_time) {
+  std::lock_guard<std::mutex> lock(record_mutex_);
+  if (!recorder_ || !recorder_->active()) return;
+  RecordedStep r;
+  r.time = std::chrono::duration<double>(Clock::now() - record_start_).count();
+  r.robot_time = robot_time;
+  r.mode = mode;
+  r.estimate = estimate;
+  r.effective_sample_size = n_eff;
+  r.points = points;
+  r.contacts = contacts;
+  recorder_->step(r);
+}
+
 void LocalizerModule::publish(const Estimate& e) {
   std::lock_guard<std::mutex> lock(publish_mutex_);
   ports::Bottle& b = estimate_out_.prepare();
@@ -190,6 +229,10 @@ bool LocalizerModule::interruptModule() {
 }
 
 bool LocalizerModule::close() {
+  {
+    std::lock_guard<std::mutex> lock(record_mutex_);
+    if (recorder_) recorder_->stop();
+  }
   cloud_in_.close();
   contacts_in_.close();
   velocity_in_.close();

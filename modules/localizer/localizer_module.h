@@ -23,6 +23,7 @@
 
 #include "localizer_settings.h"
 #include "point_messages.h"
+#include "recorder.h"
 #include "tactile_tracker.h"
 #include "vtloc/geometry/exact_backend.h"
 #include "vtloc/geometry/grid_backend.h"
@@ -74,6 +75,13 @@ class LocalizerModule : public ports::RFModule {
   void rpc_get_estimate(ports::Bottle& reply);
   void rpc_set_particles(const ports::Bottle& command, ports::Bottle& reply);
   void rpc_status(ports::Bottle& reply);
+  void rpc_record_start(const ports::Bottle& command, ports::Bottle& reply);
+  void rpc_record_stop(ports::Bottle& reply);
+  /// A received cloud or contact set into the recording, if one runs (takes record_mutex_).
+  void record_input(const Points& points, bool cloud);
+  /// A step row when recording (takes record_mutex_); `mode` localize | contacts | prediction.
+  void record_step(const std::string& mode, const geometry::Pose& estimate, double n_eff,
+                   std::size_t points, std::size_t contacts, std::optional<double> robot_time);
 
   /// Requests the running localisation (if any) to stop; it replies [fail] "cancelled (why) ...".
   /// Returns whether one was running. Takes mutex_.
@@ -117,6 +125,10 @@ class LocalizerModule : public ports::RFModule {
   std::optional<Estimate> estimate_;
   std::uint64_t steps_offset_ = 0;  // steps before the current tracker started
   std::unique_ptr<TactileTracker> tracker_;
+
+  std::mutex record_mutex_;  // guards recorder_ (taken after mutex_ when both are needed)
+  std::unique_ptr<Recorder> recorder_;
+  Clock::time_point record_start_{};
   Clock::time_point last_cycle_{};
   std::stop_source localize_stop_;  // of the running localisation
   std::string cancel_reason_;

@@ -39,6 +39,11 @@ ports::rpc::CommandTable LocalizerModule::make_commands() {
        [this](const Bottle& command, Bottle& reply) { rpc_set_particles(command, reply); }},
       {"status", "status: mode, estimate, inputs and counters",
        [this](const Bottle&, Bottle& reply) { rpc_status(reply); }},
+      {"record-start",
+       "record-start NAME: record every step, cloud and contact set into output_dir/NAME",
+       [this](const Bottle& command, Bottle& reply) { rpc_record_start(command, reply); }},
+      {"record-stop", "record-stop: close the recording; replies with the rows written",
+       [this](const Bottle&, Bottle& reply) { rpc_record_stop(reply); }},
   });
 }
 
@@ -137,6 +142,8 @@ void LocalizerModule::rpc_localize(ports::Bottle& reply) {
                 "localize: done in %.2f s, position %.4f %.4f %.4f, performance index %.4f m",
                 seconds, p.x(), p.y(), p.z(), result.performance_index);
   localizer_log().info(buf);
+  record_step("localize", estimate.pose, result.final_effective_sample_size, run.cloud_points, 0,
+              std::nullopt);
   ok(reply);
   append_estimate(reply, estimate.pose, estimate.steps);
   add_pair(reply, "performance_index", result.performance_index);
@@ -262,6 +269,46 @@ void LocalizerModule::rpc_status(ports::Bottle& reply) {
   add_pair(reply, "ignored", cloud_log_.total() + contacts_log_.total() + velocity_log_.total());
   add_pair(reply, "localizations", localizations_);
   add_pair(reply, "mesh", settings_.mesh);
+  std::lock_guard<std::mutex> record_lock(record_mutex_);
+  const bool recording = recorder_ && recorder_->active();
+  add_pair(reply, "recording",
+           recording ? recorder_->folder().filename().string() : std::string("none"));
+  add_pair(reply, "recorded_steps", recording ? recorder_->rows() : 0);
+}
+
+void LocalizerModule::rpc_record_start(const ports::Bottle& command, ports::Bottle& reply) {
+  if (command.size() != 2 || !command.get(1).isString()) {
+    fail(reply,
+         "usage: record-start NAME (a folder name inside " + settings_.output_dir.string() + ")");
+    return;
+  }
+  std::lock_guard<std::mutex> lock(record_mutex_);
+  try {
+    recorder_->start(command.get(1).asString());
+  } catch (const std::exception& e) {
+    fail(reply, e.what());
+    return;
+  }
+  record_start_ = Clock::now();
+  localizer_log().info("recording into " + recorder_->folder().string());
+  ok(reply);
+  add_pair(reply, "folder", recorder_->folder().string());
+}
+
+void LocalizerModule::rpc_record_stop(ports::Bottle& reply) {
+  std::lock_guard<std::mutex> lock(record_mutex_);
+  if (!recorder_->active()) {
+    fail(reply, "not recording: send record-start NAME first");
+    return;
+  }
+  const std::size_t clouds = recorder_->clouds();
+  const std::size_t rows = recorder_->stop();
+  localizer_log().info("recording stopped: " + std::to_string(rows) + " steps in " +
+                       recorder_->folder().string());
+  ok(reply);
+  add_pair(reply, "steps", rows);
+  add_pair(reply, "clouds", clouds);
+  add_pair(reply, "folder", recorder_->folder().string());
 }
 
 }  // namespace vtloc::localizer

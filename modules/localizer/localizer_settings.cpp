@@ -4,6 +4,7 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "vtloc/ports/output_path.h"
 #include "vtloc/ports/settings_reader.h"
 #include "vtloc/settings/localization_settings.h"
 
@@ -33,9 +34,10 @@ void read_tracking(const Group& g, LocalizerSettings& s) {
 
 const std::vector<std::string>& top_level_keys() {
   static const std::vector<std::string> k = {
-      "name",           "mesh",           "mesh_size",        "backend",      "grid_cell",
-      "grid_margin",    "period",         "max_cloud_points", "max_contacts", "max_particles",
-      "max_coordinate", "publish_period", "filter",           "localize",     "tracking"};
+      "name",           "mesh",           "mesh_size",        "backend",           "grid_cell",
+      "grid_margin",    "period",         "max_cloud_points", "max_contacts",      "max_particles",
+      "max_coordinate", "publish_period", "output_dir",       "max_record_clouds", "filter",
+      "localize",       "tracking"};
   return k;
 }
 const std::vector<std::string>& tracking_keys() {
@@ -67,6 +69,9 @@ LocalizerSettings read_settings(const ResourceFinder& rf) {
   s.max_particles = static_cast<int>(top.integer("max_particles", s.max_particles, 1, 1000000));
   s.max_coordinate = top.positive("max_coordinate", s.max_coordinate);
   s.publish_period = top.non_negative("publish_period", s.publish_period);
+  s.output_dir = ports::read_output_dir(top, "output_dir");
+  s.max_record_clouds = static_cast<std::size_t>(
+      top.integer("max_record_clouds", static_cast<std::int64_t>(s.max_record_clouds), 0, 1000000));
 
   settings::read_localization(rf, s.localization, s.max_particles);
   read_tracking(Group{rf, rf.findNestedResourceFinder("tracking"), "tracking"}, s);

@@ -5,6 +5,7 @@
 // types and out-of-range values throw (ConfigError or std::invalid_argument) with one line that
 // names the file, the group and the key.
 #include <cstddef>
+#include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
@@ -40,9 +41,11 @@ struct LocalizerSettings {
   double period = 0.02;                   // s between module cycles
   std::size_t max_cloud_points = 200000;  // larger clouds are refused (bounded memory)
   std::size_t max_contacts = 64;
-  int max_particles = 20000;     // bound for set-particles
-  double max_coordinate = 10.0;  // m; points farther from the origin are dropped
-  double publish_period = 0.1;   // s between repeated estimate:o writes (0: changes only)
+  int max_particles = 20000;             // bound for set-particles
+  double max_coordinate = 10.0;          // m; points farther from the origin are dropped
+  double publish_period = 0.1;           // s between repeated estimate:o writes (0: changes only)
+  std::filesystem::path output_dir;      // canonical; recordings go inside it (key default ".")
+  std::size_t max_record_clouds = 1000;  // clouds written per recording (rows go on)
 
   // [filter] and [localize]: the library's one localisation assembly (its defaults are the
   // fallbacks); [filter] also seeds the tracking filter. prior_center_from_data: no prior_center.

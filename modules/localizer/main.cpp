@@ -17,6 +17,8 @@ Unknown keys are errors. Main keys:
   mesh PRESET|FILE    object: thesis_box, rice_box, book, bottle, or a mesh file
   backend grid|exact  nearest-point backend (grid: grid_cell, grid_margin)
   period S            module cycle (tactile tracking steps), default 0.02 s
+  output_dir DIR      recordings go inside DIR (created; default: the working directory);
+                      max_record_clouds N clouds are written per recording (default 1000)
   [filter]            mupf FilterConfig: particles, seed, visual_sigma, tactile_sigma, ...
   [localize]          steps, points_per_step, sigma_start, max_points, voxel, viewpoint, ...
   [tracking]          particles, init_position_sigma, init_rotation_sigma_deg, process_noise,
@@ -28,8 +30,12 @@ Ports (prefix /<name>):
   velocity:i  hand velocity: vx vy vz [wx wy wz [px py pz]] (m/s, rad/s, pivot in m),
               integrated over the messages' Stamps (arrival time when a message has none)
   estimate:o  x y z qx qy qz qw phi theta psi steps (envelope: seq, time)
-  rpc         help, localize, tactile-on, tactile-off, reset, get-estimate,
-              set-particles N, status, quit
+  rpc         help, localize, stop, tactile-on, tactile-off, reset, get-estimate,
+              set-particles N, status, record-start NAME, record-stop, quit
+
+record-start NAME writes output_dir/NAME/steps.csv (a row per filter step: time, robot_time,
+mode, pose, N_eff, points, contacts), cloud_NNN.ply with clouds.csv, and contacts.csv; NAME is
+one folder name, refused when it exists or leads outside output_dir.
 
 Needs a running name server (vtloc-server). Stops on quit, SIGINT or SIGTERM.
 )";

@@ -44,7 +44,8 @@ TactileTracker::Step TactileTracker::cycle(const mupf::MotionInput& motion,
                      motion.displacement.orientation.vec().squaredNorm() > 0;
   // A still, untouched object does not diffuse: idle time is not process time.
   if (!touching && !moved) return Step::none;
-  tracker_.track(touching ? *contacts : std::vector<geometry::Vector3>{}, motion);
+  last_n_eff_ = tracker_.track(touching ? *contacts : std::vector<geometry::Vector3>{}, motion)
+                    .effective_sample_size;
   return touching ? Step::contacts : Step::prediction;
 }
 

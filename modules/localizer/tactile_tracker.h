@@ -29,9 +29,12 @@ class TactileTracker {
   const geometry::Pose& estimate() const { return tracker_.estimate(); }
   std::uint64_t steps() const { return tracker_.main().core().step_count(); }
   int particles() const { return tracker_.main().core().config().particles; }
+  /// N_eff of the last step (after weighting, before resampling).
+  double last_effective_sample_size() const { return last_n_eff_; }
 
  private:
   mupf::TactileTracker tracker_;
+  double last_n_eff_ = 0.0;
 };
 
 }  // namespace vtloc::localizer

@@ -3,9 +3,9 @@
 #include <cstdio>
 #include <stdexcept>
 
-#include "output_path.h"
 #include "pose_message.h"
 #include "vtloc/geometry/object_library.h"
+#include "vtloc/ports/output_path.h"
 
 namespace vtloc::viewer {
 
@@ -115,7 +115,8 @@ bool ViewerModule::updateModule() {
   char name[32];
   std::snprintf(name, sizeof name, "/frame-%06llu.png", static_cast<unsigned long long>(frames_));
   try {
-    const auto path = resolve_output_path(settings_.output_dir, settings_.record_dir + name, true);
+    const auto path =
+        ports::resolve_output_path(settings_.output_dir, settings_.record_dir + name, true);
     renderer_->render(current_scene(), path);
     std::lock_guard<std::mutex> lock(mutex_);
     ++frames_;

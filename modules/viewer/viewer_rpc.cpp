@@ -2,8 +2,8 @@
 // followed by one string saying why.
 #include <cstdio>
 
-#include "output_path.h"
 #include "viewer_module.h"
+#include "vtloc/ports/output_path.h"
 #include "vtloc/ports/rpc_commands.h"
 #include "vtloc/ports/rpc_reply.h"
 
@@ -69,7 +69,7 @@ void ViewerModule::rpc_snapshot(const ports::Bottle& command, ports::Bottle& rep
   }
   std::filesystem::path path;
   try {
-    path = resolve_output_path(settings_.output_dir, request, true);
+    path = ports::resolve_output_path(settings_.output_dir, request, true);
   } catch (const std::exception& e) {
     fail(reply, std::string("refused: ") + e.what());
     return;

@@ -4,7 +4,7 @@
 #include <stdexcept>
 #include <system_error>
 
-#include "output_path.h"
+#include "vtloc/ports/output_path.h"
 #include "vtloc/ports/settings_reader.h"
 
 namespace vtloc::viewer {
@@ -96,19 +96,11 @@ ViewerSettings read_settings(const ResourceFinder& rf) {
       top.integer("max_contacts", static_cast<std::int64_t>(s.max_contacts), 1, 10000));
   s.max_coordinate = top.positive("max_coordinate", s.max_coordinate);
 
-  const std::string dir = rf.getString("output_dir", ".");
-  if (dir.empty()) top.fail("output_dir", "must not be empty");
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  const std::filesystem::path canonical = std::filesystem::canonical(dir, ec);
-  if (ec || !std::filesystem::is_directory(canonical))
-    top.fail("output_dir", "'" + dir + "' is not a usable directory" +
-                               (ec ? ": " + ec.message() : std::string()));
-  s.output_dir = canonical;
+  s.output_dir = ports::read_output_dir(top, "output_dir");
   s.record_dir = rf.getString("record_dir", s.record_dir);
   try {
     // The same rule as snapshot names: relative, no '..', inside output_dir.
-    (void)resolve_output_path(s.output_dir, s.record_dir + "/frame-000000.png", false);
+    (void)ports::resolve_output_path(s.output_dir, s.record_dir + "/frame-000000.png", false);
   } catch (const std::invalid_argument& e) {
     top.fail("record_dir", e.what());
   }

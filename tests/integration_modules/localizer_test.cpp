@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
+#include <fstream>
 #include <limits>
 #include <thread>
 #include <utility>
@@ -141,9 +142,9 @@ TEST_F(ModuleEnv, MalformedInputAndUnknownCommandsLeaveTheModuleRunning) {
   }
   const vp::Bottle help = call(*rpc, "help");
   EXPECT_EQ(help.get(0).asString(), "many");
-  // help, the 8 commands of the table, quit; each listed word is a command the module knows
+  // help, the 10 commands of the table, quit; each listed word is a command the module knows
   // (none is answered as unknown: "usage" or another [fail] reason is fine).
-  ASSERT_EQ(help.size(), 11u) << help.toString();
+  ASSERT_EQ(help.size(), 13u) << help.toString();
   for (std::size_t i = 1; i < help.size(); ++i) {
     const std::string line = help.get(i).asString();
     const std::string word = line.substr(0, line.find_first_of(" :"));
@@ -528,6 +529,83 @@ particles 50
   EXPECT_LT(tool_pose.orientation.angularDistance(daemon_pose->orientation), 1e-9);
   // Both are a real localisation, not two equal failures.
   EXPECT_LT(pose_error(*daemon_pose, box_truth()).translation_m, 0.015);
+  EXPECT_EQ(call(*rpc, "quit").toString(), "[bye]");
+  EXPECT_EQ(loc->wait(), 0);
+}
+
+// record-start / record-stop: the clouds and contact sets received, and a row per filter step,
+// in the module's output directory only.
+TEST_F(ModuleEnv, RecordsStepsCloudsAndContactsInsideTheOutputDirectory) {
+  const auto out_dir = home_ / "records";
+  auto loc = start({"vtloc-localizer", "--output_dir", out_dir.string(), "--filter::particles",
+                    "60", "--localize::steps", "10"});
+  ASSERT_TRUE(wait_registered(kRpc));
+  auto rpc = rpc_client(kRpc);
+  EXPECT_TRUE(is_fail(call(*rpc, "record-stop")));  // not recording
+  EXPECT_TRUE(is_fail(call(*rpc, "record-start")));
+  for (const char* bad : {"../escape", "a/b", "/tmp/abs"})
+    EXPECT_TRUE(is_fail(call(*rpc, std::string("record-start \"") + bad + "\""))) << bad;
+  const vp::Bottle started = call(*rpc, "record-start run1");
+  ASSERT_EQ(started.get(0).asString(), "ok") << started.toString();
+  EXPECT_TRUE(is_fail(call(*rpc, "record-start run2")));  // one at a time
+  EXPECT_EQ(call(*rpc, "status").find("recording").asString(), "run1");
+
+  const auto cloud = visible_box_cloud(box_truth(), 300, 0.004, 3);
+  vp::Port cloud_out, contacts_out;
+  cloud_out.open("/test/cloud:o", port_options());
+  contacts_out.open("/test/contacts:o", port_options());
+  ASSERT_TRUE(connect("/test/cloud:o", "/vtloc-localizer/cloud:i"));
+  ASSERT_TRUE(connect("/test/contacts:o", "/vtloc-localizer/contacts:i"));
+  ASSERT_TRUE(cloud_out.write(to_point_cloud(cloud)));
+  ASSERT_TRUE(wait_status(*rpc, "clouds", 1));
+  const std::vector<vg::Vector3> touch = {{0.31, -0.07, 0.05}, {0.33, -0.09, 0.06}};
+  ASSERT_TRUE(contacts_out.write(to_bottle(touch)));
+  ASSERT_TRUE(wait_status(*rpc, "contacts", 2));
+  const vp::Bottle r = call(*rpc, "localize");
+  ASSERT_EQ(r.get(0).asString(), "ok") << r.toString();
+  const auto pose = pose_from(r, 1);
+  ASSERT_TRUE(pose);
+  const vp::Bottle stopped = call(*rpc, "record-stop");
+  ASSERT_EQ(stopped.get(0).asString(), "ok") << stopped.toString();
+  EXPECT_EQ(stopped.find("steps").asInt64(), 1);
+  EXPECT_EQ(stopped.find("clouds").asInt64(), 1);
+  EXPECT_TRUE(is_fail(call(*rpc, "record-start run1")));  // never overwritten
+
+  // The files: the cloud as received (float32 on the wire), the contacts, the localize row.
+  const auto dir = out_dir / "run1";
+  const vg::PointCloud recorded = vg::read_ply_cloud((dir / "cloud_000.ply").string());
+  ASSERT_EQ(recorded.size(), cloud.size());
+  for (std::size_t i = 0; i < cloud.size(); ++i)
+    ASSERT_LT((recorded.points[i] - cloud[i]).norm(), 1e-6) << i;
+  std::ifstream csv(dir / "contacts.csv");
+  std::string header, line;
+  std::getline(csv, header);
+  EXPECT_EQ(header, "time,set,x,y,z");
+  int rows = 0;
+  while (std::getline(csv, line)) {
+    const std::string xyz = line.substr(line.find(',', line.find(',') + 1) + 1);
+    ASSERT_LT(rows, 2) << line;
+    EXPECT_NEAR(std::stod(xyz), touch[rows].x(), 1e-9) << line;
+    ++rows;
+  }
+  EXPECT_EQ(rows, 2);
+  std::ifstream steps(dir / "steps.csv");
+  std::getline(steps, header);
+  EXPECT_EQ(header.rfind("time,robot_time,mode,x,y,z,qx,qy,qz,qw", 0), 0u) << header;
+  ASSERT_TRUE(std::getline(steps, line));
+  std::vector<std::string> cells;
+  for (std::size_t a = 0, b; a <= line.size(); a = b + 1) {
+    b = line.find(',', a);
+    if (b == std::string::npos) b = line.size();
+    cells.push_back(line.substr(a, b - a));
+  }
+  ASSERT_EQ(cells.size(), 16u) << line;
+  EXPECT_EQ(cells[2], "localize");
+  EXPECT_NEAR(std::stod(cells[3]), pose->position.x(), 1e-8);
+  EXPECT_NEAR(std::stod(cells[4]), pose->position.y(), 1e-8);
+  EXPECT_NEAR(std::stod(cells[5]), pose->position.z(), 1e-8);
+  EXPECT_EQ(std::stoi(cells[14]), 300);  // points used
+  EXPECT_FALSE(std::getline(steps, line));
   EXPECT_EQ(call(*rpc, "quit").toString(), "[bye]");
   EXPECT_EQ(loc->wait(), 0);
 }

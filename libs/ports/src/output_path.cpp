@@ -1,11 +1,11 @@
-#include "output_path.h"
+#include "vtloc/ports/output_path.h"
 
 #include <algorithm>
 #include <cctype>
 #include <stdexcept>
 #include <system_error>
 
-namespace vtloc::viewer {
+namespace vtloc::ports {
 
 namespace fs = std::filesystem;
 
@@ -23,7 +23,8 @@ bool inside(const fs::path& root, const fs::path& p) {
 
 }  // namespace
 
-fs::path resolve_output_path(const fs::path& root, const std::string& request, bool create_dirs) {
+fs::path resolve_output_path(const fs::path& root, const std::string& request, bool create_dirs,
+                             const std::string& extension) {
   if (request.empty()) throw std::invalid_argument("empty file name");
   if (request.size() > 1024) throw std::invalid_argument("file name longer than 1024 characters");
   if (std::any_of(request.begin(), request.end(),
@@ -32,9 +33,10 @@ fs::path resolve_output_path(const fs::path& root, const std::string& request, b
   std::string lower = request;
   std::transform(lower.begin(), lower.end(), lower.begin(),
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  if (lower.size() < 5 || lower.compare(lower.size() - 4, 4, ".png") != 0 || lower.back() == '/' ||
-      fs::path(request).filename() == ".png")
-    throw std::invalid_argument("'" + request + "': only .png files can be written");
+  const std::size_t n = extension.size();
+  if (lower.size() <= n || lower.compare(lower.size() - n, n, extension) != 0 ||
+      lower.back() == '/' || fs::path(request).filename() == extension)
+    throw std::invalid_argument("'" + request + "': only " + extension + " files can be written");
   const fs::path requested(request);
   for (const auto& part : requested)
     if (part == "..") throw std::invalid_argument("'" + request + "': '..' is not allowed");
@@ -64,4 +66,17 @@ fs::path resolve_output_path(const fs::path& root, const std::string& request, b
   return target;
 }
 
-}  // namespace vtloc::viewer
+fs::path read_output_dir(const SettingsReader& settings, const std::string& key,
+                         const std::string& fallback) {
+  const std::string dir = settings.finder().getString(key, fallback);
+  if (dir.empty()) settings.fail(key, "must not be empty");
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  const fs::path canonical = fs::canonical(dir, ec);
+  if (ec || !fs::is_directory(canonical))
+    settings.fail(key, "'" + dir + "' is not a usable directory" +
+                           (ec ? ": " + ec.message() : std::string()));
+  return canonical;
+}
+
+}  // namespace vtloc::ports
