@@ -55,6 +55,8 @@ void LocalizerModule::open_ports() {
   rpc_opts.max_message_bytes = 64 * 1024;
   estimate_out_.setAutoStamp(true);
   estimate_out_.open(getName("estimate:o"), out_opts);
+  aux_out_.setAutoStamp(true);
+  aux_out_.open(getName("estimate/aux:o"), out_opts);
   cloud_in_.open(getName("cloud:i"), cloud_opts);
   cloud_in_.useCallback([this](CloudMessage& m) { on_cloud(m); });
   contacts_in_.open(getName("contacts:i"), contacts_opts);
@@ -135,17 +137,47 @@ void LocalizerModule::on_velocity(ports::Vector& v) {
 bool LocalizerModule::updateModule() {
   const auto now = Clock::now();
   std::optional<Estimate> changed, current;
+  std::optional<geometry::Pose> aux;
+  std::uint64_t aux_steps = 0;
   {
     std::lock_guard<std::mutex> lock(mutex_);
     const double cycle_dt = last_cycle_ == Clock::time_point{}
                                 ? 0.0
                                 : std::chrono::duration<double>(now - last_cycle_).count();
     last_cycle_ = now;
-    mupf::MotionInput motion = motion_.take();
-    // No velocity message this cycle: the hand stood still for the cycle's (wall) time, which
-    // is the process time of contacts that arrive meanwhile.
-    if (motion.dt == 0.0) motion.dt = std::min(cycle_dt, settings_.tracking.max_dt);
-    if (tracker_) {
+    // Process time is the robot's while its velocity messages flow (their stamps, integrated in
+    // on_velocity): a cycle that no message has reached since the last one carries no time, and
+    // its contacts wait for the next message (one robot period at most). Without a stream the
+    // hand is still for the cycle's wall time, the process time of contacts arriving meanwhile.
+    const bool velocity_stream =
+        velocity_time_ != Clock::time_point{} &&
+        std::chrono::duration<double>(now - velocity_time_).count() <
+            settings_.tracking.velocity_timeout;
+    const bool no_time_yet = velocity_stream && motion_.pending().dt == 0.0;
+    mupf::MotionInput motion = no_time_yet ? mupf::MotionInput{} : motion_.take();
+    if (motion.dt == 0.0 && !velocity_stream)
+      motion.dt = std::min(cycle_dt, settings_.tracking.max_dt);
+    if (matching_until_ && now >= *matching_until_) matching_until_.reset();
+    if (no_time_yet && !matching_until_) {
+      // nothing to do until the robot's time advances
+    } else if (tracker_ && matching_until_) {
+      // Matching (RPC match): the hand holds still; fresh contacts step the auxiliary filter.
+      const bool fresh = contacts_seq_ != contacts_used_seq_ && contacts_.size() >= 2;
+      contacts_used_seq_ = contacts_seq_;
+      if (fresh) {
+        try {
+          tracker_->match_cycle(contacts_, std::max(motion.dt, 1e-3));
+          ++match_steps_;
+          aux = tracker_->auxiliary_estimate();
+          aux_steps = match_steps_;
+          record_step("matching", *aux, tracker_->last_effective_sample_size(), 0, contacts_.size(),
+                      motion_time_);
+        } catch (const std::exception& e) {
+          localizer_log().warn(std::string("matching stopped: ") + e.what());
+          matching_until_.reset();
+        }
+      }
+    } else if (tracker_) {
       const Points* contacts = contacts_seq_ != contacts_used_seq_ ? &contacts_ : nullptr;
       contacts_used_seq_ = contacts_seq_;
       try {
@@ -165,6 +197,13 @@ bool LocalizerModule::updateModule() {
       }
     }
     current = estimate_;
+  }
+  if (aux) {
+    std::lock_guard<std::mutex> lock(publish_mutex_);
+    ports::Bottle& b = aux_out_.prepare();
+    b.clear();
+    append_estimate(b, *aux, aux_steps);
+    aux_out_.write();
   }
   if (changed) {
     publish(*changed);
@@ -221,6 +260,10 @@ void LocalizerModule::publish(const Estimate& e) {
 
 bool LocalizerModule::interruptModule() {
   cancel_localization("the module is stopping");
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    matching_until_.reset();  // a waiting match replies at once
+  }
   cloud_in_.interrupt();
   contacts_in_.interrupt();
   velocity_in_.interrupt();
@@ -237,6 +280,7 @@ bool LocalizerModule::close() {
   contacts_in_.close();
   velocity_in_.close();
   estimate_out_.close();
+  aux_out_.close();
   rpc_.close();
   return true;
 }

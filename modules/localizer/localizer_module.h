@@ -69,7 +69,8 @@ class LocalizerModule : public ports::RFModule {
   ports::rpc::CommandTable make_commands();
   void rpc_localize(ports::Bottle& reply);
   void rpc_stop(ports::Bottle& reply);
-  void rpc_tactile_on(ports::Bottle& reply);
+  void rpc_tactile_on(const ports::Bottle& command, ports::Bottle& reply);
+  void rpc_match(const ports::Bottle& command, ports::Bottle& reply);
   void rpc_tactile_off(ports::Bottle& reply);
   void rpc_reset(ports::Bottle& reply);
   void rpc_get_estimate(ports::Bottle& reply);
@@ -98,6 +99,7 @@ class LocalizerModule : public ports::RFModule {
   ports::BufferedPort<ports::Bottle> contacts_in_;
   ports::BufferedPort<ports::Vector> velocity_in_;
   ports::BufferedPort<ports::Bottle> estimate_out_;
+  ports::BufferedPort<ports::Bottle> aux_out_;  // estimate/aux:o: the matching filter's estimate
   ports::RpcServer rpc_;
   ports::rpc::CommandTable commands_ = make_commands();
   std::mutex publish_mutex_;
@@ -125,6 +127,9 @@ class LocalizerModule : public ports::RFModule {
   std::optional<Estimate> estimate_;
   std::uint64_t steps_offset_ = 0;  // steps before the current tracker started
   std::unique_ptr<TactileTracker> tracker_;
+  /// While set (RPC match), cycles with fresh contacts match instead of tracking.
+  std::optional<Clock::time_point> matching_until_;
+  std::uint64_t match_steps_ = 0;
 
   std::mutex record_mutex_;  // guards recorder_ (taken after mutex_ when both are needed)
   std::unique_ptr<Recorder> recorder_;

@@ -1,7 +1,10 @@
 // The RPC commands of vtloc-localizer. Replies start with the vocab [ok] or [fail]; a [fail] is
 // followed by one string saying why.
+#include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <numbers>
+#include <thread>
 
 #include "estimate_message.h"
 #include "localizer_module.h"
@@ -27,8 +30,14 @@ ports::rpc::CommandTable LocalizerModule::make_commands() {
        [this](const Bottle&, Bottle& reply) { rpc_localize(reply); }},
       {"stop", "stop: cancel a running localisation (the previous estimate is kept)",
        [this](const Bottle&, Bottle& reply) { rpc_stop(reply); }},
-      {"tactile-on", "tactile-on: track with contacts:i and velocity:i from the current estimate",
-       [this](const Bottle&, Bottle& reply) { rpc_tactile_on(reply); }},
+      {"tactile-on",
+       "tactile-on [corrected]: track with contacts:i and velocity:i from the current estimate "
+       "(corrected: with the visuo-tactile mismatch correction, see match)",
+       [this](const Bottle& command, Bottle& reply) { rpc_tactile_on(command, reply); }},
+      {"match",
+       "match [SECONDS]: with the hand still and touching, estimate the visuo-tactile mismatch "
+       "from the contacts for SECONDS (default 1); publishes estimate/aux:o",
+       [this](const Bottle& command, Bottle& reply) { rpc_match(command, reply); }},
       {"tactile-off", "tactile-off: stop tactile tracking (the estimate is kept)",
        [this](const Bottle&, Bottle& reply) { rpc_tactile_off(reply); }},
       {"reset", "reset: cancel a localisation, stop tracking and forget the estimate",
@@ -166,7 +175,12 @@ void LocalizerModule::rpc_stop(ports::Bottle& reply) {
   reply.addString(was_running ? "localisation cancelled" : "no localisation was running");
 }
 
-void LocalizerModule::rpc_tactile_on(ports::Bottle& reply) {
+void LocalizerModule::rpc_tactile_on(const ports::Bottle& command, ports::Bottle& reply) {
+  const bool corrected = command.size() == 2 && command.get(1).asString() == "corrected";
+  if (command.size() > 2 || (command.size() == 2 && !corrected)) {
+    fail(reply, "usage: tactile-on [corrected]");
+    return;
+  }
   if (localizing_.load()) {
     fail(reply, "busy: a localisation is running");
     return;
@@ -182,7 +196,7 @@ void LocalizerModule::rpc_tactile_on(ports::Bottle& reply) {
                 1000003ull * ++tracking_starts_;  // distinct, reproducible
   try {
     tracker_ = std::make_unique<TactileTracker>(config, settings_.tracking, model_.backend,
-                                                estimate_->pose);
+                                                estimate_->pose, corrected);
   } catch (const std::exception& e) {
     fail(reply, std::string("cannot start tracking: ") + e.what());
     return;
@@ -190,17 +204,77 @@ void LocalizerModule::rpc_tactile_on(ports::Bottle& reply) {
   steps_offset_ = estimate_->steps;
   contacts_used_seq_ = contacts_seq_;  // only contacts that arrive from now on
   last_cycle_ = Clock::time_point{};
-  localizer_log().info("tactile tracking on (" + std::to_string(tracker_->particles()) +
-                       " particles)");
+  matching_until_.reset();
+  match_steps_ = 0;
+  localizer_log().info(std::string("tactile tracking on (") + (corrected ? "corrected, " : "") +
+                       std::to_string(tracker_->particles()) + " particles)");
   ok(reply);
-  reply.addString("tactile tracking on");
+  reply.addString(corrected ? "tactile tracking on (corrected)" : "tactile tracking on");
   add_pair(reply, "particles", tracker_->particles());
+}
+
+void LocalizerModule::rpc_match(const ports::Bottle& command, ports::Bottle& reply) {
+  double seconds = 1.0;
+  if (command.size() > 2 || (command.size() == 2 && !command.get(1).isNumber())) {
+    fail(reply, "usage: match [SECONDS]");
+    return;
+  }
+  if (command.size() == 2) seconds = command.get(1).asFloat64();
+  if (!(seconds > 0.0 && seconds <= 60.0)) {
+    fail(reply, "match: SECONDS must be in (0, 60]");
+    return;
+  }
+  std::uint64_t steps_before = 0;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!tracker_ || !tracker_->corrected()) {
+      fail(reply, "match needs corrected tracking: send tactile-on corrected first");
+      return;
+    }
+    if (matching_until_) {
+      fail(reply, "busy: already matching");
+      return;
+    }
+    steps_before = match_steps_;
+    contacts_used_seq_ = contacts_seq_;  // contacts from now on, with the hand still
+    matching_until_ = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                         std::chrono::duration<double>(seconds));
+  }
+  // The cycles match until the window ends (updateModule); this RPC thread waits for it.
+  for (;;) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!tracker_) {
+      fail(reply, "match: tracking stopped during matching");
+      return;
+    }
+    if (!matching_until_) break;
+  }
+  std::lock_guard<std::mutex> lock(mutex_);
+  const std::uint64_t steps = match_steps_ - steps_before;
+  if (steps == 0 || !tracker_->correction().known()) {
+    fail(reply, "match: no contact set of two or more points arrived during " +
+                    std::to_string(seconds) + " s");
+    return;
+  }
+  const geometry::Pose c = tracker_->correction().matched();
+  const geometry::Vector3 axis = geometry::log_so3(c.orientation);
+  localizer_log().info("match: " + std::to_string(steps) + " steps, correction " +
+                       std::to_string(1000 * c.position.norm()) + " mm, " +
+                       std::to_string(axis.norm() * 180.0 / std::numbers::pi) + " deg");
+  ok(reply);
+  add_pair(reply, "steps", steps);
+  ports::Bottle& t = reply.addList();
+  t.addString("correction");
+  for (int k = 0; k < 3; ++k) t.addFloat64(c.position[k]);
+  for (int k = 0; k < 3; ++k) t.addFloat64(axis[k]);
 }
 
 void LocalizerModule::rpc_tactile_off(ports::Bottle& reply) {
   std::lock_guard<std::mutex> lock(mutex_);
   const bool was_on = tracker_ != nullptr;
   tracker_.reset();
+  matching_until_.reset();
   if (was_on) localizer_log().info("tactile tracking off");
   ok(reply);
   reply.addString(was_on ? "tactile tracking off" : "tactile tracking was not on");
@@ -210,6 +284,7 @@ void LocalizerModule::rpc_reset(ports::Bottle& reply) {
   cancel_localization("reset");
   std::lock_guard<std::mutex> lock(mutex_);
   tracker_.reset();
+  matching_until_.reset();
   estimate_.reset();
   steps_offset_ = 0;
   localizer_log().info("reset");

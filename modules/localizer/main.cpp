@@ -30,8 +30,9 @@ Ports (prefix /<name>):
   velocity:i  hand velocity: vx vy vz [wx wy wz [px py pz]] (m/s, rad/s, pivot in m),
               integrated over the messages' Stamps (arrival time when a message has none)
   estimate:o  x y z qx qy qz qw phi theta psi steps (envelope: seq, time)
-  rpc         help, localize, stop, tactile-on, tactile-off, reset, get-estimate,
-              set-particles N, status, record-start NAME, record-stop, quit
+  estimate/aux:o  the matching (auxiliary) filter's estimate during RPC match, same layout
+  rpc         help, localize, stop, tactile-on [corrected], match [SECONDS], tactile-off,
+              reset, get-estimate, set-particles N, status, record-start NAME, record-stop, quit
 
 record-start NAME writes output_dir/NAME/steps.csv (a row per filter step: time, robot_time,
 mode, pose, N_eff, points, contacts), cloud_NNN.ply with clouds.csv, and contacts.csv; NAME is

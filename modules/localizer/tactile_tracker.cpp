@@ -18,8 +18,9 @@ mupf::FilterConfig tracking_config(mupf::FilterConfig c, const TrackingSettings&
 
 mupf::TactileTracker make_tracker(const mupf::FilterConfig& c, const TrackingSettings& t,
                                   std::shared_ptr<const geometry::NearestPointBackend> backend,
-                                  const geometry::Pose& start) {
+                                  const geometry::Pose& start, bool corrected) {
   mupf::TactileTrackerOptions options;
+  options.corrected = corrected;
   // The MAP picks one particle, which jumps along directions the contacts do not observe; the
   // mean is smoother (measured in the simulated push: 3.4 mm instead of 8.8 mm RMSE).
   options.mean_estimate = t.mean_estimate;
@@ -33,9 +34,20 @@ mupf::TactileTracker make_tracker(const mupf::FilterConfig& c, const TrackingSet
 
 TactileTracker::TactileTracker(mupf::FilterConfig config, const TrackingSettings& tracking,
                                std::shared_ptr<const geometry::NearestPointBackend> backend,
-                               const geometry::Pose& start)
+                               const geometry::Pose& start, bool corrected)
     : tracker_(make_tracker(tracking_config(std::move(config), tracking), tracking,
-                            std::move(backend), start)) {}
+                            std::move(backend), start, corrected)) {}
+
+void TactileTracker::match_cycle(const Points& contacts, double dt) {
+  mupf::MotionInput still;
+  still.dt = dt;
+  last_n_eff_ = tracker_.match(contacts, still).effective_sample_size;
+}
+
+geometry::Pose TactileTracker::auxiliary_estimate() const {
+  return tracker_.options().mean_estimate ? tracker_.auxiliary().mean_estimate()
+                                          : tracker_.auxiliary().map_estimate();
+}
 
 TactileTracker::Step TactileTracker::cycle(const mupf::MotionInput& motion,
                                            const Points* contacts) {

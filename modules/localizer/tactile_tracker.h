@@ -17,14 +17,24 @@ namespace vtloc::localizer {
 
 class TactileTracker {
  public:
+  /// `corrected`: with the visuo-tactile mismatch correction (an auxiliary filter on the raw
+  /// contacts, matched by match_cycle() while the hand holds still).
   TactileTracker(mupf::FilterConfig config, const TrackingSettings& tracking,
                  std::shared_ptr<const geometry::NearestPointBackend> backend,
-                 const geometry::Pose& start);
+                 const geometry::Pose& start, bool corrected = false);
 
   enum class Step { none, prediction, contacts };
   /// One module cycle: `motion` is the hand's displacement since the previous cycle (identity:
   /// still); `contacts` null or empty = no new contacts this cycle.
   Step cycle(const mupf::MotionInput& motion, const Points* contacts);
+
+  /// One matching cycle on `contacts` (the hand still for dt): steps the auxiliary filter and
+  /// re-estimates the mismatch. Throws std::logic_error when not corrected.
+  void match_cycle(const Points& contacts, double dt);
+  bool corrected() const { return tracker_.options().corrected; }
+  /// The auxiliary filter's estimate (from the raw contacts) and the matched correction.
+  geometry::Pose auxiliary_estimate() const;
+  const mupf::MismatchCorrection& correction() const { return tracker_.correction(); }
 
   const geometry::Pose& estimate() const { return tracker_.estimate(); }
   std::uint64_t steps() const { return tracker_.main().core().step_count(); }

@@ -1,6 +1,7 @@
 // vtloc-localizer as a process: visual localisation of a simulated thesis-box cloud against its
 // ground truth, the estimate port, tactile tracking, hostile input and configuration errors.
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
@@ -142,9 +143,9 @@ TEST_F(ModuleEnv, MalformedInputAndUnknownCommandsLeaveTheModuleRunning) {
   }
   const vp::Bottle help = call(*rpc, "help");
   EXPECT_EQ(help.get(0).asString(), "many");
-  // help, the 10 commands of the table, quit; each listed word is a command the module knows
+  // help, the 11 commands of the table, quit; each listed word is a command the module knows
   // (none is answered as unknown: "usage" or another [fail] reason is fine).
-  ASSERT_EQ(help.size(), 13u) << help.toString();
+  ASSERT_EQ(help.size(), 14u) << help.toString();
   for (std::size_t i = 1; i < help.size(); ++i) {
     const std::string line = help.get(i).asString();
     const std::string word = line.substr(0, line.find_first_of(" :"));
@@ -606,6 +607,75 @@ TEST_F(ModuleEnv, RecordsStepsCloudsAndContactsInsideTheOutputDirectory) {
   EXPECT_NEAR(std::stod(cells[5]), pose->position.z(), 1e-8);
   EXPECT_EQ(std::stoi(cells[14]), 300);  // points used
   EXPECT_FALSE(std::getline(steps, line));
+  EXPECT_EQ(call(*rpc, "quit").toString(), "[bye]");
+  EXPECT_EQ(loc->wait(), 0);
+}
+
+// RPC match: with corrected tracking, contact sets that are the surface shifted by a constant
+// offset (a kinematic error) give a correction that undoes it, and the matching filter's estimate
+// is published on estimate/aux:o. Without corrected tracking match is refused.
+TEST_F(ModuleEnv, MatchEstimatesTheVisuoTactileOffset) {
+  auto loc = start({"vtloc-localizer", "--filter::particles", "100", "--tracking::particles", "200",
+                    "--localize::steps", "12"});
+  ASSERT_TRUE(wait_registered(kRpc));
+  auto rpc = rpc_client(kRpc);
+  const vg::Pose truth = box_truth();
+  vp::Port cloud_out, contacts_out;
+  cloud_out.open("/test/cloud:o", port_options());
+  contacts_out.open("/test/contacts:o", port_options());
+  ASSERT_TRUE(connect("/test/cloud:o", "/vtloc-localizer/cloud:i"));
+  ASSERT_TRUE(connect("/test/contacts:o", "/vtloc-localizer/contacts:i"));
+  vp::BufferedPort<vp::Bottle> aux;
+  aux.open("/test/aux:i", port_options());
+  ASSERT_TRUE(connect("/vtloc-localizer/estimate/aux:o", "/test/aux:i"));
+  ASSERT_TRUE(cloud_out.write(to_point_cloud(visible_box_cloud(truth, 800, 0.003, 5))));
+  ASSERT_TRUE(wait_status(*rpc, "clouds", 1));
+  ASSERT_EQ(call(*rpc, "localize").get(0).asString(), "ok");
+
+  EXPECT_TRUE(is_fail(call(*rpc, "match")));  // not tracking
+  ASSERT_EQ(call(*rpc, "tactile-on").get(0).asString(), "ok");
+  EXPECT_TRUE(is_fail(call(*rpc, "match")));  // tracking, but not corrected
+  EXPECT_TRUE(is_fail(call(*rpc, "tactile-on sideways")));
+  const vp::Bottle on = call(*rpc, "tactile-on corrected");
+  ASSERT_EQ(on.get(0).asString(), "ok") << on.toString();
+  EXPECT_TRUE(is_fail(call(*rpc, "match -1")));
+
+  // The kinematic contacts: visible surface points shifted by 8 mm along x, sent every 20 ms.
+  const vg::Vector3 shift(0.008, 0.0, 0.0);
+  std::vector<vg::Vector3> touch = visible_box_cloud(truth, 12, 0.0, 9);
+  for (auto& p : touch) p += shift;
+  std::atomic<bool> sending{true};
+  std::thread sender([&] {
+    while (sending) {
+      contacts_out.write(to_bottle(touch));
+      std::this_thread::sleep_for(20ms);
+    }
+  });
+  const vp::Bottle m = call(*rpc, "match 1.5");
+  sending = false;
+  sender.join();
+  ASSERT_EQ(m.get(0).asString(), "ok") << m.toString();
+  EXPECT_GT(m.find("steps").asInt64(), 10) << m.toString();
+  const vp::Bottle c = m.findGroup("correction");
+  ASSERT_EQ(c.size(), 7u) << m.toString();
+  vg::Pose correction;
+  correction.position =
+      vg::Vector3(c.get(1).asFloat64(), c.get(2).asFloat64(), c.get(3).asFloat64());
+  correction.orientation =
+      vg::exp_so3(vg::Vector3(c.get(4).asFloat64(), c.get(5).asFloat64(), c.get(6).asFloat64()));
+  std::printf("match: %s\n", m.toString().c_str());
+  // The correction maps the raw contacts back onto the surface they touched: the mean error of
+  // the corrected points is well below the 8 mm shift.
+  double error = 0.0;
+  for (const auto& p : touch) error += (correction.transform(p) - (p - shift)).norm();
+  error /= static_cast<double>(touch.size());
+  std::printf("corrected contacts: %.2f mm from the touched points (raw: 8 mm)\n", 1000 * error);
+  EXPECT_LT(error, 0.003) << m.toString();
+  vp::Bottle* published = read_within(aux);
+  ASSERT_NE(published, nullptr);
+  const auto aux_pose = pose_from(*published, 0);
+  ASSERT_TRUE(aux_pose);
+  EXPECT_LT((aux_pose->position - (truth.position + shift)).norm(), 0.006);
   EXPECT_EQ(call(*rpc, "quit").toString(), "[bye]");
   EXPECT_EQ(loc->wait(), 0);
 }
