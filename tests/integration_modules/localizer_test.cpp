@@ -321,10 +321,8 @@ TEST_F(ModuleEnv, HandMotionIsIntegratedOverTheMessagesStamps) {
   auto rpc = rpc_client(kRpc);
   const vg::Pose truth = box_truth();
   vp::Port cloud_out, velocity_out;
-  cloud_out.open("/test/cloud:o", port_options());
-  velocity_out.open("/test/velocity:o", port_options());
-  ASSERT_TRUE(connect("/test/cloud:o", "/vtloc-localizer/cloud:i"));
-  ASSERT_TRUE(connect("/test/velocity:o", "/vtloc-localizer/velocity:i"));
+  ASSERT_TRUE(open_to(cloud_out, "/test/cloud:o", "/vtloc-localizer/cloud:i"));
+  ASSERT_TRUE(open_to(velocity_out, "/test/velocity:o", "/vtloc-localizer/velocity:i"));
   ASSERT_TRUE(cloud_out.write(to_point_cloud(visible_box_cloud(truth, 800, 0.005, 11))));
   ASSERT_TRUE(wait_status(*rpc, "clouds", 1));
   ASSERT_EQ(call(*rpc, "localize").get(0).asString(), "ok");
@@ -553,10 +551,8 @@ TEST_F(ModuleEnv, RecordsStepsCloudsAndContactsInsideTheOutputDirectory) {
 
   const auto cloud = visible_box_cloud(box_truth(), 300, 0.004, 3);
   vp::Port cloud_out, contacts_out;
-  cloud_out.open("/test/cloud:o", port_options());
-  contacts_out.open("/test/contacts:o", port_options());
-  ASSERT_TRUE(connect("/test/cloud:o", "/vtloc-localizer/cloud:i"));
-  ASSERT_TRUE(connect("/test/contacts:o", "/vtloc-localizer/contacts:i"));
+  ASSERT_TRUE(open_to(cloud_out, "/test/cloud:o", "/vtloc-localizer/cloud:i"));
+  ASSERT_TRUE(open_to(contacts_out, "/test/contacts:o", "/vtloc-localizer/contacts:i"));
   ASSERT_TRUE(cloud_out.write(to_point_cloud(cloud)));
   ASSERT_TRUE(wait_status(*rpc, "clouds", 1));
   const std::vector<vg::Vector3> touch = {{0.31, -0.07, 0.05}, {0.33, -0.09, 0.06}};
@@ -621,10 +617,8 @@ TEST_F(ModuleEnv, MatchEstimatesTheVisuoTactileOffset) {
   auto rpc = rpc_client(kRpc);
   const vg::Pose truth = box_truth();
   vp::Port cloud_out, contacts_out;
-  cloud_out.open("/test/cloud:o", port_options());
-  contacts_out.open("/test/contacts:o", port_options());
-  ASSERT_TRUE(connect("/test/cloud:o", "/vtloc-localizer/cloud:i"));
-  ASSERT_TRUE(connect("/test/contacts:o", "/vtloc-localizer/contacts:i"));
+  ASSERT_TRUE(open_to(cloud_out, "/test/cloud:o", "/vtloc-localizer/cloud:i"));
+  ASSERT_TRUE(open_to(contacts_out, "/test/contacts:o", "/vtloc-localizer/contacts:i"));
   vp::BufferedPort<vp::Bottle> aux;
   aux.open("/test/aux:i", port_options());
   ASSERT_TRUE(connect("/vtloc-localizer/estimate/aux:o", "/test/aux:i"));

@@ -148,6 +148,12 @@ class ModuleEnv : public YarpEnv {
     return r.ok;
   }
 
+  /// Opens `port` as `name` and connects it to `to`.
+  bool open_to(vp::Port& port, const std::string& name, const std::string& to) {
+    port.open(name, port_options());
+    return connect(name, to);
+  }
+
   /// The next message on `in` within a bounded wait.
   vp::Bottle* read_within(vp::BufferedPort<vp::Bottle>& in, int attempts = 400) {
     for (int i = 0; i < test::scaled_attempts(attempts); ++i) {
