@@ -24,6 +24,7 @@ bool LocalizerModule::configure(ports::ResourceFinder& rf) {
   settings_ = read_settings(rf);  // throws with the file, group and key
   setName(settings_.name);
   particles_ = settings_.localization.filter.particles;
+  tracking_particles_ = settings_.tracking.setup.particles;
   recorder_ = std::make_unique<Recorder>(settings_.output_dir, settings_.max_record_clouds);
   build_backend();
   open_ports();
@@ -149,10 +150,9 @@ bool LocalizerModule::updateModule() {
     // on_velocity): a cycle that no message has reached since the last one carries no time, and
     // its contacts wait for the next message (one robot period at most). Without a stream the
     // hand is still for the cycle's wall time, the process time of contacts arriving meanwhile.
-    const bool velocity_stream =
-        velocity_time_ != Clock::time_point{} &&
-        std::chrono::duration<double>(now - velocity_time_).count() <
-            settings_.tracking.velocity_timeout;
+    const bool velocity_stream = velocity_time_ != Clock::time_point{} &&
+                                 std::chrono::duration<double>(now - velocity_time_).count() <
+                                     settings_.tracking.velocity_timeout;
     const bool no_time_yet = velocity_stream && motion_.pending().dt == 0.0;
     mupf::MotionInput motion = no_time_yet ? mupf::MotionInput{} : motion_.take();
     if (motion.dt == 0.0 && !velocity_stream)
@@ -162,7 +162,8 @@ bool LocalizerModule::updateModule() {
       // nothing to do until the robot's time advances
     } else if (tracker_ && matching_until_) {
       // Matching (RPC match): the hand holds still; fresh contacts step the auxiliary filter.
-      const bool fresh = contacts_seq_ != contacts_used_seq_ && contacts_.size() >= 2;
+      const bool fresh = contacts_seq_ != contacts_used_seq_ &&
+                         contacts_.size() >= settings_.matching.min_contacts;
       contacts_used_seq_ = contacts_seq_;
       if (fresh) {
         try {

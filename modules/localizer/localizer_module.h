@@ -135,7 +135,8 @@ class LocalizerModule : public ports::RFModule {
   Clock::time_point last_cycle_{};
   std::stop_source localize_stop_;  // of the running localisation
   std::string cancel_reason_;
-  int particles_ = 0;
+  int particles_ = 0;           // of the next localisation (set-particles)
+  int tracking_particles_ = 0;  // of the next tracking (set-particles sets both)
   std::uint64_t localizations_ = 0, tracking_starts_ = 0;
 };
 

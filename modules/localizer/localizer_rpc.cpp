@@ -36,7 +36,7 @@ ports::rpc::CommandTable LocalizerModule::make_commands() {
        [this](const Bottle& command, Bottle& reply) { rpc_tactile_on(command, reply); }},
       {"match",
        "match [SECONDS]: with the hand still and touching, estimate the visuo-tactile mismatch "
-       "from the contacts for SECONDS (default 1); publishes estimate/aux:o",
+       "from the contacts for SECONDS (default [matching] duration); publishes estimate/aux:o",
        [this](const Bottle& command, Bottle& reply) { rpc_match(command, reply); }},
       {"tactile-off", "tactile-off: stop tactile tracking (the estimate is kept)",
        [this](const Bottle&, Bottle& reply) { rpc_tactile_off(reply); }},
@@ -190,12 +190,13 @@ void LocalizerModule::rpc_tactile_on(const ports::Bottle& command, ports::Bottle
     fail(reply, "no estimate yet: send localize first");
     return;
   }
-  mupf::FilterConfig config = settings_.localization.filter;
-  config.particles = particles_;
-  config.seed = settings_.localization.filter.seed +
-                1000003ull * ++tracking_starts_;  // distinct, reproducible
+  mupf::FilterConfig model = settings_.localization.filter;
+  model.seed = settings_.localization.filter.seed +
+               1000003ull * ++tracking_starts_;  // distinct, reproducible
+  mupf::TrackingSetup tracking = settings_.tracking.setup;
+  tracking.particles = tracking_particles_;
   try {
-    tracker_ = std::make_unique<TactileTracker>(config, settings_.tracking, model_.backend,
+    tracker_ = std::make_unique<TactileTracker>(model, tracking, settings_.matching, model_.backend,
                                                 estimate_->pose, corrected);
   } catch (const std::exception& e) {
     fail(reply, std::string("cannot start tracking: ") + e.what());
@@ -214,7 +215,7 @@ void LocalizerModule::rpc_tactile_on(const ports::Bottle& command, ports::Bottle
 }
 
 void LocalizerModule::rpc_match(const ports::Bottle& command, ports::Bottle& reply) {
-  double seconds = 1.0;
+  double seconds = settings_.matching.duration;
   if (command.size() > 2 || (command.size() == 2 && !command.get(1).isNumber())) {
     fail(reply, "usage: match [SECONDS]");
     return;
@@ -313,6 +314,7 @@ void LocalizerModule::rpc_set_particles(const ports::Bottle& command, ports::Bot
   }
   std::lock_guard<std::mutex> lock(mutex_);
   particles_ = static_cast<int>(d);
+  tracking_particles_ = particles_;
   ok(reply);
   reply.addInt32(particles_);
 }
@@ -332,6 +334,7 @@ void LocalizerModule::rpc_status(ports::Bottle& reply) {
   add_pair(reply, "estimate", std::string(estimate_ ? "yes" : "no"));
   add_pair(reply, "steps", estimate_ ? estimate_->steps : 0);
   add_pair(reply, "particles", particles_);
+  add_pair(reply, "tracking_particles", tracking_particles_);
   add_pair(reply, "clouds", clouds_received_);
   add_pair(reply, "cloud_points", cloud_.size());
   add_pair(reply, "cloud_format",

@@ -18,16 +18,9 @@ using Group = settings::GroupReader;
 
 void read_tracking(const Group& g, LocalizerSettings& s) {
   TrackingSettings& t = s.tracking;
-  t.particles = static_cast<int>(g.integer("particles", t.particles, 0, s.max_particles));
-  t.init_position_sigma = g.positive("init_position_sigma", t.init_position_sigma);
-  t.init_rotation_sigma =
-      g.positive("init_rotation_sigma_deg", t.init_rotation_sigma * 180.0 / std::numbers::pi) *
-      std::numbers::pi / 180.0;
-  t.process_noise = g.vec6_non_negative("process_noise", t.process_noise);
+  settings::read_tracking(g, t.setup, s.max_particles);
   t.velocity_timeout = g.positive("velocity_timeout", t.velocity_timeout);
   t.max_dt = g.positive("max_dt", t.max_dt);
-  t.mean_estimate =
-      g.choice("estimate", t.mean_estimate ? "mean" : "map", {"mean", "map"}) == "mean";
 }
 
 }  // namespace
@@ -37,20 +30,22 @@ const std::vector<std::string>& top_level_keys() {
       "name",           "mesh",           "mesh_size",        "backend",           "grid_cell",
       "grid_margin",    "period",         "max_cloud_points", "max_contacts",      "max_particles",
       "max_coordinate", "publish_period", "output_dir",       "max_record_clouds", "filter",
-      "localize",       "tracking"};
+      "localize",       "tracking",       "matching"};
   return k;
 }
 const std::vector<std::string>& tracking_keys() {
-  static const std::vector<std::string> k = {
-      "particles",     "init_position_sigma", "init_rotation_sigma_deg",
-      "process_noise", "velocity_timeout",    "max_dt",
-      "estimate"};
+  static const std::vector<std::string> k = [] {
+    std::vector<std::string> keys = settings::tracking_keys();
+    keys.insert(keys.end(), {"velocity_timeout", "max_dt"});
+    return keys;
+  }();
   return k;
 }
 
 LocalizerSettings read_settings(const ResourceFinder& rf) {
   rf.validateKeys(top_level_keys());
   rf.validateGroup("tracking", tracking_keys());
+  rf.validateGroup("matching", settings::matching_keys());
 
   LocalizerSettings s;
   const Group top{rf, rf, ""};
@@ -75,6 +70,8 @@ LocalizerSettings read_settings(const ResourceFinder& rf) {
 
   settings::read_localization(rf, s.localization, s.max_particles);
   read_tracking(Group{rf, rf.findNestedResourceFinder("tracking"), "tracking"}, s);
+  settings::read_matching(Group{rf, rf.findNestedResourceFinder("matching"), "matching"},
+                          s.matching);
   return s;
 }
 

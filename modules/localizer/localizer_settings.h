@@ -12,21 +12,15 @@
 
 #include "vtloc/mupf/filter_config.h"
 #include "vtloc/mupf/localization_setup.h"
+#include "vtloc/mupf/tracking_setup.h"
 #include "vtloc/ports/resource_finder.h"
 
 namespace vtloc::localizer {
 
-/// Tactile tracking ([tracking] group): the filter restarted around the visual estimate.
+/// Tactile tracking ([tracking] group): the library's assembly (mupf::TrackingSetup) plus how
+/// the module integrates the hand's velocity messages.
 struct TrackingSettings {
-  int particles = 0;                   // 0: the [filter] particle count
-  double init_position_sigma = 0.004;  // m, spread of the initial particles
-  double init_rotation_sigma = 0.035;  // rad
-  // Per second, root frame [x y z (m²/s), rotation about x y z (rad²/s)]: the object slides on a
-  // table (root z up), so height, roll and pitch barely diffuse; the values the simulated
-  // experiments were measured with (vtloc-experiment's defaults).
-  geometry::Vector6 process_noise =
-      (geometry::Vector6() << 1e-4, 1e-4, 1e-9, 1e-9, 1e-9, 1e-2).finished();
-  bool mean_estimate = true;  // the published estimate: the particles' weighted mean, or the MAP
+  mupf::TrackingSetup setup;
   /// s between two velocity messages' times beyond which the gap is not integrated (the hand's
   /// motion there is unknown); max_dt bounds one message's interval and a cycle's process time.
   double velocity_timeout = 0.5;
@@ -47,18 +41,20 @@ struct LocalizerSettings {
   std::filesystem::path output_dir;      // canonical; recordings go inside it (key default ".")
   std::size_t max_record_clouds = 1000;  // clouds written per recording (rows go on)
 
-  // [filter] and [localize]: the library's one localisation assembly (its defaults are the
-  // fallbacks); [filter] also seeds the tracking filter. prior_center_from_data: no prior_center.
+  // One group per role, the library's assemblies (their defaults are the fallbacks): [filter]
+  // and [localize] the localisation ([filter] is also the tracking's measurement model),
+  // [tracking] and [matching]. prior_center_from_data: no prior_center.
   mupf::LocalizationSetup localization;
   TrackingSettings tracking;
+  mupf::MatchingSetup matching;
 };
 
 /// Reads and validates the settings. The file's keys, the command line's --key and
 /// --group::key all go through the same validation.
 LocalizerSettings read_settings(const ports::ResourceFinder& rf);
 
-/// The keys accepted at the top level and in [tracking] ([filter] and [localize]:
-/// settings::filter_keys(), settings::localize_keys()).
+/// The keys accepted at the top level and in [tracking] ([filter], [localize], [matching]:
+/// settings::filter_keys(), localize_keys(), matching_keys()).
 const std::vector<std::string>& top_level_keys();
 const std::vector<std::string>& tracking_keys();
 

@@ -19,10 +19,12 @@ Unknown keys are errors. Main keys:
   period S            module cycle (tactile tracking steps), default 0.02 s
   output_dir DIR      recordings go inside DIR (created; default: the working directory);
                       max_record_clouds N clouds are written per recording (default 1000)
-  [filter]            mupf FilterConfig: particles, seed, visual_sigma, tactile_sigma, ...
+  [filter]            measurement model and prior: particles, seed, visual_sigma,
+                      tactile_sigma, prior_radius, ... (localisation; tracking's model too)
   [localize]          steps, points_per_step, sigma_start, max_points, voxel, viewpoint, ...
   [tracking]          particles, init_position_sigma, init_rotation_sigma_deg, process_noise,
-                      estimate (mean|map), ...
+                      push_cross_noise_ratio, estimate (mean|map), velocity_timeout, ...
+  [matching]          frame (hand|root), duration (s, match's default), min_contacts
 
 Ports (prefix /<name>):
   cloud:i     yarp::sig::PointCloud<DataXYZ>, or a Bottle of (x y z) points (m, root frame)

@@ -8,18 +8,20 @@
 #include <memory>
 #include <optional>
 
-#include "localizer_settings.h"
 #include "point_messages.h"
 #include "vtloc/mupf/motion_model.h"
 #include "vtloc/mupf/tactile_tracker.h"
+#include "vtloc/mupf/tracking_setup.h"
 
 namespace vtloc::localizer {
 
 class TactileTracker {
  public:
-  /// `corrected`: with the visuo-tactile mismatch correction (an auxiliary filter on the raw
-  /// contacts, matched by match_cycle() while the hand holds still).
-  TactileTracker(mupf::FilterConfig config, const TrackingSettings& tracking,
+  /// The library's assembly (mupf::make_tactile_tracker) over the localisation's measurement
+  /// model `model`. `corrected`: with the visuo-tactile mismatch correction (an auxiliary filter
+  /// on the raw contacts, matched by match_cycle() while the hand holds still).
+  TactileTracker(const mupf::FilterConfig& model, const mupf::TrackingSetup& tracking,
+                 const mupf::MatchingSetup& matching,
                  std::shared_ptr<const geometry::NearestPointBackend> backend,
                  const geometry::Pose& start, bool corrected = false);
 

@@ -211,8 +211,8 @@ TEST_F(ModuleEnv, MalformedInputAndUnknownCommandsLeaveTheModuleRunning) {
 }
 
 TEST_F(ModuleEnv, TactileTrackingFollowsContactsAndHandVelocity) {
-  auto loc = start(
-      {"vtloc-localizer", "--filter::particles", "100", "--tracking::velocity_timeout", "0.2"});
+  auto loc = start({"vtloc-localizer", "--filter::particles", "100", "--tracking::particles", "100",
+                    "--tracking::velocity_timeout", "0.2"});
   ASSERT_TRUE(wait_registered(kRpc));
   auto rpc = rpc_client(kRpc);
   EXPECT_TRUE(is_fail(call(*rpc, "tactile-on")));  // no estimate yet
@@ -387,6 +387,11 @@ TEST_F(ModuleEnv, ConfigurationErrorsExitNonZeroNamingTheKey) {
       {"--tracking::velocity_timeot 1", "velocity_timeot"},
       {"--filter::particles -5", "[filter] particles"},
       {"--filter::memory sometimes", "memory"},
+      // Keys that the localisation role cannot use are refused, not read and then ignored.
+      {"--filter::process_noise '(1 1 1 1 1 1)'", "'process_noise' in group [filter]"},
+      {"--filter::burn_in_steps 3", "'burn_in_steps' in group [filter]"},
+      {"--matching::frame camera", "[matching] frame"},
+      {"--tracking::push_cross_noise_ratio -1", "[tracking] push_cross_noise_ratio"},
       {"--period fast", "period"},
       {"--mesh no_such_mesh.off", "no_such_mesh"},
   };

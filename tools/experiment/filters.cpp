@@ -29,12 +29,10 @@ class LibraryTracker final : public TrackingFilter {
 
  private:
   static mupf::TactileTracker make(FilterKind kind, const TrackingStart& start) {
-    mupf::FilterConfig config = start.config;
-    if (kind == FilterKind::prediction_only) config.correction = false;
-    mupf::TactileTrackerOptions options = start.tracker;
-    options.corrected = kind == FilterKind::corrected;
-    return mupf::TactileTracker(config, start.backend, start.visual_estimate, start.particles,
-                                options);
+    mupf::FilterConfig model = start.model;
+    if (kind == FilterKind::prediction_only) model.correction = false;
+    return mupf::make_tactile_tracker(model, start.tracking, start.matching, start.backend,
+                                      start.visual_estimate, kind == FilterKind::corrected);
   }
   mupf::TactileTracker tracker_;
 };
@@ -56,6 +54,19 @@ class VisionOnlyFilter final : public TrackingFilter {
 };
 
 }  // namespace
+
+mupf::TrackingSetup tracking_setup(const Options& options) {
+  mupf::TrackingSetup t;
+  t.particles = options.particles;
+  const double small = 1e-9;  // planar: height, roll and pitch barely diffuse
+  const double q_z = options.planar ? small : options.q_xy;
+  const double q_tilt = options.planar ? small : options.q_yaw;
+  t.process_noise << options.q_xy, options.q_xy, q_z, q_tilt, q_tilt, options.q_yaw;
+  t.push_cross_noise_ratio = options.q_across;
+  t.resample_threshold = options.resample_threshold;
+  t.mean_estimate = options.mean_estimate;
+  return t;
+}
 
 std::unique_ptr<TrackingFilter> make_tracking_filter(FilterKind kind, const TrackingStart& start) {
   if (kind == FilterKind::vision_only) return std::make_unique<VisionOnlyFilter>(start);

@@ -1,8 +1,8 @@
 #pragma once
 // The filters compared by the experiments. Every tracking filter is the library's tactile tracker
-// (mupf::TactileTracker) started from the same particle set drawn around the visual estimate, as
-// the thesis's companion filters started from copies of the main one; vision-only is the frozen
-// visual estimate.
+// as mupf::make_tactile_tracker assembles it (the localizer daemon's tactile-on too), started
+// from the same particle set drawn around the visual estimate, as the thesis's companion filters
+// started from copies of the main one; vision-only is the frozen visual estimate.
 #include <memory>
 #include <optional>
 #include <vector>
@@ -11,6 +11,7 @@
 #include "vtloc/mupf/motion_model.h"
 #include "vtloc/mupf/point_filter.h"
 #include "vtloc/mupf/tactile_tracker.h"
+#include "vtloc/mupf/tracking_setup.h"
 
 namespace vtloc::experiment {
 
@@ -39,13 +40,18 @@ class TrackingFilter {
   FilterKind kind_;
 };
 
+/// What every tracking filter of a trial starts from: the library's one tracking assembly
+/// (mupf::make_tactile_tracker) over the localisation's measurement model.
 struct TrackingStart {
-  mupf::ParticleSet particles;
   Pose visual_estimate;
   std::shared_ptr<const geometry::NearestPointBackend> backend;
-  mupf::FilterConfig config;            // tactile settings of the tracking filters
-  mupf::TactileTrackerOptions tracker;  // estimate (mean/MAP) and mismatch frame
+  mupf::FilterConfig model;
+  mupf::TrackingSetup tracking;
+  mupf::MatchingSetup matching;
 };
+
+/// The tracking settings of the command line (process noise, push alignment, particles, ...).
+mupf::TrackingSetup tracking_setup(const Options& options);
 
 std::unique_ptr<TrackingFilter> make_tracking_filter(FilterKind kind, const TrackingStart& start);
 

@@ -72,8 +72,9 @@ options:
   --q-xy V           tracking process noise of x and y, m^2/s (default 1e-4)
   --q-yaw V          tracking process noise of the yaw, rad^2/s (default 1e-2)
   --q-across F       push: horizontal process noise across the pushing direction is F * q-xy
-                     (along it q-xy; default 0.01; 1 is isotropic, as in the thesis); not used
-                     in the rotation
+                     (along it q-xy; default 0.01; 1 is isotropic, as in the thesis); applied to
+                     steps where the hand only translates, so not in the rotation (unless
+                     --linear-input)
   --tactile-outliers P
                      outlier probability of the tactile likelihood (default: the library's)
   --resample-threshold F

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "vtloc/mupf/mismatch_correction.h"
+#include "vtloc/mupf/tracking_setup.h"
 
 namespace vtloc::experiment {
 
@@ -30,7 +31,7 @@ struct Options {
   bool json = false;
   bool plots = true;
   bool exports = true;
-  int particles = 300;
+  int particles = mupf::TrackingSetup{}.particles;
   int clouds = 4;             // clouds (0.5 s apart) for visual localisation
   bool depth_camera = false;  // ray-cast depth camera instead of the thesis cloud
   int localize_steps = 30;    // filter steps of the static localiser over the clouds
@@ -44,7 +45,7 @@ struct Options {
   /// thesis did, so the filter predicts a translation along the fingertip's circle.
   bool angular_input = true;
   /// Report the weighted mean of the tracking particles (default) or the Saha MAP particle.
-  bool mean_estimate = true;
+  bool mean_estimate = mupf::TrackingSetup{}.mean_estimate;
   /// Simulate the object's collisions with its convex slabs (exact for the bottle) instead of
   /// its convex hull (sim::ObjectConfig::layered_collision).
   bool layered_collision = false;
@@ -54,20 +55,21 @@ struct Options {
   /// the object slides on the table), yaw (rad^2/s). planar = false (the thesis) uses q_xy for
   /// every position axis and q_yaw for every rotation axis.
   bool planar = true;
-  double q_xy = 1e-4;
-  double q_yaw = 1e-2;
+  double q_xy = mupf::TrackingSetup{}.process_noise[0];
+  double q_yaw = mupf::TrackingSetup{}.process_noise[5];
   /// Push: ratio of the horizontal translational process noise across the pushing direction to
   /// q_xy along it (1 = isotropic). The fingertips hold the box sideways, so little motion is
   /// expected across the push, and the contacts on the pushed face cannot observe it: with 1 the
   /// filter's mean drifts there (push RMSE 3.15 mm over seeds 1-10, 2.80 over seeds 11-30), with
-  /// 0.01 it does not (1.94 and 2.33 mm). Not used in the rotation (the box is dragged sideways
-  /// there: 16.8 mm against 7.4 when applied).
-  double q_across = 0.01;
+  /// 0.01 it does not (1.94 and 2.33 mm). Applied to steps whose hand motion is a pure translation
+  /// (mupf::push_aligned_noise), so not to the rotation, where the box is dragged sideways (16.8
+  /// mm against 7.4 when applied), unless --linear-input feeds it as a translation.
+  double q_across = mupf::TrackingSetup{}.push_cross_noise_ratio;
   /// Tactile outlier probability of the robust likelihood (FilterConfig::tactile); unset: the
   /// library's default.
   std::optional<double> tactile_outliers;
   /// Tracking resamples when N_eff < resample_threshold · N (FilterConfig::resample_threshold).
-  double resample_threshold = 0.5;
+  double resample_threshold = mupf::TrackingSetup{}.resample_threshold;
   /// The filters receive (1 + velocity_bias) times the commanded hand velocity (linear and
   /// angular) as input; the world moves with the commanded one. A miscalibrated input that only
   /// the contacts can correct: prediction-only drifts by the bias times the distance pushed.

@@ -21,31 +21,12 @@ namespace vtloc::experiment {
 
 namespace {
 
-/// Q per second with the horizontal translational noise split along the step's horizontal
-/// displacement (q_xy) and across it (q_across · q_xy); isotropic when the step does not move.
-std::optional<geometry::Matrix6> push_aligned_noise(const mupf::FilterConfig& config,
-                                                    const Options& options,
-                                                    const mupf::MotionInput& u) {
-  Vector3 along = u.displacement.position;
-  along.z() = 0.0;
-  if (!(along.norm() > 1e-9)) return std::nullopt;
-  along.normalize();
-  const Vector3 across = Vector3::UnitZ().cross(along);
-  const double q = config.process_noise[0];
-  geometry::Matrix6 out = config.process_noise.asDiagonal();
-  out.topLeftCorner<2, 2>() =
-      q * (along.head<2>() * along.head<2>().transpose()) +
-      options.q_across * q * (across.head<2>() * across.head<2>().transpose());
-  return out;
-}
-
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t) {
   return std::chrono::duration<double>(Clock::now() - t).count();
 }
 
 constexpr double kControlPeriod = 0.01;  // s: controller, contacts and tactile steps at 100 Hz
-constexpr double kMatchingDuration = 0.5;
 
 /// The closed loop of world, contact sensor and controller, advanced one control period at a time.
 /// The controller sees the robot as vtloc-controller does: encoder state, touch flags.
@@ -173,21 +154,12 @@ TrialRecord run_trial(const Options& options, const ObjectModel& object, int ind
   TrackingStart start;
   start.visual_estimate = estimate;
   start.backend = backend;
-  start.config = config;
-  start.tracker.mean_estimate = options.mean_estimate;
-  start.tracker.mismatch_frame = options.mismatch_frame;
-  {
-    const double small = 1e-9;  // planar: height, roll and pitch barely diffuse
-    const double q_z = options.planar ? small : options.q_xy;
-    const double q_tilt = options.planar ? small : options.q_yaw;
-    start.config.process_noise << options.q_xy, options.q_xy, q_z, q_tilt, q_tilt, options.q_yaw;
-    start.config.resample_threshold = options.resample_threshold;
-  }
-  {
-    const double st = options.start_from_truth ? 0.002 : 0.004;
-    const double sr = (options.start_from_truth ? 1.0 : 2.0) * std::numbers::pi / 180.0;
-    start.particles = mupf::particles_around(estimate, options.particles, st, sr,
-                                             record.seed ^ 0x2545f4914f6cdd1dULL);
+  start.model = config;
+  start.tracking = tracking_setup(options);
+  start.matching.frame = options.mismatch_frame;
+  if (options.start_from_truth) {
+    start.tracking.start_position_sigma = 0.002;
+    start.tracking.start_rotation_sigma = std::numbers::pi / 180.0;
   }
 
   // Approach the estimated object (the corner before a rotation).
@@ -208,11 +180,11 @@ TrialRecord run_trial(const Options& options, const ObjectModel& object, int ind
     bool matching = false;
     for (const auto& f : filters) matching = matching || f->kind() == FilterKind::corrected;
     if (matching) {
-      const double end = world.time() + kMatchingDuration;
+      const double end = world.time() + start.matching.duration;
       while (world.time() < end - 1e-9) {
         loop.period();
         const auto points = measured_points(loop.contacts);
-        if (points.size() < 2) continue;
+        if (points.size() < start.matching.min_contacts) continue;
         for (auto& f : filters) {
           if (f->kind() != FilterKind::corrected) continue;
           const auto t0 = Clock::now();
@@ -261,9 +233,7 @@ TrialRecord run_trial(const Options& options, const ObjectModel& object, int ind
       input.advance(kControlPeriod);
       const auto points = measured_points(loop.contacts);
       if (points.size() < 2) continue;  // skipped step: the input keeps accumulating
-      mupf::MotionInput u = input.take();
-      if (!rotation && options.q_across != 1.0)  // the push only: see Options::q_across
-        u.process_noise = push_aligned_noise(start.config, options, u);
+      const mupf::MotionInput u = input.take();
       for (auto& f : filters) {
         const auto t0 = Clock::now();
         f->track(points, u);

@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "vtloc/mupf/tracking_setup.h"
+
 namespace vtloc::mupf {
 
 namespace {
@@ -47,7 +49,11 @@ StepResult TactileTracker::match(const std::vector<geometry::Vector3>& raw,
 }
 
 StepResult TactileTracker::track(const std::vector<geometry::Vector3>& raw,
-                                 const MotionInput& input) {
+                                 const MotionInput& given) {
+  MotionInput input = given;
+  if (!input.process_noise)
+    input.process_noise = push_aligned_noise(main_.core().config().process_noise,
+                                             options_.push_cross_noise_ratio, input);
   if (correction_.known()) {
     // A root-frame correction does not depend on the auxiliary estimate any more.
     if (correction_.frame() == MismatchFrame::hand) aux_.step(tactile_step(raw, input));

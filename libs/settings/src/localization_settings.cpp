@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <numbers>
 #include <stdexcept>
 
 #include "vtloc/ports/settings_reader.h"
@@ -40,23 +41,12 @@ void read_filter(const Group& g, mupf::LocalizationSetup& s, int max_particles) 
   f.unscented.alpha = g.positive("ut_alpha", f.unscented.alpha);
   f.unscented.beta = g.rf.getDouble("ut_beta", f.unscented.beta);
   f.unscented.kappa = g.rf.getDouble("ut_kappa", f.unscented.kappa);
-  f.process_noise = g.vec6_non_negative("process_noise", f.process_noise);
   read_noise(g, "visual", f.visual);
   read_noise(g, "tactile", f.tactile);
   f.robust_update_scale = g.non_negative("robust_update_scale", f.robust_update_scale);
-  f.correction = g.rf.getBool("correction", f.correction);
   f.resample_threshold = g.fraction("resample_threshold", f.resample_threshold);
-  f.resample_min_step =
-      static_cast<int>(g.integer("resample_min_step", f.resample_min_step, 0, 1000000));
-  f.burn_in_steps = static_cast<int>(g.integer("burn_in_steps", f.burn_in_steps, 0, 1000000));
   f.regularise = g.rf.getBool("regularise", f.regularise);
   f.compute_map = g.rf.getBool("compute_map", f.compute_map);
-  const std::string memory =
-      g.choice("memory", mupf::to_string(f.memory), {"off", "static_object", "motion_compensated"});
-  f.memory = memory == "off"             ? mupf::MemoryMode::off
-             : memory == "static_object" ? mupf::MemoryMode::static_object
-                                         : mupf::MemoryMode::motion_compensated;
-  f.memory_window = static_cast<int>(g.integer("memory_window", f.memory_window, 1, 1000));
   f.covariance_floor = g.positive("covariance_floor", f.covariance_floor);
   s.prior_center_from_data = !g.rf.check("prior_center");
   f.prior.center = g.vec3("prior_center", f.prior.center);
@@ -101,6 +91,42 @@ void read_localize(const Group& g, mupf::LocalizationSetup& s) {
 
 }  // namespace
 
+void read_tracking(const GroupReader& g, mupf::TrackingSetup& t, int max_particles) {
+  t.particles = static_cast<int>(g.integer("particles", t.particles, 1, max_particles));
+  t.start_position_sigma = g.positive("init_position_sigma", t.start_position_sigma);
+  t.start_rotation_sigma =
+      g.positive("init_rotation_sigma_deg", t.start_rotation_sigma * 180.0 / std::numbers::pi) *
+      std::numbers::pi / 180.0;
+  t.process_noise = g.vec6_non_negative("process_noise", t.process_noise);
+  t.push_cross_noise_ratio = g.non_negative("push_cross_noise_ratio", t.push_cross_noise_ratio);
+  t.resample_threshold = g.fraction("resample_threshold", t.resample_threshold);
+  t.mean_estimate =
+      g.choice("estimate", t.mean_estimate ? "mean" : "map", {"mean", "map"}) == "mean";
+}
+
+void read_matching(const GroupReader& g, mupf::MatchingSetup& m) {
+  m.frame = g.choice("frame", mupf::to_string(m.frame), {"hand", "root"}) == "hand"
+                ? mupf::MismatchFrame::hand
+                : mupf::MismatchFrame::root;
+  m.duration = g.positive("duration", m.duration);
+  if (m.duration > 60.0)
+    ports::throw_setting_error(g.top, g.group(), "duration", "must be <= 60 s");
+  m.min_contacts = static_cast<std::size_t>(
+      g.integer("min_contacts", static_cast<std::int64_t>(m.min_contacts), 1, 1000));
+}
+
+const std::vector<std::string>& tracking_keys() {
+  static const std::vector<std::string> k = {
+      "particles",     "init_position_sigma",    "init_rotation_sigma_deg",
+      "process_noise", "push_cross_noise_ratio", "resample_threshold",
+      "estimate"};
+  return k;
+}
+const std::vector<std::string>& matching_keys() {
+  static const std::vector<std::string> k = {"frame", "duration", "min_contacts"};
+  return k;
+}
+
 const std::vector<std::string>& backend_keys() {
   static const std::vector<std::string> k = {"backend", "grid_cell", "grid_margin"};
   return k;
@@ -111,7 +137,6 @@ const std::vector<std::string>& filter_keys() {
                                              "ut_alpha",
                                              "ut_beta",
                                              "ut_kappa",
-                                             "process_noise",
                                              "visual_sigma",
                                              "visual_outlier_probability",
                                              "visual_outlier_density",
@@ -119,14 +144,9 @@ const std::vector<std::string>& filter_keys() {
                                              "tactile_outlier_probability",
                                              "tactile_outlier_density",
                                              "robust_update_scale",
-                                             "correction",
                                              "resample_threshold",
-                                             "resample_min_step",
-                                             "burn_in_steps",
                                              "regularise",
                                              "compute_map",
-                                             "memory",
-                                             "memory_window",
                                              "covariance_floor",
                                              "prior_center",
                                              "prior_radius",

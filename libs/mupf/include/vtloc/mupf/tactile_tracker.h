@@ -22,6 +22,10 @@ struct TactileTrackerOptions {
   /// Run the auxiliary filter and correct the raw contacts once a mismatch has been matched.
   bool corrected = false;
   MismatchFrame mismatch_frame = MismatchFrame::hand;
+  /// A step whose motion is a pure translation (a push) without its own Q gets the horizontal
+  /// noise across the motion scaled by this ratio (push_aligned_noise, tracking_setup.h);
+  /// 1 = the configured Q as it is.
+  double push_cross_noise_ratio = 1.0;
 };
 
 class TactileTracker {

@@ -1,14 +1,17 @@
 #pragma once
-// Reading the one localisation assembly (mupf::LocalizationSetup, mupf::BackendSetup) from a
-// ResourceFinder: the [filter] and [localize] groups and the top-level backend keys of a
-// vtloc-localizer configuration. Used by the localizer daemon and by `vtloc-localize --config`,
-// so that both read a file the same way. Fallbacks are the values already in the structs (the
-// library's defaults); a bad or unknown key throws ConfigError naming file, group and key.
+// Reading the library's assemblies from a ResourceFinder, one group per role: localisation
+// (mupf::LocalizationSetup: [filter], the measurement model and prior, and [localize], the
+// schedule and preprocessing; the top-level backend keys), tracking ([tracking],
+// mupf::TrackingSetup) and matching ([matching], mupf::MatchingSetup). Used by the localizer
+// daemon and by `vtloc-localize --config`, so that both read a file the same way. Fallbacks are
+// the values already in the structs (the library's defaults); a bad key, or a key its role
+// cannot use, throws ConfigError naming file, group and key.
 #include <string>
 #include <vector>
 
 #include "vtloc/geometry/pose.h"
 #include "vtloc/mupf/localization_setup.h"
+#include "vtloc/mupf/tracking_setup.h"
 #include "vtloc/ports/resource_finder.h"
 #include "vtloc/ports/settings_reader.h"
 
@@ -31,6 +34,8 @@ struct GroupReader : ports::SettingsReader {
 const std::vector<std::string>& backend_keys();   // top level: backend, grid_cell, grid_margin
 const std::vector<std::string>& filter_keys();    // [filter]
 const std::vector<std::string>& localize_keys();  // [localize]
+const std::vector<std::string>& tracking_keys();  // [tracking] (the library's part of it)
+const std::vector<std::string>& matching_keys();  // [matching]
 
 /// The top-level backend keys over `fallback`.
 mupf::BackendSetup read_backend(const ports::ResourceFinder& rf, mupf::BackendSetup fallback);
@@ -39,5 +44,11 @@ mupf::BackendSetup read_backend(const ports::ResourceFinder& rf, mupf::BackendSe
 /// bounded by max_particles.
 void read_localization(const ports::ResourceFinder& rf, mupf::LocalizationSetup& setup,
                        int max_particles);
+
+/// [tracking] over the values in `setup` (the caller validates the group's keys: a daemon adds
+/// its own); particles are bounded by max_particles.
+void read_tracking(const GroupReader& g, mupf::TrackingSetup& setup, int max_particles);
+/// [matching] over the values in `setup` (the caller validates the keys: matching_keys()).
+void read_matching(const GroupReader& g, mupf::MatchingSetup& setup);
 
 }  // namespace vtloc::settings
