@@ -83,7 +83,9 @@ void LocalizerModule::on_cloud(CloudMessage& m) {
   if (s.dropped > 0) cloud_log_.ignored(s.dropped_note() + " (the others are kept)");
   record_input(s.points, true);
   std::lock_guard<std::mutex> lock(mutex_);
-  cloud_ = std::move(s.points);
+  cloud_ = s.points;
+  clouds_.push_back(std::move(s.points));
+  while (clouds_.size() > settings_.localize_clouds) clouds_.pop_front();
   cloud_from_point_cloud_ = m.from_point_cloud;
   cloud_time_ = Clock::now();
   ++clouds_received_;

@@ -15,6 +15,7 @@
 // and the module stopping cancel it at its next step. Tactile tracking steps in updateModule().
 #include <atomic>
 #include <chrono>
+#include <deque>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -110,7 +111,8 @@ class LocalizerModule : public ports::RFModule {
   std::atomic<bool> localizing_{false};
   std::atomic<int> localize_step_{0};  // steps done by the running (or last) localisation
   std::mutex mutex_;                   // guards everything below
-  Points cloud_;
+  Points cloud_;                       // the last cloud
+  std::deque<Points> clouds_;          // the last localize_clouds clouds (cloud_ the newest)
   bool cloud_from_point_cloud_ = false;
   std::uint64_t clouds_received_ = 0;
   Clock::time_point cloud_time_{};

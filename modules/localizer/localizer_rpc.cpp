@@ -97,7 +97,7 @@ void LocalizerModule::rpc_localize(ports::Bottle& reply) {
       tracker_.reset();
       localizer_log().info("tactile tracking stopped for the visual localisation");
     }
-    cloud = cloud_;
+    for (const Points& c : clouds_) cloud.insert(cloud.end(), c.begin(), c.end());
     particles = particles_;
     ++localizations_;
   }

@@ -27,10 +27,10 @@ void read_tracking(const Group& g, LocalizerSettings& s) {
 
 const std::vector<std::string>& top_level_keys() {
   static const std::vector<std::string> k = {
-      "name",           "mesh",           "mesh_size",        "backend",           "grid_cell",
-      "grid_margin",    "period",         "max_cloud_points", "max_contacts",      "max_particles",
-      "max_coordinate", "publish_period", "output_dir",       "max_record_clouds", "filter",
-      "localize",       "tracking",       "matching"};
+      "name",          "mesh",           "mesh_size",      "localize_clouds",  "backend",
+      "grid_cell",     "grid_margin",    "period",         "max_cloud_points", "max_contacts",
+      "max_particles", "max_coordinate", "publish_period", "output_dir",       "max_record_clouds",
+      "filter",        "localize",       "tracking",       "matching"};
   return k;
 }
 const std::vector<std::string>& tracking_keys() {
@@ -59,6 +59,8 @@ LocalizerSettings read_settings(const ResourceFinder& rf) {
   s.period = top.positive("period", s.period);
   s.max_cloud_points = static_cast<std::size_t>(
       top.integer("max_cloud_points", static_cast<std::int64_t>(s.max_cloud_points), 1, 4000000));
+  s.localize_clouds = static_cast<std::size_t>(
+      top.integer("localize_clouds", static_cast<std::int64_t>(s.localize_clouds), 1, 16));
   s.max_contacts = static_cast<std::size_t>(
       top.integer("max_contacts", static_cast<std::int64_t>(s.max_contacts), 1, 10000));
   s.max_particles = static_cast<int>(top.integer("max_particles", s.max_particles, 1, 1000000));

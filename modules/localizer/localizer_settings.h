@@ -35,6 +35,9 @@ struct LocalizerSettings {
   double period = 0.02;                   // s between module cycles
   std::size_t max_cloud_points = 200000;  // larger clouds are refused (bounded memory)
   std::size_t max_contacts = 64;
+  /// RPC localize uses the union of the last localize_clouds clouds received (the object is still
+  /// while it is localised: several sparse clouds make one denser one).
+  std::size_t localize_clouds = 1;
   int max_particles = 20000;             // bound for set-particles
   double max_coordinate = 10.0;          // m; points farther from the origin are dropped
   double publish_period = 0.1;           // s between repeated estimate:o writes (0: changes only)

@@ -19,7 +19,10 @@ constexpr std::uint64_t kCameraStream = 0xbf58476d1ce4e5b9ULL;
 
 Simulation::Simulation(const SimulatorSettings& settings) : settings_(settings) {
   const auto mesh = geometry::resolve_object(settings.object);
-  world_ = std::make_unique<sim::World>(sim::thesis_scenario(mesh, settings.mass));
+  sim::Scenario scenario = sim::thesis_scenario(mesh, settings.mass);
+  if (settings.perturbation > 0)
+    sim::perturb_thesis_pose(scenario, settings.seed, settings.perturbation);
+  world_ = std::make_unique<sim::World>(scenario);
   sim::ContactSensorConfig sensing;
   sensing.encoder_offset = settings.encoder_offset;
   contact_sensor_ = std::make_unique<sim::ContactSensor>(*world_, sensing);

@@ -20,8 +20,9 @@ geometry::Vector3 vec3(const ports::SettingsReader& r, const std::string& key,
 }  // namespace
 
 SimulatorSettings read_settings(const ResourceFinder& rf) {
-  rf.validateKeys({"name", "object", "mass", "seed", "period", "real_time_factor", "fast_step",
-                   "control_period", "ground_truth_period", "cloud", "camera", "robot"});
+  rf.validateKeys({"name", "object", "mass", "seed", "perturbation", "period", "real_time_factor",
+                   "fast_step", "control_period", "ground_truth_period", "cloud", "camera",
+                   "robot"});
   rf.validateGroup("robot", {"yaw_offset_deg", "wrist_offset", "command_timeout"});
   rf.validateGroup("cloud", {"mode", "points", "noise", "period", "observer", "occlusion"});
   rf.validateGroup("camera", {"width", "height", "fov_deg", "noise", "outliers", "eye", "target"});
@@ -33,6 +34,7 @@ SimulatorSettings read_settings(const ResourceFinder& rf) {
   s.object = rf.getString("object", s.object);
   s.mass = top.positive("mass", s.mass);
   s.seed = static_cast<std::uint64_t>(top.integer("seed", 1, 0, INT64_MAX));
+  s.perturbation = top.non_negative("perturbation", s.perturbation);
   s.period = top.positive("period", s.period);
   s.real_time_factor = top.non_negative("real_time_factor", s.real_time_factor);
   s.fast_step = top.positive("fast_step", s.fast_step);

@@ -16,7 +16,10 @@ struct SimulatorSettings {
   std::string object = "thesis_box";     // preset or mesh file
   double mass = 0.8;                     // kg
   std::uint64_t seed = 1;                // every sensor's generator derives from it
-  double period = 0.01;                  // module cycle, wall-clock s
+  /// > 0: the object's start pose is perturbed from `seed` as in vtloc-experiment's trials
+  /// (sim::perturb_thesis_pose; 1 = ±2 cm, ±10°); 0 = the thesis pose.
+  double perturbation = 0.0;
+  double period = 0.01;  // module cycle, wall-clock s
   /// Simulated seconds per wall-clock second; 0 runs as fast as possible (fast_step simulated
   /// seconds per cycle).
   double real_time_factor = 1.0;

@@ -678,3 +678,26 @@ TEST_F(ModuleEnv, MatchEstimatesTheVisuoTactileOffset) {
   EXPECT_EQ(call(*rpc, "quit").toString(), "[bye]");
   EXPECT_EQ(loc->wait(), 0);
 }
+
+// localize_clouds 3: localize uses the union of the last three clouds (the object is still), so
+// four clouds of 200 points give 600 points; with the default (1), the last cloud alone.
+TEST_F(ModuleEnv, LocalizeUsesTheLastCloudsConfigured) {
+  for (const auto& [clouds, expected] : {std::pair{"3", 600}, std::pair{"1", 200}}) {
+    auto loc = start({"vtloc-localizer", "--filter::particles", "50", "--localize::steps", "4",
+                      "--localize_clouds", clouds});
+    ASSERT_TRUE(wait_registered(kRpc));
+    auto rpc = rpc_client(kRpc);
+    vp::Port out;
+    ASSERT_TRUE(open_to(out, "/test/cloud:o", "/vtloc-localizer/cloud:i"));
+    for (int k = 0; k < 4; ++k)
+      ASSERT_TRUE(out.write(to_point_cloud(visible_box_cloud(box_truth(), 200, 0.003, 20 + k))));
+    ASSERT_TRUE(wait_status(*rpc, "clouds", 4));
+    const vp::Bottle r = call(*rpc, "localize");
+    ASSERT_EQ(r.get(0).asString(), "ok") << r.toString();
+    EXPECT_EQ(r.find("points").asInt64(), expected) << clouds << ": " << r.toString();
+    out.close();
+    loc->signal(SIGTERM);
+    EXPECT_EQ(loc->wait(), 0);
+    ASSERT_TRUE(wait_unregistered(kRpc));
+  }
+}

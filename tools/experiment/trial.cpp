@@ -74,19 +74,13 @@ TrialRecord run_trial(const Options& options, const ObjectModel& object, int ind
   TrialRecord record;
   record.index = index;
   record.seed = options.seed + static_cast<std::uint64_t>(index);
-  std::mt19937_64 rng(record.seed);
-  std::uniform_real_distribution<double> unit(-1.0, 1.0);
 
   // The world: the thesis pose, perturbed per trial.
   sim::Scenario scenario = sim::thesis_scenario(object.mesh, object.mass);
   scenario.object.layered_collision = options.layered_collision;
-  const double p = options.perturbation;
-  scenario.object.initial_pose.position += Vector3(0.02 * p * unit(rng), 0.02 * p * unit(rng), 0);
-  scenario.object.initial_pose.orientation =
-      Eigen::AngleAxisd(2.17 + 10.0 * p * unit(rng) * std::numbers::pi / 180.0, Vector3::UnitZ());
+  sim::perturb_thesis_pose(scenario, record.seed, options.perturbation);
   sim::World world(scenario);
   sim::ContactSensorConfig sensing;
-  sensing.include_thumb = false;  // as in the thesis: thumb excluded
   sensing.encoder_offset.yaw = options.mismatch_deg * std::numbers::pi / 180.0;
   sim::ContactSensor sensor(world, sensing);
   control::ControllerConfig control_config;

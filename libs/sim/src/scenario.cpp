@@ -1,6 +1,7 @@
 #include "vtloc/sim/scenario.h"
 
 #include <numbers>
+#include <random>
 
 namespace vtloc::sim {
 
@@ -39,6 +40,16 @@ Scenario thesis_scenario(const geometry::TriangleMesh& object_mesh, double objec
   s.object.initial_pose.orientation = Eigen::AngleAxisd(2.17, Vector3::UnitZ());
   s.hand.initial = home_joints();
   return s;
+}
+
+void perturb_thesis_pose(Scenario& s, std::uint64_t seed, double scale) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  const double dy = 0.02 * scale * unit(rng);  // drawn first: the order the README's runs used
+  const double dx = 0.02 * scale * unit(rng);
+  s.object.initial_pose.position += Vector3(dx, dy, 0.0);
+  s.object.initial_pose.orientation = Eigen::AngleAxisd(
+      2.17 + 10.0 * scale * unit(rng) * std::numbers::pi / 180.0, Vector3::UnitZ());
 }
 
 }  // namespace vtloc::sim

@@ -19,7 +19,7 @@ struct ContactSensorConfig {
   HandJoints encoder_offset;
   /// A contact counts while the surfaces are closer than this (m); 0 = touching or penetrating.
   double distance_threshold = 0.0;
-  bool include_thumb = true;
+  bool include_thumb = false;  // the thesis excluded the thumb's contacts
 };
 
 class ContactSensor {

@@ -1,5 +1,6 @@
 #pragma once
 // Everything that defines a simulated world: frames, table, object, hand and physics settings.
+#include <cstdint>
 #include <string>
 
 #include "vtloc/geometry/triangle_mesh.h"
@@ -70,6 +71,11 @@ struct Scenario {
 /// the root frame (the thesis's -0.97 rad in the world), hand at its home pose away from the
 /// object.
 Scenario thesis_scenario(const geometry::TriangleMesh& object_mesh, double object_mass = 0.8);
+
+/// One trial's world of the experiments: the object's thesis pose moved by up to ±2 cm in x and
+/// y and turned by up to ±10° in yaw, each times `scale`, drawn uniformly from `seed`, so that
+/// vtloc-experiment and vtloc-simulator build the same world from the same seed.
+void perturb_thesis_pose(Scenario& scenario, std::uint64_t seed, double scale);
 
 /// An axis-aligned box mesh centred at the origin (12 triangles, outward CCW faces).
 geometry::TriangleMesh box_mesh(double size_x, double size_y, double size_z);
