@@ -61,7 +61,7 @@ void AppRunner::check() const {
                                "': vtloc-manager starts modules on this machine only "
                                "(node localhost or 127.0.0.1) and never contacts other hosts");
     }
-    if (find_executable(m.name).empty())
+    if (ports::find_executable(m.name).empty())
       throw std::runtime_error(who + ": executable not found next to vtloc-manager or in $PATH");
     try {
       split_arguments(m.parameters);
@@ -108,14 +108,14 @@ bool AppRunner::wait_for(const ports::AppPortDependency& d, const std::string& w
 
 bool AppRunner::launch(ModuleState& m) {
   const ports::AppModule& spec = *m.spec;
-  LaunchSpec launch;
-  launch.executable = find_executable(spec.name);
+  ports::LaunchSpec launch;
+  launch.executable = ports::find_executable(spec.name);
   launch.args = split_arguments(spec.parameters);
   launch.environment = spec.environment;
   if (!spec.prefix.empty()) launch.environment.emplace_back("YARP_PORT_PREFIX", spec.prefix);
   launch.workdir = spec.workdir;
   try {
-    m.process = std::make_unique<ChildProcess>(launch);
+    m.process = std::make_unique<ports::ChildProcess>(launch);
   } catch (const std::exception& e) {
     m.state = "failed";
     m.detail = e.what();

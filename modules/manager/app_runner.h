@@ -18,7 +18,7 @@
 #include <string>
 #include <vector>
 
-#include "child_process.h"
+#include "vtloc/ports/child_process.h"
 #include "vtloc/ports/application.h"
 #include "vtloc/ports/name_client.h"
 
@@ -51,7 +51,7 @@ class AppRunner {
  private:
   struct ModuleState {
     const ports::AppModule* spec = nullptr;
-    std::unique_ptr<ChildProcess> process;
+    std::unique_ptr<ports::ChildProcess> process;
     std::string state = "pending";  // pending, waiting, running, exited, stopped, killed, failed
     std::string detail;
   };

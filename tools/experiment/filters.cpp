@@ -55,6 +55,21 @@ class VisionOnlyFilter final : public TrackingFilter {
 
 }  // namespace
 
+mupf::FilterConfig filter_model(const Options& options, std::uint64_t seed) {
+  mupf::FilterConfig config;
+  config.particles = options.particles;
+  config.seed = seed;
+  config.visual.sigma = options.depth_camera ? 0.002 : 0.0055;
+  if (options.tactile_outliers) config.tactile.outlier_probability = *options.tactile_outliers;
+  return config;
+}
+
+mupf::LocalizerOptions localization_schedule(const Options& options) {
+  mupf::LocalizerOptions schedule;
+  schedule.steps = options.localize_steps;
+  return schedule;
+}
+
 mupf::TrackingSetup tracking_setup(const Options& options) {
   mupf::TrackingSetup t;
   t.particles = options.particles;

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "options.h"
+#include "vtloc/mupf/localizer.h"
 #include "vtloc/mupf/motion_model.h"
 #include "vtloc/mupf/point_filter.h"
 #include "vtloc/mupf/tactile_tracker.h"
@@ -49,6 +50,12 @@ struct TrackingStart {
   mupf::TrackingSetup tracking;
   mupf::MatchingSetup matching;
 };
+
+/// The measurement model and prior of a trial (seeded): the thesis cloud's noise for vision,
+/// the library's tactile defaults for touch.
+mupf::FilterConfig filter_model(const Options& options, std::uint64_t seed);
+/// The localisation schedule of the command line (--localize-steps over the library's).
+mupf::LocalizerOptions localization_schedule(const Options& options);
 
 /// The tracking settings of the command line (process noise, push alignment, particles, ...).
 mupf::TrackingSetup tracking_setup(const Options& options);

@@ -6,11 +6,13 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <memory>
 
 #include "exports.h"
 #include "options.h"
 #include "plots.h"
 #include "summary.h"
+#include "through_modules.h"
 #include "trial.h"
 
 namespace ve = vtloc::experiment;
@@ -85,13 +87,16 @@ int main(int argc, char** argv) {
   }
   try {
     std::vector<ve::TrialRecord> trials;
+    std::unique_ptr<ve::ModuleSession> modules;
+    if (options.through_modules) modules = std::make_unique<ve::ModuleSession>(options);
     for (int k = 0; k < options.trials; ++k) {
       if (!options.quiet) {
         std::fprintf(stderr, "[trial %d/%d] seed %llu ...", k + 1, options.trials,
                      static_cast<unsigned long long>(options.seed + k));
         std::fflush(stderr);
       }
-      ve::TrialRecord t = ve::run_trial(options, object, k);
+      ve::TrialRecord t =
+          modules ? modules->run_trial(object, k) : ve::run_trial(options, object, k);
       char dir[32];
       std::snprintf(dir, sizeof dir, "/trial_%03d", k);
       ve::export_trial(t, options.out + dir, options.exports);

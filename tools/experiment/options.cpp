@@ -90,6 +90,14 @@ options:
                      simulate the object's collisions with the convex slabs of its mesh (exact
                      for solids of revolution such as the bottle) instead of its convex hull,
                      which fills in the bottle's neck where the fingertips hook it
+  --through-modules  run each trial through the daemons instead of in this process: a private
+                     vtloc-server on a free loopback port, vtloc-simulator (the same world from
+                     the same seed), vtloc-localizer (the same filter settings) and
+                     vtloc-controller, connected as in app/vtloc-thesis.xml; the controller's
+                     `run` drives the trial, the estimate and the ground truth are read from
+                     their ports; the same metrics, table and JSON (filter standard only)
+  --real-time-factor F
+                     --through-modules: simulated seconds per wall-clock second (default 1)
   --no-plots         do not render PNG plots
   --no-exports       do not write clouds, contacts and ground truth
   --quiet            no progress on stderr
@@ -256,6 +264,12 @@ std::optional<Options> parse_options(int argc, char** argv) {
       o.exports = false;
     } else if (flag == "--quiet") {
       o.quiet = true;
+    } else if (flag == "--through-modules") {
+      o.through_modules = true;
+    } else if (flag == "--real-time-factor") {
+      o.real_time_factor = parse_number<double>(flag, value());
+      if (!(o.real_time_factor > 0 && o.real_time_factor <= 20))
+        throw std::invalid_argument("--real-time-factor: must be in (0, 20]");
     } else {
       throw std::invalid_argument("unknown option '" + flag + "' (see --help)");
     }
@@ -263,6 +277,23 @@ std::optional<Options> parse_options(int argc, char** argv) {
   if (!have_scenario) throw std::invalid_argument("--scenario is required (see --help)");
   if (!have_filter) throw std::invalid_argument("--filter is required (see --help)");
   if (!have_object) throw std::invalid_argument("--object is required (see --help)");
+  if (o.through_modules) {
+    // What the daemons cannot mirror is refused rather than silently run differently.
+    const auto refuse = [](const std::string& what) {
+      throw std::invalid_argument("--through-modules: " + what);
+    };
+    if (o.filters != std::vector<FilterKind>{FilterKind::standard})
+      refuse("the daemons run one tracking filter: use --filter standard");
+    if (o.object != "box" && o.object != "thesis_box") refuse("only --object box for now");
+    if (o.depth_camera) refuse("--cloud depth is not mirrored by the simulator's camera yet");
+    if (o.start_from_truth) refuse("--start truth needs the true pose inside the filter");
+    if (!o.angular_input) refuse("--linear-input is not a robot state the simulator publishes");
+    if (o.velocity_bias != 0.0) refuse("--velocity-bias is not a robot error the simulator has");
+    if (o.layered_collision || !o.drag_along_normal || o.object_size > 0)
+      refuse("--layered-collision, --drag-x and --object-size are not simulator settings");
+  } else if (o.real_time_factor != 1.0) {
+    throw std::invalid_argument("--real-time-factor needs --through-modules");
+  }
   return o;
 }
 

@@ -37,6 +37,9 @@ struct Options {
   int localize_steps = 30;    // filter steps of the static localiser over the clouds
   double perturbation = 1;    // scale of the per-trial random initial-pose perturbation
   bool quiet = false;
+  /// Run each trial through the daemons (through_modules.h); the simulator's real-time factor.
+  bool through_modules = false;
+  double real_time_factor = 1.0;
   /// Start tracking from particles around the true pose instead of the visual estimate (isolates
   /// tracking from localisation).
   bool start_from_truth = false;

@@ -110,11 +110,7 @@ TrialRecord run_trial(const Options& options, const ObjectModel& object, int ind
   };
 
   // Filter settings: the thesis cloud's noise for vision, the tactile defaults for touch.
-  mupf::FilterConfig config;
-  config.particles = options.particles;
-  config.seed = record.seed;
-  config.visual.sigma = options.depth_camera ? 0.002 : 0.0055;
-  if (options.tactile_outliers) config.tactile.outlier_probability = *options.tactile_outliers;
+  const mupf::FilterConfig config = filter_model(options, record.seed);
   const std::string main_name = to_string(options.filters.front());
 
   // Settle, then take the clouds with the hand at home and localise from the thesis prior.
@@ -127,8 +123,7 @@ TrialRecord run_trial(const Options& options, const ObjectModel& object, int ind
     all_points.insert(all_points.end(), cloud.points.begin(), cloud.points.end());
     record.clouds.push_back(std::move(cloud));
   }
-  mupf::LocalizerOptions localizer;
-  localizer.steps = options.localize_steps;
+  const mupf::LocalizerOptions localizer = localization_schedule(options);
   const auto t_loc = Clock::now();
   const mupf::LocalizationResult located =
       mupf::localize(config, backend, all_points, {}, localizer);

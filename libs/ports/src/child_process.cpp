@@ -1,4 +1,4 @@
-#include "child_process.h"
+#include "vtloc/ports/child_process.h"
 
 #include <fcntl.h>
 #include <signal.h>
@@ -15,7 +15,7 @@
 
 extern char** environ;
 
-namespace vtloc::manager {
+namespace vtloc::ports {
 
 namespace {
 
@@ -66,10 +66,22 @@ ChildProcess::ChildProcess(const LaunchSpec& spec) {
   for (auto& s : env) envp.push_back(s.data());
   envp.push_back(nullptr);
 
+  int output = -1;
+  if (!spec.output_file.empty()) {
+    output = ::open(spec.output_file.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
+    if (output < 0)
+      throw std::runtime_error("cannot open '" + spec.output_file + "': " + std::strerror(errno));
+  }
+  struct CloseOutput {
+    int fd;
+    ~CloseOutput() {
+      if (fd >= 0) ::close(fd);
+    }
+  } close_output{output};
   int report[2];
   if (::pipe2(report, O_CLOEXEC) != 0)
     throw std::runtime_error(std::string("pipe: ") + std::strerror(errno));
-  const pid_t manager = ::getpid();
+  const pid_t launcher = ::getpid();
   pid_ = ::fork();
   if (pid_ < 0) {
     const int err = errno;
@@ -80,16 +92,20 @@ ChildProcess::ChildProcess(const LaunchSpec& spec) {
   if (pid_ == 0) {
     ::close(report[0]);
     ::setpgid(0, 0);
-    // A manager that dies without stopping its modules (SIGKILL, crash) still stops them.
+    // A launcher that dies without stopping its children (SIGKILL, crash) still stops them.
     ::prctl(PR_SET_PDEATHSIG, SIGTERM);
-    if (::getppid() != manager) ::_exit(127);
-    // The manager's signal dispositions must not leak into the module.
+    if (::getppid() != launcher) ::_exit(127);
+    // The launcher's signal dispositions must not leak into the child.
     ::signal(SIGINT, SIG_DFL);
     ::signal(SIGTERM, SIG_DFL);
     ::signal(SIGPIPE, SIG_DFL);
     sigset_t none;
     sigemptyset(&none);
     ::sigprocmask(SIG_SETMASK, &none, nullptr);
+    if (output >= 0) {  // dup2 clears close-on-exec on the copies
+      ::dup2(output, STDOUT_FILENO);
+      ::dup2(output, STDERR_FILENO);
+    }
     int stage = 0;  // 0 chdir, 1 exec
     if (!spec.workdir.empty() && ::chdir(spec.workdir.c_str()) != 0) {
     } else {
@@ -145,4 +161,4 @@ std::string ChildProcess::describe() const {
   return "exit " + std::to_string(WEXITSTATUS(raw_status_));
 }
 
-}  // namespace vtloc::manager
+}  // namespace vtloc::ports

@@ -1,8 +1,9 @@
 #pragma once
-// One launched module: fork + exec in its own process group (so a terminal's Ctrl-C reaches
-// only the manager, which then sends exactly one SIGTERM), with extra environment variables
-// and a working directory. An exec failure is reported back through a close-on-exec pipe. If
-// the manager dies without stopping it, the child gets SIGTERM (Linux parent-death signal).
+// One launched process (yarprun's job for vtloc-manager, and vtloc-experiment --through-modules):
+// fork + exec in its own process group (so a terminal's Ctrl-C reaches only the launcher, which
+// then sends exactly one SIGTERM), with extra environment variables and a working directory. An
+// exec failure is reported back through a close-on-exec pipe. If the launcher dies without stopping
+// it, the child gets SIGTERM (Linux parent-death signal).
 #include <sys/types.h>
 
 #include <optional>
@@ -10,13 +11,14 @@
 #include <utility>
 #include <vector>
 
-namespace vtloc::manager {
+namespace vtloc::ports {
 
 struct LaunchSpec {
   std::string executable;  // resolved path (or a name with '/', resolved by exec after chdir)
   std::vector<std::string> args;                                 // argv[1..]
   std::vector<std::pair<std::string, std::string>> environment;  // added/overridden, in order
-  std::string workdir;                                           // "" = the manager's
+  std::string workdir;                                           // "" = the launcher's
+  std::string output_file;  // "" = inherit; else stdout and stderr appended to this file
 };
 
 class ChildProcess {
@@ -42,8 +44,8 @@ class ChildProcess {
   int raw_status_ = 0;
 };
 
-/// The path of `name`: as given when it contains '/', else the manager's own directory first,
-/// then $PATH. "" when not found (or not executable).
+/// The path of `name`: as given when it contains '/', else the calling program's own directory
+/// first, then $PATH. "" when not found (or not executable).
 std::string find_executable(const std::string& name);
 
-}  // namespace vtloc::manager
+}  // namespace vtloc::ports
