@@ -29,7 +29,7 @@ ControllerSettings read_settings(const ports::ResourceFinder& rf) {
   const ports::SettingsReader c(control_rf, "control");
   control::ControllerConfig& k = s.control;
   k.closing_speed = c.positive("closing_speed", k.closing_speed);
-  // Drags towards the robot (+x in the root frame), as the thesis did.
+  // Drags towards the robot: along the far face's normal, or +x in the root frame (the thesis).
   k.push_delta.x() = c.positive("push_distance", k.push_delta.x());
   k.push_duration = c.positive("push_duration", k.push_duration);
   k.pull_delta.x() = c.positive("pull_distance", k.pull_delta.x());

@@ -52,6 +52,8 @@ TickOutput Simulation::tick() {
   out.contacts = contact_sensor_->read(*world_);
   contacts_ = out.contacts;
   out.state = robot::simulated_state(*world_, offset, out.contacts);
+  encoder_velocity_.apply(out.state);
+  out.velocity_pivot = encoder_velocity_.interval_start();
 
   if (thesis_cloud_) {
     sim::PointCloud cloud;

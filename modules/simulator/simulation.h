@@ -7,6 +7,7 @@
 
 #include "simulator_settings.h"
 #include "vtloc/control/robot.h"
+#include "vtloc/robot/encoder_velocity.h"
 #include "vtloc/robot/robot_messages.h"
 #include "vtloc/sim/contact_sensor.h"
 
@@ -16,6 +17,7 @@ struct TickOutput {
   double time = 0.0;  // simulated time after the tick
   sim::Contacts contacts;
   control::RobotState state;                   // encoders and fingertip skin, now
+  control::Vector3 velocity_pivot;             // wrist at the start of the velocity's interval
   std::optional<sim::PointCloud> cloud;        // when one is due
   std::optional<sim::TimedPose> ground_truth;  // when one is due
 };
@@ -49,6 +51,7 @@ class Simulation {
   std::optional<control::RobotCommand> command_;
   double command_time_ = 0.0;
   sim::Contacts contacts_;
+  robot::EncoderVelocity encoder_velocity_;  // the state's velocity from the encoders
   double next_camera_ = 0.0;
   double next_ground_truth_ = 0.0;
 };

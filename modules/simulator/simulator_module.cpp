@@ -134,11 +134,12 @@ void SimulatorModule::publish(const TickOutput& out) {
   robot::write_state(out.state, state_port_.prepare());
   state_port_.setEnvelope(stamp);
   state_port_.write();
-  // The hand's rigid motion as the encoders measure it: the wrist's velocity and the angular
-  // velocity about the wrist.
+  // The hand's rigid motion as the encoders measure it over the last control period: the wrist's
+  // velocity and the angular velocity about the wrist where the period began (the rotation
+  // about it, then the translation, move the wrist exactly as its encoders saw).
   auto& v = velocity_port_.prepare();
   const auto& s = out.state;
-  const auto& w = s.wrist.position;
+  const auto& w = out.velocity_pivot;
   v.values = {s.linear_velocity.x(),
               s.linear_velocity.y(),
               s.linear_velocity.z(),

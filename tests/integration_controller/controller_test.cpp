@@ -102,25 +102,22 @@ class ControllerEnv : public ModuleEnv {
   std::unique_ptr<vtloc::test::ChildProcess> sim_, loc_, ctl_;
 };
 
-// Measured (seed 3, two runs): 17.3 and 14.9 mm, 1.3 and 2.9 deg after a 146-149 mm drag that
-// turns the box 26 deg. The daemons are not deterministic (the localizer steps on whatever
-// contacts and motion arrived in its wall-clock cycle, so load changes the run). Looser than
-// vtloc-experiment's push (about 1.4 mm RMSE): the daemon tracks without the experiment's
-// push-aligned process noise and at about half its step rate (issue 8, one assembly), so this
-// bounds a known gap rather than stating the target.
+// Measured (seed 3): 3.99 mm, 1.87 deg after a 171 mm drag along the far face's normal (before
+// the velocity messages were the encoders' finite differences and the push-aligned noise was
+// the library's: 17.3 and 14.9 mm). The daemons are not deterministic (the localizer steps on
+// whatever contacts and motion arrived in its wall-clock cycle), hence the margin.
 TEST_F(ControllerEnv, TranslationTrialTracksTheGroundTruth) {
   const PoseError e = trial("translation", 0.08);
-  EXPECT_LT(e.translation_m, 0.025);
-  EXPECT_LT(e.rotation_deg, 5.0);
+  EXPECT_LT(e.translation_m, 0.010);
+  EXPECT_LT(e.rotation_deg, 4.0);
 }
 
-// Measured (seed 3, two runs on a loaded machine): 6.6 and 20.4 mm, 5.0 and 5.2 deg (before the
-// hand's rotation reached the localizer: 79 mm); the offline rotation of the same seed: 4.8-5.6
-// mm RMSE, 7 mm at most. The bound covers the run-to-run spread of the daemons (see above).
+// Measured (seed 3): 6.13 mm, 4.39 deg (before the hand's rotation reached the localizer: 79
+// mm); the offline rotation of the same seed: 4.95 mm RMSE, 3.1 mm at its end.
 TEST_F(ControllerEnv, RotationTrialTracksTheGroundTruth) {
   const PoseError e = trial("rotation", 0.02);
-  EXPECT_LT(e.translation_m, 0.030);
-  EXPECT_LT(e.rotation_deg, 8.0);
+  EXPECT_LT(e.translation_m, 0.015);
+  EXPECT_LT(e.rotation_deg, 7.0);
 }
 
 // Commands out of order or without their peers are refused with the reason; nothing is [ok].

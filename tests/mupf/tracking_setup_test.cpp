@@ -44,6 +44,10 @@ TEST(TrackingSetup, PushAlignedNoiseHasItsClosedForm) {
   ASSERT_TRUE(x.has_value());
   EXPECT_NEAR((*x)(0, 0), q[0], 1e-15);
   EXPECT_NEAR((*x)(1, 1), r * q[0], 1e-15);
+  // Measured encoders turn a little while pushing: below kMaxPushTurnRate it is still a push.
+  mupf::MotionInput jitter = translation({-0.01, 0, 0}, 0.01);
+  jitter.displacement.orientation = Eigen::AngleAxisd(1e-6, geometry::Vector3::UnitZ());
+  EXPECT_TRUE(mupf::push_aligned_noise(q, r, jitter).has_value());
   // Not a push: a turn, no horizontal motion, or the isotropic ratio.
   mupf::MotionInput turn = translation({0.01, 0, 0}, 0.01);
   turn.displacement.orientation = Eigen::AngleAxisd(0.01, geometry::Vector3::UnitZ());

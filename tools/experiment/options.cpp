@@ -289,8 +289,8 @@ std::optional<Options> parse_options(int argc, char** argv) {
     if (o.start_from_truth) refuse("--start truth needs the true pose inside the filter");
     if (!o.angular_input) refuse("--linear-input is not a robot state the simulator publishes");
     if (o.velocity_bias != 0.0) refuse("--velocity-bias is not a robot error the simulator has");
-    if (o.layered_collision || !o.drag_along_normal || o.object_size > 0)
-      refuse("--layered-collision, --drag-x and --object-size are not simulator settings");
+    if (o.layered_collision || o.object_size > 0)
+      refuse("--layered-collision and --object-size are not simulator settings");
   } else if (o.real_time_factor != 1.0) {
     throw std::invalid_argument("--real-time-factor needs --through-modules");
   }

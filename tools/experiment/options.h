@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "vtloc/control/hand_controller.h"
 #include "vtloc/mupf/mismatch_correction.h"
 #include "vtloc/mupf/tracking_setup.h"
 
@@ -53,7 +54,7 @@ struct Options {
   /// its convex hull (sim::ObjectConfig::layered_collision).
   bool layered_collision = false;
   /// Drag along the far face's inward normal (default), or along root +x as the thesis did.
-  bool drag_along_normal = true;
+  bool drag_along_normal = control::ControllerConfig{}.drag_along_face_normal;
   /// Tracking process noise per second: x and y (m^2/s), z, roll and pitch (tiny when planar:
   /// the object slides on the table), yaw (rad^2/s). planar = false (the thesis) uses q_xy for
   /// every position axis and q_yaw for every rotation axis.

@@ -61,14 +61,15 @@ const char* flag(bool b) { return b ? "true" : "false"; }
 
 /// The localizer's configuration from the library setups the in-process trial uses (every key
 /// written, so that no file of the user's context changes the run).
-std::string localizer_ini(const Options& o, std::uint64_t seed) {
+std::string localizer_ini(const Options& o, std::uint64_t seed, const fs::path& dir) {
   const mupf::FilterConfig f = filter_model(o, seed);
   const mupf::LocalizerOptions l = localization_schedule(o);
   const mupf::TrackingSetup t = tracking_setup(o);
   std::ostringstream s;
   s << "// written by vtloc-experiment --through-modules: the in-process trial's settings\n"
-    << "mesh thesis_box\nbackend exact\nperiod 0.01\nlocalize_clouds " << o.clouds
-    << "\nmax_particles " << std::max(20000, o.particles) << "\n\n[filter]\n"
+    << "mesh thesis_box\nbackend grid\nperiod 0.01\nlocalize_clouds " << o.clouds
+    << "\nmax_particles " << std::max(20000, o.particles) << "\noutput_dir " << dir.string()
+    << "\n\n[filter]\n"
     << "particles " << f.particles << "\nseed " << f.seed << "\nut_alpha " << num(f.unscented.alpha)
     << "\nut_beta " << num(f.unscented.beta) << "\nut_kappa " << num(f.unscented.kappa)
     << "\nvisual_sigma " << num(f.visual.sigma) << "\nvisual_outlier_probability "
@@ -233,8 +234,11 @@ TrialRecord ModuleSession::run_trial(const ObjectModel& object, int index) {
   const fs::path dir = out_ / name;
   fs::create_directories(dir);
   write_text(dir / "simulator.ini", simulator_ini(options_, record.seed, object.mass));
-  write_text(dir / "localizer.ini", localizer_ini(options_, record.seed));
-  write_text(dir / "controller.ini", "// vtloc-controller's defaults\n");
+  write_text(dir / "localizer.ini", localizer_ini(options_, record.seed, dir));
+  write_text(dir / "controller.ini",
+             std::string("// written by vtloc-experiment --through-modules\n[control]\n"
+                         "drag_along_normal ") +
+                 flag(options_.drag_along_normal) + "\n");
 
   ports::PortOptions po;
   po.name_server = address_;
@@ -294,11 +298,17 @@ TrialRecord ModuleSession::run_trial(const ObjectModel& object, int index) {
     if (i > 6000) throw std::runtime_error("the localizer received no clouds within 60 s");
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
+  // The localizer's own record of the trial (steps, clouds, contacts) in DIR/trial_NNN/localizer.
+  ports::Bottle recording;
+  if (!localizer.write(ports::Bottle::fromString("record-start localizer"), recording) ||
+      recording.get(0).asString() != "ok")
+    throw std::runtime_error("the localizer refused record-start: " + recording.toString());
   const char* scenario = options_.scenario == ScenarioKind::rotation ? "rotation" : "translation";
   ports::Bottle reply;
   if (!controller.write(ports::Bottle::fromString(std::string("run ") + scenario), reply, &why))
     throw std::runtime_error("the controller did not answer run: " + why);
   std::this_thread::sleep_for(std::chrono::milliseconds(200));  // the last estimates arrive
+  localizer.write(ports::Bottle::fromString("record-stop"), recording);
   const bool ok = reply.get(0).asString() == "ok";
   record.approached = has_group(reply, "push") || has_group(reply, "rotate");
   if (!ok) record.failure = reply.size() > 1 ? reply.get(1).toString() : reply.toString();

@@ -24,7 +24,10 @@ FilterConfig tracking_filter_config(FilterConfig c, const TrackingSetup& t) {
 std::optional<geometry::Matrix6> push_aligned_noise(const geometry::Vector6& q, double ratio,
                                                     const MotionInput& u) {
   if (ratio == 1.0) return std::nullopt;
-  if (u.displacement.orientation.vec().squaredNorm() > 0.0) return std::nullopt;  // it turns
+  // A step that turns faster than kMaxPushTurnRate is not a push (encoders measure a pushing
+  // wrist that turns by a few µrad per step: that is still a push).
+  const double turn = geometry::log_so3(u.displacement.orientation).norm();
+  if (turn > kMaxPushTurnRate * u.dt) return std::nullopt;
   geometry::Vector3 along = u.displacement.position;
   along.z() = 0.0;
   if (!(along.norm() > 1e-9)) return std::nullopt;

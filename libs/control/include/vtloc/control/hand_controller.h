@@ -65,8 +65,9 @@ struct ControllerConfig {
   Vector3 push_delta{0.17, 0.0, 0.0};
   /// Drag along the far face's inward normal (|push_delta| and |pull_delta| long) instead of
   /// along the root-frame deltas. The thesis dragged along root +x whatever the object's yaw,
-  /// which with the thesis yaw pulls 34 degrees off the face normal and turns the box.
-  bool drag_along_face_normal = false;
+  /// which with the thesis yaw pulls 34 degrees off the face normal and turns the box by about
+  /// 25 degrees (vtloc-experiment --drag-x, vtloc-controller [control] drag_along_normal false).
+  bool drag_along_face_normal = true;
   double push_duration = 4.0;
   Vector3 pull_delta{0.10, 0.0, 0.0};
   double pull_duration = 2.0;

@@ -46,9 +46,14 @@ struct MatchingSetup {
 /// parameters, with the tracking's particles, process noise and resampling (no burn-in).
 FilterConfig tracking_filter_config(FilterConfig model, const TrackingSetup& tracking);
 
-/// Q per second for one step of the hand's motion `u`: `q` when the step turns (or does not
-/// move); for a pure translation, the horizontal block q_x·(a aᵀ) + ratio·q_x·(c cᵀ) with a the
-/// horizontal direction of the motion and c across it. Nullopt means "use q".
+/// Turn rate (rad/s) up to which a step of the hand counts as a translation (a push): measured
+/// encoders always turn a little; the thesis rotation turns at 0.26 rad/s.
+inline constexpr double kMaxPushTurnRate = 0.01;
+
+/// Q per second for one step of the hand's motion `u`: `q` when the step turns faster than
+/// kMaxPushTurnRate (or does not move horizontally); for a translation, the horizontal block q_x·(a
+/// aᵀ) + ratio·q_x·(c cᵀ) with a the horizontal direction of the motion and c across it. Nullopt
+/// means "use q".
 std::optional<geometry::Matrix6> push_aligned_noise(const geometry::Vector6& q, double ratio,
                                                     const MotionInput& u);
 
