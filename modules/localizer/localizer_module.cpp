@@ -102,9 +102,13 @@ void LocalizerModule::on_contacts(ports::Bottle& b) {
     return;  // one bad contact makes the whole set suspect
   }
   record_input(s.points, false);
-  std::lock_guard<std::mutex> lock(mutex_);
-  contacts_ = std::move(s.points);
-  ++contacts_seq_;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    contacts_ = std::move(s.points);
+    ++contacts_seq_;
+    ++input_seq_;
+  }
+  input_arrived_.notify_one();
 }
 
 void LocalizerModule::on_velocity(ports::Vector& v) {
@@ -122,7 +126,8 @@ void LocalizerModule::on_velocity(ports::Vector& v) {
   const double time = velocity_in_.getEnvelope(stamp)
                           ? stamp.time
                           : std::chrono::duration<double>(now.time_since_epoch()).count();
-  std::lock_guard<std::mutex> lock(mutex_);
+  std::unique_lock<std::mutex> lock(mutex_);
+  ++input_seq_;
   velocity_ = h;
   velocity_time_ = now;
   const std::optional<double> previous = std::exchange(motion_time_, time);
@@ -135,9 +140,19 @@ void LocalizerModule::on_velocity(ports::Vector& v) {
   motion_.set_velocity(h.linear, h.angular,
                        h.has_pivot ? h.pivot : (estimate_ ? estimate_->pose.position : h.pivot));
   motion_.advance(std::min(dt, settings_.tracking.max_dt));
+  lock.unlock();
+  input_arrived_.notify_one();
 }
 
 bool LocalizerModule::updateModule() {
+  {
+    // A cycle when contacts or velocity arrive, else every `period` (repeated publication).
+    std::unique_lock<std::mutex> lock(mutex_);
+    input_arrived_.wait_for(lock, std::chrono::duration<double>(settings_.period),
+                            [this] { return input_seq_ != input_seen_ || stopping_; });
+    input_seen_ = input_seq_;
+    if (stopping_) return true;
+  }
   const auto now = Clock::now();
   std::optional<Estimate> changed, current;
   std::optional<geometry::Pose> aux;
@@ -266,7 +281,9 @@ bool LocalizerModule::interruptModule() {
   {
     std::lock_guard<std::mutex> lock(mutex_);
     matching_until_.reset();  // a waiting match replies at once
+    stopping_ = true;
   }
+  input_arrived_.notify_all();
   cloud_in_.interrupt();
   contacts_in_.interrupt();
   velocity_in_.interrupt();

@@ -15,6 +15,7 @@
 // and the module stopping cancel it at its next step. Tactile tracking steps in updateModule().
 #include <atomic>
 #include <chrono>
+#include <condition_variable>
 #include <deque>
 #include <memory>
 #include <mutex>
@@ -45,7 +46,9 @@ class LocalizerModule : public ports::RFModule {
   ~LocalizerModule() override;
 
   bool configure(ports::ResourceFinder& rf) override;
-  double getPeriod() override { return settings_.period; }
+  /// 0: the loop does not sleep; updateModule() waits itself for new contacts or velocity (at
+  /// most `period`), so that a step starts when its input arrives, not at the next tick.
+  double getPeriod() override { return 0.0; }
   bool updateModule() override;
   bool respond(const ports::Bottle& command, ports::Bottle& reply) override;
   bool interruptModule() override;
@@ -109,10 +112,13 @@ class LocalizerModule : public ports::RFModule {
   ports::IgnoredInputLog velocity_log_{localizer_log(), "velocity:i"};
 
   std::atomic<bool> localizing_{false};
-  std::atomic<int> localize_step_{0};  // steps done by the running (or last) localisation
-  std::mutex mutex_;                   // guards everything below
-  Points cloud_;                       // the last cloud
-  std::deque<Points> clouds_;          // the last localize_clouds clouds (cloud_ the newest)
+  std::atomic<int> localize_step_{0};      // steps done by the running (or last) localisation
+  std::mutex mutex_;                       // guards everything below
+  std::condition_variable input_arrived_;  // contacts or velocity (or the module stopping)
+  std::uint64_t input_seq_ = 0, input_seen_ = 0;
+  bool stopping_ = false;
+  Points cloud_;               // the last cloud
+  std::deque<Points> clouds_;  // the last localize_clouds clouds (cloud_ the newest)
   bool cloud_from_point_cloud_ = false;
   std::uint64_t clouds_received_ = 0;
   Clock::time_point cloud_time_{};

@@ -16,7 +16,8 @@ Unknown keys are errors. Main keys:
   name NAME           port prefix (default vtloc-localizer)
   mesh PRESET|FILE    object: thesis_box, rice_box, book, bottle, or a mesh file
   backend grid|exact  nearest-point backend (grid: grid_cell, grid_margin)
-  period S            module cycle (tactile tracking steps), default 0.02 s
+  period S            longest wait for input between cycles (a tracking step starts when its
+                      contacts and velocity arrive), default 0.02 s
   localize_clouds N   localize on the union of the last N clouds (default 1)
   output_dir DIR      recordings go inside DIR (created; default: the working directory);
                       max_record_clouds N clouds are written per recording (default 1000)

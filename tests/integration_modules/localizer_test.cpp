@@ -689,9 +689,10 @@ TEST_F(ModuleEnv, LocalizeUsesTheLastCloudsConfigured) {
     auto rpc = rpc_client(kRpc);
     vp::Port out;
     ASSERT_TRUE(open_to(out, "/test/cloud:o", "/vtloc-localizer/cloud:i"));
-    for (int k = 0; k < 4; ++k)
+    for (int k = 0; k < 4; ++k) {  // one at a time: a busy reader keeps only the newest
       ASSERT_TRUE(out.write(to_point_cloud(visible_box_cloud(box_truth(), 200, 0.003, 20 + k))));
-    ASSERT_TRUE(wait_status(*rpc, "clouds", 4));
+      ASSERT_TRUE(wait_status(*rpc, "clouds", k + 1));
+    }
     const vp::Bottle r = call(*rpc, "localize");
     ASSERT_EQ(r.get(0).asString(), "ok") << r.toString();
     EXPECT_EQ(r.find("points").asInt64(), expected) << clouds << ": " << r.toString();

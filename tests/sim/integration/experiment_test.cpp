@@ -132,6 +132,32 @@ TEST(Experiment, MismatchIsMatchedAndCorrected) {
   std::filesystem::remove_all(dir);
 }
 
+// --through-modules: the trial runs in the daemons (private vtloc-server, simulator, localizer,
+// controller) and is measured from their ports against the simulator's ground truth. Seed 3
+// measured: push 1.90 mm / 0.58 deg RMSE (the in-process trial of the same seed: 3.93 mm / 0.83
+// deg; the daemons are not deterministic, their cycles follow the wall clock).
+TEST(Experiment, ThroughModulesRunsTheTrialInTheDaemons) {
+  const std::string dir = temp_dir("through_modules");
+  const auto j = run_json("translation", "standard", dir, "--through-modules");
+  check_common(j);
+  EXPECT_LT(rmse_mm(j, "standard"), 5.0);
+  EXPECT_LT(rmse_deg(j, "standard"), 2.5);
+  EXPECT_GT(j["filters"]["standard"]["steps"].get<int>(), 250);  // 100 Hz over the 4 s push
+  // The daemons' configurations, logs and the localizer's own recording are kept.
+  for (const char* f : {"localizer.ini", "simulator.ini", "controller.ini", "vtloc-localizer.log",
+                        "localizer/steps.csv", "steps.csv", "ground_truth.csv"}) {
+    EXPECT_TRUE(std::filesystem::exists(dir + "/trial_000/" + f)) << f;
+  }
+  // What the daemons cannot mirror is refused with a reason.
+  EXPECT_NE(run("--scenario translation --filter standard,prediction-only --object box "
+                "--through-modules")
+                .status,
+            0);
+  EXPECT_NE(
+      run("--scenario translation --filter standard --object box --real-time-factor 2").status, 0);
+  std::filesystem::remove_all(dir);
+}
+
 TEST(Experiment, BadInputFailsWithAReason) {
   EXPECT_NE(run("--scenario sideways --filter standard --object box").status, 0);
   EXPECT_NE(run("--scenario translation --filter magic --object box").status, 0);
