@@ -43,5 +43,24 @@ TEST(BenchTool, QuickJsonRecordsHaveTheDocumentedFields) {
   EXPECT_EQ(backends, (std::set<std::string>{"exact", "grid"}));
 }
 
+// vtloc-latency-bench runs the localizer daemon on a private name server and reports its step
+// latency against the in-process step (the numbers are the README's, measured without --samples).
+TEST(BenchTool, LatencyBenchMeasuresTheDaemonAgainstTheInProcessStep) {
+  ScratchDir dir("latency_bench");
+  const auto r = run_tool("vtloc-latency-bench", {"--samples", "20", "--particles", "50", "--json"},
+                          dir.path(), 300.0);
+  ASSERT_TRUE(r.exited_with(0)) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  for (const char* key : {"step_median_ms", "latency_median_ms", "latency_p90_ms",
+                          "added_median_ms", "latency_over_step"})
+    ASSERT_TRUE(j.contains(key)) << "missing " << key << " in " << r.out;
+  EXPECT_GT(j["step_median_ms"].get<double>(), 0.0);
+  // The estimate arrives after its step: never faster than a fraction of the step itself.
+  EXPECT_GT(j["latency_median_ms"].get<double>(), 0.0);
+  EXPECT_EQ(j["samples"].get<int>(), 20);
+  const auto bad = run_tool("vtloc-latency-bench", {"--samples", "x"}, dir.path(), 30.0);
+  EXPECT_TRUE(bad.exited_with(2)) << bad.err;
+}
+
 }  // namespace
 }  // namespace vtloc::test

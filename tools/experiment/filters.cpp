@@ -3,6 +3,10 @@
 namespace vtloc::experiment {
 
 namespace {
+constexpr std::size_t kAllPoints = 1000000;  // the largest max_points a daemon accepts
+}  // namespace
+
+namespace {
 
 /// Standard (the thesis's UPF), prediction-only (no correction: dead reckoning with the fingertip
 /// input) and corrected (visuo-tactile mismatch correction): the library's tracker.
@@ -55,19 +59,16 @@ class VisionOnlyFilter final : public TrackingFilter {
 
 }  // namespace
 
-mupf::FilterConfig filter_model(const Options& options, std::uint64_t seed) {
-  mupf::FilterConfig config;
-  config.particles = options.particles;
-  config.seed = seed;
-  config.visual.sigma = options.depth_camera ? 0.002 : 0.0055;
-  if (options.tactile_outliers) config.tactile.outlier_probability = *options.tactile_outliers;
-  return config;
-}
-
-mupf::LocalizerOptions localization_schedule(const Options& options) {
-  mupf::LocalizerOptions schedule;
-  schedule.steps = options.localize_steps;
-  return schedule;
+mupf::LocalizationSetup localization_setup(const Options& options, std::uint64_t seed) {
+  mupf::LocalizationSetup s;
+  s.filter.particles = options.particles;
+  s.filter.seed = seed;
+  s.filter.visual.sigma = options.depth_camera ? 0.002 : 0.0055;
+  if (options.tactile_outliers) s.filter.tactile.outlier_probability = *options.tactile_outliers;
+  s.prior_center_from_data = false;
+  s.preprocessing.max_points = kAllPoints;
+  s.schedule.steps = options.localize_steps;
+  return s;
 }
 
 mupf::TrackingSetup tracking_setup(const Options& options) {

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "options.h"
-#include "vtloc/mupf/localizer.h"
+#include "vtloc/mupf/localization_setup.h"
 #include "vtloc/mupf/motion_model.h"
 #include "vtloc/mupf/point_filter.h"
 #include "vtloc/mupf/tactile_tracker.h"
@@ -51,11 +51,10 @@ struct TrackingStart {
   mupf::MatchingSetup matching;
 };
 
-/// The measurement model and prior of a trial (seeded): the thesis cloud's noise for vision,
-/// the library's tactile defaults for touch.
-mupf::FilterConfig filter_model(const Options& options, std::uint64_t seed);
-/// The localisation schedule of the command line (--localize-steps over the library's).
-mupf::LocalizerOptions localization_schedule(const Options& options);
+/// The localisation of a trial (seeded), the library's assembly: the thesis cloud's noise for
+/// vision and the library's tactile defaults for touch ([filter]), the thesis prior (a fixed
+/// centre, not the cloud's centroid), every point of the clouds, --localize-steps.
+mupf::LocalizationSetup localization_setup(const Options& options, std::uint64_t seed);
 
 /// The tracking settings of the command line (process noise, push alignment, particles, ...).
 mupf::TrackingSetup tracking_setup(const Options& options);

@@ -62,8 +62,9 @@ const char* flag(bool b) { return b ? "true" : "false"; }
 /// The localizer's configuration from the library setups the in-process trial uses (every key
 /// written, so that no file of the user's context changes the run).
 std::string localizer_ini(const Options& o, std::uint64_t seed, const fs::path& dir) {
-  const mupf::FilterConfig f = filter_model(o, seed);
-  const mupf::LocalizerOptions l = localization_schedule(o);
+  const mupf::LocalizationSetup setup = localization_setup(o, seed);
+  const mupf::FilterConfig& f = setup.filter;
+  const mupf::LocalizerOptions& l = setup.schedule;
   const mupf::TrackingSetup t = tracking_setup(o);
   std::ostringstream s;
   s << "// written by vtloc-experiment --through-modules: the in-process trial's settings\n"
@@ -88,7 +89,7 @@ std::string localizer_ini(const Options& o, std::uint64_t seed, const fs::path& 
     << "\nburn_in_fraction " << num(l.burn_in_fraction) << "\nq_start " << list(l.q_start)
     << "\nq_end " << list(l.q_end) << "\nmemory_window " << l.memory_window
     << "\nrefine_iterations " << l.refine_iterations << "\nrefine_max_points "
-    << l.refine_max_points << "\nmax_points " << 100000  // every point, as in-process
+    << l.refine_max_points << "\nmax_points " << setup.preprocessing.max_points
     << "\n\n[tracking]\nparticles " << t.particles << "\ninit_position_sigma "
     << num(t.start_position_sigma) << "\ninit_rotation_sigma_deg "
     << num(t.start_rotation_sigma * 180.0 / std::numbers::pi) << "\nprocess_noise "
@@ -179,50 +180,10 @@ bool has_group(const ports::Bottle& reply, const std::string& group) {
   return false;
 }
 
-/// SIGTERM, then SIGKILL if the daemon has not ended within `grace`.
-void stop(ports::ChildProcess& p, std::chrono::seconds grace) {
-  if (!p.running()) return;
-  p.signal(SIGTERM);
-  const auto end = Clock::now() + grace;
-  while (p.running() && Clock::now() < end)
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  if (p.running()) p.signal(SIGKILL);
-  while (p.running()) std::this_thread::sleep_for(std::chrono::milliseconds(5));
-}
-
 }  // namespace
 
 ModuleSession::ModuleSession(const Options& options)
-    : options_(options), out_(fs::absolute(options.out)), home_(out_ / "yarp") {
-  fs::remove_all(home_);
-  fs::create_directories(home_);
-  // The tool's own ports and every daemon find the private server through this directory.
-  ::setenv("YARP_CONFIG_HOME", home_.c_str(), 1);
-  ::unsetenv("YARP_NAMESPACE");
-  ports::LaunchSpec spec;
-  spec.executable = ports::find_executable("vtloc-server");
-  if (spec.executable.empty())
-    throw std::runtime_error("vtloc-server not found next to vtloc-experiment nor in $PATH");
-  spec.args = {"--ip", "127.0.0.1", "--socket", "0", "--write"};
-  spec.environment = {{"YARP_CONFIG_HOME", home_.string()}};
-  spec.output_file = (out_ / "vtloc-server.log").string();
-  server_ = std::make_unique<ports::ChildProcess>(spec);
-  const fs::path conf = home_ / "yarp.conf";
-  for (int i = 0; i < 400; ++i) {
-    if (const auto a = ports::read_name_server_file(conf)) {
-      address_ = *a;
-      return;
-    }
-    if (!server_->running()) break;
-    std::this_thread::sleep_for(std::chrono::milliseconds(25));
-  }
-  throw std::runtime_error("the private vtloc-server did not start (see " +
-                           (out_ / "vtloc-server.log").string() + ")");
-}
-
-ModuleSession::~ModuleSession() {
-  if (server_) stop(*server_, std::chrono::seconds(5));
-}
+    : options_(options), out_(fs::absolute(options.out)), server_(out_ / "yarp") {}
 
 TrialRecord ModuleSession::run_trial(const ObjectModel& object, int index) {
   const auto wall0 = Clock::now();
@@ -241,8 +202,8 @@ TrialRecord ModuleSession::run_trial(const ObjectModel& object, int index) {
                  flag(options_.drag_along_normal) + "\n");
 
   ports::PortOptions po;
-  po.name_server = address_;
-  const ports::NameClient names(address_);
+  po.name_server = server_.address();
+  const ports::NameClient names(server_.address());
   auto wait_registered = [&](const std::string& port, double seconds) {
     const auto end = Clock::now() + std::chrono::duration<double>(seconds);
     while (Clock::now() < end) {
@@ -259,7 +220,8 @@ TrialRecord ModuleSession::run_trial(const ObjectModel& object, int index) {
       throw std::runtime_error(module + " not found next to vtloc-experiment nor in $PATH");
     const std::string ini = module.substr(std::string("vtloc-").size()) + ".ini";
     spec.args = {"--from", (dir / ini).string()};
-    spec.environment = {{"YARP_CONFIG_HOME", home_.string()}, {"VTLOC_PORTS_LOG", "warn"}};
+    spec.environment = server_.environment();
+    spec.environment.emplace_back("VTLOC_PORTS_LOG", "warn");
     spec.output_file = (dir / (module + ".log")).string();
     daemons.push_back(std::make_unique<ports::ChildProcess>(spec));
     if (!wait_registered(rpc, 60.0))
@@ -269,7 +231,8 @@ TrialRecord ModuleSession::run_trial(const ObjectModel& object, int index) {
   struct StopAll {
     std::vector<std::unique_ptr<ports::ChildProcess>>& d;
     ~StopAll() {
-      for (auto it = d.rbegin(); it != d.rend(); ++it) stop(**it, std::chrono::seconds(10));
+      for (auto it = d.rbegin(); it != d.rend(); ++it)
+        ports::stop_child(**it, std::chrono::seconds(10));
     }
   } stop_all{daemons};
   Streams streams;

@@ -11,8 +11,7 @@
 
 #include "options.h"
 #include "trial.h"
-#include "vtloc/ports/child_process.h"
-#include "vtloc/ports/name_config.h"
+#include "vtloc/ports/private_name_server.h"
 
 namespace vtloc::experiment {
 
@@ -20,7 +19,6 @@ class ModuleSession {
  public:
   /// Starts the private name server; throws std::runtime_error with the reason.
   explicit ModuleSession(const Options& options);
-  ~ModuleSession();
   ModuleSession(const ModuleSession&) = delete;
   ModuleSession& operator=(const ModuleSession&) = delete;
 
@@ -30,9 +28,8 @@ class ModuleSession {
 
  private:
   Options options_;
-  std::filesystem::path out_, home_;
-  std::unique_ptr<ports::ChildProcess> server_;
-  ports::NameServerAddress address_;
+  std::filesystem::path out_;
+  ports::PrivateNameServer server_;
 };
 
 }  // namespace vtloc::experiment

@@ -8,9 +8,8 @@
 
 #include "filters.h"
 #include "vtloc/control/hand_controller.h"
-#include "vtloc/geometry/exact_backend.h"
 #include "vtloc/geometry/object_library.h"
-#include "vtloc/mupf/localizer.h"
+#include "vtloc/mupf/localization_setup.h"
 #include "vtloc/mupf/prior.h"
 #include "vtloc/robot/simulated_robot.h"
 #include "vtloc/sim/contact_sensor.h"
@@ -90,8 +89,11 @@ TrialRecord run_trial(const Options& options, const ObjectModel& object, int ind
   sim::DepthCamera depth_camera({}, record.seed ^ 0x5851f42d4c957f2dULL);
   Loop loop{world, sensor, controller, record, 0.0, {}, {}};
 
-  auto backend = std::shared_ptr<const geometry::NearestPointBackend>(
-      geometry::make_exact_backend(object.mesh));
+  // The library's object model on the exact backend (the daemon's default is the grid).
+  mupf::BackendSetup exact;
+  exact.kind = mupf::BackendKind::exact;
+  const mupf::ObjectModel model = mupf::build_object_model(object.mesh, exact, std::nullopt);
+  const auto& backend = model.backend;
   const ErrorMetric metric(object.mesh, backend, geometry::symmetries_for_object(object.name), 300,
                            7);
   auto add_step = [&](const std::string& filter, int step, const std::string& phase,
@@ -109,8 +111,8 @@ TrialRecord run_trial(const Options& options, const ObjectModel& object, int ind
     record.steps.push_back(std::move(s));
   };
 
-  // Filter settings: the thesis cloud's noise for vision, the tactile defaults for touch.
-  const mupf::FilterConfig config = filter_model(options, record.seed);
+  // The one localisation assembly: the thesis cloud's noise for vision, the thesis prior.
+  const mupf::LocalizationSetup setup = localization_setup(options, record.seed);
   const std::string main_name = to_string(options.filters.front());
 
   // Settle, then take the clouds with the hand at home and localise from the thesis prior.
@@ -123,10 +125,9 @@ TrialRecord run_trial(const Options& options, const ObjectModel& object, int ind
     all_points.insert(all_points.end(), cloud.points.begin(), cloud.points.end());
     record.clouds.push_back(std::move(cloud));
   }
-  const mupf::LocalizerOptions localizer = localization_schedule(options);
   const auto t_loc = Clock::now();
   const mupf::LocalizationResult located =
-      mupf::localize(config, backend, all_points, {}, localizer);
+      mupf::run_localization(model, setup, all_points, {}).result;
   const double loc_ms = 1000.0 * seconds_since(t_loc);
   int step = 0;
   add_step(main_name, step++, "visual", located.map, static_cast<int>(all_points.size()),
@@ -143,7 +144,7 @@ TrialRecord run_trial(const Options& options, const ObjectModel& object, int ind
   TrackingStart start;
   start.visual_estimate = estimate;
   start.backend = backend;
-  start.model = config;
+  start.model = setup.filter;
   start.tracking = tracking_setup(options);
   start.matching.frame = options.mismatch_frame;
   if (options.start_from_truth) {
