@@ -34,8 +34,8 @@ bool ControllerModule::configure(ports::ResourceFinder& rf) {
   table_ = std::make_unique<ports::rpc::CommandTable>(command_table());
   attach(rpc_);
   rpc_.open(getName("rpc"), rpc_opts);  // last: once it exists, everything is ready
-  controller_log().info("ready: " + rpc_.name() + " (state:i, command:o), object " + settings_.object +
-           ", localizer " + settings_.localizer);
+  controller_log().info("ready: " + rpc_.name() + " (state:i, command:o), object " +
+                        settings_.object + ", localizer " + settings_.localizer);
   return true;
 }
 
@@ -55,8 +55,8 @@ void ControllerModule::on_state(ports::Bottle& b) {
   std::lock_guard<std::mutex> lock(mutex_);
   if (state_ && s.time < state_->time) {
     // The robot restarted (a simulator reset): the phases start again from its new state.
-    controller_log().info("the robot's time went back from " + std::to_string(state_->time) + " to " +
-             std::to_string(s.time) + " s: phases restarted");
+    controller_log().info("the robot's time went back from " + std::to_string(state_->time) +
+                          " to " + std::to_string(s.time) + " s: phases restarted");
     hand_ = std::make_unique<control::HandController>(geometry::HandGeometry{}, settings_.control,
                                                       model_);
     ++robot_generation_;
@@ -187,7 +187,8 @@ ControllerModule::PhaseResult ControllerModule::approach(bool corner) {
   return r;
 }
 
-ControllerModule::PhaseResult ControllerModule::drag(const std::string& name) {
+ControllerModule::PhaseResult ControllerModule::drag(const std::string& name, bool corrected,
+                                                     ports::Bottle* matched) {
   PhaseResult r;
   {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -204,10 +205,21 @@ ControllerModule::PhaseResult ControllerModule::drag(const std::string& name) {
     r.why = reachable ? "no estimate yet (" + why + ")" : why;
     return r;
   }
-  const LocalizerReply on = localizer_->call("tactile-on", std::chrono::milliseconds(10000));
+  const LocalizerReply on = localizer_->call(corrected ? "tactile-on corrected" : "tactile-on",
+                                             std::chrono::milliseconds(10000));
   if (!on.ok) {
     r.why = on.reachable ? "localizer refused tactile-on: " + on.why : on.why;
     return r;
+  }
+  if (corrected) {
+    // The hand holds still and touches: the localizer matches the visual and tactile frames.
+    const LocalizerReply m = localizer_->call("match", std::chrono::milliseconds(70000));
+    if (!m.ok) {
+      localizer_->call("tactile-off", std::chrono::milliseconds(5000));
+      r.why = m.reachable ? "match: localizer: " + m.why : m.why;
+      return r;
+    }
+    if (matched) *matched = m.reply;
   }
   // The rotation turns about the vertical through the estimate at its start (the thesis's).
   const geometry::Pose estimate = before->pose;

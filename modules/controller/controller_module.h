@@ -73,11 +73,15 @@ class ControllerModule : public ports::RFModule {
   PhaseResult home();
   PhaseResult localize(geometry::Pose& estimate);
   PhaseResult approach(bool corner);
-  PhaseResult drag(const std::string& name);  // push, pull, rotate
+  /// push, pull, rotate with tactile tracking. `corrected`: the localizer tracks with the
+  /// visuo-tactile mismatch correction, matched (its RPC match) before the hand moves; the
+  /// match's reply goes to `matched`.
+  PhaseResult drag(const std::string& name, bool corrected = false,
+                   ports::Bottle* matched = nullptr);
   /// Starts a hand phase and waits for its end, a stop, a silent robot or (`watch_localizer`)
   /// a localizer that no longer answers; the hand is stopped in the last two cases.
   PhaseResult run_hand_phase(const std::function<void(control::HandController&)>& start,
-                           bool watch_localizer);
+                             bool watch_localizer);
   static void report_phase(const std::string& name, const PhaseResult& r, ports::Bottle& reply);
 
   ControllerSettings settings_;

@@ -56,7 +56,9 @@ std::vector<ports::rpc::Command> ControllerModule::command_table() {
        [this](const ports::Bottle&, ports::Bottle& reply) { rpc_match(reply); }},
       {"stop", "stop: stop the hand and interrupt the command in progress",
        [this](const ports::Bottle&, ports::Bottle& reply) { rpc_stop(reply); }},
-      {"run", "run translation|rotation: home, localize, approach, push or rotate",
+      {"run",
+       "run translation|rotation [corrected]: home, localize, approach, push or rotate "
+       "(corrected: with the visuo-tactile mismatch correction, matched before the motion)",
        [this](const ports::Bottle& c, ports::Bottle& reply) { rpc_run(c, reply); }},
   };
 }
@@ -86,7 +88,7 @@ void ControllerModule::exclusive(const std::string& name, ports::Bottle& reply,
 }
 
 void ControllerModule::report_phase(const std::string& name, const PhaseResult& r,
-                                   ports::Bottle& reply) {
+                                    ports::Bottle& reply) {
   if (!r.ok) {
     ports::rpc::fail(reply, name + ": " + r.why);
     return;
@@ -144,8 +146,10 @@ void ControllerModule::rpc_match(ports::Bottle& reply) {
 
 void ControllerModule::rpc_run(const ports::Bottle& command, ports::Bottle& reply) {
   const std::string scenario = command.get(1).asString();
-  if (command.size() != 2 || (scenario != "translation" && scenario != "rotation")) {
-    ports::rpc::fail(reply, "run expects translation or rotation");
+  const bool corrected = command.size() == 3 && command.get(2).asString() == "corrected";
+  if ((command.size() != 2 && !corrected) ||
+      (scenario != "translation" && scenario != "rotation")) {
+    ports::rpc::fail(reply, "usage: run translation|rotation [corrected]");
     return;
   }
   const bool rotation = scenario == "rotation";
@@ -169,7 +173,13 @@ void ControllerModule::rpc_run(const ports::Bottle& command, ports::Bottle& repl
     const std::string approach_name = rotation ? "approach-corner" : "approach";
     if (!step(approach_name, approach(rotation))) return;
     const std::string drag_name = rotation ? "rotate" : "push";
-    if (!step(drag_name, drag(drag_name))) return;
+    ports::Bottle matched;
+    if (!step(drag_name, drag(drag_name, corrected, &matched))) return;
+    if (corrected) {  // the localizer's match reply: (steps N) (correction x y z rx ry rz)
+      ports::Bottle& l = steps.addList();
+      l.addString("match");
+      l.append(matched.tail());
+    }
     ports::rpc::ok(r);
     r.addString("run " + scenario);
     r.append(steps);

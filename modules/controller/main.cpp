@@ -29,7 +29,7 @@ Ports (prefix /<name>):
   command:o   robot command: (wrist x y z qx qy qz qw) (velocity ...) (fingers q0..q7)
   localizer   RPC client of the localizer
   rpc         help, status, home, localize, approach, approach-corner, push, pull, rotate,
-              match, stop, run translation|rotation, quit
+              match, stop, run translation|rotation [corrected], quit
 
 A phase command replies when the phase has ended: [ok] NAME (duration s) (displacement dx dy
 dz) (distance m) (yaw_change_deg d) [(steps n)], or [fail] "why".

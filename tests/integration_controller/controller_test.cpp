@@ -139,6 +139,10 @@ TEST_F(ControllerEnv, RefusesWhatItCannotDoAndSaysWhy) {
   ASSERT_TRUE(is_fail(r)) << r.toString();
   r = call(*ctl, "run sideways");
   ASSERT_TRUE(is_fail(r)) << r.toString();
+  r = call(*ctl, "run translation sideways");  // only `corrected` may follow the scenario
+  ASSERT_TRUE(is_fail(r)) << r.toString();
+  EXPECT_NE(why(r).find("usage: run translation|rotation [corrected]"), std::string::npos)
+      << r.toString();
   // No localizer: the estimate an approach needs cannot be had.
   for (const char* c : {"approach", "approach-corner", "localize", "run translation"}) {
     r = call(*ctl, c);

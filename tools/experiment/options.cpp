@@ -95,7 +95,8 @@ options:
                      the same seed), vtloc-localizer (the same filter settings) and
                      vtloc-controller, connected as in app/vtloc-thesis.xml; the controller's
                      `run` drives the trial, the estimate and the ground truth are read from
-                     their ports; the same metrics, table and JSON (filter standard only)
+                     their ports; the same metrics, table and JSON (one filter: standard, or
+                     corrected, matched by the localizer before the motion)
   --real-time-factor F
                      --through-modules: simulated seconds per wall-clock second (default 1)
   --no-plots         do not render PNG plots
@@ -282,8 +283,9 @@ std::optional<Options> parse_options(int argc, char** argv) {
     const auto refuse = [](const std::string& what) {
       throw std::invalid_argument("--through-modules: " + what);
     };
-    if (o.filters != std::vector<FilterKind>{FilterKind::standard})
-      refuse("the daemons run one tracking filter: use --filter standard");
+    if (o.filters != std::vector<FilterKind>{FilterKind::standard} &&
+        o.filters != std::vector<FilterKind>{FilterKind::corrected})
+      refuse("the daemons run one tracking filter: use --filter standard or corrected");
     if (o.object != "box" && o.object != "thesis_box") refuse("only --object box for now");
     if (o.depth_camera) refuse("--cloud depth is not mirrored by the simulator's camera yet");
     if (o.start_from_truth) refuse("--start truth needs the true pose inside the filter");

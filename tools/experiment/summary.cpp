@@ -144,10 +144,13 @@ std::string format_table(const RunSummary& s) {
     out += line;
   };
   if (s.matched_trials > 0) {
+    char residual[64] = "not measured (through the daemons)";
+    if (!std::isnan(s.matched_residual_mm))
+      std::snprintf(residual, sizeof residual, "%.2f mm", s.matched_residual_mm);
     std::snprintf(line, sizeof line,
                   "visuo-tactile matching (%d trials): correction yaw %.2f deg (exact %.2f deg), "
-                  "mean residual on the contacts %.2f mm\n",
-                  s.matched_trials, s.matched_yaw_deg, s.kinematic_yaw_deg, s.matched_residual_mm);
+                  "mean residual on the contacts %s\n",
+                  s.matched_trials, s.matched_yaw_deg, s.kinematic_yaw_deg, residual);
     out += line;
   }
   if (!s.filters.empty()) row("(shared)", "localisation", s.filters.front().localization);

@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <fstream>
@@ -194,6 +195,7 @@ TrialRecord ModuleSession::run_trial(const ObjectModel& object, int index) {
   std::snprintf(name, sizeof name, "trial_%03d", index);
   const fs::path dir = out_ / name;
   fs::create_directories(dir);
+  fs::remove_all(dir / "localizer");  // a trial's folder holds this run's trial only
   write_text(dir / "simulator.ini", simulator_ini(options_, record.seed, object.mass));
   write_text(dir / "localizer.ini", localizer_ini(options_, record.seed, dir));
   write_text(dir / "controller.ini",
@@ -267,8 +269,11 @@ TrialRecord ModuleSession::run_trial(const ObjectModel& object, int index) {
       recording.get(0).asString() != "ok")
     throw std::runtime_error("the localizer refused record-start: " + recording.toString());
   const char* scenario = options_.scenario == ScenarioKind::rotation ? "rotation" : "translation";
+  const FilterKind filter = options_.filters.front();
+  const std::string run =
+      std::string("run ") + scenario + (filter == FilterKind::corrected ? " corrected" : "");
   ports::Bottle reply;
-  if (!controller.write(ports::Bottle::fromString(std::string("run ") + scenario), reply, &why))
+  if (!controller.write(ports::Bottle::fromString(run), reply, &why))
     throw std::runtime_error("the controller did not answer run: " + why);
   std::this_thread::sleep_for(std::chrono::milliseconds(200));  // the last estimates arrive
   localizer.write(ports::Bottle::fromString("record-stop"), recording);
@@ -276,6 +281,16 @@ TrialRecord ModuleSession::run_trial(const ObjectModel& object, int index) {
   record.approached = has_group(reply, "push") || has_group(reply, "rotate");
   if (!ok) record.failure = reply.size() > 1 ? reply.get(1).toString() : reply.toString();
   record.localization_ms = 1000.0 * group_number(reply, "localize", "duration");
+  for (std::size_t i = 0; i < reply.size(); ++i) {  // the matching's correction (corrected)
+    const ports::Bottle* g = reply.get(i).asList();
+    if (!g || g->size() == 0 || g->get(0).asString() != "match") continue;
+    const ports::Bottle c = g->findGroup("correction");
+    if (c.size() != 7) continue;
+    record.matched = true;
+    record.matched_yaw_deg = c.get(6).asFloat64() * 180.0 / std::numbers::pi;
+    record.kinematic_yaw_deg = -options_.mismatch_deg;
+    record.matched_residual_mm = std::nan("");  // needs the contacts at the match's end
+  }
 
   // Each new filter step (the estimate's step count grew) against the ground truth that had
   // arrived with it: the localisation's estimate first, then the tracking's.
@@ -296,7 +311,7 @@ TrialRecord ModuleSession::run_trial(const ObjectModel& object, int index) {
     if (streams.truth.empty()) break;
     const sim::TimedPose& t = streams.truth[truth_index].pose;
     StepRecord s;
-    s.filter = to_string(FilterKind::standard);
+    s.filter = to_string(filter);
     s.step = step;
     s.time = t.time;
     s.phase = step == 0 ? "visual" : "tactile";
