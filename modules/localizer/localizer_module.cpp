@@ -71,18 +71,20 @@ void LocalizerModule::open_ports() {
 void LocalizerModule::on_cloud(CloudMessage& m) {
   ScreenedPoints s =
       screen_cloud(std::move(m.points), settings_.max_cloud_points, settings_.max_coordinate);
-  if (!s.refused.empty()) {
-    cloud_log_.ignored(s.refused);
-    return;
-  }
-  if (s.points.empty()) {
-    cloud_log_.ignored(s.received == 0 ? "empty cloud"
-                                       : "no finite point within max_coordinate of the origin");
+  std::string refusal = s.refused;
+  if (refusal.empty() && s.points.empty())
+    refusal =
+        s.received == 0 ? "empty cloud" : "no finite point within max_coordinate of the origin";
+  if (!refusal.empty()) {
+    cloud_log_.ignored(refusal);
+    std::lock_guard<std::mutex> lock(mutex_);
+    last_cloud_refusal_ = refusal;
     return;
   }
   if (s.dropped > 0) cloud_log_.ignored(s.dropped_note() + " (the others are kept)");
   record_input(s.points, true);
   std::lock_guard<std::mutex> lock(mutex_);
+  last_cloud_refusal_.clear();
   cloud_ = s.points;
   clouds_.push_back(std::move(s.points));
   while (clouds_.size() > settings_.localize_clouds) clouds_.pop_front();
@@ -104,6 +106,18 @@ void LocalizerModule::on_contacts(ports::Bottle& b) {
   record_input(s.points, false);
   {
     std::lock_guard<std::mutex> lock(mutex_);
+    if (tracker_) {
+      const geometry::Vector3 at = tracker_->estimate().position;
+      for (const auto& p : s.points) {
+        if ((p - at).norm() > settings_.tracking.contact_gate) {
+          contacts_log_.ignored("a contact " + std::to_string((p - at).norm()) +
+                                " m from the estimate (contact_gate " +
+                                std::to_string(settings_.tracking.contact_gate) +
+                                " m): the whole set is ignored");
+          return;
+        }
+      }
+    }
     contacts_ = std::move(s.points);
     ++contacts_seq_;
     ++input_seq_;
@@ -117,6 +131,14 @@ void LocalizerModule::on_velocity(ports::Vector& v) {
     h = velocity_from_numbers(v.values);
   } catch (const std::exception& e) {
     velocity_log_.ignored(e.what());
+    return;
+  }
+  if (h.linear.norm() > settings_.tracking.max_speed ||
+      h.angular.norm() > settings_.tracking.max_angular_speed) {
+    velocity_log_.ignored("implausible hand velocity (" + std::to_string(h.linear.norm()) +
+                          " m/s, " + std::to_string(h.angular.norm()) + " rad/s; max_speed " +
+                          std::to_string(settings_.tracking.max_speed) + ", max_angular_speed " +
+                          std::to_string(settings_.tracking.max_angular_speed) + ")");
     return;
   }
   // The message's time: its Stamp (the robot's clock, simulated time in simulation), so that the
@@ -200,7 +222,15 @@ bool LocalizerModule::updateModule() {
       contacts_used_seq_ = contacts_seq_;
       try {
         const TactileTracker::Step step = tracker_->cycle(motion, contacts);
-        if (step != TactileTracker::Step::none) {
+        const geometry::Vector3& at = tracker_->estimate().position;
+        if (!at.allFinite() || at.norm() > settings_.max_coordinate) {
+          // An estimate outside the workspace is not published; localize again to recover.
+          lost_ = "the tracked estimate left the workspace (max_coordinate " +
+                  std::to_string(settings_.max_coordinate) + " m); send localize";
+          localizer_log().warn("tactile tracking stopped: " + lost_);
+          tracker_.reset();
+          estimate_.reset();
+        } else if (step != TactileTracker::Step::none) {
           estimate_ = Estimate{tracker_->estimate(), steps_offset_ + tracker_->steps(),
                                estimate_ ? estimate_->performance_index : -1.0};
           changed = estimate_;

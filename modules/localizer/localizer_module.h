@@ -121,6 +121,10 @@ class LocalizerModule : public ports::RFModule {
   std::deque<Points> clouds_;  // the last localize_clouds clouds (cloud_ the newest)
   bool cloud_from_point_cloud_ = false;
   std::uint64_t clouds_received_ = 0;
+  /// Why the newest cloud message was refused ("" when it was used): localize then fails
+  /// instead of silently using an older cloud.
+  std::string last_cloud_refusal_;
+  std::string lost_;  // why tracking stopped by itself ("" after a localisation)
   Clock::time_point cloud_time_{};
   Points contacts_;
   std::uint64_t contacts_seq_ = 0, contacts_used_seq_ = 0;

@@ -85,6 +85,7 @@ void LocalizerModule::rpc_localize(ports::Bottle& reply) {
 
   Points cloud;
   int particles = 0;
+  double cloud_age = 0.0;  // s since the newest cloud used arrived
   std::stop_token stop;
   {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -93,11 +94,17 @@ void LocalizerModule::rpc_localize(ports::Bottle& reply) {
       fail(reply, "no cloud received on " + cloud_in_.name() + " yet");
       return;
     }
+    if (!last_cloud_refusal_.empty()) {
+      fail(reply, "the newest cloud was refused (" + last_cloud_refusal_ +
+                      "); send a valid cloud (an older one is not used)");
+      return;
+    }
     if (tracker_) {
       tracker_.reset();
       localizer_log().info("tactile tracking stopped for the visual localisation");
     }
     for (const Points& c : clouds_) cloud.insert(cloud.end(), c.begin(), c.end());
+    cloud_age = std::chrono::duration<double>(Clock::now() - cloud_time_).count();
     particles = particles_;
     ++localizations_;
   }
@@ -143,6 +150,7 @@ void LocalizerModule::rpc_localize(ports::Bottle& reply) {
     estimate.steps = (estimate_ ? estimate_->steps : 0) + static_cast<std::uint64_t>(result.steps);
     estimate.performance_index = result.performance_index;
     estimate_ = estimate;
+    lost_.clear();
   }
   publish(estimate);
   const auto& p = result.map.position;
@@ -157,6 +165,7 @@ void LocalizerModule::rpc_localize(ports::Bottle& reply) {
   append_estimate(reply, estimate.pose, estimate.steps);
   add_pair(reply, "performance_index", result.performance_index);
   add_pair(reply, "points", run.cloud_points);
+  add_pair(reply, "cloud_age", cloud_age);
   add_pair(reply, "particles", particles);
   add_pair(reply, "time_s", seconds);
 }
@@ -329,7 +338,9 @@ void LocalizerModule::rpc_status(ports::Bottle& reply) {
   add_pair(reply, "mode",
            std::string(localizing_.load() ? "localizing"
                        : tracker_         ? "tracking"
+                       : !lost_.empty()   ? "lost"
                                           : "idle"));
+  if (!lost_.empty()) add_pair(reply, "lost", lost_);
   add_pair(reply, "localize_step", localize_step_.load());
   add_pair(reply, "estimate", std::string(estimate_ ? "yes" : "no"));
   add_pair(reply, "steps", estimate_ ? estimate_->steps : 0);

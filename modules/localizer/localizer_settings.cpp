@@ -21,6 +21,9 @@ void read_tracking(const Group& g, LocalizerSettings& s) {
   settings::read_tracking(g, t.setup, s.max_particles);
   t.velocity_timeout = g.positive("velocity_timeout", t.velocity_timeout);
   t.max_dt = g.positive("max_dt", t.max_dt);
+  t.max_speed = g.positive("max_speed", t.max_speed);
+  t.max_angular_speed = g.positive("max_angular_speed", t.max_angular_speed);
+  t.contact_gate = g.positive("contact_gate", t.contact_gate);
 }
 
 }  // namespace
@@ -36,7 +39,8 @@ const std::vector<std::string>& top_level_keys() {
 const std::vector<std::string>& tracking_keys() {
   static const std::vector<std::string> k = [] {
     std::vector<std::string> keys = settings::tracking_keys();
-    keys.insert(keys.end(), {"velocity_timeout", "max_dt"});
+    keys.insert(keys.end(),
+                {"velocity_timeout", "max_dt", "max_speed", "max_angular_speed", "contact_gate"});
     return keys;
   }();
   return k;

@@ -25,6 +25,12 @@ struct TrackingSettings {
   /// motion there is unknown); max_dt bounds one message's interval and a cycle's process time.
   double velocity_timeout = 0.5;
   double max_dt = 0.5;
+  /// Inputs the tracker does not believe: a hand faster than these (m/s, rad/s) is a sensor or
+  /// sender fault (its message is ignored), and a contact set with a point farther than
+  /// contact_gate from the estimate's position cannot be on the object.
+  double max_speed = 2.0;
+  double max_angular_speed = 2.0 * 3.141592653589793;
+  double contact_gate = 0.5;
 };
 
 struct LocalizerSettings {

@@ -702,3 +702,89 @@ TEST_F(ModuleEnv, LocalizeUsesTheLastCloudsConfigured) {
     ASSERT_TRUE(wait_unregistered(kRpc));
   }
 }
+
+// localize uses a cloud it can trust: after a refused cloud it fails rather than reuse an older
+// one, a cloud of one repeated point fails (any pose touching it would fit), and the reply says
+// how old the cloud used is.
+TEST_F(ModuleEnv, LocalizeRefusesStaleAndDegenerateClouds) {
+  auto loc = start({"vtloc-localizer", "--filter::particles", "50", "--localize::steps", "4"});
+  ASSERT_TRUE(wait_registered(kRpc));
+  auto rpc = rpc_client(kRpc);
+  vp::Port out;
+  ASSERT_TRUE(open_to(out, "/test/cloud:o", "/vtloc-localizer/cloud:i"));
+  ASSERT_TRUE(out.write(to_point_cloud(visible_box_cloud(box_truth(), 300, 0.003, 3))));
+  ASSERT_TRUE(wait_status(*rpc, "clouds", 1));
+  vp::Bottle r = call(*rpc, "localize");
+  ASSERT_EQ(r.get(0).asString(), "ok") << r.toString();
+  EXPECT_GE(r.find("cloud_age").asFloat64(-1.0), 0.0) << r.toString();
+
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  ASSERT_TRUE(out.write(to_point_cloud(std::vector<vg::Vector3>(50, vg::Vector3(nan, 0, 0)))));
+  ASSERT_TRUE(wait_status(*rpc, "ignored", 1));
+  r = call(*rpc, "localize");
+  ASSERT_TRUE(is_fail(r)) << r.toString();
+  EXPECT_NE(r.get(1).asString().find("newest cloud was refused"), std::string::npos)
+      << r.toString();
+
+  ASSERT_TRUE(out.write(to_point_cloud(std::vector<vg::Vector3>(50, vg::Vector3(0.3, 0, 0.1)))));
+  ASSERT_TRUE(wait_status(*rpc, "clouds", 2));
+  r = call(*rpc, "localize");
+  ASSERT_TRUE(is_fail(r)) << r.toString();
+  EXPECT_NE(r.get(1).asString().find("1 distinct points"), std::string::npos) << r.toString();
+
+  ASSERT_TRUE(out.write(to_point_cloud(visible_box_cloud(box_truth(), 300, 0.003, 4))));
+  ASSERT_TRUE(wait_status(*rpc, "clouds", 3));
+  EXPECT_EQ(call(*rpc, "localize").get(0).asString(), "ok");
+}
+
+// Inputs the tracker must not believe (issue 14): a finite but absurd hand velocity and a
+// contact set metres from the object are ignored (the estimate does not move); a plausible
+// velocity that carries the estimate out of the workspace stops tracking, says so in status and
+// withdraws the estimate until the next localisation.
+TEST_F(ModuleEnv, ImplausibleInputsAreIgnoredAndALostTrackerSaysSo) {
+  auto loc = start({"vtloc-localizer", "--filter::particles", "50", "--localize::steps", "4",
+                    "--tracking::particles", "50", "--max_coordinate", "1.0"});
+  ASSERT_TRUE(wait_registered(kRpc));
+  auto rpc = rpc_client(kRpc);
+  vp::Port cloud_out, contacts_out, velocity_out;
+  ASSERT_TRUE(open_to(cloud_out, "/test/cloud:o", "/vtloc-localizer/cloud:i"));
+  ASSERT_TRUE(open_to(contacts_out, "/test/contacts:o", "/vtloc-localizer/contacts:i"));
+  ASSERT_TRUE(open_to(velocity_out, "/test/velocity:o", "/vtloc-localizer/velocity:i"));
+  ASSERT_TRUE(cloud_out.write(to_point_cloud(visible_box_cloud(box_truth(), 300, 0.003, 5))));
+  ASSERT_TRUE(wait_status(*rpc, "clouds", 1));
+  ASSERT_EQ(call(*rpc, "localize").get(0).asString(), "ok");
+  ASSERT_EQ(call(*rpc, "tactile-on").get(0).asString(), "ok");
+  const vg::Pose before = *pose_from(call(*rpc, "get-estimate"), 1);
+  auto velocity = [&](double vx, double t) {
+    vp::Bottle v;
+    for (double x : {vx, 0.0, 0.0}) v.addFloat64(x);
+    velocity_out.setEnvelope(vp::Stamp{static_cast<std::int32_t>(t * 100), t});
+    return velocity_out.write(v);
+  };
+  // (A busy reader keeps only the newest message: count at least one refusal of each kind.)
+  const double ignored0 = call(*rpc, "status").find("ignored").asFloat64();
+  for (int k = 0; k < 20; ++k) ASSERT_TRUE(velocity(1e300, 0.01 * k));  // finite, absurd
+  ASSERT_TRUE(wait_status(*rpc, "ignored", ignored0 + 1));
+  const double ignored1 = call(*rpc, "status").find("ignored").asFloat64();
+  ASSERT_TRUE(contacts_out.write(to_bottle({vg::Vector3(0.9, 0.0, 0.0)})));  // 0.6 m away
+  ASSERT_TRUE(wait_status(*rpc, "ignored", ignored1 + 1));
+  const auto after = pose_from(call(*rpc, "get-estimate"), 1);
+  ASSERT_TRUE(after.has_value()) << call(*rpc, "status").toString();
+  EXPECT_LT((after->position - before.position).norm(), 0.01);
+
+  // 1.5 m/s along x for 1 s of stamps: within max_speed, out of the 1 m workspace.
+  for (int k = 0; k <= 100; ++k) {
+    ASSERT_TRUE(velocity(1.5, 1.0 + 0.01 * k));
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  bool lost = false;
+  for (int i = 0; i < scaled_attempts(400) && !lost; ++i) {
+    lost = call(*rpc, "status").find("mode").asString() == "lost";
+    if (!lost) std::this_thread::sleep_for(std::chrono::milliseconds(25));
+  }
+  ASSERT_TRUE(lost) << call(*rpc, "status").toString();
+  EXPECT_NE(call(*rpc, "status").find("lost").asString().find("workspace"), std::string::npos);
+  EXPECT_TRUE(is_fail(call(*rpc, "get-estimate")));
+  ASSERT_EQ(call(*rpc, "localize").get(0).asString(), "ok");  // recovers
+  EXPECT_EQ(call(*rpc, "status").find("mode").asString(), "idle");
+}

@@ -144,3 +144,53 @@ TEST(BottleText, NeedsMoreLines) {
   EXPECT_TRUE(bottle_text_needs_more("{1 2"));
   EXPECT_FALSE(bottle_text_needs_more("a (b) \"c)\""));
 }
+
+// The incremental scanner (fed the pieces a text carrier reads, line by line) decides as a
+// whole-text scan does, on random texts of brackets, quotes, backslashes and newlines; the
+// reference here is an independent, index-based scan of the whole text.
+TEST(BottleText, IncrementalScannerMatchesAWholeTextScan) {
+  auto reference = [](const std::string& t) {
+    int depth = 0;
+    bool quoted = false;
+    for (std::size_t i = 0; i < t.size(); ++i) {
+      if (t[i] == '\\') {
+        if (i + 1 == t.size()) return true;
+        ++i;
+      } else if (quoted) {
+        quoted = t[i] != '"';
+      } else if (t[i] == '"') {
+        quoted = true;
+      } else if (t[i] == '(' || t[i] == '{') {
+        ++depth;
+      } else if ((t[i] == ')' || t[i] == '}') && depth > 0) {
+        --depth;
+      }
+    }
+    return quoted || depth > 0;
+  };
+  const std::string alphabet = "(){}\"\\a \n";
+  std::uint64_t x = 12345;
+  auto next = [&] {  // xorshift: deterministic, no <random> distribution differences
+    x ^= x << 13;
+    x ^= x >> 7;
+    x ^= x << 17;
+    return x;
+  };
+  int incomplete = 0;
+  for (int trial = 0; trial < 20000; ++trial) {
+    std::string text;
+    const std::size_t n = next() % 24;
+    for (std::size_t i = 0; i < n; ++i) text += alphabet[next() % alphabet.size()];
+    vtloc::ports::BottleTextScanner scanner;
+    for (std::size_t at = 0; at < text.size();) {
+      const std::size_t piece = 1 + next() % 5;
+      scanner.feed(std::string_view(text).substr(at, piece));
+      at += piece;
+    }
+    ASSERT_EQ(scanner.needs_more(), reference(text)) << "text: " << text;
+    ASSERT_EQ(vtloc::ports::bottle_text_needs_more(text), reference(text)) << "text: " << text;
+    incomplete += reference(text) ? 1 : 0;
+  }
+  EXPECT_GT(incomplete, 1000);  // both outcomes are exercised
+  EXPECT_LT(incomplete, 19000);
+}

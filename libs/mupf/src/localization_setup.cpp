@@ -1,6 +1,9 @@
 #include "vtloc/mupf/localization_setup.h"
 
+#include <cmath>
+#include <cstdint>
 #include <stdexcept>
+#include <unordered_set>
 
 #include "vtloc/mupf/free_space.h"
 #include "vtloc/mupf/preprocessing.h"
@@ -32,6 +35,20 @@ ObjectModel build_object_model(const geometry::TriangleMesh& mesh, const Backend
   return m;
 }
 
+std::size_t distinct_points(const std::vector<geometry::Vector3>& points, double resolution) {
+  std::unordered_set<std::uint64_t> cells;
+  for (const auto& p : points) {
+    // 21 bits per axis of the cell index (±1 km at 1 mm): enough to tell points apart.
+    std::uint64_t key = 0;
+    for (int a = 0; a < 3; ++a) {
+      const auto i = static_cast<std::int64_t>(std::floor(p[a] / resolution));
+      key = (key << 21) ^ (static_cast<std::uint64_t>(i) & 0x1FFFFF);
+    }
+    cells.insert(key);
+  }
+  return cells.size();
+}
+
 LocalizationRun run_localization(const ObjectModel& model, const LocalizationSetup& setup,
                                  std::vector<geometry::Vector3> cloud,
                                  const std::vector<geometry::Vector3>& contacts,
@@ -40,6 +57,12 @@ LocalizationRun run_localization(const ObjectModel& model, const LocalizationSet
   if (!cloud.empty()) {
     cloud = preprocess_cloud(std::move(cloud), setup.preprocessing);
     if (cloud.empty()) throw std::invalid_argument("no points left after preprocessing");
+    // A cloud of one point, or of one point repeated, fits any pose touching it.
+    const std::size_t distinct = distinct_points(cloud, kDistinctResolution);
+    if (distinct < kMinDistinctCloudPoints)
+      throw std::invalid_argument("the cloud has " + std::to_string(distinct) +
+                                  " distinct points (at 1 mm); at least " +
+                                  std::to_string(kMinDistinctCloudPoints) + " are needed");
   }
   if (cloud.empty() && contacts.empty())
     throw std::invalid_argument("nothing to localise from: no cloud and no contacts");

@@ -1,10 +1,15 @@
 #include "vtloc/ports/admin_client.h"
 
+#include "text_bottle_reader.h"
 #include "vtloc/ports/errors.h"
 #include "vtloc/ports/protocol.h"
 #include "vtloc/ports/tcp_stream.h"
 
 namespace vtloc::ports {
+
+namespace {
+constexpr std::size_t kMaxAdminReplyBytes = 16u << 20;  // a port's admin reply (its connections)
+}  // namespace
 
 Bottle admin_request(const Contact& c, const Bottle& cmd, std::chrono::milliseconds timeout) {
   auto s = TcpStream::connect({c.host, c.port}, timeout);
@@ -12,11 +17,7 @@ Bottle admin_request(const Contact& c, const Bottle& cmd, std::chrono::milliseco
   s->write(carrier_magic(Carrier::text_ack) + "admin\r\n");
   s->read_line(1000);  // Welcome admin
   s->write("a\r\n" + cmd.toString() + "\r\n");
-  std::string text = s->read_line();
-  while (bottle_text_needs_more(text)) {
-    text.push_back('\n');
-    text += s->read_line();
-  }
+  const std::string text = read_text_bottle(*s, kMaxAdminReplyBytes);
   std::string ack = s->read_line(1000);
   if (ack != "<ACK>") throw ProtocolError("admin reply from " + c.name + " lacks <ACK>");
   s->close();

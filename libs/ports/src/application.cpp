@@ -294,9 +294,9 @@ struct Flattener {
       throw ConfigError(app.file, 0, "nested application includes itself: " + chain + app.name);
     }
     if (stack.size() >= kMaxApplicationNesting) {
-      throw ConfigError(app.file, 0,
-                        "nested applications deeper than " +
-                            std::to_string(kMaxApplicationNesting) + " levels");
+      throw ConfigError(
+          app.file, 0,
+          "nested applications deeper than " + std::to_string(kMaxApplicationNesting) + " levels");
     }
     if (out.modules.size() + app.modules.size() > kMaxFlattenedEntries ||
         out.connections.size() + app.connections.size() > kMaxFlattenedEntries) {

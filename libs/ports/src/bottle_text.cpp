@@ -316,27 +316,30 @@ std::string Bottle::toString() const {
   return out;
 }
 
-bool bottle_text_needs_more(std::string_view text) {
-  int depth = 0;
-  bool quoted = false;
-  for (std::size_t i = 0; i < text.size(); ++i) {
-    char c = text[i];
-    if (c == '\\') {
-      if (i + 1 == text.size()) return true;  // a line ending in '\' continues
-      ++i;
+void BottleTextScanner::feed(std::string_view more) {
+  for (char c : more) {
+    if (escaped_) {  // the escaped character (a newline after a trailing '\' continues)
+      escaped_ = false;
       continue;
     }
-    if (quoted) {
-      quoted = c != '"';
+    if (c == '\\') {
+      escaped_ = true;
+    } else if (quoted_) {
+      quoted_ = c != '"';
     } else if (c == '"') {
-      quoted = true;
+      quoted_ = true;
     } else if (c == '(' || c == '{') {
-      ++depth;
-    } else if ((c == ')' || c == '}') && depth > 0) {
-      --depth;
+      ++depth_;
+    } else if ((c == ')' || c == '}') && depth_ > 0) {
+      --depth_;
     }
   }
-  return quoted || depth > 0;
+}
+
+bool bottle_text_needs_more(std::string_view text) {
+  BottleTextScanner s;
+  s.feed(text);
+  return s.needs_more();
 }
 
 }  // namespace vtloc::ports

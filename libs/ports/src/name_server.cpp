@@ -51,7 +51,7 @@ void NameServer::start() {
         std::string line = s.read_line(65536);
         s.write(replyText(line, peer));
         if (!s.wait_readable()) return;  // the client closes first
-        s.skip(12);                     // the next line's "NAME_SERVER " prefix
+        s.skip(12);                      // the next line's "NAME_SERVER " prefix
       }
     } catch (const ConnectionClosed&) {
     } catch (const TimeoutError&) {
@@ -133,11 +133,11 @@ void NameServer::connect_worker() {
       AdminResult r = connect_ports(nc, src, dest.port, dest.carrier);
       if (!r.ok) {
         log_warn(opts_.name_space + ": persistent connection " + src + " -> " + dest.port +
-                " not made: " + r.message);
+                 " not made: " + r.message);
       }
     } catch (const std::exception& e) {
       log_warn(opts_.name_space + ": persistent connection " + src + " -> " + dest.port +
-              " not made: " + e.what());
+               " not made: " + e.what());
     }
   }
 }
@@ -325,7 +325,7 @@ void NameServer::apply_names(Bottle cmd, const std::string& peer, bool bottle_mo
     std::optional<Contact> added = registry_->add(c);
     if (!added) {
       log_warn(opts_.name_space + ": ran out of port numbers registering " + name +
-              " (run `yarp clean` to remove dead ports)");
+               " (run `yarp clean` to remove dead ports)");
       return;  // "old" alone: the client sees no registration
     }
     add_query(added->name, bottle_mode, false, reply);

@@ -1,6 +1,7 @@
 #include "output_unit.h"
 
 #include "stream_source.h"
+#include "text_bottle_reader.h"
 #include "vtloc/ports/errors.h"
 #include "vtloc/ports/log.h"
 
@@ -79,12 +80,8 @@ void OutputUnit::send_locked(std::string_view object, const std::string& envelop
     stream_->write(line);
     if (carrier_ == Carrier::text_ack) {
       if (reply) {
-        std::string text = stream_->read_line(opts_.max_message_bytes);
-        while (bottle_text_needs_more(text)) {
-          text.push_back('\n');
-          text += stream_->read_line(opts_.max_message_bytes);
-        }
-        *reply = Bottle::fromString(text, opts_.dialect);
+        *reply =
+            Bottle::fromString(read_text_bottle(*stream_, opts_.max_message_bytes), opts_.dialect);
       }
       std::string ack = stream_->read_line(1000);
       if (ack != "<ACK>") throw ProtocolError("expected <ACK> from " + target_ + ", got " + ack);

@@ -1,6 +1,7 @@
 // Serving one accepted connection: carrier detection, handshake, then messages until 'q',
 // EOF or a protocol error (which drops only this connection, with a logged reason).
 #include "input_unit.h"
+#include "text_bottle_reader.h"
 #include "vtloc/ports/errors.h"
 #include "vtloc/ports/log.h"
 #include "vtloc/ports/port_core.h"
@@ -40,21 +41,29 @@ struct InputServer {
     }
   }
 
+  // The deadline of a message whose first byte has arrived.
+  void message_started() {
+    s.set_deadline(std::chrono::steady_clock::now() + core.opts_.message_timeout);
+  }
+
   void serve_binary(Carrier carrier) {
     std::string len4 = s.read_exact(4);
     unit.sender = decode_sender_name(s.read_exact(sender_name_length(len4)));
     s.write(encode_header_reply(core.contact().port));
     s.set_timeout(core.opts_.timeout);
+    s.set_deadline(std::nullopt);  // the handshake is over; idle time between messages is free
     unit.ready = true;
     const bool acks = carrier == Carrier::tcp;
     for (;;) {
       std::string prefix(kIndexPrefixSize, '\0');
       if (!s.wait_readable()) return;  // EOF between messages: a normal close
+      message_started();
       s.read_exact(prefix.data(), prefix.size());
       IndexPrefix ip = parse_index_prefix(prefix);
       std::size_t total =
           parse_index_lengths(s.read_exact(ip.lengths_bytes()), core.opts_.max_message_bytes);
       std::string payload = s.read_exact(total);  // consumed whole, even if it will not parse
+      s.set_deadline(std::nullopt);
       const BusyGuard busy(unit);
       PortCommand cmd;
       std::size_t used = 0;
@@ -77,7 +86,7 @@ struct InputServer {
       } else if (cmd.ch == 'd' || cmd.ch == 'D') {
         payload.erase(0, used);  // the object, without copying 100 kB clouds again
         Message msg{std::move(payload), cmd.envelope(), unit.sender, carrier,
-                    cmd.wants_reply(),   s.remote().host};
+                    cmd.wants_reply(),  s.remote().host};
         Bottle reply = deliver(msg);
         if (msg.wants_reply) {
           std::string out;
@@ -91,26 +100,19 @@ struct InputServer {
     }
   }
 
-  std::string read_bottle_text() {
-    std::string text = s.read_line(core.opts_.max_message_bytes);
-    while (bottle_text_needs_more(text)) {
-      text += "\n";
-      text += s.read_line(core.opts_.max_message_bytes);
-      if (text.size() > core.opts_.max_message_bytes)
-        throw ProtocolError("text message exceeds the limit of " +
-                            std::to_string(core.opts_.max_message_bytes) + " bytes");
-    }
-    return text;
-  }
+  std::string read_bottle_text() { return read_text_bottle(s, core.opts_.max_message_bytes); }
 
   void serve_text(Carrier carrier) {
     unit.sender = s.read_line(1000);
     s.write("Welcome " + unit.sender + "\r\n");
     s.set_timeout(core.opts_.timeout);
+    s.set_deadline(std::nullopt);
     unit.ready = true;
     const bool acks = carrier == Carrier::text_ack;
     for (;;) {
+      s.set_deadline(std::nullopt);
       if (!s.wait_readable()) return;
+      message_started();
       std::string line = s.read_line(1000);
       if (line.empty()) continue;
       const BusyGuard busy(unit);
@@ -120,12 +122,15 @@ struct InputServer {
         return;
       }
       if (ch == 'a') {
-        Bottle reply = admin(read_bottle_text(), true);
+        const std::string text = read_bottle_text();
+        s.set_deadline(std::nullopt);
+        Bottle reply = admin(text, true);
         if (acks) s.write(reply.toString() + "\r\n<ACK>\r\n");
         continue;
       }
       if (ch == 'd' || ch == 'D') {
         std::string text = read_bottle_text();
+        s.set_deadline(std::nullopt);
         Message msg{{},          line.size() > 2 ? line.substr(2) : std::string(),
                     unit.sender, carrier,
                     ch == 'd',   s.remote().host};
@@ -151,6 +156,8 @@ void PortCore::serve(std::shared_ptr<InputUnit> unit) {
   InputServer server{*this, *unit, s};
   try {
     s.set_timeout(opts_.handshake_timeout);
+    // The whole handshake within handshake_timeout (a byte per second would pass a per-read one).
+    s.set_deadline(std::chrono::steady_clock::now() + opts_.handshake_timeout);
     std::string magic(kMagicSize, '\0');
     if (s.wait_readable()) {  // a probe connects and closes without a byte (yarp exists)
       s.read_exact(magic.data(), magic.size());

@@ -91,6 +91,13 @@ std::size_t TcpStream::fill() {
   return n;
 }
 
+TcpStream::Duration TcpStream::wait_budget(const char* what) const {
+  if (!deadline_) return timeout_;
+  const auto left = std::chrono::ceil<Duration>(*deadline_ - std::chrono::steady_clock::now());
+  if (left.count() <= 0) throw TimeoutError(std::string(what) + ": deadline passed");
+  return timeout_.count() > 0 ? std::min(timeout_, left) : left;
+}
+
 std::size_t TcpStream::read_some(char* dst, std::size_t cap) {
   Impl& im = *impl_;
   for (;;) {
@@ -107,7 +114,7 @@ std::size_t TcpStream::read_some(char* dst, std::size_t cap) {
       wait_ec = e;
       done = true;
     });
-    run_until(im.ctx, im.socket, done, timeout_, "read");
+    run_until(im.ctx, im.socket, done, wait_budget("read"), "read");
     if (close_requested_) throw ConnectionClosed("connection closed locally");
     if (wait_ec) throw ConnectionClosed("read failed: " + wait_ec.message());
   }
@@ -133,8 +140,15 @@ void TcpStream::read_exact(char* dst, std::size_t n) {
 }
 
 std::string TcpStream::read_exact(std::size_t n) {
-  std::string s(n, '\0');
-  read_exact(s.data(), n);
+  constexpr std::size_t kFirstChunk = 64 * 1024;
+  std::string s;
+  while (s.size() < n) {
+    // Grow by what has arrived so far (doubling), not by what the peer says will come.
+    const std::size_t chunk = std::min(n - s.size(), std::max(kFirstChunk, s.size()));
+    const std::size_t at = s.size();
+    s.resize(at + chunk);
+    read_exact(s.data() + at, chunk);
+  }
   return s;
 }
 
@@ -201,7 +215,7 @@ void TcpStream::write(std::string_view a, std::string_view b) {
       wait_ec = e;
       done = true;
     });
-    run_until(im.ctx, im.socket, done, timeout_, "write");
+    run_until(im.ctx, im.socket, done, wait_budget("write"), "write");
     if (wait_ec) throw ConnectionClosed("write failed: " + wait_ec.message());
   }
 }

@@ -62,6 +62,12 @@ struct ObjectModel {
 ObjectModel build_object_model(const geometry::TriangleMesh& mesh, const BackendSetup& backend,
                                const std::optional<geometry::Vector3>& viewpoint);
 
+/// A visual localisation needs this many distinct points (cells of kDistinctResolution).
+inline constexpr std::size_t kMinDistinctCloudPoints = 10;
+inline constexpr double kDistinctResolution = 0.001;  // m
+/// Points in distinct cells of a `resolution` grid.
+std::size_t distinct_points(const std::vector<geometry::Vector3>& points, double resolution);
+
 struct LocalizationRun {
   LocalizationResult result;
   std::size_t cloud_points = 0;  // after preprocessing
@@ -69,7 +75,8 @@ struct LocalizationRun {
 };
 
 /// Localises from `cloud` (finite points; preprocessed here) and/or `contacts`. Throws
-/// std::invalid_argument when nothing is left to localise from or the setup is invalid.
+/// std::invalid_argument when nothing is left to localise from, the cloud has fewer than
+/// kMinDistinctCloudPoints distinct points, or the setup is invalid.
 LocalizationRun run_localization(const ObjectModel& model, const LocalizationSetup& setup,
                                  std::vector<geometry::Vector3> cloud,
                                  const std::vector<geometry::Vector3>& contacts,

@@ -86,6 +86,19 @@ class Bottle {
 // backslash (how YARP's text carriers decide to read another line).
 bool bottle_text_needs_more(std::string_view text);
 
+// The same decision made incrementally, piece by piece as lines are appended, so that reading
+// a message of N continuation lines costs O(size) rather than O(N · size).
+class BottleTextScanner {
+ public:
+  void feed(std::string_view more);
+  bool needs_more() const { return escaped_ || quoted_ || depth_ > 0; }
+
+ private:
+  long depth_ = 0;
+  bool quoted_ = false;
+  bool escaped_ = false;  // the last character fed was an unescaped backslash
+};
+
 // Quotes a string as YARP prints it inside a Bottle (quoted only if needed).
 std::string quote_if_needed(std::string_view s);
 

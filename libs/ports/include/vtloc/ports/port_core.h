@@ -35,7 +35,10 @@ struct PortOptions {
   std::string advertise_host;            // host registered with the name server (default: bind)
   int port_number = 0;                   // 0: the OS picks
   std::chrono::milliseconds timeout{0};  // reads/writes on established connections; 0 = none
-  std::chrono::milliseconds handshake_timeout{10000};
+  std::chrono::milliseconds handshake_timeout{10000};  // for the whole handshake, not per read
+  /// A message must arrive whole within this of its first byte, or its connection is dropped
+  /// (a peer that trickles bytes cannot hold a connection's thread and buffer).
+  std::chrono::milliseconds message_timeout{30000};
   std::chrono::milliseconds connect_timeout{5000};
   std::size_t max_message_bytes = 64u << 20;  // larger messages are rejected before allocating
   std::size_t max_pending = 1024;             // strict BufferedPort readers: queue bound

@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cstddef>
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -33,9 +34,15 @@ class TcpStream {
 
   void set_timeout(Duration t) { timeout_ = t; }  // for every later read and write; 0 = none
   Duration timeout() const { return timeout_; }
+  /// A point in time by which every later read and write must be done (whatever the per-read
+  /// timeout): a whole handshake or message, so that a peer sending a byte now and then cannot
+  /// hold the connection. nullopt: none. Past it, reads and writes throw TimeoutError.
+  void set_deadline(std::optional<std::chrono::steady_clock::time_point> d) { deadline_ = d; }
 
   // Reads exactly n bytes; throws ConnectionClosed on EOF, TimeoutError on timeout.
   void read_exact(char* dst, std::size_t n);
+  // The same into a string that grows with the data received (at most about twice what has
+  // arrived), so that a declared length alone never allocates it.
   std::string read_exact(std::size_t n);
   // Discards n bytes.
   void skip(std::size_t n);
@@ -66,8 +73,10 @@ class TcpStream {
   struct Impl;
   std::size_t fill();  // reads more into the buffer; returns bytes added (0 never: throws)
   std::size_t read_some(char* dst, std::size_t cap);  // at least 1 byte, or throws
+  Duration wait_budget(const char* what) const;       // timeout_ bounded by the deadline
   std::unique_ptr<Impl> impl_;
   Duration timeout_ = kNoTimeout;
+  std::optional<std::chrono::steady_clock::time_point> deadline_;
   std::atomic<bool> close_requested_{false};
   std::string buf_;
   std::size_t rpos_ = 0;

@@ -1,0 +1,123 @@
+// Hostile peers against a port (issue 14): a declared length alone does not allocate it, and a
+// peer that trickles its handshake or a message is dropped at its deadline.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <string>
+#include <thread>
+
+#include "fixture.h"
+#include "vtloc/ports/buffered_port.h"
+#include "vtloc/ports/errors.h"
+#include "vtloc/ports/protocol.h"
+#include "vtloc/ports/tcp_stream.h"
+
+using namespace vtloc::ports;
+using namespace std::chrono_literals;
+using vtloc::test::YarpEnv;
+
+namespace {
+
+// This process's resident set (the port under test lives here), in bytes.
+std::size_t resident_bytes() {
+  std::ifstream status("/proc/self/status");
+  for (std::string line; std::getline(status, line);)
+    if (line.rfind("VmRSS:", 0) == 0) return std::stoul(line.substr(6)) * 1024;
+  return 0;
+}
+
+// A tcp-carrier sender that completed the handshake with `port`.
+std::unique_ptr<TcpStream> handshake(int port, const std::string& name) {
+  auto s = TcpStream::connect({"127.0.0.1", port}, 2000ms);
+  s->set_timeout(2000ms);
+  s->write(carrier_magic(Carrier::tcp) + encode_sender_name(name));
+  EXPECT_TRUE(is_header_reply(s->read_exact(8)));
+  return s;
+}
+
+// True once the port has closed `s` (EOF or reset), waiting at most `limit`.
+bool closed_by_port(TcpStream& s, std::chrono::milliseconds limit) {
+  s.set_timeout(limit);
+  try {
+    for (;;) s.read_exact(1);  // the port sends nothing more: only EOF ends this
+  } catch (const ConnectionClosed&) {
+    return true;
+  } catch (const TimeoutError&) {
+    return false;
+  }
+}
+
+}  // namespace
+
+// 20 senders each declare a 60 MB message and send none of it: before the fix the port
+// allocated and zeroed each buffer at once (1.2 GB resident); now it grows with what arrives.
+TEST_F(YarpEnv, DeclaredLengthsAloneDoNotAllocate) {
+  BufferedPort<Bottle> in;
+  in.open("/in", port_options());
+  const std::size_t before = resident_bytes();
+  std::vector<std::unique_ptr<TcpStream>> peers;
+  for (int k = 0; k < 20; ++k) {
+    peers.push_back(handshake(in.core().contact().port, "/liar" + std::to_string(k)));
+    peers.back()->write(encode_index({60u << 20}));  // then nothing
+  }
+  std::this_thread::sleep_for(500ms);  // the port's threads have read the headers
+  const std::size_t grown = resident_bytes() - std::min(before, resident_bytes());
+  std::printf("20 declared 60 MB messages: resident set +%.1f MB\n", grown / 1e6);
+  EXPECT_LT(grown, 64u << 20);
+}
+
+// A handshake at one byte per 100 ms never completes within the port's handshake deadline, and
+// a message trickled the same way is dropped at the message deadline; each per-read timeout
+// alone (2 s here) would have let both run forever.
+TEST_F(YarpEnv, TricklingPeersAreDroppedAtTheirDeadline) {
+  PortOptions o = port_options();
+  o.handshake_timeout = 800ms;
+  o.message_timeout = 800ms;
+  BufferedPort<Bottle> in;
+  in.open("/in", o);
+  const int port = in.core().contact().port;
+  {
+    auto s = TcpStream::connect({"127.0.0.1", port}, 2000ms);
+    const std::string hello = carrier_magic(Carrier::tcp) + encode_sender_name("/slow-hello");
+    const auto t0 = std::chrono::steady_clock::now();
+    bool dropped = false;
+    try {
+      for (char c : hello) {
+        s->write(std::string_view(&c, 1));
+        std::this_thread::sleep_for(100ms);
+      }
+    } catch (const ConnectionClosed&) {
+      dropped = true;  // the port closed it while we were still sending
+    }
+    dropped = dropped || closed_by_port(*s, 2000ms);
+    EXPECT_TRUE(dropped);
+    EXPECT_LT(std::chrono::steady_clock::now() - t0, 5s);
+  }
+  {
+    auto s = handshake(port, "/slow-message");
+    const std::string object = Bottle::fromString("a message sent a byte at a time").toBinary();
+    const FramedMessage f = frame_message(encode_port_command('d'), object);
+    const std::string bytes = f.head + std::string(f.body);
+    const auto t0 = std::chrono::steady_clock::now();
+    bool dropped = false;
+    try {
+      for (std::size_t i = 0; i < bytes.size(); ++i) {
+        s->write(std::string_view(bytes).substr(i, 1));
+        std::this_thread::sleep_for(100ms);
+      }
+    } catch (const ConnectionClosed&) {
+      dropped = true;
+    }
+    dropped = dropped || closed_by_port(*s, 2000ms);
+    EXPECT_TRUE(dropped);
+    EXPECT_LT(std::chrono::steady_clock::now() - t0, 15s);
+  }
+  // The port still serves a well-behaved sender.
+  auto good = handshake(port, "/good");
+  const std::string object = Bottle::fromString("on time").toBinary();
+  const FramedMessage f = frame_message(encode_port_command('d'), object);
+  good->write(f.head, f.body);
+  Bottle* got = in.read();
+  ASSERT_NE(got, nullptr);
+  EXPECT_EQ(got->toString(), "on time");
+}
