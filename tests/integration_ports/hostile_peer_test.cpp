@@ -47,6 +47,20 @@ bool closed_by_port(TcpStream& s, std::chrono::milliseconds limit) {
   }
 }
 
+// Sends `bytes` one per 100 ms; true when the port dropped the connection (while sending, or
+// within 2 s after the last byte).
+bool trickle_until_dropped(TcpStream& s, const std::string& bytes) {
+  try {
+    for (char c : bytes) {
+      s.write(std::string_view(&c, 1));
+      std::this_thread::sleep_for(100ms);
+    }
+  } catch (const ConnectionClosed&) {
+    return true;
+  }
+  return closed_by_port(s, 2000ms);
+}
+
 }  // namespace
 
 // 20 senders each declare a 60 MB message and send none of it: before the fix the port
@@ -78,38 +92,17 @@ TEST_F(YarpEnv, TricklingPeersAreDroppedAtTheirDeadline) {
   const int port = in.core().contact().port;
   {
     auto s = TcpStream::connect({"127.0.0.1", port}, 2000ms);
-    const std::string hello = carrier_magic(Carrier::tcp) + encode_sender_name("/slow-hello");
     const auto t0 = std::chrono::steady_clock::now();
-    bool dropped = false;
-    try {
-      for (char c : hello) {
-        s->write(std::string_view(&c, 1));
-        std::this_thread::sleep_for(100ms);
-      }
-    } catch (const ConnectionClosed&) {
-      dropped = true;  // the port closed it while we were still sending
-    }
-    dropped = dropped || closed_by_port(*s, 2000ms);
-    EXPECT_TRUE(dropped);
+    EXPECT_TRUE(
+        trickle_until_dropped(*s, carrier_magic(Carrier::tcp) + encode_sender_name("/slow-hello")));
     EXPECT_LT(std::chrono::steady_clock::now() - t0, 5s);
   }
   {
     auto s = handshake(port, "/slow-message");
     const std::string object = Bottle::fromString("a message sent a byte at a time").toBinary();
     const FramedMessage f = frame_message(encode_port_command('d'), object);
-    const std::string bytes = f.head + std::string(f.body);
     const auto t0 = std::chrono::steady_clock::now();
-    bool dropped = false;
-    try {
-      for (std::size_t i = 0; i < bytes.size(); ++i) {
-        s->write(std::string_view(bytes).substr(i, 1));
-        std::this_thread::sleep_for(100ms);
-      }
-    } catch (const ConnectionClosed&) {
-      dropped = true;
-    }
-    dropped = dropped || closed_by_port(*s, 2000ms);
-    EXPECT_TRUE(dropped);
+    EXPECT_TRUE(trickle_until_dropped(*s, f.head + std::string(f.body)));
     EXPECT_LT(std::chrono::steady_clock::now() - t0, 15s);
   }
   // The port still serves a well-behaved sender.
