@@ -125,6 +125,12 @@ class LocalizerModule : public ports::RFModule {
   /// instead of silently using an older cloud.
   std::string last_cloud_refusal_;
   std::string lost_;  // why tracking stopped by itself ("" after a localisation)
+  /// The last status reply, answered (with its age) while a step holds mutex_ for longer than
+  /// kStatusWait.
+  static constexpr std::chrono::milliseconds kStatusWait{50};
+  std::mutex status_mutex_;
+  ports::Bottle status_snapshot_;
+  Clock::time_point status_time_{};
   Clock::time_point cloud_time_{};
   Points contacts_;
   std::uint64_t contacts_seq_ = 0, contacts_used_seq_ = 0;

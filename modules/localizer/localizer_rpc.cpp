@@ -333,7 +333,21 @@ void LocalizerModule::rpc_status(ports::Bottle& reply) {
   auto age = [&](Clock::time_point t) {
     return t == Clock::time_point{} ? -1.0 : std::chrono::duration<double>(now - t).count();
   };
-  std::lock_guard<std::mutex> lock(mutex_);
+  // A long tracking step holds the state's lock: after kStatusWait the reply is the last
+  // status taken, with its age, rather than a wait behind the step.
+  std::unique_lock<std::mutex> lock(mutex_, std::defer_lock);
+  const auto give_up = now + kStatusWait;
+  while (!lock.try_lock()) {
+    if (Clock::now() >= give_up) {
+      std::lock_guard<std::mutex> snapshot_lock(status_mutex_);
+      reply = status_snapshot_;
+      if (reply.size() == 0) ok(reply);
+      add_pair(reply, "step_in_progress", 1);
+      add_pair(reply, "snapshot_age", age(status_time_));
+      return;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
   ok(reply);
   add_pair(reply, "mode",
            std::string(localizing_.load() ? "localizing"
@@ -363,6 +377,9 @@ void LocalizerModule::rpc_status(ports::Bottle& reply) {
   add_pair(reply, "recording",
            recording ? recorder_->folder().filename().string() : std::string("none"));
   add_pair(reply, "recorded_steps", recording ? recorder_->rows() : 0);
+  std::lock_guard<std::mutex> snapshot_lock(status_mutex_);
+  status_snapshot_ = reply;
+  status_time_ = now;
 }
 
 void LocalizerModule::rpc_record_start(const ports::Bottle& command, ports::Bottle& reply) {

@@ -788,3 +788,51 @@ TEST_F(ModuleEnv, ImplausibleInputsAreIgnoredAndALostTrackerSaysSo) {
   ASSERT_EQ(call(*rpc, "localize").get(0).asString(), "ok");  // recovers
   EXPECT_EQ(call(*rpc, "status").find("mode").asString(), "idle");
 }
+
+// status answers while a long tracking step holds the state (20,000 particles: each step takes
+// hundreds of ms): from the last status taken, marked step_in_progress, within about 50 ms
+// instead of after the step (issue 14, item 5).
+TEST_F(ModuleEnv, StatusAnswersDuringALongStep) {
+  auto loc = start({"vtloc-localizer", "--filter::particles", "50", "--localize::steps", "4",
+                    "--tracking::particles", "20000"});
+  ASSERT_TRUE(wait_registered(kRpc));
+  auto rpc = rpc_client(kRpc);
+  vp::Port cloud_out, contacts_out;
+  ASSERT_TRUE(open_to(cloud_out, "/test/cloud:o", "/vtloc-localizer/cloud:i"));
+  ASSERT_TRUE(open_to(contacts_out, "/test/contacts:o", "/vtloc-localizer/contacts:i"));
+  const vg::Pose truth = box_truth();
+  ASSERT_TRUE(cloud_out.write(to_point_cloud(visible_box_cloud(truth, 300, 0.003, 6))));
+  ASSERT_TRUE(wait_status(*rpc, "clouds", 1));
+  ASSERT_EQ(call(*rpc, "localize").get(0).asString(), "ok");
+  ASSERT_EQ(call(*rpc, "tactile-on").get(0).asString(), "ok");
+  call(*rpc, "status");  // the snapshot a busy status answers from
+  rpc->setTimeout(std::chrono::seconds(5));  // a status stuck behind the steps fails the test
+  std::atomic<bool> sending{true};
+  std::thread feeder([&] {
+    int k = 0;
+    while (sending) {
+      const auto touch = visible_box_cloud(truth, 8, 0.001, 100 + k++);
+      contacts_out.write(to_bottle(touch));
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+  });
+  double slowest = 0.0;
+  int in_progress = 0;
+  for (int i = 0; i < 40; ++i) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const vp::Bottle s = call(*rpc, "status");
+    slowest = std::max(
+        slowest, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    EXPECT_EQ(s.get(0).asString(), "ok") << s.toString();
+    in_progress += s.find("step_in_progress").asInt64(0) == 1 ? 1 : 0;
+    std::this_thread::sleep_for(std::chrono::milliseconds(30));
+  }
+  sending = false;
+  feeder.join();
+  std::printf(
+      "status during 20,000-particle steps: slowest reply %.0f ms, %d of 40 from the "
+      "snapshot\n",
+      1000 * slowest, in_progress);
+  EXPECT_GT(in_progress, 0);  // the steps were long enough to matter
+  EXPECT_LT(slowest, 0.3);
+}
