@@ -2,6 +2,7 @@
 // peer that trickles its handshake or a message is dropped at its deadline.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <fstream>
 #include <string>
 #include <thread>
@@ -113,4 +114,45 @@ TEST_F(YarpEnv, TricklingPeersAreDroppedAtTheirDeadline) {
   Bottle* got = in.read();
   ASSERT_NE(got, nullptr);
   EXPECT_EQ(got->toString(), "on time");
+}
+
+namespace {
+std::size_t open_descriptors() {
+  std::size_t n = 0;
+  for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator("/proc/self/fd")) ++n;
+  return n;
+}
+}  // namespace
+
+// A crowd of idle peers: beyond max_inputs a connection is closed on arrival (counted), and the
+// descriptors of connections that ended are released at once, not when the next one arrives.
+TEST_F(YarpEnv, ConnectionsAreCappedAndReleasedAtOnce) {
+  PortOptions o = port_options();
+  o.max_inputs = 8;
+  BufferedPort<Bottle> in;
+  in.open("/in", o);
+  const int port = in.core().contact().port;
+  const std::size_t baseline = open_descriptors();
+  std::vector<std::unique_ptr<TcpStream>> admitted;
+  for (int k = 0; k < 8; ++k) admitted.push_back(handshake(port, "/idle" + std::to_string(k)));
+  for (int k = 0; k < 4; ++k) {  // over the cap: closed by the port before any handshake
+    auto s = TcpStream::connect({"127.0.0.1", port}, 2000ms);
+    EXPECT_TRUE(closed_by_port(*s, 2000ms)) << k;
+  }
+  EXPECT_EQ(in.core().refusedInputs(), 4u);
+  admitted.clear();  // the peers leave
+  bool released = false;
+  for (int i = 0; i < 100 && !released; ++i) {
+    released = open_descriptors() <= baseline + 2;
+    if (!released) std::this_thread::sleep_for(20ms);
+  }
+  EXPECT_TRUE(released) << open_descriptors() << " descriptors open, " << baseline
+                        << " before the peers came";
+  auto again = handshake(port, "/after");  // admitted again once the others have gone
+  const std::string object = Bottle::fromString("served").toBinary();
+  const FramedMessage f = frame_message(encode_port_command('d'), object);
+  again->write(f.head, f.body);
+  Bottle* got = in.read();
+  ASSERT_NE(got, nullptr);
+  EXPECT_EQ(got->toString(), "served");
 }

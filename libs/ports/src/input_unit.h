@@ -17,6 +17,7 @@ struct InputUnit {
   Carrier carrier = Carrier::tcp;
   std::atomic<bool> ready{false};  // handshake done: listed as an input
   std::atomic<bool> done{false};
+  std::atomic<bool> exited{false};  // its thread is returning: others may join it at once
   // A whole message has been read and its reply/ack is not yet written: closing the port waits
   // (bounded) for this to clear so that e.g. the [bye] of an RPC quit reaches the client.
   std::atomic<bool> busy{false};

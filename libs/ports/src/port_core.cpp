@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cctype>
 #include <cstdlib>
 
@@ -11,6 +12,7 @@
 #include "output_unit.h"
 #include "vtloc/ports/errors.h"
 #include "vtloc/ports/log.h"
+#include "vtloc/ports/log_rate_limiter.h"
 #include "vtloc/ports/tcp_stream.h"
 
 namespace vtloc::ports {
@@ -109,7 +111,8 @@ void PortCore::close() {
   waitForRepliesInFlight(std::chrono::seconds(2));
   {
     std::lock_guard<std::mutex> lk(inputs_mutex_);
-    for (auto& in : inputs_) in->stream->request_close();
+    for (auto& in : inputs_)
+      if (in->stream) in->stream->request_close();
   }
   reapInputs(true);
   listener_.reset();
@@ -131,6 +134,33 @@ void PortCore::waitForRepliesInFlight(std::chrono::milliseconds limit) {
 
 Contact PortCore::contact() const { return contact_; }
 
+namespace {
+std::atomic<std::size_t> g_max_total_inputs{4096};
+std::atomic<std::size_t> g_total_inputs{0};  // connections being served, all ports
+}  // namespace
+
+void set_max_total_inputs(std::size_t n) { g_max_total_inputs = n; }
+std::size_t max_total_inputs() { return g_max_total_inputs.load(); }
+
+bool PortCore::admitInput() {
+  if (inputs_.size() < opts_.max_inputs && g_total_inputs.load() < g_max_total_inputs.load())
+    return true;
+  ++refused_inputs_;
+  static LogRateLimiter limiter(1.0, 5.0);
+  static std::mutex limiter_mutex;
+  std::lock_guard<std::mutex> lk(limiter_mutex);
+  if (limiter.allow(LogRateLimiter::Clock::now())) {
+    const std::uint64_t more = limiter.take_suppressed();
+    log_warn(name_ + ": connection refused: " +
+             (inputs_.size() >= opts_.max_inputs
+                  ? "max_inputs (" + std::to_string(opts_.max_inputs) + ") reached"
+                  : "the process's " + std::to_string(g_max_total_inputs.load()) +
+                        " connections reached") +
+             (more ? " (" + std::to_string(more) + " similar lines suppressed)" : ""));
+  }
+  return false;
+}
+
 void PortCore::acceptLoop() {
   for (;;) {
     std::unique_ptr<TcpStream> s = listener_->accept();
@@ -143,18 +173,27 @@ void PortCore::acceptLoop() {
       unit->stream->close();
       return;
     }
+    if (!admitInput()) {
+      unit->stream->close();
+      continue;
+    }
+    ++g_total_inputs;
     inputs_.push_back(unit);
     unit->thread = std::thread([this, unit] { serve(unit); });
     unit->thread_id = unit->thread.get_id();
   }
 }
 
-void PortCore::reapInputs(bool all) {
+void PortCore::inputEnded() { --g_total_inputs; }
+
+void PortCore::reapInputs(bool all, bool exited_only) {
   std::list<std::shared_ptr<InputUnit>> finished;
+  const auto self = std::this_thread::get_id();
   {
     std::lock_guard<std::mutex> lk(inputs_mutex_);
     for (auto it = inputs_.begin(); it != inputs_.end();) {
-      if (all || (*it)->done) {
+      const bool ended = exited_only ? (*it)->exited.load() : (*it)->done.load();
+      if ((*it)->thread_id != self && (all || ended)) {
         finished.push_back(*it);
         it = inputs_.erase(it);
       } else {
@@ -243,7 +282,7 @@ bool PortCore::removeInput(const std::string& source) {
   bool any = false;
   std::lock_guard<std::mutex> lk(inputs_mutex_);
   for (auto& in : inputs_) {
-    if (in->ready && !in->done && in->sender == source) {
+    if (in->ready && !in->done && in->sender == source && in->stream) {
       in->stream->request_close();
       any = true;
     }

@@ -152,7 +152,8 @@ struct InputServer {
 };
 
 void PortCore::serve(std::shared_ptr<InputUnit> unit) {
-  TcpStream& s = *unit->stream;
+  std::shared_ptr<TcpStream> stream = unit->stream;
+  TcpStream& s = *stream;
   InputServer server{*this, *unit, s};
   try {
     s.set_timeout(opts_.handshake_timeout);
@@ -179,7 +180,16 @@ void PortCore::serve(std::shared_ptr<InputUnit> unit) {
     log_warn(server.who() + ": dropping connection: " + e.what());
   }
   s.close();
-  unit->done = true;
+  {
+    // Free the socket and its descriptors now, not when the next connection arrives.
+    std::lock_guard<std::mutex> lk(inputs_mutex_);
+    unit->done = true;
+    unit->stream.reset();
+  }
+  stream.reset();
+  inputEnded();
+  reapInputs(false, true);  // the threads of connections that ended before this one
+  unit->exited = true;
 }
 
 }  // namespace vtloc::ports

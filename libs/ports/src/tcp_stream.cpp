@@ -7,6 +7,7 @@
 #include <array>
 #include <asio.hpp>
 #include <cstring>
+#include <thread>
 
 #include "vtloc/ports/errors.h"
 
@@ -91,11 +92,13 @@ std::size_t TcpStream::fill() {
   return n;
 }
 
-TcpStream::Duration TcpStream::wait_budget(const char* what) const {
+TcpStream::Duration TcpStream::wait_budget(const char* what, bool& by_deadline) const {
+  by_deadline = false;
   if (!deadline_) return timeout_;
   const auto left = std::chrono::ceil<Duration>(*deadline_ - std::chrono::steady_clock::now());
   if (left.count() <= 0) throw TimeoutError(std::string(what) + ": deadline passed");
-  return timeout_.count() > 0 ? std::min(timeout_, left) : left;
+  by_deadline = timeout_.count() <= 0 || left < timeout_;
+  return by_deadline ? left : timeout_;
 }
 
 std::size_t TcpStream::read_some(char* dst, std::size_t cap) {
@@ -114,7 +117,10 @@ std::size_t TcpStream::read_some(char* dst, std::size_t cap) {
       wait_ec = e;
       done = true;
     });
-    run_until(im.ctx, im.socket, done, wait_budget("read"), "read");
+    bool by_deadline = false;
+    const Duration budget = wait_budget("read", by_deadline);
+    run_until(im.ctx, im.socket, done, budget,
+              by_deadline ? "read (the handshake's or message's deadline)" : "read");
     if (close_requested_) throw ConnectionClosed("connection closed locally");
     if (wait_ec) throw ConnectionClosed("read failed: " + wait_ec.message());
   }
@@ -215,7 +221,10 @@ void TcpStream::write(std::string_view a, std::string_view b) {
       wait_ec = e;
       done = true;
     });
-    run_until(im.ctx, im.socket, done, wait_budget("write"), "write");
+    bool by_deadline = false;
+    const Duration budget = wait_budget("write", by_deadline);
+    run_until(im.ctx, im.socket, done, budget,
+              by_deadline ? "write (the handshake's or message's deadline)" : "write");
     if (wait_ec) throw ConnectionClosed("write failed: " + wait_ec.message());
   }
 }
@@ -324,6 +333,12 @@ std::unique_ptr<TcpStream> TcpListener::accept() {
     if (impl_->closed || !done) return nullptr;
     if (result == asio::error::operation_aborted || result == asio::error::bad_descriptor)
       return nullptr;
+    if (result == asio::error::no_descriptors || result == asio::error::no_buffer_space ||
+        result == asio::error::no_memory) {
+      // Out of descriptors or memory: back off instead of spinning on the pending connection.
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+      continue;
+    }
     if (result) continue;  // e.g. the peer reset before accept completed
     tune(stream->impl_->socket);
     return stream;

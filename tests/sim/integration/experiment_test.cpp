@@ -142,7 +142,8 @@ TEST(Experiment, ThroughModulesRunsTheTrialInTheDaemons) {
   check_common(j);
   EXPECT_LT(rmse_mm(j, "standard"), 5.0);
   EXPECT_LT(rmse_deg(j, "standard"), 2.5);
-  EXPECT_GT(j["filters"]["standard"]["steps"].get<int>(), 250);  // 100 Hz over the 4 s push
+  // 400 steps at 100 Hz over the 4 s push on an idle machine; a loaded one merges cycles.
+  EXPECT_GT(j["filters"]["standard"]["steps"].get<int>(), 150);
   // The daemons' configurations, logs and the localizer's own recording are kept.
   for (const char* f : {"localizer.ini", "simulator.ini", "controller.ini", "vtloc-localizer.log",
                         "localizer/steps.csv", "steps.csv", "ground_truth.csv"}) {

@@ -6,6 +6,7 @@
 #include <atomic>
 #include <chrono>
 #include <cstddef>
+#include <cstdint>
 #include <functional>
 #include <limits>
 #include <list>
@@ -47,6 +48,10 @@ struct PortOptions {
   std::optional<NameServerAddress> name_server;  // default: found from the YARP config
   bool allow_outputs = true;                     // false for RPC servers
   std::size_t max_outputs = std::numeric_limits<std::size_t>::max();  // 1 for RPC clients
+  /// Connections into this port at once; more are closed on arrival (logged, rate-limited,
+  /// counted in refusedInputs()). With the process-wide bound (set_max_total_inputs) it keeps a
+  /// crowd of idle peers from exhausting descriptors and threads.
+  std::size_t max_inputs = 256;
 };
 
 // One received data message.
@@ -95,6 +100,8 @@ class PortCore {
   std::vector<std::string> inputNames() const;
   std::size_t outputCount() const;
   std::size_t inputCount() const;
+  /// Connections closed on arrival because max_inputs or the process-wide bound was reached.
+  std::uint64_t refusedInputs() const { return refused_inputs_.load(); }
 
   // ---- writing
   // In the caller's thread, to each output in turn, each waiting for its ack (Port::write).
@@ -117,7 +124,11 @@ class PortCore {
   void acceptLoop();
   void announce();
   void serve(std::shared_ptr<InputUnit> unit);
-  void reapInputs(bool all);
+  // Joins the threads of finished connections (all: every connection, at close); from a
+  // connection's own thread only those already returning (no two threads join each other).
+  void reapInputs(bool all, bool exited_only = false);
+  bool admitInput();  // under inputs_mutex_: within max_inputs and the process-wide bound
+  void inputEnded();  // a connection's thread is about to return
   // Lets connections that are handling a message write their reply before close() cuts them.
   void waitForRepliesInFlight(std::chrono::milliseconds limit);
   std::vector<std::shared_ptr<OutputUnit>> snapshotOutputs();
@@ -136,6 +147,12 @@ class PortCore {
   std::list<std::shared_ptr<InputUnit>> inputs_;
   mutable std::mutex outputs_mutex_;
   std::vector<std::shared_ptr<OutputUnit>> outputs_;
+  std::atomic<std::uint64_t> refused_inputs_{0};
 };
+
+/// The process-wide bound on connections into all ports at once (default 4096); each port's
+/// max_inputs applies too.
+void set_max_total_inputs(std::size_t n);
+std::size_t max_total_inputs();
 
 }  // namespace vtloc::ports

@@ -73,7 +73,8 @@ class TcpStream {
   struct Impl;
   std::size_t fill();  // reads more into the buffer; returns bytes added (0 never: throws)
   std::size_t read_some(char* dst, std::size_t cap);  // at least 1 byte, or throws
-  Duration wait_budget(const char* what) const;       // timeout_ bounded by the deadline
+  // timeout_ bounded by the deadline (by_deadline: the deadline is the nearer one)
+  Duration wait_budget(const char* what, bool& by_deadline) const;
   std::unique_ptr<Impl> impl_;
   Duration timeout_ = kNoTimeout;
   std::optional<std::chrono::steady_clock::time_point> deadline_;
