@@ -147,7 +147,7 @@ int main(int argc, char** argv) {
     } stop{localizer};
     const vp::NameClient names(server.address());
     for (int i = 0; !names.query("/vtloc-localizer/rpc"); ++i) {
-      if (i > 2400 || !localizer.running())
+      if (i > 9600 || !localizer.running())  // 240 s: an instrumented build is slow
         throw std::runtime_error("vtloc-localizer did not start (see " + spec.output_file + ")");
       std::this_thread::sleep_for(std::chrono::milliseconds(25));
     }
@@ -215,8 +215,8 @@ int main(int argc, char** argv) {
       const auto sent = Clock::now();
       velocity_out.write(still);
       std::unique_lock<std::mutex> lock(m);
-      if (!arrived.wait_for(lock, std::chrono::seconds(5), [&] { return last_steps > before; }))
-        throw std::runtime_error("no estimate within 5 s of sample " + std::to_string(k));
+      if (!arrived.wait_for(lock, std::chrono::seconds(30), [&] { return last_steps > before; }))
+        throw std::runtime_error("no estimate within 30 s of sample " + std::to_string(k));
       if (k >= 20)
         latency_ms.push_back(
             std::chrono::duration<double, std::milli>(last_arrival - sent).count());

@@ -47,10 +47,11 @@ class YarpEnv : public ::testing::Test {
     for (const auto& [k, v] : extra_env) options.env[k] = v;
     return std::make_unique<ChildProcess>(argv, options);
   }
-  // Waits (bounded) until `name` is registered.
+  // Waits (bounded) until `name` is registered: 30 s, scaled (an instrumented localizer builds
+  // its grid in 12-31 s on an idle machine, and more when the machine is shared).
   bool wait_registered(const std::string& name) {
     ports::NameClient nc(addr_);
-    for (int i = 0; i < test::scaled_attempts(400); ++i) {
+    for (int i = 0; i < test::scaled_attempts(1200); ++i) {
       if (nc.query(name)) return true;
       std::this_thread::sleep_for(std::chrono::milliseconds(25));
     }

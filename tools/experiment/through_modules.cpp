@@ -226,8 +226,8 @@ TrialRecord ModuleSession::run_trial(const ObjectModel& object, int index) {
     spec.environment.emplace_back("VTLOC_PORTS_LOG", "warn");
     spec.output_file = (dir / (module + ".log")).string();
     daemons.push_back(std::make_unique<ports::ChildProcess>(spec));
-    if (!wait_registered(rpc, 60.0))
-      throw std::runtime_error(module + " did not register " + rpc + " within 60 s (see " +
+    if (!wait_registered(rpc, 180.0))
+      throw std::runtime_error(module + " did not register " + rpc + " within 180 s (see " +
                                spec.output_file + ")");
   };
   struct StopAll {
