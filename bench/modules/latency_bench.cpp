@@ -202,38 +202,52 @@ int main(int argc, char** argv) {
     }
     std::vector<double> latency_ms;
     vp::Bottle still = vp::Bottle::fromString("0 0 0");
+    // The robot's velocity stream goes on while no estimate came: contacts handled after their
+    // period's velocity message wait for the next one (as the simulator sends it 10 ms later).
+    const auto patience = std::chrono::duration_cast<Clock::duration>(
+        std::chrono::duration<double, std::milli>(std::max(50.0, 10.0 * median(step_ms))));
+    int seq = 0, resent = 0;
     for (int k = 0; k < o.samples + 20; ++k) {  // the first 20 warm up
-      const double t = 0.01 * (k + 1);
-      contacts_out.setEnvelope(vp::Stamp{k, t});
+      contacts_out.setEnvelope(vp::Stamp{seq, 0.01 * (seq + 1)});
       contacts_out.write(as_bottle(contacts_at(truth, k)));
       std::int64_t before;
       {
         std::lock_guard<std::mutex> lock(m);
         before = last_steps;
       }
-      velocity_out.setEnvelope(vp::Stamp{k, t});
-      const auto sent = Clock::now();
-      velocity_out.write(still);
-      std::unique_lock<std::mutex> lock(m);
-      if (!arrived.wait_for(lock, std::chrono::seconds(30), [&] { return last_steps > before; }))
-        throw std::runtime_error("no estimate within 30 s of sample " + std::to_string(k));
-      if (k >= 20)
-        latency_ms.push_back(
-            std::chrono::duration<double, std::milli>(last_arrival - sent).count());
-      lock.unlock();
+      const auto give_up = Clock::now() + std::chrono::seconds(60);
+      Clock::time_point sent;
+      bool got = false;
+      while (!got) {
+        if (Clock::now() > give_up)
+          throw std::runtime_error("no estimate within 60 s of sample " + std::to_string(k));
+        velocity_out.setEnvelope(vp::Stamp{seq, 0.01 * (seq + 1)});
+        ++seq;
+        sent = Clock::now();
+        velocity_out.write(still);
+        std::unique_lock<std::mutex> lock(m);
+        got = arrived.wait_for(lock, patience, [&] { return last_steps > before; });
+        if (!got) ++resent;
+      }
+      {
+        std::lock_guard<std::mutex> lock(m);
+        if (k >= 20)
+          latency_ms.push_back(
+              std::chrono::duration<double, std::milli>(last_arrival - sent).count());
+      }
       std::this_thread::sleep_for(std::chrono::milliseconds(10));  // the robot's period
     }
+    std::fprintf(stderr, "velocity messages sent again (contacts handled after them): %d\n",
+                 resent);
     estimates.close();
     std::filesystem::remove_all(home);
 
     const double step = median(step_ms), lat = median(latency_ms);
-    nlohmann::json j = {{"samples", o.samples},
-                        {"particles", o.particles},
-                        {"step_median_ms", step},
-                        {"latency_median_ms", lat},
-                        {"latency_p90_ms", quantile(latency_ms, 0.9)},
-                        {"added_median_ms", lat - step},
-                        {"latency_over_step", step > 0 ? lat / step : 0.0}};
+    nlohmann::json j = {
+        {"samples", o.samples},          {"velocity_resent", resent},
+        {"particles", o.particles},      {"step_median_ms", step},
+        {"latency_median_ms", lat},      {"latency_p90_ms", quantile(latency_ms, 0.9)},
+        {"added_median_ms", lat - step}, {"latency_over_step", step > 0 ? lat / step : 0.0}};
     if (o.json) {
       std::cout << j.dump(2) << "\n";
     } else {
