@@ -7,6 +7,7 @@
 #include <atomic>
 #include <cctype>
 #include <cstdlib>
+#include <system_error>
 
 #include "input_unit.h"
 #include "output_unit.h"
@@ -177,9 +178,16 @@ void PortCore::acceptLoop() {
       unit->stream->close();
       continue;
     }
+    try {
+      unit->thread = std::thread([this, unit] { serve(unit); });
+    } catch (const std::system_error& e) {  // out of threads: refuse this one, keep serving
+      ++refused_inputs_;
+      log_warn(name_ + ": connection refused: cannot start its thread: " + e.what());
+      unit->stream->close();
+      continue;
+    }
     ++g_total_inputs;
     inputs_.push_back(unit);
-    unit->thread = std::thread([this, unit] { serve(unit); });
     unit->thread_id = unit->thread.get_id();
   }
 }
