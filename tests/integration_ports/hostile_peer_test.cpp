@@ -48,6 +48,17 @@ bool closed_by_port(TcpStream& s, std::chrono::milliseconds limit) {
   }
 }
 
+// A well-behaved sender's message `text` reaches `in`.
+void expect_served(int port, BufferedPort<Bottle>& in, const std::string& text) {
+  auto s = handshake(port, "/well-behaved");
+  const std::string object = Bottle::fromString(text).toBinary();
+  const FramedMessage f = frame_message(encode_port_command('d'), object);
+  s->write(f.head, f.body);
+  Bottle* got = in.read();
+  ASSERT_NE(got, nullptr);
+  EXPECT_EQ(got->toString(), text);
+}
+
 // Sends `bytes` one per 100 ms; true when the port dropped the connection (while sending, or
 // within 2 s after the last byte).
 bool trickle_until_dropped(TcpStream& s, const std::string& bytes) {
@@ -106,14 +117,7 @@ TEST_F(YarpEnv, TricklingPeersAreDroppedAtTheirDeadline) {
     EXPECT_TRUE(trickle_until_dropped(*s, f.head + std::string(f.body)));
     EXPECT_LT(std::chrono::steady_clock::now() - t0, 15s);
   }
-  // The port still serves a well-behaved sender.
-  auto good = handshake(port, "/good");
-  const std::string object = Bottle::fromString("on time").toBinary();
-  const FramedMessage f = frame_message(encode_port_command('d'), object);
-  good->write(f.head, f.body);
-  Bottle* got = in.read();
-  ASSERT_NE(got, nullptr);
-  EXPECT_EQ(got->toString(), "on time");
+  expect_served(port, in, "on time");  // the port still serves a well-behaved sender
 }
 
 namespace {
@@ -148,11 +152,5 @@ TEST_F(YarpEnv, ConnectionsAreCappedAndReleasedAtOnce) {
   }
   EXPECT_TRUE(released) << open_descriptors() << " descriptors open, " << baseline
                         << " before the peers came";
-  auto again = handshake(port, "/after");  // admitted again once the others have gone
-  const std::string object = Bottle::fromString("served").toBinary();
-  const FramedMessage f = frame_message(encode_port_command('d'), object);
-  again->write(f.head, f.body);
-  Bottle* got = in.read();
-  ASSERT_NE(got, nullptr);
-  EXPECT_EQ(got->toString(), "served");
+  expect_served(port, in, "served");  // admitted again once the others have gone
 }
