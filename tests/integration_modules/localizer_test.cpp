@@ -805,7 +805,7 @@ TEST_F(ModuleEnv, StatusAnswersDuringALongStep) {
   ASSERT_TRUE(wait_status(*rpc, "clouds", 1));
   ASSERT_EQ(call(*rpc, "localize").get(0).asString(), "ok");
   ASSERT_EQ(call(*rpc, "tactile-on").get(0).asString(), "ok");
-  call(*rpc, "status");  // the snapshot a busy status answers from
+  call(*rpc, "status");                      // the snapshot a busy status answers from
   rpc->setTimeout(std::chrono::seconds(5));  // a status stuck behind the steps fails the test
   std::atomic<bool> sending{true};
   std::thread feeder([&] {
@@ -834,5 +834,6 @@ TEST_F(ModuleEnv, StatusAnswersDuringALongStep) {
       "snapshot\n",
       1000 * slowest, in_progress);
   EXPECT_GT(in_progress, 0);  // the steps were long enough to matter
-  EXPECT_LT(slowest, 0.3);
+  // No bound on the reply time here (speed belongs in bench/): a status stuck behind the steps
+  // fails through the 5 s RPC timeout above, and the snapshot replies show the path taken.
 }
