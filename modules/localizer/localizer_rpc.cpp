@@ -369,6 +369,10 @@ void LocalizerModule::rpc_status(ports::Bottle& reply) {
   add_pair(reply, "cloud_age", age(cloud_time_));
   add_pair(reply, "contacts", contacts_.size());
   add_pair(reply, "velocity_age", age(velocity_time_));
+  // The robot's time of the last velocity message, and the motion integrated up to it that no
+  // cycle has applied yet: a client knows when the estimate has caught up with its stream.
+  add_pair(reply, "motion_time", motion_time_ ? *motion_time_ : -1.0);
+  add_pair(reply, "motion_pending", motion_.pending().dt);
   add_pair(reply, "ignored", cloud_log_.total() + contacts_log_.total() + velocity_log_.total());
   add_pair(reply, "localizations", localizations_);
   add_pair(reply, "mesh", settings_.mesh);

@@ -341,8 +341,7 @@ TEST_F(ModuleEnv, HandMotionIsIntegratedOverTheMessagesStamps) {
     std::this_thread::sleep_for(5ms);
   }
   send(t0 + 0.51, {0, 0, 0, 0, 0, 0, 0, 0, 0});
-  ASSERT_TRUE(wait_status(*rpc, "steps", 1.0));
-  std::this_thread::sleep_for(300ms);
+  ASSERT_TRUE(wait_motion_applied(*rpc, t0 + 0.51));
   const vg::Pose pushed = *pose_from(call(*rpc, "get-estimate"), 1);
   const vg::Vector3 d = pushed.position - before.position;
   std::printf("0.5 s of stamps at %.2f m/s: displacement %.4f %.4f %.4f m\n", speed, d.x(), d.y(),
@@ -360,7 +359,7 @@ TEST_F(ModuleEnv, HandMotionIsIntegratedOverTheMessagesStamps) {
     std::this_thread::sleep_for(5ms);
   }
   send(t1 + 0.51, {0, 0, 0, 0, 0, 0, pivot.x(), pivot.y(), pivot.z()});
-  std::this_thread::sleep_for(400ms);
+  ASSERT_TRUE(wait_motion_applied(*rpc, t1 + 0.51));
   const vg::Pose turned = *pose_from(call(*rpc, "get-estimate"), 1);
   const vg::Vector3 expected =
       pivot + Eigen::AngleAxisd(omega * 0.5, vg::Vector3::UnitZ()) * (pushed.position - pivot);

@@ -142,6 +142,19 @@ class ModuleEnv : public YarpEnv {
     return false;
   }
 
+  /// Waits until the localizer has received the velocity message stamped `time` and a cycle has
+  /// applied all the motion integrated up to it (a loaded machine delays both).
+  bool wait_motion_applied(vp::RpcClient& c, double time) {
+    for (int i = 0; i < test::scaled_attempts(400); ++i) {
+      const vp::Bottle s = call(c, "status");
+      if (s.find("motion_time").asFloat64(-1) >= time &&
+          s.find("motion_pending").asFloat64(-1) == 0)
+        return true;
+      std::this_thread::sleep_for(std::chrono::milliseconds(25));
+    }
+    return false;
+  }
+
   bool connect(const std::string& from, const std::string& to) {
     const vp::AdminResult r = vp::connect_ports(vp::NameClient(addr_), from, to, "tcp");
     EXPECT_TRUE(r.ok) << from << " -> " << to << ": " << r.message;
