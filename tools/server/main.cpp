@@ -14,12 +14,16 @@
 namespace {
 
 const char* kHelp =
-    "Usage: vtloc-server [--ip ADDR] [--socket PORT] [--write] [--json] [--dialect 3|4]\n"
+    "Usage: vtloc-server [--ip ADDR] [--socket PORT] [--write] [--portdb FILE] [--json]\n"
+    "                    [--dialect 3|4]\n"
     "A name server speaking YARP's protocol: stock YARP tools and vtloc ports register here.\n"
     "  --ip ADDR      address to listen on (default 127.0.0.1; 0.0.0.0 for every interface)\n"
     "  --socket PORT  TCP port (default 10000, or $YARP_PORT_RANGE; 0 lets the OS choose)\n"
     "  --write        write the client configuration file ($YARP_CONFIG_HOME/yarp.conf, or the\n"
     "                 namespace's file) so that clients find this server\n"
+    "  --portdb FILE  keep the registrations in FILE, so that they survive a restart (written\n"
+    "                 within 0.5 s of a change; on start, those of ports that are gone are\n"
+    "                 dropped); default :memory:, as yarpserver's\n"
     "  --json         print {\"namespace\",\"host\",\"port\",\"config\"} on stdout once listening\n"
     "  --dialect 3|4  YARP wire dialect of Bottles (default 3, or $VTLOC_YARP_DIALECT)\n"
     "The namespace is $YARP_NAMESPACE or yarp_namespace.conf (default /root). Stops on "
@@ -60,6 +64,8 @@ int main(int argc, char** argv) {
       opts.port = parse_port(value());
     } else if (a == "--write") {
       write = true;
+    } else if (a == "--portdb") {
+      opts.port_db = value();
     } else if (a == "--json") {
       json = true;
     } else if (a == "--dialect") {

@@ -67,8 +67,17 @@ void wait_for_signal() {
 }
 
 int cmd_name(const Args& a) {
-  const std::string& sub = arg(a, 0, "name subcommand (query, list, register, unregister)");
+  const std::string& sub = arg(a, 0, "name subcommand (query, list, register, unregister, gc)");
   NameClient nc;
+  if (sub == "gc") {
+    // The server removes the registrations of ports that no longer accept connections.
+    const std::size_t before = nc.list().size();
+    nc.command("gc");
+    const std::size_t after = nc.list().size();
+    std::printf("removed %zu registration%s of ports that are gone\n",
+                before - std::min(before, after), before - std::min(before, after) == 1 ? "" : "s");
+    return 0;
+  }
   if (sub == "list") {
     auto all = nc.list();
     if (a.json) {

@@ -13,6 +13,7 @@ const char* kHelp =
     "Usage: vtloc <command> [args] [options]\n"
     "  name query /port | name list | name register /port [carrier host port]\n"
     "  name unregister /port    talk to the name server ($YARP_CONFIG_HOME/yarp.conf)\n"
+    "  name gc                  remove the registrations of ports that are gone\n"
     "  read /port [/src]        print each received Bottle as text, one per line\n"
     "  write /port [/dst ...]   send each line of standard input, parsed as a text Bottle\n"
     "  rpc /target              send each stdin line as a request, print each reply\n"

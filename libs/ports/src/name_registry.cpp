@@ -126,4 +126,11 @@ std::optional<std::vector<std::string>> NameRegistry::property(const std::string
   return p->second;
 }
 
+std::vector<NameRegistry::Saved> NameRegistry::records() const {
+  std::vector<Saved> out;
+  out.reserve(records_.size());
+  for (const auto& [name, r] : records_) out.push_back({r.contact, r.properties});
+  return out;
+}
+
 }  // namespace vtloc::ports

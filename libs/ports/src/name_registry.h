@@ -39,10 +39,18 @@ class NameRegistry {
 
   std::size_t size() const { return records_.size(); }
 
+  using Properties = std::map<std::string, std::vector<std::string>>;
+  struct Saved {
+    Contact contact;
+    Properties properties;
+  };
+  /// Every record in name order (for the port database).
+  std::vector<Saved> records() const;
+
  private:
   struct Record {
     Contact contact;
-    std::map<std::string, std::vector<std::string>> properties;
+    Properties properties;
   };
   std::optional<int> allocate_socket(const std::string& name);
   std::string allocate_anonymous_name();

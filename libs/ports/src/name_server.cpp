@@ -5,6 +5,7 @@
 #include <algorithm>
 
 #include "name_registry.h"
+#include "port_database.h"
 #include "subscriptions.h"
 #include "vtloc/ports/admin_client.h"
 #include "vtloc/ports/errors.h"
@@ -17,6 +18,10 @@ namespace {
 // yarpserver hands out sockets from its own port + 2 to + 9999 (NameServerContainer).
 constexpr int kFirstSocketOffset = 2;
 constexpr int kLastSocketOffset = 9999;
+// The port database is written at most this often (a registration burst costs one write).
+constexpr std::chrono::milliseconds kSavePeriod{500};
+// A registered port that does not accept a connection within this is taken as gone (`gc`).
+constexpr std::chrono::milliseconds kProbeTimeout{500};
 
 // An argument as plain text (names, hosts and numbers alike); "" when absent.
 std::string arg(const Bottle& b, std::size_t i) {
@@ -92,11 +97,31 @@ void NameServer::start() {
     registry_->add(self);
     subscriptions_->announce(self.name, 1);
   }
+  if (persistent()) {
+    std::vector<NameRegistry::Saved> saved;
+    try {
+      saved = load_port_database(opts_.port_db);
+    } catch (const std::exception& e) {
+      port_.close();
+      throw std::runtime_error(std::string("port database: ") + e.what());
+    }
+    std::lock_guard<std::mutex> lk(m_);
+    for (NameRegistry::Saved& r : saved) {
+      if (r.contact.name == self.name) continue;  // this server registers itself afresh
+      const std::string name = r.contact.name;
+      if (!registry_->add(std::move(r.contact))) continue;
+      for (auto& [key, values] : r.properties)
+        registry_->set_property(name, key, std::move(values));
+    }
+    log_debug(opts_.name_space + ": " + std::to_string(saved.size()) + " registrations from " +
+              opts_.port_db);
+  }
   {
     std::lock_guard<std::mutex> lk(work_m_);
     stopping_ = false;
   }
   worker_ = std::thread([this] { connect_worker(); });
+  if (persistent()) maintenance_ = std::thread([this] { maintenance_worker(); });
 }
 
 void NameServer::stop() {
@@ -105,8 +130,75 @@ void NameServer::stop() {
     stopping_ = true;
   }
   work_cv_.notify_all();
+  maintenance_cv_.notify_all();
   if (worker_.joinable()) worker_.join();
+  if (maintenance_.joinable()) maintenance_.join();
   port_.close();
+}
+
+void NameServer::maintenance_worker() {
+  // Registrations restored from the database whose ports died meanwhile are stale.
+  if (const std::size_t n = collect_garbage())
+    log_warn(opts_.name_space + ": removed " + std::to_string(n) + " registration" +
+             (n == 1 ? "" : "s") + " of ports that are gone (from " + opts_.port_db + ")");
+  std::unique_lock<std::mutex> lk(work_m_);
+  for (;;) {
+    maintenance_cv_.wait_for(lk, kSavePeriod, [&] { return stopping_; });
+    const bool stop = stopping_;
+    lk.unlock();
+    save_if_dirty();
+    if (stop) return;
+    lk.lock();
+  }
+}
+
+void NameServer::save_if_dirty() {
+  std::vector<NameRegistry::Saved> records;
+  {
+    std::lock_guard<std::mutex> lk(m_);
+    if (!dirty_) return;
+    dirty_ = false;
+    records = registry_->records();
+  }
+  try {
+    save_port_database(opts_.port_db, records);
+    save_failed_ = false;
+  } catch (const std::exception& e) {
+    if (!save_failed_) log_warn(opts_.name_space + ": port database not saved: " + e.what());
+    save_failed_ = true;
+    std::lock_guard<std::mutex> lk(m_);
+    dirty_ = true;  // tried again at the next period
+  }
+}
+
+std::size_t NameServer::collect_garbage() {
+  std::vector<Contact> candidates;
+  {
+    std::lock_guard<std::mutex> lk(m_);
+    const std::string self = port_.contact().name;
+    for (const Contact& c : registry_->list())
+      if (c.name != self && c.carrier != "topic") candidates.push_back(c);
+  }
+  // Probed outside the lock: a port on a host that does not answer costs kProbeTimeout.
+  std::vector<Contact> dead;
+  for (const Contact& c : candidates) {
+    try {
+      TcpStream::connect(Endpoint{c.host, c.port}, kProbeTimeout);
+    } catch (const std::exception&) {
+      dead.push_back(c);
+    }
+  }
+  std::size_t removed = 0;
+  std::lock_guard<std::mutex> lk(m_);
+  for (const Contact& d : dead) {
+    // Only if nobody registered the name again meanwhile.
+    const std::optional<Contact> now = registry_->find(d.name);
+    if (!now || now->host != d.host || now->port != d.port) continue;
+    unregister_locked(d.name);
+    ++removed;
+    dirty_ = true;
+  }
+  return removed;
 }
 
 NameServerAddress NameServer::address() const {
@@ -145,6 +237,15 @@ void NameServer::connect_worker() {
 Bottle NameServer::apply(const Bottle& cmd, const std::string& peer) {
   std::vector<Connection> todo;
   Bottle reply;
+  {
+    // gc probes every registered port, so it runs before the lock is taken.
+    std::size_t first = cmd.get(0).toString() == "NAME_SERVER" ? 1 : 0;
+    if (cmd.get(first).toString() == "bot") ++first;
+    if (cmd.get(first).toString() == "gc") {
+      const std::size_t n = collect_garbage();
+      if (n) log_debug(opts_.name_space + ": gc removed " + std::to_string(n) + " registrations");
+    }
+  }
   {
     std::lock_guard<std::mutex> lk(m_);
     if (!registry_) return Bottle::fromString("old");
@@ -304,6 +405,7 @@ void NameServer::apply_names(Bottle cmd, const std::string& peer, bool bottle_mo
   const std::string key = cmd.get(0).asString();
   const std::string name = arg(cmd, 1);
   const Contact self = port_.contact();
+  if (key == "register" || key == "unregister" || key == "set") dirty_ = true;
   if (key == "register") {
     if (registry_->find(name)) unregister_locked(name);
     reply.clear();

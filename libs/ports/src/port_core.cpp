@@ -11,6 +11,7 @@
 
 #include "input_unit.h"
 #include "output_unit.h"
+#include "registration_keeper.h"
 #include "vtloc/ports/errors.h"
 #include "vtloc/ports/log.h"
 #include "vtloc/ports/log_rate_limiter.h"
@@ -71,7 +72,42 @@ void PortCore::open(const std::string& requested, const PortOptions& opts) {
   }
   open_ = true;
   accept_thread_ = std::thread([this] { acceptLoop(); });
-  if (registered_) announce();
+  if (registered_) {
+    announce();
+    kept_ = RegistrationKeeper::instance().keep([this] { checkRegistration(); });
+  }
+}
+
+void PortCore::checkRegistration() {
+  try {
+    NameClient nc = opts_.name_server ? NameClient(*opts_.name_server) : NameClient();
+    nc.setTimeout(std::chrono::milliseconds(2000));
+    const std::optional<Contact> now = nc.query(name_);
+    if (server_unreachable_) log_warn(name_ + ": the name server is reachable again");
+    server_unreachable_ = false;
+    if (now && now->host == contact_.host && now->port == contact_.port) {
+      name_taken_logged_ = false;
+      return;
+    }
+    if (now) {
+      // Another port holds the name now: not fought over, but said once.
+      if (!name_taken_logged_)
+        log_warn(name_ + ": the name server gives this name to " + now->host + ":" +
+                 std::to_string(now->port) + " now; this port stays reachable at " + contact_.host +
+                 ":" + std::to_string(contact_.port) + " only");
+      name_taken_logged_ = true;
+      return;
+    }
+    nc.registerName(contact_);
+    log_warn(name_ + ": registered again at " + contact_.host + ":" +
+             std::to_string(contact_.port) + " (the name server had lost the name)");
+    announce();
+  } catch (const std::exception& e) {
+    if (!server_unreachable_)
+      log_warn(name_ + ": name server unreachable (" + e.what() +
+               "); will register again when it is back");
+    server_unreachable_ = true;
+  }
 }
 
 void PortCore::announce() {
@@ -92,6 +128,7 @@ void PortCore::announce() {
 
 void PortCore::close() {
   if (!open_.exchange(false)) return;
+  RegistrationKeeper::instance().release(kept_);
   if (registered_) {
     try {
       NameClient nc = opts_.name_server ? NameClient(*opts_.name_server) : NameClient();

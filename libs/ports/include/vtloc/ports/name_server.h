@@ -29,6 +29,9 @@ struct NameServerOptions {
   std::string ip = "127.0.0.1";  // bind address; loopback unless asked
   int port = 10000;              // 0: the OS picks
   std::string name_space = "/root";
+  /// Port database file (yarpserver's --portdb): registrations survive a restart. ":memory:"
+  /// (the default, as yarpserver's) keeps them in memory only.
+  std::string port_db = ":memory:";
 };
 
 class NameServer {
@@ -59,6 +62,14 @@ class NameServer {
                Bottle& reply) const;
   void unregister_locked(const std::string& name);
   void connect_worker();
+  // Saves the port database (at most every kSavePeriod) and removes the restored registrations
+  // of ports that are gone, outside the lock.
+  void maintenance_worker();
+  // Removes the registrations of ports that refuse a TCP connection (`gc`; the restored records
+  // at start). Returns how many were removed.
+  std::size_t collect_garbage();
+  void save_if_dirty();
+  bool persistent() const { return opts_.port_db != ":memory:"; }
 
   NameServerOptions opts_;
   PortCore port_;
@@ -73,6 +84,10 @@ class NameServer {
   std::deque<Connection> work_;
   bool stopping_ = false;
   std::thread worker_;
+  std::thread maintenance_;
+  std::condition_variable maintenance_cv_;  // with work_m_
+  bool dirty_ = false;                      // under m_: the port database is behind the registry
+  bool save_failed_ = false;                // maintenance thread only: said once per failure
 };
 
 }  // namespace vtloc::ports

@@ -25,6 +25,7 @@ namespace vtloc::ports {
 
 class TcpStream;
 class TcpListener;
+class KeptRegistration;
 class OutputUnit;
 struct InputUnit;
 
@@ -123,6 +124,8 @@ class PortCore {
   friend struct InputServer;
   void acceptLoop();
   void announce();
+  // On the registration keeper's thread: registers the name again if the name server lost it.
+  void checkRegistration();
   void serve(std::shared_ptr<InputUnit> unit);
   // Joins the threads of finished connections (all: every connection, at close); from a
   // connection's own thread only those already returning (no two threads join each other).
@@ -138,6 +141,9 @@ class PortCore {
   PortOptions opts_;
   Contact contact_;
   bool registered_ = false;
+  std::shared_ptr<KeptRegistration> kept_;  // while registered
+  bool name_taken_logged_ = false;          // keeper's thread only
+  bool server_unreachable_ = false;         // keeper's thread only
   std::atomic<bool> open_{false};
   MessageHandler handler_;
   RawCarrierHandler raw_handler_;
