@@ -28,6 +28,8 @@
     <dependencies>
       <port timeout="20.0">/vtloc-simulator/cloud:o</port>
     </dependencies>
+    <!-- vtloc-manager starts it again if it crashes (yarpmanager warns "Unrecognized tag" and goes on) -->
+    <ensure><restart>on-failure</restart></ensure>
   </module>
 
   <module>
@@ -37,6 +39,8 @@
     <dependencies>
       <port timeout="20.0">/vtloc-simulator/cloud:o</port>
     </dependencies>
+    <!-- vtloc-manager starts it again if it crashes (yarpmanager warns "Unrecognized tag" and goes on) -->
+    <ensure><restart>on-failure</restart></ensure>
   </module>
 
   <connection>

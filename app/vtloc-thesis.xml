@@ -27,6 +27,8 @@
     <dependencies>
       <port timeout="20.0">/vtloc-simulator/cloud:o</port>
     </dependencies>
+    <!-- vtloc-manager starts it again if it crashes (yarpmanager warns "Unrecognized tag" and goes on) -->
+    <ensure><restart>on-failure</restart></ensure>
   </module>
 
   <module>
@@ -46,6 +48,8 @@
     <dependencies>
       <port timeout="20.0">/vtloc-simulator/cloud:o</port>
     </dependencies>
+    <!-- vtloc-manager starts it again if it crashes (yarpmanager warns "Unrecognized tag" and goes on) -->
+    <ensure><restart>on-failure</restart></ensure>
   </module>
 
   <!-- The robot: its state to the controller, the controller's commands to it. -->

@@ -18,6 +18,10 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+bool same_address(const ports::Contact& a, const ports::Contact& b) {
+  return a.host == b.host && a.port == b.port;
+}
+
 double since(Clock::time_point t) {
   return std::chrono::duration<double>(Clock::now() - t).count();
 }
@@ -48,7 +52,7 @@ AppRunner::AppRunner(ports::Application app, RunOptions options,
     : app_(std::move(app)), options_(options), stop_(stop) {
   for (const auto& m : app_.modules) modules_.push_back(ModuleState{&m, nullptr, "pending", ""});
   for (const auto& c : app_.connections)
-    connections_.push_back(ConnectionState{&c, false, false, ""});
+    connections_.push_back(ConnectionState{&c, false, false, "", std::nullopt});
 }
 
 AppRunner::~AppRunner() = default;
@@ -142,14 +146,21 @@ std::size_t AppRunner::connect_pending(bool log_success) {
       continue;
     }
     try {
-      if (auto carrier = ports::connection_carrier(names_, s.from, s.to)) {
+      const std::optional<ports::Contact> destination = names_.query(s.to);
+      const bool same_destination =
+          !c.destination || (destination && same_address(*destination, *c.destination));
+      auto carrier = ports::connection_carrier(names_, s.from, s.to);
+      if (carrier && same_destination) {
         c.connected = true;
         c.detail = "already connected (" + *carrier + ")";
       } else {
+        // An output to the same name is replaced (after a restart of the destination it is
+        // connected to the old, dead address).
         const ports::AdminResult r = ports::connect_ports(names_, s.from, s.to, s.protocol);
         c.connected = r.ok;
         c.detail = r.message;
       }
+      if (c.connected) c.destination = destination;
     } catch (const std::exception& e) {
       c.detail = e.what();
     }
@@ -206,25 +217,57 @@ void AppRunner::supervise() {
     }
     std::size_t alive = 0;
     for (auto& m : modules_) {
-      if (!m.process || m.state != "running") continue;
-      if (m.process->poll()) {
-        m.state = "exited";
-        m.detail = m.process->describe();
-        note("module " + m.spec->name + " ended on its own (" + m.detail + ")");
-        if (*m.process->poll() != 0) failed_ = true;
-      } else {
-        ++alive;
-      }
+      if (m.state == "restarting" && Clock::now() >= m.restart_at && !launch(m)) failed_ = true;
+      if (m.state == "running" && m.process && m.process->poll()) module_ended(m);
+      if (m.state == "running" || m.state == "restarting") ++alive;
     }
     if (alive == 0) {
       note("no module is running any more");
       return;
     }
     if (options_.connect && since(last_retry) >= 1.0) {
+      check_connections();
       connect_pending(true);
       last_retry = Clock::now();
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+}
+
+void AppRunner::module_ended(ModuleState& m) {
+  const int status = *m.process->poll();
+  m.detail = m.process->describe();
+  const ports::AppModule& spec = *m.spec;
+  const bool wanted = spec.restart == ports::AppModule::Restart::always ||
+                      (spec.restart == ports::AppModule::Restart::on_failure && status != 0);
+  if (wanted && m.restarts < spec.max_restarts) {
+    ++m.restarts;
+    m.state = "restarting";
+    m.restart_at = Clock::now() + std::chrono::seconds(1);
+    note("module " + spec.name + " ended (" + m.detail + "); restarting it in 1 s (restart " +
+         std::to_string(m.restarts) + " of " + std::to_string(spec.max_restarts) + ")");
+    return;
+  }
+  m.state = "exited";
+  note("module " + spec.name + " ended on its own (" + m.detail + ")" +
+       (wanted ? "; not restarted: " + std::to_string(spec.max_restarts) + " restarts used"
+               : std::string()));
+  if (status != 0) failed_ = true;
+}
+
+void AppRunner::check_connections() {
+  for (auto& c : connections_) {
+    if (!c.connected) continue;
+    // Asked of the source port (nullopt when it is gone or no longer has the output) and of the
+    // name server (a destination that restarted has a new address).
+    const std::optional<ports::Contact> destination = names_.query(c.spec->to);
+    const bool same_destination =
+        destination && c.destination && same_address(*destination, *c.destination);
+    if (same_destination && ports::connection_carrier(names_, c.spec->from, c.spec->to)) continue;
+    c.connected = false;
+    c.detail = "lost";
+    note("connection " + c.spec->from + " -> " + c.spec->to + " lost; making it again when " +
+         "both ends exist");
   }
 }
 
@@ -332,6 +375,7 @@ nlohmann::json AppRunner::report() const {
     e["pid"] = m.process ? m.process->pid() : -1;
     e["state"] = m.state;
     e["detail"] = m.detail;
+    e["restarts"] = m.restarts;
     j["modules"].push_back(e);
   }
   j["connections"] = nlohmann::json::array();

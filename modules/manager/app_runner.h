@@ -8,18 +8,23 @@
 //      workdir), then wait 0.2 s plus its <ensure><wait when="start">;
 //   4. make the <connection>s (with their protocol), retrying until both ends exist or the
 //      connect timeout passes;
-//   5. supervise until SIGINT/SIGTERM, --stop-after, or every module has ended (connections
-//      still missing are retried every second meanwhile, e.g. a sensor started later); then
-//      stop the modules in reverse order: SIGTERM, and SIGKILL after the grace period.
+//   5. supervise until SIGINT/SIGTERM, --stop-after, or every module has ended; then stop the
+//      modules in reverse order: SIGTERM, and SIGKILL after the grace period. Meanwhile, every
+//      second, the connections are kept up: one that is missing (never made yet, e.g. a sensor
+//      started later; cut by `disconnect`; lost with a module that died or restarted) is made
+//      again as soon as both ends exist; and a module that ended is started again after 1 s
+//      when its <ensure><restart> asks for it (at most `max` times).
 // Progress goes to stderr, one line per event; report() is the final state as JSON.
+#include <chrono>
 #include <csignal>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
-#include "vtloc/ports/child_process.h"
 #include "vtloc/ports/application.h"
+#include "vtloc/ports/child_process.h"
 #include "vtloc/ports/name_client.h"
 
 namespace vtloc::manager {
@@ -54,12 +59,17 @@ class AppRunner {
     std::unique_ptr<ports::ChildProcess> process;
     std::string state = "pending";  // pending, waiting, running, exited, stopped, killed, failed
     std::string detail;
+    int restarts = 0;
+    std::chrono::steady_clock::time_point restart_at{};  // state "restarting"
   };
   struct ConnectionState {
     const ports::AppConnection* spec = nullptr;
     bool connected = false;
     bool rejected = false;  // cannot be made here (protocol)
     std::string detail;
+    // The destination's address when the connection was made: a restarted destination has a
+    // new one, and the source's output to the old address is then a dead one.
+    std::optional<ports::Contact> destination;
   };
 
   bool stop_requested() const { return stop_ != 0; }
@@ -69,6 +79,10 @@ class AppRunner {
   /// One attempt at every connection not made yet; returns how many are still missing.
   std::size_t connect_pending(bool log_success);
   void supervise();
+  /// Marks the connections that no longer exist as missing (then connect_pending remakes them).
+  void check_connections();
+  /// A running module that ended: restarting (per its policy) or ended for good.
+  void module_ended(ModuleState& m);
   void stop_all();
   bool sleep_for(double seconds);  // false when interrupted by a stop request
 

@@ -28,9 +28,13 @@ usage: vtloc-manager --application FILE.xml [--run] [--connect] [--stop-after S]
                       and workdir; executables are looked up next to vtloc-manager, then in
                       $PATH. Then supervise until SIGINT/SIGTERM, --stop-after, or every module
                       has ended, and stop the modules: SIGTERM, then SIGKILL after --grace.
+                      A module whose <ensure><restart>on-failure</restart></ensure> (or always;
+                      attribute max, default 5) asks for it is started again 1 s after it ends.
   --connect           make the <connection>s with their protocol (after --run's start),
                       retrying until both ports exist or --connect-timeout passes; with --run,
-                      connections still missing are retried every second while running
+                      the connections are kept up: checked every second, and one that is
+                      missing (cut, or lost with a module that died or restarted) is made again
+                      as soon as both ends exist
   --stop-after S      stop the application S seconds after it started
   --grace S           seconds between SIGTERM and SIGKILL (default 10)
   --connect-timeout S seconds for all connections (default 20)

@@ -92,6 +92,67 @@ TEST_F(ModuleEnv, ManagerRunsTheLocalizerThatLocalizesThroughManagedConnections)
             std::string::npos);
 }
 
+// The pid a port announced (the name server's "process" property); 0 when unknown.
+long announced_pid(const vp::NameServerAddress& addr, const std::string& port) {
+  for (const std::string& line : vp::NameClient(addr).command("get " + port + " process")) {
+    const std::size_t eq = line.rfind("= ");
+    if (eq != std::string::npos) return std::atol(line.c_str() + eq + 2);
+  }
+  return 0;
+}
+
+TEST_F(ModuleEnv, ManagerRestartsADeadModuleAndKeepsItsConnectionsUp) {
+  const auto app = write_file("keep.xml", R"(<application><name>keep</name>
+  <module><name>vtloc</name><parameters>rpcserver /m/echo --echo</parameters>
+    <ensure><restart max="2">on-failure</restart></ensure></module>
+  <connection><from>/test/src:o</from><to>/m/echo</to><protocol>tcp</protocol></connection>
+</application>
+)");
+  vp::Port src;
+  src.open("/test/src:o", port_options());
+  auto manager = start({"vtloc-manager", "--application", app.string(), "--run", "--connect",
+                        "--stop-after", "300", "--json"});
+  ASSERT_TRUE(wait_registered("/m/echo"));
+  ASSERT_TRUE(wait_connected(addr_, "/test/src:o", "/m/echo"));
+  auto echoes = [&] {
+    vp::Bottle reply;
+    return src.write(vp::Bottle::fromString("hello 1"), reply) && reply.toString() == "hello 1";
+  };
+  EXPECT_TRUE(echoes());
+
+  // Cut by someone else: made again within the manager's next check (about 1 s).
+  ASSERT_TRUE(vp::disconnect_ports(vp::NameClient(addr_), "/test/src:o", "/m/echo").ok);
+  ASSERT_FALSE(vp::connection_carrier(vp::NameClient(addr_), "/test/src:o", "/m/echo"));
+  EXPECT_TRUE(wait_connected(addr_, "/test/src:o", "/m/echo")) << "the connection stayed cut";
+
+  // The module dies (kill -9): restarted, and the connection goes to the new process.
+  const long first = announced_pid(addr_, "/m/echo");
+  ASSERT_GT(first, 0);
+  ASSERT_EQ(::kill(static_cast<pid_t>(first), SIGKILL), 0);
+  bool restarted = false;
+  for (int i = 0; i < scaled_attempts(400) && !restarted; ++i) {
+    const long now = announced_pid(addr_, "/m/echo");
+    restarted = now > 0 && now != first;
+    if (!restarted) std::this_thread::sleep_for(25ms);
+  }
+  ASSERT_TRUE(restarted) << "the module was not started again";
+  bool delivered = false;
+  for (int i = 0; i < scaled_attempts(200) && !delivered; ++i) {
+    delivered = echoes();
+    if (!delivered) std::this_thread::sleep_for(50ms);
+  }
+  EXPECT_TRUE(delivered) << "the connection was not made to the restarted module";
+
+  manager->signal(SIGINT);
+  std::string out, line;
+  while (!(line = manager->read_line(60000)).empty()) out += line + "\n";
+  manager->wait();
+  const nlohmann::json j = last_json(out);
+  ASSERT_TRUE(j.is_object()) << out;
+  EXPECT_EQ(j["modules"][0]["restarts"], 1);
+  EXPECT_EQ(j["modules"][0]["state"], "stopped");
+}
+
 TEST_F(ModuleEnv, ManagerRefusesRemoteNodesAndUnmetDependencies) {
   const std::string manager = (bin_ / "vtloc-manager").string();
   const auto remote = write_file("remote.xml", R"(<application><name>remote</name>

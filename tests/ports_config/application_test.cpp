@@ -5,8 +5,8 @@
 
 #include <cstdlib>
 #include <filesystem>
-#include <functional>
 #include <fstream>
+#include <functional>
 
 #include "vtloc/ports/ini_error.h"
 
@@ -93,12 +93,34 @@ TEST(Application, ExpandsEnvironmentAndVariables) {
   EXPECT_DOUBLE_EQ(app.modules[0].wait_start, 1.5);
   EXPECT_DOUBLE_EQ(app.modules[0].wait_stop, 3.0);
   EXPECT_EQ(app.modules[0].node, "localhost");  // default when <node> is absent
+  EXPECT_EQ(app.modules[0].restart, vp::AppModule::Restart::never);  // default
   ASSERT_EQ(app.connections.size(), 1u);
   EXPECT_EQ(app.connections[0].from, "/icubSim/a");
   EXPECT_TRUE(app.connections[0].from_external);
   EXPECT_FALSE(app.connections[0].to_external);
   EXPECT_TRUE(app.connections[0].persist);
   EXPECT_EQ(app.connections[0].qos, "level:HIGH");
+}
+
+TEST(Application, RestartPolicies) {
+  auto policy = [](const std::string& ensure) {
+    return vp::parse_application("<application><name>x</name><module><name>m</name><ensure>" +
+                                     ensure + "</ensure></module></application>",
+                                 "t.xml")
+        .modules.at(0);
+  };
+  EXPECT_EQ(policy("<restart>on-failure</restart>").restart, vp::AppModule::Restart::on_failure);
+  EXPECT_EQ(policy("<restart>on-failure</restart>").max_restarts, 5);
+  const vp::AppModule always = policy("<restart max=\"0\">always</restart>");
+  EXPECT_EQ(always.restart, vp::AppModule::Restart::always);
+  EXPECT_EQ(always.max_restarts, 0);
+  EXPECT_EQ(policy("<restart>never</restart>").restart, vp::AppModule::Restart::never);
+  EXPECT_EQ(error_of("<application><name>a</name><module><name>m</name><ensure>"
+                     "<restart>sometimes</restart></ensure></module></application>"),
+            "test.xml:1: <restart>: expected never, on-failure or always, got 'sometimes'");
+  EXPECT_EQ(error_of("<application><name>a</name><module><name>m</name><ensure>"
+                     "<restart max=\"-1\">always</restart></ensure></module></application>"),
+            "test.xml:1: <restart>: attribute max must be a count from 0 to 1000, got '-1'");
 }
 
 TEST(Application, ErrorsNameFileLineAndElement) {

@@ -142,7 +142,26 @@ class Loader {
   }
 
   void ensure(const XMLElement& e, AppModule& m) const {
-    check_children(e, {"wait"});
+    check_children(e, {"wait", "restart"});
+    if (const XMLElement* r = e.FirstChildElement("restart")) {
+      const std::string policy = text(*r);
+      if (policy == "never") {
+        m.restart = AppModule::Restart::never;
+      } else if (policy == "on-failure") {
+        m.restart = AppModule::Restart::on_failure;
+      } else if (policy == "always") {
+        m.restart = AppModule::Restart::always;
+      } else {
+        fail(*r, "expected never, on-failure or always, got '" + policy + "'");
+      }
+      if (const std::string max = attribute(*r, "max"); !max.empty()) {
+        char* end = nullptr;
+        const long n = std::strtol(max.c_str(), &end, 10);
+        if (*end != '\0' || n < 0 || n > 1000)
+          fail(*r, "attribute max must be a count from 0 to 1000, got '" + max + "'");
+        m.max_restarts = static_cast<int>(n);
+      }
+    }
     for (const XMLElement* w = e.FirstChildElement("wait"); w; w = w->NextSiblingElement("wait")) {
       const std::string when = attribute(*w, "when");
       const double s = seconds(*w, text(*w));

@@ -45,7 +45,13 @@ struct AppModule {
   std::vector<AppPortDependency> dependencies;
   double wait_start = 0.0;  // <ensure><wait when="start">s</wait>
   double wait_stop = 0.0;   // <ensure><wait when="stop">s</wait>
-  int line = 0;             // where the <module> element starts
+  // vtloc's <ensure><restart max="N">never|on-failure|always</restart> (yarpmanager ignores
+  // it with an "Unrecognized tag" warning): what vtloc-manager does when the module ends while
+  // the application runs.
+  enum class Restart { never, on_failure, always };
+  Restart restart = Restart::never;
+  int max_restarts = 5;  // then the module stays ended (a crash loop is not hidden)
+  int line = 0;          // where the <module> element starts
 };
 
 struct AppConnection {
