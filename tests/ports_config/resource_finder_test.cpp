@@ -259,3 +259,23 @@ TEST(ResourceFinder, ContextFileAndIncludesThroughTheSearchPath) {
   ASSERT_TRUE(from_argv.configure(5, argv));
   EXPECT_DOUBLE_EQ(from_argv.getDouble("period", 0), 2.0);
 }
+
+// The project's conf/ is found from any working directory (it was once a path relative to the
+// build directory, so `build/bin/vtloc-simulator --from simulator.ini` failed from the source
+// root).
+TEST(ResourceFinder, ProjectConfFoundFromAnyWorkingDirectory) {
+  const std::filesystem::path cwd = std::filesystem::current_path();
+  ::unsetenv("VTLOC_CONF_DIR");
+  for (const char* var :
+       {"YARP_DATA_HOME", "YARP_CONFIG_HOME", "YARP_CONFIG_DIRS", "YARP_DATA_DIRS"})
+    ::setenv(var, "/nonexistent-vtloc-test", 1);
+  std::filesystem::current_path("/");
+  vp::ResourceFinder rf;
+  rf.setDefaultContext("vtloc");
+  ASSERT_TRUE(rf.configure(std::vector<std::string>{}));
+  const std::string found = rf.findFile("localizer.ini");
+  std::filesystem::current_path(cwd);
+  ASSERT_FALSE(found.empty());
+  EXPECT_TRUE(std::filesystem::path(found).is_absolute()) << found;
+  EXPECT_TRUE(std::filesystem::exists(found)) << found;
+}

@@ -39,8 +39,9 @@ std::vector<fs::path> system_dirs(const char* yarp_var, const char* xdg_var, con
 
 fs::path project_conf_dir() {
   if (const char* v = std::getenv("VTLOC_CONF_DIR")) return v;  // empty disables
-  // This file is libs/ports/src/resource_finder_paths.cpp inside the source tree.
-  return fs::path(__FILE__).parent_path().parent_path().parent_path().parent_path() / "conf";
+  // Set by CMake: an absolute path (__FILE__ is relative to the build directory under ccache's
+  // base_dir, which made the project's conf/ depend on the working directory).
+  return VTLOC_PROJECT_CONF_DIR;
 }
 
 void append_non_empty(std::vector<fs::path>& out, std::vector<fs::path> dirs) {
