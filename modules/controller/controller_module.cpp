@@ -182,6 +182,10 @@ ControllerModule::PhaseResult ControllerModule::approach(bool corner) {
     return r;
   }
   const geometry::Pose estimate = e->pose;
+  if (auto refused = settings_.workspace.refusal(estimate.position, geometry::Vector3::Zero())) {
+    r.why = "approach refused: " + *refused;
+    return r;
+  }
   r = run_hand_phase([&](control::HandController& h) { h.approach(estimate, corner); }, false);
   if (!r.ok && r.why.rfind("approach failed", 0) == 0) r.why = "approach missed: " + r.why;
   return r;
@@ -204,6 +208,16 @@ ControllerModule::PhaseResult ControllerModule::drag(const std::string& name, bo
   if (!before) {
     r.why = reachable ? "no estimate yet (" + why + ")" : why;
     return r;
+  }
+  {
+    // A rotation turns the object about its centre; a push or pull moves it by the drag.
+    std::lock_guard<std::mutex> lock(mutex_);
+    const geometry::Vector3 moved =
+        name == "rotate" ? geometry::Vector3::Zero() : hand_->planned_drag(name == "push");
+    if (auto refused = settings_.workspace.refusal(before->pose.position, moved)) {
+      r.why = name + " refused: " + *refused;
+      return r;
+    }
   }
   const LocalizerReply on = localizer_->call(corrected ? "tactile-on corrected" : "tactile-on",
                                              std::chrono::milliseconds(10000));

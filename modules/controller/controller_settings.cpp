@@ -8,7 +8,7 @@ namespace vtloc::controller {
 
 ControllerSettings read_settings(const ports::ResourceFinder& rf) {
   rf.validateKeys({"name", "localizer", "object", "period", "state_timeout", "localize_timeout",
-                   "poll_period", "control"});
+                   "poll_period", "control", "workspace"});
   rf.validateGroup("control", {"closing_speed", "push_distance", "push_duration", "pull_distance",
                                "pull_duration", "rotate_rate_deg", "rotate_duration",
                                "approach_timeout", "drag_along_normal"});
@@ -40,6 +40,18 @@ ControllerSettings read_settings(const ports::ResourceFinder& rf) {
   k.rotate_duration = c.positive("rotate_duration", k.rotate_duration);
   k.approach_timeout = c.positive("approach_timeout", k.approach_timeout);
   k.drag_along_face_normal = control_rf.getBool("drag_along_normal", k.drag_along_face_normal);
+
+  rf.validateGroup("workspace", {"min", "max"});
+  const ports::SettingsReader w(rf.findNestedResourceFinder("workspace"), "workspace");
+  const auto v = [](const geometry::Vector3& p) {
+    return std::vector<double>{p.x(), p.y(), p.z()};
+  };
+  const std::vector<double> lo = w.finite_numbers("min", v(s.workspace.min));
+  const std::vector<double> hi = w.finite_numbers("max", v(s.workspace.max));
+  s.workspace.min = {lo[0], lo[1], lo[2]};
+  s.workspace.max = {hi[0], hi[1], hi[2]};
+  if (!(s.workspace.min.array() < s.workspace.max.array()).all())
+    w.fail("max", "must be above min on every axis");
   return s;
 }
 

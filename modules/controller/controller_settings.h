@@ -3,6 +3,7 @@
 #include <string>
 
 #include "vtloc/control/hand_controller.h"
+#include "vtloc/control/workspace.h"
 #include "vtloc/ports/resource_finder.h"
 
 namespace vtloc::controller {
@@ -16,6 +17,7 @@ struct ControllerSettings {
   double localize_timeout = 120.0;  // wall s for the localizer's answer to localize
   double poll_period = 0.25;  // wall s between liveness checks of the localizer while tracking
   control::ControllerConfig control;  // [control]
+  control::Workspace workspace;       // [workspace] min, max: where phases may take the object
 };
 
 /// Throws ports::ConfigError (file, line, key, "did you mean") on unknown keys or bad values.

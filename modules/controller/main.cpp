@@ -22,6 +22,9 @@ are errors.
   poll_period S         liveness check of the localizer while tracking (default 0.25)
   [control]  closing_speed, push_distance, push_duration, pull_distance, pull_duration,
              rotate_rate_deg, rotate_duration, approach_timeout, drag_along_normal
+  [workspace] min (x y z), max (x y z): the region of the root frame where phases may take
+             the object's centre (default: the thesis table less 10 cm); approach, push,
+             pull and rotate are refused when the estimate, or the push's end, is outside
 
 Ports (prefix /<name>):
   state:i     robot state: (wrist x y z qx qy qz qw) (velocity vx vy vz wx wy wz)

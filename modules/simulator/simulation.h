@@ -40,6 +40,8 @@ class Simulation {
   double command_age() const;
 
   geometry::Pose object_pose() const;
+  /// False once the object was pushed off the table (it then lies on the floor).
+  bool object_on_table() const { return world_->object_on_table(); }
   control::RobotState state() const;
 
  private:

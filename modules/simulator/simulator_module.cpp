@@ -76,6 +76,13 @@ bool SimulatorModule::updateModule() {
   while (sim_->time() + 0.5 * settings_.control_period < target && !isStopping()) {
     publish(sim_->tick());
   }
+  if (object_on_table_ && !sim_->object_on_table()) {
+    object_on_table_ = false;
+    const geometry::Vector3 p = sim_->object_pose().position;
+    simulator_log().warn("the object left the table (now at " + std::to_string(p.x()) + " " +
+                         std::to_string(p.y()) + " " + std::to_string(p.z()) +
+                         " in the root frame, on the floor); send reset to restore the scene");
+  }
   return true;
 }
 
@@ -156,6 +163,7 @@ void SimulatorModule::publish(const TickOutput& out) {
 void SimulatorModule::reset() {
   std::lock_guard<std::mutex> lock(mutex_);
   sim_ = std::make_unique<Simulation>(settings_);
+  object_on_table_ = sim_->object_on_table();
   wall_start_ = Clock::now();
   sim_start_ = sim_->time();
 }
@@ -173,6 +181,7 @@ ports::Bottle SimulatorModule::status() const {
   };
   add_pose(ports::rpc::add_key(b, "ground_truth"), sim_->object_pose());
   add_pose(ports::rpc::add_key(b, "wrist"), sim_->state().wrist);
+  add_pair(b, "object_on_table", std::string(sim_->object_on_table() ? "yes" : "no"));
   add_pair(b, "clouds", clouds_);
   add_pair(b, "ground_truths", ground_truths_);
   add_pair(b, "contact_messages", contact_messages_);

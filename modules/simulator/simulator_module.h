@@ -60,6 +60,7 @@ class SimulatorModule : public ports::RFModule {
   double sim_start_ = 0.0;
   std::uint64_t clouds_ = 0, ground_truths_ = 0, contact_messages_ = 0, commands_ = 0;
   std::int32_t seq_ = 0;
+  bool object_on_table_ = true;  // said once when the object leaves the table
 
   ports::BufferedPort<ports::PointCloudXYZ> cloud_port_;
   ports::BufferedPort<ports::Bottle> contacts_port_;

@@ -1,2 +1,2 @@
 # Unit tests of libs/control (the phases without physics: plans, refusals, robot interface).
-vtloc_add_gtests(LABEL unit LIBS vtloc_control TIMEOUT 120)
+vtloc_add_gtests(LABEL unit LIBS vtloc_control vtloc_sim TIMEOUT 120)

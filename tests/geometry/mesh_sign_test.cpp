@@ -110,7 +110,7 @@ TEST(MeshSign, OverlappingBoxesAnalytic) {
   EXPECT_GT(inside, 300);
   // Rows along x on the faces' planes and through their edges, against one query per point.
   for (const Vector3& start : {Vector3(-0.2, 0.05, 0.03), Vector3(-0.2, 0.0, 0.05),
-                              Vector3(-0.2, 0.01, 0.0), Vector3(-0.2, -0.05, -0.03)}) {
+                               Vector3(-0.2, 0.01, 0.0), Vector3(-0.2, -0.05, -0.03)}) {
     std::vector<int> row(100);
     backend.winding_numbers_along_x(start, 0.0041, row);
     for (std::size_t i = 0; i < row.size(); ++i) {

@@ -150,6 +150,23 @@ TEST_F(ControllerEnv, RefusesWhatItCannotDoAndSaysWhy) {
     EXPECT_NE(why(r).find("localizer not reachable"), std::string::npos)
         << c << ": " << r.toString();
   }
+  // A localizer whose estimate lies off the table (the box was pushed off): the approach is
+  // refused before the hand moves.
+  {
+    vp::RpcServer fake;
+    fake.setHandler([](const vp::Bottle& request, vp::Bottle& reply) {
+      reply = vp::Bottle::fromString(request.get(0).asString() == "get-estimate"
+                                         ? "[ok] 0.2 0.0 -0.5 0 0 0 1 0 0 0 7"
+                                         : "[fail] \"not in this test\"");
+    });
+    fake.open(kLocalizer, port_options());
+    r = call(*ctl, "approach");
+    ASSERT_TRUE(is_fail(r)) << r.toString();
+    EXPECT_NE(why(r).find("approach refused: the object is at (0.200 0.000 -0.500), outside "
+                          "the workspace"),
+              std::string::npos)
+        << r.toString();
+  }
   r = call(*ctl, "status");
   EXPECT_EQ(r.get(0).asString(), "ok") << r.toString();
   EXPECT_EQ(r.find("busy").asString(), "none") << r.toString();
@@ -180,9 +197,8 @@ TEST_F(ControllerEnv, LocalizerKilledDuringAPushStopsTheHand) {
   vp::Bottle pushed;
   std::thread push([&] { pushed = call(*ctl, "push"); });
   auto watcher = rpc_client(kController);
-  for (int i = 0; i < scaled_attempts(400) &&
-                  call(*watcher, "status").find("phase").asString() != "push";
-       ++i)
+  for (int i = 0;
+       i < scaled_attempts(400) && call(*watcher, "status").find("phase").asString() != "push"; ++i)
     std::this_thread::sleep_for(10ms);
   loc_->signal(SIGKILL);
   loc_->wait();

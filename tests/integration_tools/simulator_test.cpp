@@ -361,6 +361,7 @@ TEST_F(SimulatorTest, RpcAnswersAndQuitStops) {
   auto status = rpc(client, "status");
   ASSERT_GT(status.size(), 0u);
   EXPECT_EQ(status.get(0).asString(), "ok") << status.toString();
+  EXPECT_EQ(status.find("object_on_table").asString(), "yes") << status.toString();
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
   const double t1 = rpc(client, "status").findGroup("time").get(1).asFloat64();
   EXPECT_GT(t1, 0.0);

@@ -2,9 +2,8 @@
 // process noise, and the memory.
 #include <gtest/gtest.h>
 
-#include <numbers>
-
 #include <cmath>
+#include <numbers>
 
 #include "vtloc/mupf/measurement_memory.h"
 #include "vtloc/mupf/motion_model.h"

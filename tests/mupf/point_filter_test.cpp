@@ -10,8 +10,8 @@
 #include <random>
 
 #include "brute_force_backend.h"
-#include "vtloc/mupf/free_space.h"
 #include "vtloc/geometry/primitives.h"
+#include "vtloc/mupf/free_space.h"
 
 using namespace vtloc;
 

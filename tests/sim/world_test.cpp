@@ -32,6 +32,25 @@ TEST(World, ObjectRestsOnTheTable) {
               2.0 / wall);
 }
 
+TEST(World, AnObjectOffTheTableLandsOnTheFloor) {
+  Scenario s = box_scenario();
+  World on(s);
+  EXPECT_TRUE(on.object_on_table());
+  // Beyond the table's near edge (root x 0.05, i.e. world x -0.05), at the table's height.
+  s.object.initial_pose.position.x() = 0.20;
+  World off(s);
+  EXPECT_FALSE(off.object_on_table());
+  off.run_until(1.5);  // a 0.5 m fall takes 0.32 s, then it settles
+  const Pose landed = off.object_pose();
+  const double floor_root_z = -off.root_in_world().position.z();  // world z 0
+  // The box lies on the floor: its centre between its half height and its half length above.
+  EXPECT_GT(landed.position.z(), floor_root_z + 0.02) << "fell through the floor";
+  EXPECT_LT(landed.position.z(), floor_root_z + 0.13);
+  off.run_until(2.0);
+  EXPECT_LT((off.object_pose().position - landed.position).norm(), 0.01) << "still moving";
+  EXPECT_FALSE(off.object_on_table());
+}
+
 TEST(World, ThesisFramesPutTheBoxInFrontOfTheRobot) {
   World world(box_scenario());
   const Pose p = world.object_pose();

@@ -206,6 +206,14 @@ std::string build_mjcf(const Scenario& s) {
   };
   if (pieces.empty()) table_pair(kObjectGeom);
   for (std::size_t k = 0; k < pieces.size(); ++k) table_pair(kObjectPiece + std::to_string(k));
+  // An object pushed off the table lands on the floor instead of falling for ever (its pose
+  // then stays finite, and `reset` brings it back).
+  auto floor_pair = [&](const std::string& geom) {
+    x << "    <pair geom1=\"floor\" geom2=\"" << geom << "\" condim=\"3\" friction=\"0.5 0.5 0.005 "
+      << "0.0001 0.0001\"/>\n";
+  };
+  if (pieces.empty()) floor_pair(kObjectGeom);
+  for (std::size_t k = 0; k < pieces.size(); ++k) floor_pair(kObjectPiece + std::to_string(k));
   x << "  </contact>\n";
   x << "  <actuator>\n";
   for (int i = 0; i < 3; ++i) {

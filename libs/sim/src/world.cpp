@@ -1,5 +1,6 @@
 #include "vtloc/sim/world.h"
 
+#include <cmath>
 #include <cstring>
 #include <memory>
 #include <mutex>
@@ -193,6 +194,13 @@ Vector3 World::fingertip_centre(Finger finger) const {
 }
 
 Pose World::object_pose() const { return impl_->object_pose_now(); }
+
+bool World::object_on_table() const {
+  const TableConfig& t = scenario().table;
+  const Vector3 centre = root_in_world().transform(object_pose().position);
+  const Vector3 d = centre - t.top_centre_world;
+  return std::abs(d.x()) <= t.length / 2 && std::abs(d.y()) <= t.width / 2 && d.z() >= -0.05;
+}
 
 Vector3 World::object_linear_velocity() const {
   const mjtNum* v = impl_->data->qvel + impl_->object_dof;

@@ -122,6 +122,10 @@ class HandController {
   /// Why the last phase ended early (empty if it did not).
   const std::string& message() const { return message_; }
   ApproachPlan plan_approach(const Pose& estimate, bool corner) const;
+  /// The wrist's drag in a push (or a pull), root frame: the object's planned displacement.
+  Vector3 planned_drag(bool push) const {
+    return drag(push ? config_.push_delta : config_.pull_delta);
+  }
 
  private:
   enum class Pending { none, home, localize, approach, push, pull, rotate, stop };

@@ -17,7 +17,9 @@ class NearestPointBackend {
  public:
   virtual ~NearestPointBackend() = default;
   virtual ClosestPoint closest(const Vector3& query) const = 0;
-  virtual double squared_distance(const Vector3& query) const { return closest(query).squared_distance; }
+  virtual double squared_distance(const Vector3& query) const {
+    return closest(query).squared_distance;
+  }
   /// Batched form (out.size() == queries.size()); backends may override for speed.
   virtual void closest_batch(std::span<const Vector3> queries, std::span<ClosestPoint> out) const {
     for (std::size_t i = 0; i < queries.size(); ++i) out[i] = closest(queries[i]);

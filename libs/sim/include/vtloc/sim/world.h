@@ -49,6 +49,9 @@ class World {
 
   /// Ground truth: object frame -> root frame, now.
   Pose object_pose() const;
+  /// Whether the object's centre is above the table's top (within its length and width, and
+  /// no lower than 5 cm under the top): false once it was pushed off.
+  bool object_on_table() const;
   /// Linear velocity of the object frame origin and angular velocity, root frame.
   Vector3 object_linear_velocity() const;
   Vector3 object_angular_velocity() const;
