@@ -2,6 +2,7 @@
 
 #include "text_bottle_reader.h"
 #include "vtloc/ports/errors.h"
+#include "vtloc/ports/port_auth.h"
 #include "vtloc/ports/protocol.h"
 #include "vtloc/ports/tcp_stream.h"
 
@@ -12,7 +13,7 @@ constexpr std::size_t kMaxAdminReplyBytes = 16u << 20;  // a port's admin reply 
 }  // namespace
 
 Bottle admin_request(const Contact& c, const Bottle& cmd, std::chrono::milliseconds timeout) {
-  auto s = TcpStream::connect({c.host, c.port}, timeout);
+  auto s = connect_authenticated({c.host, c.port}, timeout);
   s->set_timeout(timeout);
   s->write(carrier_magic(Carrier::text_ack) + "admin\r\n");
   s->read_line(1000);  // Welcome admin

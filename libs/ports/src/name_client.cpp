@@ -3,6 +3,7 @@
 #include <sstream>
 
 #include "vtloc/ports/errors.h"
+#include "vtloc/ports/port_auth.h"
 #include "vtloc/ports/tcp_stream.h"
 
 namespace vtloc::ports {
@@ -32,7 +33,7 @@ std::vector<std::string> NameClient::command(std::string_view line, bool bottle_
   Endpoint ep{s.host, s.port};
   std::unique_ptr<TcpStream> stream;
   try {
-    stream = TcpStream::connect(ep, timeout_);
+    stream = connect_authenticated(ep, timeout_);
   } catch (const std::exception& e) {
     throw std::runtime_error("name server at " + ep.to_string() + " is not reachable (" + e.what() +
                              ")");

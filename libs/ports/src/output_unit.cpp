@@ -4,6 +4,7 @@
 #include "text_bottle_reader.h"
 #include "vtloc/ports/errors.h"
 #include "vtloc/ports/log.h"
+#include "vtloc/ports/port_auth.h"
 
 namespace vtloc::ports {
 
@@ -24,7 +25,7 @@ OutputUnit::OutputUnit(std::string target, Contact contact, Carrier carrier,
 OutputUnit::~OutputUnit() { stop(); }
 
 void OutputUnit::open(const std::string& sender) {
-  stream_ = TcpStream::connect({contact_.host, contact_.port}, opts_.connect_timeout);
+  stream_ = connect_authenticated({contact_.host, contact_.port}, opts_.connect_timeout);
   stream_->set_timeout(opts_.handshake_timeout);
   if (carrier_is_text(carrier_)) {
     stream_->write(carrier_magic(carrier_) + sender + "\r\n");

@@ -4,6 +4,7 @@
 #include "text_bottle_reader.h"
 #include "vtloc/ports/errors.h"
 #include "vtloc/ports/log.h"
+#include "vtloc/ports/port_auth.h"
 #include "vtloc/ports/port_core.h"
 
 namespace vtloc::ports {
@@ -159,6 +160,8 @@ void PortCore::serve(std::shared_ptr<InputUnit> unit) {
     s.set_timeout(opts_.handshake_timeout);
     // The whole handshake within handshake_timeout (a byte per second would pass a per-read one).
     s.set_deadline(std::chrono::steady_clock::now() + opts_.handshake_timeout);
+    // With YARP's authentication on, the accepting side speaks first (TcpFace::read).
+    PortAuth::process().accepting(s);
     std::string magic(kMagicSize, '\0');
     if (s.wait_readable()) {  // a probe connects and closes without a byte (yarp exists)
       s.read_exact(magic.data(), magic.size());

@@ -107,6 +107,13 @@ std::string ResourceFinder::getHomeContextPath() const {
   return (home / "contexts" / context_).string();
 }
 
+std::string find_yarp_file(std::string_view name) {
+  return first_match(plain_roots(), name, [](const fs::path& p) {
+    std::error_code ec;
+    return fs::is_regular_file(p, ec);
+  });
+}
+
 std::string ResourceFinder::findFile(std::string_view name) const {
   return first_match(searchPath(), name, [](const fs::path& p) {
     std::error_code ec;

@@ -47,6 +47,11 @@
 
 namespace vtloc::ports {
 
+/// A file as YARP's ResourceFinder singleton finds one outside any context (auth.conf): in the
+/// user config home, then the data and config directories (not the working directory); "" if
+/// none.
+std::string find_yarp_file(std::string_view name);
+
 class ResourceFinder {
  public:
   ResourceFinder() = default;
