@@ -21,6 +21,8 @@ keys as --camera::width 800. Unknown keys are errors.
   period S             record a frame every S seconds once an input arrived (0: off, default)
   record_dir DIR       frames go to output_dir/DIR/frame-NNNNNN.png (default frames)
   max_frames N         recording stops after N frames (default 10000)
+  max_output_mb MB     PNGs this run may write in all (default 1000): then snapshots fail and
+                       recording stops
   max_cloud_points N, max_contacts N, max_coordinate M   input bounds (larger: ignored)
   [camera]  eye x y z, target x y z, up x y z (root frame, m), fov_deg (vertical), width, height
   [style]   background, estimate_color, truth_color (r g b in [0, 1]), truth_opacity,
@@ -34,7 +36,8 @@ Ports (prefix /<name>):
   contacts:i  Bottle of (x y z) contact points
   rpc         help, snapshot [FILE.png], clear, status, quit
 
-snapshot FILE.png writes inside output_dir only: '..', absolute paths outside it, paths
+snapshot FILE.png never replaces an existing file unless asked (snapshot FILE.png overwrite);
+automatic names and frames skip the numbers already taken. It writes inside output_dir only: '..', absolute paths outside it, paths
 through symbolic links leading out of it and names not ending in .png are refused.
 Rendering needs X: without DISPLAY a private Xvfb is started (package xvfb).
 Needs a running name server (vtloc-server). Stops on quit, SIGINT or SIGTERM.

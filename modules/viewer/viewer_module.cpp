@@ -111,15 +111,27 @@ bool ViewerModule::updateModule() {
                         " frames written");
       return true;
     }
+    if (const std::string why = quota_refusal(); !why.empty()) {
+      recording_stopped_ = true;
+      viewer_log().warn("recording stopped: " + why);
+      return true;
+    }
   }
-  char name[32];
-  std::snprintf(name, sizeof name, "/frame-%06llu.png", static_cast<unsigned long long>(frames_));
   try {
-    const auto path =
-        ports::resolve_output_path(settings_.output_dir, settings_.record_dir + name, true);
+    // The next frame number whose file does not exist (an earlier run's frames are kept).
+    std::filesystem::path path;
+    for (;;) {
+      char name[32];
+      std::snprintf(name, sizeof name, "/frame-%06llu.png",
+                    static_cast<unsigned long long>(frame_names_++));
+      path = ports::resolve_output_path(settings_.output_dir, settings_.record_dir + name, true);
+      std::error_code ec;
+      if (!std::filesystem::exists(path, ec)) break;
+    }
     renderer_->render(current_scene(), path);
     std::lock_guard<std::mutex> lock(mutex_);
     ++frames_;
+    count_written(path);
     last_file_ = path.string();
   } catch (const std::exception& e) {
     std::lock_guard<std::mutex> lock(mutex_);

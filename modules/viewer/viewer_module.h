@@ -77,6 +77,12 @@ class ViewerModule : public ports::RFModule {
   Scene scene_;
   std::uint64_t estimates_ = 0, truths_ = 0, clouds_ = 0, contact_messages_ = 0;
   std::uint64_t snapshots_ = 0, snapshot_names_ = 0, frames_ = 0, render_failures_ = 0;
+  std::uint64_t frame_names_ = 0;     // the next frame number tried (existing files are skipped)
+  std::uintmax_t bytes_written_ = 0;  // PNGs of this run, against max_output_mb
+  /// Why no more PNG may be written (the quota is spent), or "" (under mutex_).
+  std::string quota_refusal() const;
+  /// Counts a written PNG against the quota (under mutex_).
+  void count_written(const std::filesystem::path& png);
   std::string last_file_;
   bool recording_stopped_ = false;
 };

@@ -30,8 +30,9 @@ ports::rpc::CommandTable ViewerModule::make_commands() {
   using ports::Bottle;
   return ports::rpc::CommandTable({
       {"snapshot",
-       "snapshot [FILE.png]: render the scene to FILE.png inside the output directory (default "
-       "snapshot-NNNNNN.png); replies with the absolute path",
+       "snapshot [FILE.png [overwrite]]: render the scene to FILE.png inside the output "
+       "directory (default snapshot-NNNNNN.png, the next free number); an existing file is "
+       "replaced only with overwrite; replies with the absolute path",
        [this](const Bottle& command, Bottle& reply) { rpc_snapshot(command, reply); }},
       {"clear", "clear: forget the estimate, the ground truth, the cloud and the contacts",
        [this](const Bottle&, Bottle& reply) { rpc_clear(reply); }},
@@ -52,24 +53,53 @@ void ViewerModule::rpc_clear(ports::Bottle& reply) {
   ports::rpc::ok(reply);
 }
 
+std::string ViewerModule::quota_refusal() const {
+  const double limit = settings_.max_output_mb * 1e6;
+  if (static_cast<double>(bytes_written_) < limit) return "";
+  return "quota: " + std::to_string(bytes_written_ / 1000000) +
+         " MB of PNGs written, max_output_mb " + std::to_string(settings_.max_output_mb);
+}
+
+void ViewerModule::count_written(const std::filesystem::path& png) {
+  std::error_code ec;
+  const std::uintmax_t size = std::filesystem::file_size(png, ec);
+  if (!ec) bytes_written_ += size;
+}
+
 void ViewerModule::rpc_snapshot(const ports::Bottle& command, ports::Bottle& reply) {
-  if (command.size() > 2 || (command.size() == 2 && !command.get(1).isString())) {
-    fail(reply, "usage: snapshot [FILE.png] (a relative name inside the output directory)");
+  const bool overwrite = command.size() == 3 && command.get(2).asString() == "overwrite";
+  if (command.size() > 3 || (command.size() >= 2 && !command.get(1).isString()) ||
+      (command.size() == 3 && !overwrite)) {
+    fail(reply,
+         "usage: snapshot [FILE.png [overwrite]] (a relative name inside the output directory)");
     return;
-  }
-  std::string request;
-  if (command.size() == 2) {
-    request = command.get(1).asString();
-  } else {
-    std::lock_guard<std::mutex> lock(mutex_);
-    char name[32];
-    std::snprintf(name, sizeof name, "snapshot-%06llu.png",
-                  static_cast<unsigned long long>(++snapshot_names_));
-    request = name;
   }
   std::filesystem::path path;
   try {
-    path = ports::resolve_output_path(settings_.output_dir, request, true);
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (const std::string why = quota_refusal(); !why.empty()) {
+      fail(reply, "refused: " + why);
+      return;
+    }
+    if (command.size() >= 2) {
+      path = ports::resolve_output_path(settings_.output_dir, command.get(1).asString(), true);
+      std::error_code ec;
+      if (!overwrite && std::filesystem::exists(path, ec)) {
+        fail(reply, "refused: " + path.string() +
+                        " exists (snapshot NAME overwrite replaces it; another name keeps it)");
+        return;
+      }
+    } else {
+      // The next number whose file does not exist yet (an earlier run's are kept).
+      for (;;) {
+        char name[32];
+        std::snprintf(name, sizeof name, "snapshot-%06llu.png",
+                      static_cast<unsigned long long>(++snapshot_names_));
+        path = ports::resolve_output_path(settings_.output_dir, name, true);
+        std::error_code ec;
+        if (!std::filesystem::exists(path, ec)) break;
+      }
+    }
   } catch (const std::exception& e) {
     fail(reply, std::string("refused: ") + e.what());
     return;
@@ -88,6 +118,7 @@ void ViewerModule::rpc_snapshot(const ports::Bottle& command, ports::Bottle& rep
   {
     std::lock_guard<std::mutex> lock(mutex_);
     ++snapshots_;
+    count_written(path);
     last_file_ = path.string();
   }
   ports::rpc::ok(reply);
@@ -112,6 +143,7 @@ void ViewerModule::rpc_status(ports::Bottle& reply) {
   add_pair(reply, "ignored",
            estimate_log_.total() + truth_log_.total() + cloud_log_.total() + contacts_log_.total());
   add_pair(reply, "snapshots", snapshots_);
+  add_pair(reply, "output_mb", static_cast<double>(bytes_written_) / 1e6);
   add_pair(reply, "frames", frames_);
   add_pair(reply, "render_failures", render_failures_);
   add_pair(reply, "recording", settings_.period > 0 && !recording_stopped_ ? 1 : 0);

@@ -58,9 +58,9 @@ void read_style(const Reader& g, StyleSettings& s) {
 
 const std::vector<std::string>& top_level_keys() {
   static const std::vector<std::string> k = {
-      "name",         "mesh",           "mesh_size",  "output_dir",
-      "period",       "record_dir",     "max_frames", "max_cloud_points",
-      "max_contacts", "max_coordinate", "camera",     "style"};
+      "name",           "mesh",       "mesh_size",     "output_dir",       "period",
+      "record_dir",     "max_frames", "max_output_mb", "max_cloud_points", "max_contacts",
+      "max_coordinate", "camera",     "style"};
   return k;
 }
 const std::vector<std::string>& camera_keys() {
@@ -95,6 +95,7 @@ ViewerSettings read_settings(const ResourceFinder& rf) {
   s.max_contacts = static_cast<std::size_t>(
       top.integer("max_contacts", static_cast<std::int64_t>(s.max_contacts), 1, 10000));
   s.max_coordinate = top.positive("max_coordinate", s.max_coordinate);
+  s.max_output_mb = top.positive("max_output_mb", s.max_output_mb);
 
   s.output_dir = ports::read_output_dir(top, "output_dir");
   s.record_dir = rf.getString("record_dir", s.record_dir);

@@ -45,6 +45,7 @@ struct ViewerSettings {
   double period = 0.0;                // s between recorded frames; 0: no recording
   std::string record_dir = "frames";  // frames go to output_dir/record_dir/frame-NNNNNN.png
   std::size_t max_frames = 10000;     // recording stops after this many frames
+  double max_output_mb = 1000.0;      // snapshots and frames together, per run (a disk quota)
   std::size_t max_cloud_points = 200000;
   std::size_t max_contacts = 64;
   double max_coordinate = 10.0;  // m; points and poses farther from the origin are dropped

@@ -10,6 +10,7 @@
 
 #include <array>
 #include <cmath>
+#include <fstream>
 #include <numbers>
 
 #include "../integration_modules/module_fixture.h"
@@ -294,6 +295,40 @@ TEST_F(ViewerEnv, PathsOutsideTheOutputDirectoryAreRefused) {
   EXPECT_TRUE(is_fail(call(*rpc_, "snapshot a.png b.png")));
   EXPECT_TRUE(is_fail(call(*rpc_, "snapshot 3")));
   EXPECT_EQ(call(*rpc_, "status").find("snapshots").asInt64(), 2);
+  quit();
+}
+
+TEST_F(ViewerEnv, SnapshotsKeepExistingFiles) {
+  start_viewer();
+  namespace fs = std::filesystem;
+  fs::create_directories(out_);
+  std::ofstream(out_ / "old.png") << "keep me";
+  std::ofstream(out_ / "snapshot-000001.png") << "an earlier run's";
+  const vp::Bottle refused = call(*rpc_, "snapshot old.png");
+  ASSERT_TRUE(is_fail(refused)) << refused.toString();
+  EXPECT_NE(refused.get(1).asString().find("exists"), std::string::npos) << refused.toString();
+  std::ifstream kept(out_ / "old.png");
+  EXPECT_EQ(std::string(std::istreambuf_iterator<char>(kept), {}), "keep me");
+  EXPECT_EQ(call(*rpc_, "snapshot old.png overwrite").get(0).asString(), "ok");
+  EXPECT_TRUE(read_png(out_ / "old.png")) << "overwrite did not replace it";
+  // An automatic name skips the numbers taken.
+  const vp::Bottle automatic = call(*rpc_, "snapshot");
+  ASSERT_EQ(automatic.get(0).asString(), "ok") << automatic.toString();
+  EXPECT_EQ(fs::path(automatic.get(1).asString()).filename(), "snapshot-000002.png");
+  std::ifstream earlier(out_ / "snapshot-000001.png");
+  EXPECT_EQ(std::string(std::istreambuf_iterator<char>(earlier), {}), "an earlier run's");
+  EXPECT_TRUE(is_fail(call(*rpc_, "snapshot x.png replace")));  // only `overwrite`
+  quit();
+}
+
+TEST_F(ViewerEnv, SnapshotsStopAtTheOutputQuota) {
+  start_viewer({"--max_output_mb", "0.000001"});  // one byte: the first PNG spends it
+  EXPECT_EQ(call(*rpc_, "snapshot a.png").get(0).asString(), "ok");
+  const vp::Bottle r = call(*rpc_, "snapshot b.png");
+  ASSERT_TRUE(is_fail(r)) << r.toString();
+  EXPECT_NE(r.get(1).asString().find("quota"), std::string::npos) << r.toString();
+  EXPECT_FALSE(std::filesystem::exists(out_ / "b.png"));
+  EXPECT_GT(call(*rpc_, "status").find("output_mb").asFloat64(), 0.0);
   quit();
 }
 

@@ -369,3 +369,45 @@ TEST_F(NameServerTest, UnreachablePeersAreAnswersNotExceptions) {
   EXPECT_FALSE(carrier.has_value()) << *carrier;
   EXPECT_FALSE(connect_ports(no_server, "/ghost", "/sink").ok);
 }
+
+// A live port's name is not taken over silently: a second port opening it is refused with the
+// holder's address; the holder keeps its registration; once it is gone (or unregistered) the
+// name is free again.
+TEST_F(NameServerTest, LiveNameIsNotTakenOver) {
+  NameClient nc(addr_);
+  BufferedPort<Bottle> holder;
+  holder.open("/owner", port_options());
+  const Contact held = *nc.query("/owner");
+  BufferedPort<Bottle> impostor;
+  try {
+    impostor.open("/owner", port_options());
+    FAIL() << "the second open succeeded";
+  } catch (const std::exception& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("a live port holds it at " + held.host + ":" + std::to_string(held.port)),
+              std::string::npos)
+        << what;
+  }
+  EXPECT_EQ(nc.query("/owner")->port, held.port) << "the registration went to the impostor";
+  // Over the line protocol, as a YARP client sends it: no registration line, the reason.
+  auto s = dial();
+  s->write("NAME_SERVER register /owner tcp 127.0.0.1 1\r\n");
+  EXPECT_EQ(s->read_line().rfind("*** registration of /owner refused", 0), 0u);
+  // The same address again is the holder re-registering itself: accepted.
+  EXPECT_EQ(nc.registerName(held).port, held.port);
+  // A dead holder's name is free (its process died without unregistering).
+  int gone_port = 0;
+  {
+    TcpListener gone("127.0.0.1", 0);
+    gone_port = gone.port();
+  }
+  nc.registerName({"/ghost", "127.0.0.1", gone_port, "tcp"});
+  BufferedPort<Bottle> heir;
+  heir.open("/ghost", port_options());
+  EXPECT_NE(nc.query("/ghost")->port, gone_port);
+  // Explicitly unregistered first: the replacement is what was asked for.
+  nc.unregisterName("/owner");
+  BufferedPort<Bottle> replacement;
+  replacement.open("/owner", port_options());
+  EXPECT_NE(nc.query("/owner")->port, held.port);
+}

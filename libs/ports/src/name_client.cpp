@@ -51,7 +51,11 @@ std::vector<std::string> NameClient::command(std::string_view line, bool bottle_
     } catch (const ConnectionClosed&) {
       break;  // a server that closes first: take what we have
     }
-    if (l.size() > 1 && l[0] == '*') break;
+    if (l.size() > 1 && l[0] == '*') {
+      // "*** end of message", or vtloc-server's reason for a refusal, which ends it too.
+      if (l.rfind("*** end of message", 0) != 0) lines.push_back(l);
+      break;
+    }
     lines.push_back(l);
     if (l.size() > 1 && l[0] == '[') break;
   }
@@ -72,9 +76,12 @@ std::optional<Contact> NameClient::query(std::string_view name) const {
 Contact NameClient::registerName(const Contact& c) const {
   std::string line = "register " + c.name;
   if (c.valid()) line += " " + c.carrier + " " + c.host + " " + std::to_string(c.port);
-  for (const std::string& l : command(line, true))
+  std::string said;
+  for (const std::string& l : command(line, true)) {
     if (auto r = Contact::fromRegistration(l)) return *r;
-  throw std::runtime_error("name server did not register " + c.name);
+    if (l.rfind("*** ", 0) == 0) said = ": " + l.substr(4);  // vtloc-server's reason
+  }
+  throw std::runtime_error("name server did not register " + c.name + said);
 }
 
 void NameClient::unregisterName(std::string_view name) const {

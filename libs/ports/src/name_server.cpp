@@ -234,16 +234,48 @@ void NameServer::connect_worker() {
   }
 }
 
+std::optional<Contact> NameServer::live_holder(const Bottle& cmd, std::size_t first) {
+  const std::string name = arg(cmd, first + 1);
+  if (name.empty() || name == "..." || name[0] == '=') return std::nullopt;  // anonymous
+  std::optional<Contact> held;
+  {
+    std::lock_guard<std::mutex> lk(m_);
+    if (!registry_) return std::nullopt;
+    held = registry_->find(name);
+  }
+  if (!held || held->carrier == "topic" || held->name == port_.contact().name) return std::nullopt;
+  // The same address again (a port re-registering itself) is no takeover.
+  if (arg(cmd, first + 3) == held->host && arg(cmd, first + 4) == std::to_string(held->port))
+    return std::nullopt;
+  try {
+    TcpStream::connect(Endpoint{held->host, held->port}, kProbeTimeout);
+  } catch (const std::exception&) {
+    return std::nullopt;  // gone: its name is free
+  }
+  return held;
+}
+
 Bottle NameServer::apply(const Bottle& cmd, const std::string& peer) {
   std::vector<Connection> todo;
   Bottle reply;
   {
-    // gc probes every registered port, so it runs before the lock is taken.
+    // gc and the takeover check probe ports, so they run before the lock is taken.
     std::size_t first = cmd.get(0).toString() == "NAME_SERVER" ? 1 : 0;
     if (cmd.get(first).toString() == "bot") ++first;
-    if (cmd.get(first).toString() == "gc") {
+    const std::string key = cmd.get(first).toString();
+    if (key == "gc") {
       const std::size_t n = collect_garbage();
       if (n) log_debug(opts_.name_space + ": gc removed " + std::to_string(n) + " registrations");
+    } else if (key == "register") {
+      if (const std::optional<Contact> held = live_holder(cmd, first)) {
+        const std::string why = "registration of " + held->name + " refused: a live port holds " +
+                                "it at " + held->host + ":" + std::to_string(held->port) +
+                                " (unregister it first to replace it)";
+        log_warn(opts_.name_space + ": " + why + " (request from " + peer + ")");
+        reply.addString("old");
+        reply.addString("*** " + why);
+        return reply;
+      }
     }
   }
   {

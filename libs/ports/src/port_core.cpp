@@ -13,6 +13,7 @@
 #include "output_unit.h"
 #include "registration_keeper.h"
 #include "vtloc/ports/errors.h"
+#include "vtloc/ports/host_address.h"
 #include "vtloc/ports/log.h"
 #include "vtloc/ports/log_rate_limiter.h"
 #include "vtloc/ports/tcp_stream.h"
@@ -58,7 +59,7 @@ void PortCore::open(const std::string& requested, const PortOptions& opts) {
   name_ = name;
   listener_ = std::make_unique<TcpListener>(opts_.bind_address, opts_.port_number);
   std::string host = opts_.advertise_host;
-  if (host.empty()) host = listener_->address() == "0.0.0.0" ? "127.0.0.1" : listener_->address();
+  if (host.empty()) host = advertised_host(listener_->address(), local_interfaces());
   contact_ = Contact{name_, host, listener_->port(), "tcp"};
   if (opts_.register_name) {
     try {

@@ -12,6 +12,7 @@
 #include <deque>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
@@ -68,6 +69,9 @@ class NameServer {
   // Removes the registrations of ports that refuse a TCP connection (`gc`; the restored records
   // at start). Returns how many were removed.
   std::size_t collect_garbage();
+  // For `register NAME ...` (NAME at first + 1): the live port that holds NAME at another
+  // address, if any (a name in use is not taken over silently; unregister it first).
+  std::optional<Contact> live_holder(const Bottle& cmd, std::size_t first);
   void save_if_dirty();
   bool persistent() const { return opts_.port_db != ":memory:"; }
 
