@@ -374,6 +374,7 @@ void LocalizerModule::rpc_status(ports::Bottle& reply) {
   add_pair(reply, "motion_time", motion_time_ ? *motion_time_ : -1.0);
   add_pair(reply, "motion_pending", motion_.pending().dt);
   add_pair(reply, "ignored", cloud_log_.total() + contacts_log_.total() + velocity_log_.total());
+  add_pair(reply, "oversize_dropped", ports::oversize_messages_dropped());
   add_pair(reply, "localizations", localizations_);
   add_pair(reply, "mesh", settings_.mesh);
   std::lock_guard<std::mutex> record_lock(record_mutex_);

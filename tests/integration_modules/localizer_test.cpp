@@ -153,12 +153,16 @@ TEST_F(ModuleEnv, MalformedInputAndUnknownCommandsLeaveTheModuleRunning) {
     const vp::Bottle r = call(*rpc, word);
     EXPECT_EQ(r.get(1).asString().find("unknown command"), std::string::npos) << line;
   }
-  // An oversize request drops the connection; the client reconnects and is answered again.
+  // An oversize request is discarded with a [fail] reply; the connection stays.
   {
     vp::Bottle huge;
     huge.addString(std::string(200000, 'x'));
     vp::Bottle reply;
-    EXPECT_FALSE(rpc->write(huge, reply));
+    ASSERT_TRUE(rpc->write(huge, reply));
+    EXPECT_EQ(reply.get(0).asString(), "fail") << reply.toString();
+    EXPECT_NE(reply.get(1).asString().find("exceeds the limit"), std::string::npos)
+        << reply.toString();
+    EXPECT_GE(call(*rpc, "status").find("oversize_dropped").asInt64(), 1);
   }
 
   // Still alive and answering; nothing malformed was taken.

@@ -257,7 +257,7 @@ TEST(PortSemantics, RpcTimeoutFailsAndDropsTheConnection) {
   EXPECT_EQ(reply.toString(), "late");
 }
 
-TEST(PortSemantics, OversizeMessagesAreRejected) {
+TEST(PortSemantics, OversizeMessageIsDroppedAndTheConnectionKept) {
   PortOptions small = local();
   small.max_message_bytes = 1000;
   BufferedPort<Bottle> r;
@@ -266,15 +266,32 @@ TEST(PortSemantics, OversizeMessagesAreRejected) {
   Port w;
   w.open("/w", local());
   ASSERT_TRUE(w.addOutput(contact_of(r)));
+  const std::uint64_t dropped = oversize_messages_dropped();
   Bottle big;
   big.addBlob(std::string(5000, 'x'));
-  EXPECT_FALSE(w.write(big));  // the reader drops the connection
-  EXPECT_EQ(w.core().outputCount(), 0u);
-  ASSERT_TRUE(w.addOutput(contact_of(r)));  // a new connection works
-  ASSERT_TRUE(w.write(numbered(7)));
+  EXPECT_TRUE(w.write(big));  // acknowledged, and discarded
+  EXPECT_EQ(w.core().outputCount(), 1u) << "the connection was lost with the message";
+  ASSERT_TRUE(w.write(numbered(7)));  // the same connection carries the next one
   Bottle* b = r.read();
   ASSERT_NE(b, nullptr);
   EXPECT_EQ(b->get(1).asInt32(), 7);
+  EXPECT_EQ(r.read(false), nullptr);  // the big one never arrived
+  EXPECT_EQ(oversize_messages_dropped(), dropped + 1);
+
+  // A request that waits for a reply gets a [fail] saying why.
+  RpcServer server;
+  server.setHandler([](const Bottle& q, Bottle& reply) { reply = q; });
+  server.open("/small-rpc", small);
+  RpcClient client;
+  client.open("/client", local());
+  ASSERT_TRUE(client.connect(server.port().core().contact()));
+  Bottle reply;
+  ASSERT_TRUE(client.write(big, reply));
+  EXPECT_EQ(reply.get(0).asString(), "fail") << reply.toString();
+  EXPECT_NE(reply.get(1).asString().find("exceeds the limit of 1000"), std::string::npos)
+      << reply.toString();
+  ASSERT_TRUE(client.write(numbered(8), reply));
+  EXPECT_EQ(reply.get(1).asInt32(), 8);
 }
 
 TEST(PortSemantics, VectorAndMatrixThroughTextAndBinaryCarriers) {

@@ -174,6 +174,13 @@ void PortCore::waitForRepliesInFlight(std::chrono::milliseconds limit) {
 Contact PortCore::contact() const { return contact_; }
 
 namespace {
+std::atomic<std::uint64_t> g_oversize_dropped{0};
+}  // namespace
+
+std::uint64_t oversize_messages_dropped() { return g_oversize_dropped.load(); }
+void count_oversize_message() { ++g_oversize_dropped; }
+
+namespace {
 std::atomic<std::size_t> g_max_total_inputs{4096};
 std::atomic<std::size_t> g_total_inputs{0};  // connections being served, all ports
 }  // namespace

@@ -47,6 +47,38 @@ struct InputServer {
     s.set_deadline(std::chrono::steady_clock::now() + core.opts_.message_timeout);
   }
 
+  // A message above max_message_bytes is read and discarded (never allocated) and the connection
+  // kept, so that a YARP sender does not lose its output for good; its sender gets the ack and,
+  // if it waits for one, a [fail] reply. Beyond kOversizeDiscardCeiling the connection goes.
+  void drop_oversize(const std::string& lengths, std::size_t total, bool acks) {
+    // The command block comes first ("D" asks for a reply): read it if it is command-sized.
+    const std::size_t first =
+        lengths.size() >= 4 ? parse_index_lengths(lengths.substr(0, 4), total) : 0;
+    std::string command;
+    if (first > 0 && first <= 64) command = s.read_exact(first);
+    s.skip(total - command.size());
+    s.set_deadline(std::nullopt);
+    count_oversize_message();
+    const std::string why = "message of " + std::to_string(total) + " bytes exceeds the limit of " +
+                            std::to_string(core.opts_.max_message_bytes);
+    log_warn(who() + ": " + why + ": dropped (the connection stays)");
+    bool wants_reply = false;
+    try {
+      std::size_t used = 0;
+      wants_reply = !command.empty() && parse_port_command(command, used).wants_reply();
+    } catch (const ProtocolError&) {
+    }
+    if (wants_reply) {
+      Bottle reply;
+      reply.addVocab32("fail");
+      reply.addString(why);
+      std::string out;
+      reply.appendBinary(out, core.opts_.dialect);
+      s.write(out);
+    }
+    if (acks) s.write(encode_ack());
+  }
+
   void serve_binary(Carrier carrier) {
     std::string len4 = s.read_exact(4);
     unit.sender = decode_sender_name(s.read_exact(sender_name_length(len4)));
@@ -61,8 +93,12 @@ struct InputServer {
       message_started();
       s.read_exact(prefix.data(), prefix.size());
       IndexPrefix ip = parse_index_prefix(prefix);
-      std::size_t total =
-          parse_index_lengths(s.read_exact(ip.lengths_bytes()), core.opts_.max_message_bytes);
+      const std::string lengths = s.read_exact(ip.lengths_bytes());
+      const std::size_t total = parse_index_lengths(lengths, kOversizeDiscardCeiling);
+      if (total > core.opts_.max_message_bytes) {
+        drop_oversize(lengths, total, acks);
+        continue;
+      }
       std::string payload = s.read_exact(total);  // consumed whole, even if it will not parse
       s.set_deadline(std::nullopt);
       const BusyGuard busy(unit);

@@ -161,4 +161,11 @@ class PortCore {
 void set_max_total_inputs(std::size_t n);
 std::size_t max_total_inputs();
 
+/// A binary message above a port's max_message_bytes is discarded up to this size (the
+/// connection stays); beyond it the connection is dropped.
+inline constexpr std::size_t kOversizeDiscardCeiling = std::size_t{1} << 30;
+/// Oversize messages dropped by this process's ports so far.
+std::uint64_t oversize_messages_dropped();
+void count_oversize_message();
+
 }  // namespace vtloc::ports
