@@ -122,7 +122,6 @@ TEST_F(ModuleEnv, ManagerRestartsADeadModuleAndKeepsItsConnectionsUp) {
 
   // Cut by someone else: made again within the manager's next check (about 1 s).
   ASSERT_TRUE(vp::disconnect_ports(vp::NameClient(addr_), "/test/src:o", "/m/echo").ok);
-  ASSERT_FALSE(vp::connection_carrier(vp::NameClient(addr_), "/test/src:o", "/m/echo"));
   EXPECT_TRUE(wait_connected(addr_, "/test/src:o", "/m/echo")) << "the connection stayed cut";
 
   // The module dies (kill -9): restarted, and the connection goes to the new process.

@@ -56,10 +56,15 @@ TEST_F(NameServerRestart, PortsRegisterAgainWhenTheServerComesBack) {
   ASSERT_TRUE(now);
   EXPECT_EQ(now->host, mine.host);
   EXPECT_EQ(now->port, mine.port);
-  // Announced again too: the properties YARP tools read are back.
-  const auto lines = ports::NameClient(addr_).command("get /test/kept process");
+  // Announced again too (just after the registration): the properties YARP tools read are back.
   std::string all;
-  for (const auto& l : lines) all += l + "\n";
+  for (int i = 0; i < scaled_attempts(400); ++i) {
+    all.clear();
+    for (const auto& l : ports::NameClient(addr_).command("get /test/kept process"))
+      all += l + "\n";
+    if (all.find(std::to_string(::getpid())) != std::string::npos) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
   EXPECT_NE(all.find(std::to_string(::getpid())), std::string::npos) << all;
 
   // Closed: unregistered, and not registered again by the keeper.

@@ -333,3 +333,30 @@ TEST(PortSemantics, BindAddressDefaultsToLoopback) {
   EXPECT_THROW(q.open("/bad", bad), std::invalid_argument);
   EXPECT_THROW(q.open("no-slash", local()), std::runtime_error);
 }
+
+// As YARP's PortCoreInputUnit: a new connection from the same rooted sender replaces the older
+// input (a writer that restarted leaves no stale connection behind); other senders stay.
+TEST(PortSemantics, NewConnectionFromTheSameSenderReplacesTheOlder) {
+  BufferedPort<Bottle> r;
+  r.setStrict();
+  r.open("/r", local());
+  Port first;
+  first.open("/same", local());
+  ASSERT_TRUE(first.addOutput(contact_of(r)));
+  ASSERT_TRUE(first.write(numbered(1)));
+  ASSERT_EQ(r.read()->get(1).asInt32(), 1);
+  Port other;
+  other.open("/other", local());
+  ASSERT_TRUE(other.addOutput(contact_of(r)));
+  Port second;
+  second.open("/same", local());
+  ASSERT_TRUE(second.addOutput(contact_of(r)));
+  ASSERT_TRUE(second.write(numbered(2)));
+  ASSERT_EQ(r.read()->get(1).asInt32(), 2);
+  for (int i = 0; i < 400 && r.core().inputCount() != 2; ++i) std::this_thread::sleep_for(5ms);
+  EXPECT_EQ(r.core().inputCount(), 2u) << "the older /same input is still there";
+  EXPECT_FALSE(first.write(numbered(3))) << "the replaced connection still delivers";
+  ASSERT_TRUE(other.write(numbered(4)));
+  EXPECT_EQ(r.read()->get(1).asInt32(), 4);
+  EXPECT_EQ(r.read(false), nullptr);
+}

@@ -178,6 +178,16 @@ std::atomic<std::uint64_t> g_oversize_dropped{0};
 }  // namespace
 
 std::uint64_t oversize_messages_dropped() { return g_oversize_dropped.load(); }
+
+void PortCore::replaceInputsFrom(const InputUnit& fresh) {
+  if (fresh.sender.empty() || fresh.sender[0] != '/') return;
+  std::lock_guard<std::mutex> lk(inputs_mutex_);
+  for (const auto& in : inputs_) {
+    if (in.get() == &fresh || !in->ready || in->sender != fresh.sender || !in->stream) continue;
+    log_debug(name_ + ": a new connection from " + fresh.sender + " replaces the older one");
+    in->stream->request_close();
+  }
+}
 void count_oversize_message() { ++g_oversize_dropped; }
 
 namespace {

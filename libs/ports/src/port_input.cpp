@@ -85,6 +85,7 @@ struct InputServer {
     s.write(encode_header_reply(core.contact().port));
     s.set_timeout(core.opts_.timeout);
     s.set_deadline(std::nullopt);  // the handshake is over; idle time between messages is free
+    core.replaceInputsFrom(unit);
     unit.ready = true;
     const bool acks = carrier == Carrier::tcp;
     for (;;) {
@@ -144,6 +145,7 @@ struct InputServer {
     s.write("Welcome " + unit.sender + "\r\n");
     s.set_timeout(core.opts_.timeout);
     s.set_deadline(std::nullopt);
+    core.replaceInputsFrom(unit);
     unit.ready = true;
     const bool acks = carrier == Carrier::text_ack;
     for (;;) {

@@ -132,6 +132,9 @@ class PortCore {
   void reapInputs(bool all, bool exited_only = false);
   bool admitInput();  // under inputs_mutex_: within max_inputs and the process-wide bound
   void inputEnded();  // a connection's thread is about to return
+  // As YARP's PortCoreInputUnit: a new input from a rooted sender ("/name") closes the older
+  // inputs from the same sender (a restarted or reconnecting writer leaves no stale one).
+  void replaceInputsFrom(const InputUnit& fresh);
   // Lets connections that are handling a message write their reply before close() cuts them.
   void waitForRepliesInFlight(std::chrono::milliseconds limit);
   std::vector<std::shared_ptr<OutputUnit>> snapshotOutputs();
