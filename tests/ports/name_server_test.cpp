@@ -411,3 +411,13 @@ TEST_F(NameServerTest, LiveNameIsNotTakenOver) {
   replacement.open("/owner", port_options());
   EXPECT_NE(nc.query("/owner")->port, held.port);
 }
+
+// Found by fuzz_handshake: commands reaching a server that is not started (or already stopped)
+// get the empty reply; gc and register used to dereference the missing registry.
+TEST(NameServerNotStarted, CommandsGetTheEmptyReply) {
+  NameServer idle(NameServerOptions{});
+  for (const char* command : {"gc", "bot gc", "register /x", "query /x", "list", "announce /x"}) {
+    const Bottle reply = idle.apply(Bottle::fromString(command), "127.0.0.1");
+    EXPECT_EQ(reply.get(0).toString(), "old") << command << " -> " << reply.toString();
+  }
+}

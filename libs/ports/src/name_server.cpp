@@ -175,6 +175,7 @@ std::size_t NameServer::collect_garbage() {
   std::vector<Contact> candidates;
   {
     std::lock_guard<std::mutex> lk(m_);
+    if (!registry_) return 0;  // not started (or stopped): nothing registered
     const std::string self = port_.contact().name;
     for (const Contact& c : registry_->list())
       if (c.name != self && c.carrier != "topic") candidates.push_back(c);
