@@ -5,7 +5,6 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
-#include <sstream>
 
 #include "fixture.h"
 #include "vtloc/ports/errors.h"
@@ -17,13 +16,6 @@ namespace vtloc::test {
 namespace {
 
 constexpr const char* kKey = "vtloc test key";
-
-std::string file_text(const std::filesystem::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 TEST_F(YarpEnv, AuthenticatedNetworkRefusesPeersWithoutTheKey) {
   namespace fs = std::filesystem;

@@ -5,9 +5,11 @@
 
 #include <chrono>
 #include <filesystem>
+#include <fstream>
 #include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <thread>
 
 #include "../support/child_process.h"
@@ -16,6 +18,14 @@
 #include "vtloc/ports/port_core.h"
 
 namespace vtloc::test {
+
+/// A file's whole text ("" when it cannot be read).
+inline std::string file_text(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
 
 class YarpEnv : public ::testing::Test {
  protected:

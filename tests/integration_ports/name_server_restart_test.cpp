@@ -4,7 +4,6 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
-#include <sstream>
 
 #include "fixture.h"
 #include "vtloc/ports/tcp_stream.h"
@@ -35,12 +34,6 @@ class NameServerRestart : public YarpEnv {
     const int port = l.port();
     l.close();
     return port;
-  }
-  static std::string file_text(const std::filesystem::path& p) {
-    std::ifstream in(p);
-    std::stringstream s;
-    s << in.rdbuf();
-    return s.str();
   }
 };
 

@@ -35,6 +35,16 @@ std::string without_quotes(std::string s) {
   return s;
 }
 
+// Whether a registered port still accepts a TCP connection (no handshake, no authentication).
+bool accepts_connections(const Contact& c) {
+  try {
+    TcpStream::connect(Endpoint{c.host, c.port}, kProbeTimeout);
+    return true;
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
 Bottle& add_pair_list(Bottle& b, const std::string& key) {
   Bottle& l = b.addList();
   l.addString(key);
@@ -182,13 +192,8 @@ std::size_t NameServer::collect_garbage() {
   }
   // Probed outside the lock: a port on a host that does not answer costs kProbeTimeout.
   std::vector<Contact> dead;
-  for (const Contact& c : candidates) {
-    try {
-      TcpStream::connect(Endpoint{c.host, c.port}, kProbeTimeout);
-    } catch (const std::exception&) {
-      dead.push_back(c);
-    }
-  }
+  for (const Contact& c : candidates)
+    if (!accepts_connections(c)) dead.push_back(c);
   std::size_t removed = 0;
   std::lock_guard<std::mutex> lk(m_);
   for (const Contact& d : dead) {
@@ -248,11 +253,7 @@ std::optional<Contact> NameServer::live_holder(const Bottle& cmd, std::size_t fi
   // The same address again (a port re-registering itself) is no takeover.
   if (arg(cmd, first + 3) == held->host && arg(cmd, first + 4) == std::to_string(held->port))
     return std::nullopt;
-  try {
-    TcpStream::connect(Endpoint{held->host, held->port}, kProbeTimeout);
-  } catch (const std::exception&) {
-    return std::nullopt;  // gone: its name is free
-  }
+  if (!accepts_connections(*held)) return std::nullopt;  // gone: its name is free
   return held;
 }
 
