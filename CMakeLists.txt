@@ -67,6 +67,10 @@ elseif(NOT EXISTS ${VTLOC_CGAL_DATA_ARCHIVE})
   message(FATAL_ERROR "libcgal-demo is not installed (${VTLOC_CGAL_DATA_ARCHIVE}): the tests need its meshes (run scripts/install-deps)")
 endif()
 
+# The tests' grid cache (VTLOC_CACHE_DIR of every test) starts empty at each configure, so that
+# no grid built by an older build algorithm is read back.
+file(REMOVE_RECURSE ${CMAKE_BINARY_DIR}/test-cache)
+
 # Libraries, in dependency order (see docs in README: ports, geometry, mupf, sim; render: the
 # off-screen display for VTK).
 add_subdirectory(libs/ports)

@@ -21,6 +21,7 @@
 #include "vtloc/geometry/ray_caster.h"
 #include "vtloc/geometry/sampling.h"
 #include "vtloc/geometry/simd.h"
+#include "vtloc/mupf/localization_setup.h"
 #include "vtloc/mupf/point_filter.h"
 #include "vtloc/mupf/pose_by_pose_model.h"
 #include "vtloc/mupf/prior.h"
@@ -49,9 +50,10 @@ median_ms, cpu_ms, ns_per_particle_sigma_point; median_ms is wall time, cpu_ms t
 time of the process per step, which a loaded machine inflates less; raw-lookup records have
 ns_per_lookup and cpu_ns_per_lookup). --quick runs a small subset; exact-backend cases with N*m > 100000 are
 skipped (minutes per step) unless --full. Meshes are read from DIR/meshes (default
-$VTLOC_DATA_DIR or build/data). The grid backend has cells of M metres (default 0.003) and a
-margin of M metres (default 0.12), the localizer's and tools' defaults (before: 0.002 and 0.03,
-i.e. --grid-cell 0.002 --grid-margin 0.03).
+$VTLOC_DATA_DIR or build/data). The grid backend has cells of M metres and a margin of M metres
+(default 0.003 and 0.05 with the clamped far field: mupf::BackendSetup, the localizer's and
+tools' defaults; before: 0.003 and 0.12 with exact answers outside, and 0.002 and 0.03 before
+that).
 
 --lookup-order: point (default) predicts the 13 sigma points of a particle point by point
 (MeasurementModel::predict_batch of the proximity model: the 13 queries of one point hit
@@ -158,7 +160,8 @@ struct Variant {
 int main(int argc, char** argv) {
   bool quick = false, json = false, full = false, breakdown = false;
   double budget = 0.3;
-  double grid_cell = 0.003, grid_margin = 0.12;
+  const mupf::BackendSetup tools_backend;
+  double grid_cell = tools_backend.grid_cell, grid_margin = tools_backend.grid_margin;
   std::vector<Order> orders = {Order::point};
   std::vector<bool> paths = {true};
   std::vector<geometry::SimdLevel> simds = {geometry::simd_level()};
@@ -283,6 +286,7 @@ int main(int argc, char** argv) {
       geometry::GridOptions g;
       g.cell_size = grid_cell;
       g.margin = grid_margin;
+      g.far_field = tools_backend.far_field;
       m.grid = std::make_shared<geometry::GridBackend>(m.exact, g);
       meshes.push_back(std::move(m));
     }

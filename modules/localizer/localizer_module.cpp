@@ -42,8 +42,12 @@ void LocalizerModule::build_backend() {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.2f s",
                 std::chrono::duration<double>(Clock::now() - t0).count());
-  localizer_log().info("mesh " + settings_.mesh + " and " + model_.backend->name() +
-                       " backend ready in " + buf);
+  localizer_log().info(
+      "mesh " + settings_.mesh + " and " + model_.backend->name() + " backend ready in " + buf +
+      (model_.grid
+           ? std::string(" (grid cache: ") + geometry::to_string(model_.grid_cache.status) + ")"
+           : std::string()));
+  if (!model_.grid_cache.warning.empty()) localizer_log().warn(model_.grid_cache.warning);
 }
 
 void LocalizerModule::open_ports() {

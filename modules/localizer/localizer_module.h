@@ -69,7 +69,7 @@ class LocalizerModule : public ports::RFModule {
 
   // RPC commands (localizer_rpc.cpp), each filling `reply`, dispatched by commands_.
   ports::rpc::CommandTable make_commands();
-  void rpc_localize(ports::Bottle& reply);
+  void rpc_localize(const ports::Bottle& command, ports::Bottle& reply);
   void rpc_stop(ports::Bottle& reply);
   void rpc_tactile_on(const ports::Bottle& command, ports::Bottle& reply);
   void rpc_match(const ports::Bottle& command, ports::Bottle& reply);

@@ -26,8 +26,10 @@ using ports::rpc::ok;
 ports::rpc::CommandTable LocalizerModule::make_commands() {
   using ports::Bottle;
   return ports::rpc::CommandTable({
-      {"localize", "localize: visual localisation on the latest cloud; replies with the pose",
-       [this](const Bottle&, Bottle& reply) { rpc_localize(reply); }},
+      {"localize",
+       "localize [fast|thorough]: visual localisation on the latest cloud; replies with the pose "
+       "(with a preset: its schedule and particles instead of the configured ones)",
+       [this](const Bottle& command, Bottle& reply) { rpc_localize(command, reply); }},
       {"stop", "stop: cancel a running localisation (the previous estimate is kept)",
        [this](const Bottle&, Bottle& reply) { rpc_stop(reply); }},
       {"tactile-on",
@@ -60,7 +62,20 @@ bool LocalizerModule::respond(const ports::Bottle& command, ports::Bottle& reply
   return commands_.dispatch(command, reply);  // false for a stop word: basicRespond says [bye]
 }
 
-void LocalizerModule::rpc_localize(ports::Bottle& reply) {
+void LocalizerModule::rpc_localize(const ports::Bottle& command, ports::Bottle& reply) {
+  std::optional<mupf::Preset> preset;
+  if (command.size() > 2 || (command.size() == 2 && !command.get(1).isString())) {
+    fail(reply, "usage: localize [fast|thorough]");
+    return;
+  }
+  if (command.size() == 2) {
+    try {
+      preset = mupf::preset_from_string(command.get(1).asString());
+    } catch (const std::invalid_argument& e) {
+      fail(reply, std::string("localize: ") + e.what());
+      return;
+    }
+  }
   {
     std::lock_guard<std::mutex> lock(mutex_);
     if (localizing_.load()) {
@@ -111,6 +126,7 @@ void LocalizerModule::rpc_localize(ports::Bottle& reply) {
   const std::size_t received = cloud.size();
   mupf::LocalizationSetup setup = settings_.localization;
   setup.filter.particles = particles;
+  if (preset) mupf::apply_preset(*preset, setup);
   const auto t0 = Clock::now();
   const mupf::ProgressFn progress = [this](int k, int n) {
     localize_step_ = k;

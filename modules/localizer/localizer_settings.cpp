@@ -33,7 +33,8 @@ const std::vector<std::string>& top_level_keys() {
       "name",          "mesh",           "mesh_size",      "localize_clouds",  "backend",
       "grid_cell",     "grid_margin",    "period",         "max_cloud_points", "max_contacts",
       "max_particles", "max_coordinate", "publish_period", "output_dir",       "max_record_clouds",
-      "filter",        "localize",       "tracking",       "matching"};
+      "filter",        "localize",       "tracking",       "matching",         "grid_far_field",
+      "grid_band",     "grid_cache",     "grid_cache_dir"};
   return k;
 }
 const std::vector<std::string>& tracking_keys() {

@@ -16,13 +16,18 @@
 #include "vtloc/geometry/ray_caster.h"
 #include "vtloc/geometry/sampling.h"
 #include "vtloc/mupf/free_space.h"
+#include "vtloc/mupf/localization_setup.h"
 #include "vtloc/mupf/localizer.h"
 
 namespace vtloc::test {
 
+/// The camera of every visual trial (root frame).
+inline const geometry::Vector3 kCamera(0.0, 0.0, 0.3);
+
 struct Object {
   std::string name;
   geometry::TriangleMesh mesh;
+  mupf::ObjectModel model;  // as the tools and the localizer build it, with kCamera
   std::shared_ptr<const geometry::ExactBackend> exact;
   std::shared_ptr<const geometry::GridBackend> grid;
   std::unique_ptr<geometry::RayCaster> caster;
@@ -34,35 +39,31 @@ inline std::string data_dir() {
   return d ? d : "data";
 }
 
-/// An object from its mesh: the exact backend, the tools' grid (3 mm cells, 12 cm margin) and a
-/// ray caster.
+/// An object from its mesh: the model the tools and the localizer build (exact backend, grid with
+/// the default BackendSetup, free space seen from kCamera) and a ray caster.
 inline std::unique_ptr<Object> make_object(const std::string& name, geometry::TriangleMesh mesh,
-                                           geometry::SymmetryGroup symmetries) {
+                                           geometry::SymmetryGroup symmetries,
+                                           const mupf::BackendSetup& backend = {}) {
   auto o = std::make_unique<Object>();
   o->name = name;
   o->mesh = std::move(mesh);
-  o->exact = std::make_shared<geometry::ExactBackend>(o->mesh);
-  geometry::GridOptions g;
-  // A wide margin keeps far-away particles on the grid (outside it the exact backend answers).
-  g.cell_size = 0.003;
-  g.margin = 0.12;
-  o->grid = std::make_shared<geometry::GridBackend>(o->exact, g);
+  o->model = mupf::build_object_model(o->mesh, backend, kCamera);
+  o->exact = o->model.exact;
+  o->grid = o->model.grid;
   o->caster = std::make_unique<geometry::RayCaster>(*o->exact);
   o->symmetries = std::move(symmetries);
   return o;
 }
 
 /// `spec` is a preset name or a libcgal-demo mesh name (rescaled to 0.2 m largest side).
-inline std::unique_ptr<Object> load_object(const std::string& spec) {
+inline std::unique_ptr<Object> load_object(const std::string& spec,
+                                           const mupf::BackendSetup& backend = {}) {
   return make_object(spec,
                      geometry::is_preset(spec)
                          ? geometry::make_preset(spec)
                          : geometry::resolve_object(data_dir() + "/meshes/" + spec + ".off", 0.2),
-                     geometry::symmetries_for_object(spec));
+                     geometry::symmetries_for_object(spec), backend);
 }
-
-/// The camera of every visual trial (root frame).
-inline const geometry::Vector3 kCamera(0.0, 0.0, 0.3);
 
 /// Localiser options for a visual trial: free-space term (the grid's signed distance, or rays
 /// for an open mesh), and the final refinement on the exact backend.
@@ -72,7 +73,7 @@ inline mupf::LocalizerOptions visual_options(const Object& o) {
       24;  // fewer than the CLI's 30 to keep the suite short; VTLOC_ACCURACY_STEPS overrides
   if (const char* s = std::getenv("VTLOC_ACCURACY_STEPS")) opt.steps = std::atoi(s);
   opt.refine_backend = o.exact;
-  opt.free_space = mupf::make_free_space(o.exact, o.grid, kCamera);
+  opt.free_space = *o.model.free_space;
   return opt;
 }
 

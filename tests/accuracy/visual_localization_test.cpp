@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "scenario.h"
+#include "vtloc/mupf/localization_setup.h"
 
 using namespace vtloc;
 
@@ -22,22 +23,24 @@ bool selected(int seed) {
   return false;
 }
 
-double run_object(const std::string& spec, int seeds, int particles) {
+// Whole localisations as the tools and the localizer run them (mupf::run_localization on the
+// object's model, the preset's schedule, free space from the camera).
+double run_object(const std::string& spec, int seeds, mupf::Preset preset) {
   const auto object = test::load_object(spec);
   int ok = 0;
   double total_time = 0;
+  int run = 0;
   for (int s = 0; s < seeds; ++s) {
     if (!selected(s)) continue;
+    ++run;
     const test::Trial trial = test::make_visual_trial(*object, static_cast<std::uint64_t>(s));
-    mupf::FilterConfig cfg;
-    cfg.particles = particles;
-    cfg.seed = 1000 + static_cast<std::uint64_t>(s);
-    geometry::Vector3 centroid = geometry::Vector3::Zero();
-    for (const auto& p : trial.cloud) centroid += p;
-    cfg.prior.center = centroid / static_cast<double>(trial.cloud.size());
+    mupf::LocalizationSetup setup = mupf::localization_preset(preset);
+    setup.filter.seed = 1000 + static_cast<std::uint64_t>(s);
+    setup.viewpoint = test::kCamera;
+    if (const char* k = std::getenv("VTLOC_ACCURACY_STEPS")) setup.schedule.steps = std::atoi(k);
     const auto t0 = std::chrono::steady_clock::now();
     const mupf::LocalizationResult r =
-        mupf::localize(cfg, object->grid, trial.cloud, {}, test::visual_options(*object));
+        mupf::run_localization(object->model, setup, trial.cloud, {}).result;
     const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const test::Outcome out = test::evaluate(*object, r.map, trial.truth, dt);
     total_time += dt;
@@ -58,19 +61,29 @@ double run_object(const std::string& spec, int seeds, int particles) {
         1000 * raw.translation_error, raw.rotation_error_deg, dt, out.success() ? "" : "FAIL");
     std::fflush(stdout);
   }
-  const double rate = static_cast<double>(ok) / seeds;
-  std::printf("ACCURACY visual %s: success %d/%d (%.0f %%), mean time %.2f s, N = %d\n",
-              spec.c_str(), ok, seeds, 100 * rate, total_time / seeds, particles);
+  const double rate = static_cast<double>(ok) / std::max(run, 1);
+  std::printf("ACCURACY visual %s (%s): success %d/%d (%.0f %%), mean time %.2f s\n", spec.c_str(),
+              mupf::to_string(preset), ok, run, 100 * rate, total_time / std::max(run, 1));
   return rate;
 }
 
-int seeds() {
+int seeds(int fallback) {
   const char* s = std::getenv("VTLOC_ACCURACY_SEEDS");
-  return s ? std::atoi(s) : 20;
+  return s ? std::atoi(s) : fallback;
 }
 
 }  // namespace
 
-TEST(VisualLocalization, ThesisBox) { EXPECT_GE(run_object("thesis_box", seeds(), 300), 0.95); }
-TEST(VisualLocalization, Elephant) { EXPECT_GE(run_object("elephant", seeds(), 300), 0.95); }
-TEST(VisualLocalization, Cow) { EXPECT_GE(run_object("cow", seeds(), 300), 0.95); }
+// The default (fast) schedule: at most one miss in 50 trials per object (vtloc-localize-bench
+// measures 200 per object for the README).
+TEST(VisualLocalization, ThesisBox) {
+  EXPECT_GE(run_object("thesis_box", seeds(50), mupf::Preset::fast), 0.98);
+}
+TEST(VisualLocalization, Elephant) {
+  EXPECT_GE(run_object("elephant", seeds(50), mupf::Preset::fast), 0.98);
+}
+TEST(VisualLocalization, Cow) { EXPECT_GE(run_object("cow", seeds(50), mupf::Preset::fast), 0.98); }
+// The thorough preset stays as good (fewer trials: it is several times slower).
+TEST(VisualLocalization, CowThorough) {
+  EXPECT_GE(run_object("cow", seeds(10), mupf::Preset::thorough), 0.95);
+}

@@ -217,6 +217,59 @@ TEST(GridBackend, OutsideGridMatchesExactExactly) {
   EXPECT_FALSE(grid.in_grid(Vector3(NAN, 0, 0)));
 }
 
+// The clamped far field: a query outside the grid gets the grid's closest point of its clamp
+// onto the grid box (derived here from the bounds), so its distance is an upper bound of the
+// exact one (up to the grid's bound) whose relative error falls with the distance; the fused
+// kernel and signed_distance answer the same.
+TEST(GridBackend, ClampedFarFieldAnswersAtTheClampedQuery) {
+  GridOptions opt;
+  opt.resolution = 24;
+  opt.margin = 0.02;
+  opt.far_field = FarField::clamped;
+  const GridBackend grid(make_bottle(24), opt);
+  ASSERT_EQ(grid.far_field(), FarField::clamped);
+  const Eigen::AlignedBox3d b = grid.bounds();
+  const double bound = grid.distance_error_bound();
+  std::mt19937_64 rng(27);
+  std::normal_distribution<double> g(0.0, 1.0);
+  std::uniform_real_distribution<double> radius(0.05, 1.0);
+  double worst_far_ratio = 0.0;
+  std::vector<Vector3> queries;
+  for (int i = 0; i < 500; ++i) {
+    const Vector3 q = b.center() + radius(rng) * Vector3(g(rng), g(rng), g(rng)).normalized();
+    if (b.contains(q)) continue;
+    queries.push_back(q);
+    EXPECT_FALSE(grid.in_grid(q));
+    const Vector3 clamped = q.cwiseMax(b.min()).cwiseMin(b.max());
+    const ClosestPoint at_clamp = grid.closest(clamped);
+    const ClosestPoint c = grid.closest(q);
+    EXPECT_LT((c.point - at_clamp.point).norm(), 1e-12);
+    EXPECT_NEAR(c.squared_distance, (q - c.point).squaredNorm(), 1e-12);
+    const double d = std::sqrt(c.squared_distance);
+    const double exact = std::sqrt(grid.exact().closest(q).squared_distance);
+    EXPECT_GE(d, exact - bound);
+    EXPECT_NEAR(grid.signed_distance(q), d, 1e-12);
+    if (exact > 0.5) worst_far_ratio = std::max(worst_far_ratio, d / exact - 1.0);
+  }
+  ASSERT_GT(queries.size(), 400u);
+  EXPECT_GT(worst_far_ratio, 0.0);   // it is an approximation...
+  EXPECT_LT(worst_far_ratio, 0.05);  // ...within 5 % half a metre away
+  // The filter's fused kernel, at a rotated pose, answers the same up to float rounding.
+  Pose pose;
+  pose.position = Vector3(0.1, -0.2, 0.05);
+  pose.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(0.7, Vector3(1, 2, 3).normalized()));
+  std::vector<Vector3> root;
+  for (const Vector3& q : queries) root.push_back(pose.transform(q));
+  std::vector<double> h(3 * root.size()), sq(root.size());
+  grid.closest_from_poses({&pose, 1}, root, h.data(), 3 * root.size(), sq.data(), root.size());
+  for (std::size_t i = 0; i < root.size(); ++i) {
+    const ClosestPoint c = grid.closest(queries[i]);
+    EXPECT_LT((Vector3(h[3 * i], h[3 * i + 1], h[3 * i + 2]) - pose.transform(c.point)).norm(),
+              1e-9);
+    EXPECT_NEAR(sq[i], c.squared_distance, 1e-9);
+  }
+}
+
 TEST(GridBackend, BatchEqualsSingleAndOptionsValidated) {
   GridOptions opt;
   opt.cell_size = 0.01;
@@ -347,16 +400,68 @@ TEST(GridBackend, ConcurrentQueriesAreIdentical) {
 
 TEST(GridBackend, BuildIndependentOfThreadCount) {
   const auto exact = std::make_shared<const ExactBackend>(load_scaled("elephant.off", 0.2));
-  GridOptions opt;
-  opt.resolution = 20;
-  auto build = [&](int threads) {
-    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
-    return std::make_unique<GridBackend>(exact, opt);
-  };
-  const auto one = build(1);
-  const auto two = build(2);
-  for (const Vector3& q : near_surface(exact->mesh(), 1000, 0.02, 28)) {
-    ASSERT_EQ(one->closest(q).point, two->closest(q).point);
+  for (const double band : {0.0, 0.02}) {
+    GridOptions opt;
+    opt.resolution = 40;
+    opt.band = band;
+    auto build = [&](int threads) {
+      tbb::global_control limit(tbb::global_control::max_allowed_parallelism, threads);
+      return std::make_unique<GridBackend>(exact, opt);
+    };
+    const auto one = build(1);
+    const auto two = build(2);
+    EXPECT_EQ(one->band(), band);
+    for (const Vector3& q : near_surface(exact->mesh(), 1000, 0.04, 28)) {
+      ASSERT_EQ(one->closest(q).point, two->closest(q).point) << "band " << band;
+    }
+  }
+}
+
+// The narrow band build against the exact one (CGAL queries at every node) and the exact
+// backend: near the surface it has the same node values (so the same answers up to float
+// rounding) and the stated bound; farther away the looser bound of the coarse lattice.
+TEST(GridBackend, NarrowBandAgreesWithTheExactBuild) {
+  for (const std::string name : {"thesis_box", "elephant", "cow"}) {
+    SCOPED_TRACE(name);
+    const auto exact = std::make_shared<const ExactBackend>(
+        is_preset(name) ? make_preset(name) : resolve_object(test::data_mesh(name + ".off"), 0.2));
+    GridOptions dense_options;
+    dense_options.cell_size = 0.003;
+    dense_options.margin = 0.03;
+    GridOptions band_options = dense_options;
+    band_options.band = 0.01;
+    band_options.coarse_factor = 3;
+    const GridBackend dense(exact, dense_options), band(exact, band_options);
+    const double h = 0.003, near_bound = band.distance_error_bound();
+    EXPECT_EQ(near_bound, dense.distance_error_bound());
+    EXPECT_NEAR(band.far_distance_error_bound(), 0.5 * std::sqrt(3.0) * 4 * h, 1e-6);
+    std::vector<Vector3> queries = near_surface(exact->mesh(), 20000, 0.03, 34);
+    std::mt19937_64 rng(35);
+    const Eigen::AlignedBox3d box = band.bounds();
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    for (int i = 0; i < 5000; ++i)
+      queries.push_back(box.min() + box.sizes().cwiseProduct(Vector3(u(rng), u(rng), u(rng))));
+    int near = 0, far = 0, near_wrong = 0, far_wrong = 0, different = 0, sign_wrong = 0;
+    for (const Vector3& q : queries) {
+      if (!band.in_grid(q)) continue;
+      const double e = std::sqrt(exact->closest(q).squared_distance);
+      const double d = std::sqrt(band.closest(q).squared_distance);
+      if (e < 0.01 - std::sqrt(3.0) * h) {
+        ++near;
+        near_wrong += std::abs(d - e) > near_bound;
+        different += std::abs(d - std::sqrt(dense.closest(q).squared_distance)) > 1e-6;
+        sign_wrong += std::abs(band.signed_distance(q) - exact->signed_distance(q)) > near_bound;
+      } else {
+        ++far;
+        far_wrong += std::abs(d - e) > band.far_distance_error_bound();
+      }
+    }
+    EXPECT_GT(near, 8000);
+    EXPECT_GT(far, 3000);
+    EXPECT_EQ(near_wrong, 0);
+    EXPECT_EQ(different, 0);
+    EXPECT_EQ(sign_wrong, 0);
+    EXPECT_EQ(far_wrong, 0);
   }
 }
 

@@ -58,7 +58,7 @@ TEST_F(ModuleEnv, LocalizesTheBoxFromAPointCloudAndPublishesTheEstimate) {
               r.toString().c_str());
   EXPECT_LT(e.translation_m, 0.01);
   EXPECT_LT(e.rotation_deg, 5.0);
-  EXPECT_GT(r.get(11).asInt64(), 0);  // steps
+  EXPECT_EQ(r.get(11).asInt64(), 20);  // the estimate's steps: the fast preset's 20
 
   // The estimate port carries the same pose, stamped.
   vp::Bottle* published = read_within(estimates);
@@ -75,6 +75,19 @@ TEST_F(ModuleEnv, LocalizesTheBoxFromAPointCloudAndPublishesTheEstimate) {
   const vp::Bottle g = call(*rpc, "get-estimate");
   ASSERT_EQ(g.get(0).asString(), "ok");
   EXPECT_LT(pose_error(*pose_from(g, 1), *pose).translation_m, 1e-9);
+
+  // A preset for one localisation; anything else is refused with the usage.
+  const vp::Bottle thorough = call(*rpc, "localize thorough");
+  ASSERT_EQ(thorough.get(0).asString(), "ok") << thorough.toString();
+  EXPECT_EQ(thorough.get(11).asInt64() - r.get(11).asInt64(), 30) << thorough.toString();
+  const auto thorough_pose = pose_from(thorough, 1);
+  ASSERT_TRUE(thorough_pose);
+  EXPECT_LT(pose_error(*thorough_pose, truth).translation_m, 0.01);
+  EXPECT_TRUE(is_fail(call(*rpc, "localize quick")));
+  EXPECT_TRUE(is_fail(call(*rpc, "localize 3")));
+  const vp::Bottle fast = call(*rpc, "localize fast");
+  ASSERT_EQ(fast.get(0).asString(), "ok") << fast.toString();
+  EXPECT_EQ(fast.get(11).asInt64() - thorough.get(11).asInt64(), 20);
 
   EXPECT_EQ(call(*rpc, "quit").toString(), "[bye]");
   EXPECT_EQ(loc->wait(), 0);

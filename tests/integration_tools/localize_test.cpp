@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <numbers>
 
@@ -177,6 +178,53 @@ TEST(LocalizeTool, BottleFullRotation) {
     EXPECT_LT(o.position_error, 0.01) << "seed " << seed << ": " << o.describe();
     EXPECT_LT(o.rotation_error, 5 * kDeg) << "seed " << seed << ": " << o.describe();
   }
+}
+
+// The schedule presets: fast by default, thorough from --thorough, --preset or the configuration
+// file's [localize] preset (its other keys override the preset); a bad name is refused.
+TEST(LocalizeTool, PresetsFromTheCommandLineAndTheConfiguration) {
+  ScratchDir dir("localize-presets");
+  auto s = run_tool("vtloc-sample-cloud",
+                    {"--object", "thesis_box", "--pose", "-0.4,0,-0.08,0.3,0.2,0.1", "--points",
+                     "300", "--noise", "0.002", "--out", dir.file("cloud.ply")},
+                    dir.path());
+  ASSERT_TRUE(s.exited_with(0)) << s.err;
+  {
+    std::ofstream f(dir.file("thorough.ini"));
+    f << "[localize]\npreset thorough\nsteps 12\n";
+    std::ofstream g(dir.file("bogus.ini"));
+    g << "[localize]\npreset quick\n";
+  }
+  auto localize = [&](std::vector<std::string> extra) {
+    std::vector<std::string> args = {"--mesh",    "thesis_box", "--cloud", dir.file("cloud.ply"),
+                                     "--threads", "2",          "--json",  "--quiet"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    return run_tool("vtloc-localize", args, dir.path());
+  };
+  struct Case {
+    std::vector<std::string> args;
+    int particles, steps;
+  };
+  for (const Case& c :
+       {Case{{}, 200, 20}, Case{{"--thorough"}, 300, 30}, Case{{"--preset", "thorough"}, 300, 30},
+        Case{{"--preset", "fast"}, 200, 20}, Case{{"--config", dir.file("thorough.ini")}, 300, 12},
+        Case{{"--config", dir.file("thorough.ini"), "--preset", "fast"}, 200, 20},
+        Case{{"--thorough", "--particles", "50"}, 50, 30}}) {
+    const auto r = localize(c.args);
+    ASSERT_TRUE(r.exited_with(0)) << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j.at("particles").get<int>(), c.particles) << r.out;
+    EXPECT_EQ(j.at("steps").get<int>(), c.steps) << r.out;
+    for (const char* k : {"model_grid", "steps", "refine", "hypotheses", "polish", "localization"})
+      EXPECT_GE(j.at("timings").at(k).get<double>(), 0.0) << k;
+  }
+  const auto bad = localize({"--preset", "quick"});
+  EXPECT_TRUE(bad.exited_with(2)) << bad.err;
+  EXPECT_NE(bad.err.find("--preset must be fast or thorough, got 'quick'"), std::string::npos)
+      << bad.err;
+  const auto bad_file = localize({"--config", dir.file("bogus.ini")});
+  EXPECT_FALSE(bad_file.exited_with(0));
+  EXPECT_NE(bad_file.err.find("preset"), std::string::npos) << bad_file.err;
 }
 
 }  // namespace

@@ -31,8 +31,8 @@ std::string help_text() {
   const mupf::LocalizationSetup d;
   const mupf::BackendSetup b;
   char buf[4096];
-  std::snprintf(
-      buf, sizeof buf, R"(usage: vtloc-localize --mesh FILE|PRESET --cloud FILE.ply [options]
+  std::snprintf(buf, sizeof buf,
+                R"(usage: vtloc-localize --mesh FILE|PRESET --cloud FILE.ply [options]
        vtloc-localize --mesh FILE|PRESET --contacts FILE.csv [options]
 
 Localises a static object with the memory unscented particle filter and prints its pose. The
@@ -54,6 +54,11 @@ filter is assembled as the localizer daemon assembles it for RPC `localize`
   --prior-rotation thesis|full
                            thesis: Euler ZYX angles each uniform in +-pi/2 (default);
                            full: rotation uniform on SO(3)
+  --preset fast|thorough   the schedule (default fast: %d particles, the best 40 of them go
+                           on after a fifth of %d steps, hypotheses screened on few points;
+                           thorough: %d particles for %d steps, every hypothesis refined on all
+                           points: slower, for hard cases); the options below override it
+  --thorough               --preset thorough
   --particles N            number of particles (default %d)
   --steps K                localisation steps over the data (default %d)
   --rotation-hypotheses K  after refining, also refine the estimate turned about each of its
@@ -63,6 +68,10 @@ filter is assembled as the localizer daemon assembles it for RPC `localize`
   --sigma-visual S         visual noise (default %g m); --sigma-tactile S (default %g m)
   --backend grid|exact     nearest-point backend (default grid, %g mm cells, %g m margin); the
                            final refinement always uses the exact backend
+  --no-cache               do not read or store the grid in the grid cache
+  --cache-dir DIR          the grid cache (default $VTLOC_CACHE_DIR, else $XDG_CACHE_HOME/vtloc,
+                           else ~/.cache/vtloc): the grid of a mesh is built once and read back
+                           by the next runs with the same mesh and grid settings
   --viewpoint x,y,z        camera position of the cloud (root frame): enables the free-space
                            term (the ray from each point to the camera must not cross the object;
                            open meshes too)
@@ -72,9 +81,12 @@ filter is assembled as the localizer daemon assembles it for RPC `localize`
   --quiet                  no progress on stderr
   --help                   this text
 )",
-      d.filter.prior.radius, d.filter.particles, d.schedule.steps, d.schedule.rotation_hypotheses,
-      d.preprocessing.max_points, d.filter.visual.sigma, d.filter.tactile.sigma, 1000 * b.grid_cell,
-      b.grid_margin, static_cast<unsigned long long>(d.filter.seed));
+                d.filter.prior.radius, d.filter.particles, d.schedule.steps,
+                mupf::preset_particles(mupf::Preset::thorough),
+                mupf::preset_schedule(mupf::Preset::thorough).steps, d.filter.particles,
+                d.schedule.steps, d.schedule.rotation_hypotheses, d.preprocessing.max_points,
+                d.filter.visual.sigma, d.filter.tactile.sigma, 1000 * b.grid_cell, b.grid_margin,
+                static_cast<unsigned long long>(d.filter.seed));
   return buf;
 }
 
@@ -128,6 +140,9 @@ int main(int argc, char** argv) {
   std::optional<double> mesh_size, prior_radius, sigma_visual, sigma_tactile;
   std::optional<geometry::Vector3> prior_center, viewpoint;
   std::optional<long> particles, steps, hypotheses, max_points;
+  std::optional<mupf::Preset> preset;
+  bool no_cache = false;
+  std::optional<std::string> cache_dir;
   std::optional<unsigned long long> seed;
   long threads = 0;
   bool json = false, quiet = false;
@@ -160,6 +175,19 @@ int main(int argc, char** argv) {
       prior_radius = parse_double(a, value());
     else if (a == "--prior-rotation")
       rotation = value();
+    else if (a == "--preset") {
+      const std::string v = value();
+      try {
+        preset = mupf::preset_from_string(v);
+      } catch (const std::invalid_argument&) {
+        usage_error("--preset must be fast or thorough, got '" + v + "'");
+      }
+    } else if (a == "--no-cache")
+      no_cache = true;
+    else if (a == "--cache-dir")
+      cache_dir = value();
+    else if (a == "--thorough")
+      preset = mupf::Preset::thorough;
     else if (a == "--particles")
       particles = integer(1);
     else if (a == "--steps")
@@ -199,6 +227,9 @@ int main(int argc, char** argv) {
     mupf::LocalizationSetup setup;
     mupf::BackendSetup backend;
     if (!config_path.empty()) read_config(config_path, setup, backend);
+    if (preset) mupf::apply_preset(*preset, setup);
+    if (no_cache) backend.grid_cache = false;
+    if (cache_dir) backend.cache_dir = *cache_dir;
     mupf::FilterConfig& cfg = setup.filter;
     if (backend_name)
       backend.kind = *backend_name == "grid" ? mupf::BackendKind::grid : mupf::BackendKind::exact;
@@ -233,6 +264,8 @@ int main(int argc, char** argv) {
     const std::size_t cloud_received = cloud.size();
     // Closed meshes: the probes' signed distance; open ones: rays from the probes to the camera.
     const mupf::ObjectModel model = mupf::build_object_model(mesh, backend, setup.viewpoint);
+    if (!model.grid_cache.warning.empty())
+      std::fprintf(stderr, "vtloc-localize: warning: %s\n", model.grid_cache.warning.c_str());
     mupf::ProgressFn progress;
     if (!quiet)
       progress = [](int k, int n) {
@@ -260,6 +293,16 @@ int main(int argc, char** argv) {
       j["cloud_points"] = run.cloud_points;  // given to the filter (after preprocessing)
       j["cloud_points_read"] = cloud_received;
       j["contact_points"] = run.contact_points;
+      // Where the time went (s): the model (once per mesh in the daemon) and the localisation.
+      j["grid_cache"] = geometry::to_string(model.grid_cache.status);
+      j["timings"] = {{"model_exact", model.timings.exact},
+                      {"model_grid", model.timings.grid},
+                      {"model_free_space", model.timings.free_space},
+                      {"steps", r.timings.steps},
+                      {"refine", r.timings.refine},
+                      {"hypotheses", r.timings.hypotheses},
+                      {"polish", r.timings.polish},
+                      {"localization", r.timings.total}};
       std::cout << j.dump() << "\n";
     } else {
       std::printf("position (m):         %.6f %.6f %.6f\n", r.map.position.x(), r.map.position.y(),
@@ -267,7 +310,12 @@ int main(int argc, char** argv) {
       std::printf("quaternion (xyzw):    %.6f %.6f %.6f %.6f\n", q.x(), q.y(), q.z(), q.w());
       std::printf("euler ZYX (rad):      %.6f %.6f %.6f\n", e[0], e[1], e[2]);
       std::printf("performance index (m): %.6f\n", r.performance_index);
-      std::printf("time (s):             %.3f\n", time_s);
+      std::printf(
+          "time (s):             %.3f (model %.3f: grid %.3f; localisation %.3f: steps "
+          "%.3f, refinement %.3f, hypotheses %.3f, polish %.3f)\n",
+          time_s, model.timings.exact + model.timings.grid + model.timings.free_space,
+          model.timings.grid, r.timings.total, r.timings.steps, r.timings.refine,
+          r.timings.hypotheses, r.timings.polish);
     }
   } catch (const std::exception& ex) {
     std::fprintf(stderr, "vtloc-localize: %s\n", ex.what());

@@ -1,13 +1,11 @@
 // Grid nearest-point backend: parallel deterministic build, branch-light trilinear lookup.
 #include "vtloc/geometry/grid_backend.h"
 
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
-
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
+#include "grid_build.h"
 #include "grid_kernel.h"
 #include "vtloc/geometry/mesh_ops.h"
 #include "vtloc/geometry/simd.h"
@@ -19,9 +17,37 @@ GridBackend::GridBackend(const TriangleMesh& mesh, const GridOptions& options)
 
 GridBackend::GridBackend(std::shared_ptr<const ExactBackend> exact, const GridOptions& options)
     : exact_(std::move(exact)) {
+  init_lattice(options);
+  const grid_build::Lattice lattice{origin_, h_, nx_, ny_, nz_};
+  if (band_ > 0.0) {
+    grid_build::fill_narrow_band(*exact_, lattice, signed_, band_, coarse_factor_,
+                                 &nodes_.front().ox);
+  } else {
+    grid_build::fill_exact(*exact_, lattice, signed_, &nodes_.front().ox);
+  }
+}
+
+GridBackend::GridBackend(std::shared_ptr<const ExactBackend> exact, const GridOptions& options,
+                         std::span<const float> node_values)
+    : exact_(std::move(exact)) {
+  init_lattice(options);
+  if (node_values.size() != 4 * nodes_.size())
+    throw std::invalid_argument("grid node values: " + std::to_string(node_values.size()) +
+                                " floats for " + std::to_string(nodes_.size()) + " nodes");
+  std::copy(node_values.begin(), node_values.end(), &nodes_.front().ox);
+}
+
+std::span<const float> GridBackend::node_values() const {
+  return {&nodes_.front().ox, 4 * nodes_.size()};
+}
+
+void GridBackend::init_lattice(const GridOptions& options) {
   if (!exact_) throw std::invalid_argument("grid backend needs an exact backend");
   if (!(options.margin >= 0.0) || !std::isfinite(options.margin)) {
     throw std::invalid_argument("grid margin must be >= 0");
+  }
+  if (!(options.band >= 0.0) || !std::isfinite(options.band) || options.coarse_factor < 1) {
+    throw std::invalid_argument("grid band must be >= 0 and the coarse factor >= 1");
   }
   if (!(options.cell_size > 0.0) && options.resolution < 2) {
     throw std::invalid_argument("grid resolution must be >= 2 (or give a cell size > 0)");
@@ -42,39 +68,12 @@ GridBackend::GridBackend(std::shared_ptr<const ExactBackend> exact, const GridOp
   // Centre the node lattice on the box so the margin is symmetric.
   origin_ = box.center() - 0.5 * h_ * cells;
   signed_ = options.signed_distance && exact_->is_closed();
+  far_field_ = options.far_field;
+  if (options.band > 0.0) {
+    band_ = options.band;
+    coarse_factor_ = options.coarse_factor;
+  }
   nodes_.resize(static_cast<std::size_t>(nx_) * ny_ * nz_);
-
-  // One z-slab per task. Along each x row the previous node's answer seeds the tree search
-  // (a large speed-up); rows start unseeded, so the values do not depend on the schedule.
-  // Self-intersecting meshes are signed by winding numbers, one ray per row.
-  const bool by_winding = signed_ && exact_->sign_rule() == SignRule::winding_number;
-  tbb::parallel_for(tbb::blocked_range<int>(0, nz_), [&](const tbb::blocked_range<int>& r) {
-    std::vector<int> winding(by_winding ? nx_ : 0);
-    for (int iz = r.begin(); iz != r.end(); ++iz) {
-      for (int iy = 0; iy < ny_; ++iy) {
-        ClosestPoint c;
-        std::size_t face = 0;
-        if (by_winding)
-          exact_->winding_numbers_along_x(origin_ + h_ * Vector3(0, iy, iz), h_, winding);
-        for (int ix = 0; ix < nx_; ++ix) {
-          const Vector3 x = origin_ + h_ * Vector3(ix, iy, iz);
-          c = ix == 0 ? exact_->closest(x, face)
-                      : exact_->closest_from_hint(x, c.point, face, face);
-          const double d = std::sqrt(c.squared_distance);
-          double s = d;
-          if (by_winding) {
-            s = winding[static_cast<std::size_t>(ix)] != 0 ? -d : d;
-          } else if (signed_) {
-            s = exact_->side(x, c.point, face) * d;
-          }
-          const Vector3 o = c.point - x;
-          nodes_[(static_cast<std::size_t>(iz) * ny_ + iy) * nx_ + ix] = {
-              static_cast<float>(o.x()), static_cast<float>(o.y()), static_cast<float>(o.z()),
-              static_cast<float>(s)};
-        }
-      }
-    }
-  });
 }
 
 Eigen::AlignedBox3d GridBackend::bounds() const {
@@ -83,6 +82,11 @@ Eigen::AlignedBox3d GridBackend::bounds() const {
 
 double GridBackend::distance_error_bound() const {
   return 0.5 * std::sqrt(3.0) * h_ + 1e-6 * bounds().sizes().maxCoeff();
+}
+
+double GridBackend::far_distance_error_bound() const {
+  if (band_ == 0.0) return distance_error_bound();
+  return 0.5 * std::sqrt(3.0) * (1 + coarse_factor_) * h_ + 1e-6 * bounds().sizes().maxCoeff();
 }
 
 bool GridBackend::in_grid(const Vector3& q) const {
@@ -135,9 +139,26 @@ inline void GridBackend::blend_cell(std::size_t index, float tx, float ty, float
   result = lerp(y0, y1, tz);
 }
 
+ClosestPoint GridBackend::clamped_lookup(const Vector3& q) const {
+  const Vector3 top = origin_ + h_ * Vector3(nx_ - 1, ny_ - 1, nz_ - 1);
+  const Vector3 inside = q.cwiseMax(origin_).cwiseMin(top);
+  float v[4];
+  blend((inside.x() - origin_.x()) * inv_h_, (inside.y() - origin_.y()) * inv_h_,
+        (inside.z() - origin_.z()) * inv_h_, v);
+  const Vector3 o(v[0], v[1], v[2]);
+  const double len = o.norm();
+  ClosestPoint out;
+  out.point = inside + (len > 1e-15 ? (std::abs(static_cast<double>(v[3])) / len) * o : o);
+  out.squared_distance = (out.point - q).squaredNorm();
+  return out;
+}
+
 inline ClosestPoint GridBackend::lookup(const Vector3& q) const {
   float v[4];
-  if (!interpolate(q, v)) return exact_->closest(q);
+  if (!interpolate(q, v)) {
+    if (far_field_ == FarField::clamped && q.allFinite()) return clamped_lookup(q);
+    return exact_->closest(q);
+  }
   const Vector3 o(v[0], v[1], v[2]);
   const double d = std::abs(static_cast<double>(v[3]));
   const double len = o.norm();
@@ -183,6 +204,22 @@ void answer_outside(const void* context, const grid_kernel::PoseMap& pm, const d
 
 }  // namespace
 
+void GridBackend::answer_outside_clamped(const void* context, const grid_kernel::PoseMap& pm,
+                                         const double p[3], double h[3], double* squared) {
+  const auto& grid = *static_cast<const GridBackend*>(context);
+  Matrix3 r;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) r(i, j) = pm.r[i][j];
+  const Vector3 t(pm.t[0], pm.t[1], pm.t[2]);
+  const Vector3 q = r.transpose() * (Vector3(p[0], p[1], p[2]) - t);
+  const ClosestPoint c = q.allFinite() ? grid.clamped_lookup(q) : grid.exact_->closest(q);
+  const Vector3 root = r * c.point + t;
+  h[0] = root.x();
+  h[1] = root.y();
+  h[2] = root.z();
+  *squared = c.squared_distance;
+}
+
 void GridBackend::closest_from_poses(std::span<const Pose> poses, std::span<const Vector3> points,
                                      double* points_out, std::size_t ld, double* squared_out,
                                      std::size_t squared_ld) const {
@@ -211,9 +248,18 @@ void GridBackend::closest_from_poses(std::span<const Pose> poses, std::span<cons
                                    {nx_ - 1.0, ny_ - 1.0, nz_ - 1.0},
                                    {nx_ - 2, ny_ - 2, nz_ - 2}};
   static_assert(sizeof(Vector3) == 3 * sizeof(double), "points are read as x y z triples");
-  const grid_kernel::Batch batch{maps.data(),     k,           points.data()->data(), m,
-                                 points_out,      ld,          squared_out,           squared_ld,
-                                 &answer_outside, exact_.get()};
+  const bool clamped = far_field_ == FarField::clamped;
+  const grid_kernel::Batch batch{
+      maps.data(),
+      k,
+      points.data()->data(),
+      m,
+      points_out,
+      ld,
+      squared_out,
+      squared_ld,
+      clamped ? &answer_outside_clamped : &answer_outside,
+      clamped ? static_cast<const void*>(this) : static_cast<const void*>(exact_.get())};
   switch (simd_level()) {
     case SimdLevel::avx2:
       grid_kernel::run_avx2(grid, batch);
@@ -230,7 +276,12 @@ void GridBackend::closest_from_poses(std::span<const Pose> poses, std::span<cons
 double GridBackend::signed_distance(const Vector3& query) const {
   if (!signed_) throw std::logic_error("grid backend is unsigned (mesh not closed or signing off)");
   float v[4];
-  if (!interpolate(query, v)) return exact_->signed_distance(query);
+  if (!interpolate(query, v)) {
+    // Outside the grid box is outside the object (the box holds the mesh's bounds).
+    if (far_field_ == FarField::clamped && query.allFinite())
+      return std::sqrt(clamped_lookup(query).squared_distance);
+    return exact_->signed_distance(query);
+  }
   return v[3];
 }
 
@@ -241,6 +292,10 @@ Vector3 GridBackend::distance_gradient(const Vector3& query) const {
   if (interpolate(query, v)) {
     o = Vector3(v[0], v[1], v[2]);
     s = v[3];
+  } else if (far_field_ == FarField::clamped && query.allFinite()) {
+    const ClosestPoint c = clamped_lookup(query);
+    o = c.point - query;
+    s = 1.0;
   } else {
     std::size_t face = 0;
     const ClosestPoint c = exact_->closest(query, face);

@@ -1,5 +1,6 @@
 #include "vtloc/mupf/localization_setup.h"
 
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <stdexcept>
@@ -18,20 +19,70 @@ std::vector<geometry::Vector3> preprocess_cloud(std::vector<geometry::Vector3> c
   return evenly_spaced_subset(cloud, p.max_points);
 }
 
+LocalizerOptions preset_schedule(Preset preset) {
+  LocalizerOptions o;  // its defaults are the thorough schedule
+  if (preset == Preset::thorough) return o;
+  o.steps = 20;
+  o.keep_particles = 40;
+  o.keep_after_fraction = 0.2;
+  o.refine_iterations = 40;  // converged (the loop stops once the trust region has collapsed)
+  o.hypothesis_iterations = 4;
+  o.hypothesis_points = 150;
+  o.polish_iterations = 4;
+  o.polish_max_points = 300;
+  return o;
+}
+
+int preset_particles(Preset preset) { return preset == Preset::fast ? 200 : 300; }
+
+FilterConfig preset_filter(Preset preset) {
+  FilterConfig f;
+  f.particles = preset_particles(preset);
+  return f;
+}
+
+void apply_preset(Preset preset, LocalizationSetup& setup) {
+  setup.schedule = preset_schedule(preset);
+  setup.filter.particles = preset_particles(preset);
+}
+
+const char* to_string(Preset preset) { return preset == Preset::fast ? "fast" : "thorough"; }
+
+Preset preset_from_string(const std::string& name) {
+  if (name == "fast") return Preset::fast;
+  if (name == "thorough") return Preset::thorough;
+  throw std::invalid_argument("preset must be fast or thorough, got '" + name + "'");
+}
+
 ObjectModel build_object_model(const geometry::TriangleMesh& mesh, const BackendSetup& backend,
                                const std::optional<geometry::Vector3>& viewpoint) {
+  using Clock = std::chrono::steady_clock;
+  const auto seconds_since = [](Clock::time_point t) {
+    return std::chrono::duration<double>(Clock::now() - t).count();
+  };
   ObjectModel m;
+  auto t = Clock::now();
   m.exact = std::make_shared<const geometry::ExactBackend>(mesh);
   m.backend = m.exact;
+  m.timings.exact = seconds_since(t);
   if (backend.kind == BackendKind::grid) {
+    t = Clock::now();
     geometry::GridOptions g;
     g.cell_size = backend.grid_cell;
     g.margin = backend.grid_margin;
-    m.grid = std::make_shared<const geometry::GridBackend>(m.exact, g);
+    g.far_field = backend.far_field;
+    g.band = backend.grid_band;
+    const std::filesystem::path dir = !backend.grid_cache         ? std::filesystem::path()
+                                      : backend.cache_dir.empty() ? geometry::default_cache_dir()
+                                                                  : backend.cache_dir;
+    m.grid = geometry::load_or_build_grid(m.exact, g, dir, m.grid_cache);
     m.backend = m.grid;
+    m.timings.grid = seconds_since(t);
   }
   // Built once: the ray caster of an open mesh is a tree over its faces.
+  t = Clock::now();
   if (viewpoint) m.free_space = make_free_space(m.exact, m.grid, *viewpoint);
+  m.timings.free_space = seconds_since(t);
   return m;
 }
 

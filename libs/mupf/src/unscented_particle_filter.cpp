@@ -50,6 +50,27 @@ void UnscentedParticleFilter::initialise(ParticleSet particles) {
   map_ = particles_[0].state;
 }
 
+void UnscentedParticleFilter::retain(const std::vector<std::size_t>& indices) {
+  if (indices.empty()) throw std::invalid_argument("filter: retain() needs at least one index");
+  std::vector<bool> seen(particles_.size(), false);
+  ParticleSet kept;
+  kept.reserve(indices.size());
+  for (const std::size_t i : indices) {
+    if (i >= particles_.size() || seen[i])
+      throw std::invalid_argument("filter: retain() index out of range or repeated");
+    seen[i] = true;
+    kept.push_back(particles_[i]);
+  }
+  std::vector<double> w;
+  if (normalise_log_weights(log_weights_of(kept), w)) {
+    for (std::size_t i = 0; i < kept.size(); ++i)
+      kept[i].log_weight = w[i] > 0.0 ? std::log(w[i]) : -std::numeric_limits<double>::infinity();
+  } else {
+    for (auto& p : kept) p.log_weight = -std::log(static_cast<double>(kept.size()));
+  }
+  particles_ = std::move(kept);
+}
+
 std::vector<double> UnscentedParticleFilter::weights() const {
   std::vector<double> w;
   normalise_log_weights(log_weights_of(particles_), w);

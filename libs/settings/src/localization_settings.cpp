@@ -79,6 +79,19 @@ void read_localize(const Group& g, mupf::LocalizationSetup& s) {
       static_cast<int>(g.integer("refine_iterations", o.refine_iterations, 0, 1000));
   o.refine_max_points =
       static_cast<int>(g.integer("refine_max_points", o.refine_max_points, 1, 100000));
+  o.rotation_hypotheses =
+      static_cast<int>(g.integer("rotation_hypotheses", o.rotation_hypotheses, 0, 360));
+  o.hypothesis_iterations =
+      static_cast<int>(g.integer("hypothesis_iterations", o.hypothesis_iterations, 0, 1000));
+  o.hypothesis_points =
+      static_cast<int>(g.integer("hypothesis_points", o.hypothesis_points, 0, 100000));
+  o.polish_iterations =
+      static_cast<int>(g.integer("polish_iterations", o.polish_iterations, 0, 1000));
+  o.polish_max_points =
+      static_cast<int>(g.integer("polish_max_points", o.polish_max_points, 0, 100000));
+  o.keep_particles = static_cast<int>(g.integer("keep_particles", o.keep_particles, 0, 1000000));
+  o.keep_after_fraction = g.fraction("keep_after_fraction", o.keep_after_fraction);
+  o.rank_points = static_cast<int>(g.integer("rank_points", o.rank_points, 1, 100000));
   if (g.rf.check("viewpoint")) s.viewpoint = g.vec3("viewpoint", geometry::Vector3::Zero());
   mupf::CloudPreprocessing& p = s.preprocessing;
   p.voxel = g.non_negative("voxel", p.voxel);
@@ -128,7 +141,9 @@ const std::vector<std::string>& matching_keys() {
 }
 
 const std::vector<std::string>& backend_keys() {
-  static const std::vector<std::string> k = {"backend", "grid_cell", "grid_margin"};
+  static const std::vector<std::string> k = {"backend",        "grid_cell", "grid_margin",
+                                             "grid_far_field", "grid_band", "grid_cache",
+                                             "grid_cache_dir"};
   return k;
 }
 const std::vector<std::string>& filter_keys() {
@@ -155,11 +170,31 @@ const std::vector<std::string>& filter_keys() {
   return k;
 }
 const std::vector<std::string>& localize_keys() {
-  static const std::vector<std::string> k = {
-      "steps",           "points_per_step",    "contacts_per_step", "sigma_start",
-      "anneal_fraction", "burn_in_fraction",   "q_start",           "q_end",
-      "memory_window",   "refine_iterations",  "refine_max_points", "viewpoint",
-      "voxel",           "outlier_neighbours", "outlier_std_ratio", "max_points"};
+  static const std::vector<std::string> k = {"steps",
+                                             "points_per_step",
+                                             "contacts_per_step",
+                                             "sigma_start",
+                                             "anneal_fraction",
+                                             "burn_in_fraction",
+                                             "q_start",
+                                             "q_end",
+                                             "memory_window",
+                                             "refine_iterations",
+                                             "refine_max_points",
+                                             "viewpoint",
+                                             "voxel",
+                                             "outlier_neighbours",
+                                             "outlier_std_ratio",
+                                             "max_points",
+                                             "preset",
+                                             "rotation_hypotheses",
+                                             "hypothesis_iterations",
+                                             "hypothesis_points",
+                                             "polish_iterations",
+                                             "polish_max_points",
+                                             "keep_particles",
+                                             "keep_after_fraction",
+                                             "rank_points"};
   return k;
 }
 
@@ -171,6 +206,14 @@ mupf::BackendSetup read_backend(const ResourceFinder& rf, mupf::BackendSetup b) 
                : mupf::BackendKind::exact;
   b.grid_cell = top.positive("grid_cell", b.grid_cell);
   b.grid_margin = top.non_negative("grid_margin", b.grid_margin);
+  b.grid_band = top.non_negative("grid_band", b.grid_band);
+  b.grid_cache = rf.getBool("grid_cache", b.grid_cache);
+  b.cache_dir = rf.getString("grid_cache_dir", b.cache_dir.string());
+  b.far_field =
+      top.choice("grid_far_field", b.far_field == geometry::FarField::clamped ? "clamped" : "exact",
+                 {"clamped", "exact"}) == "clamped"
+          ? geometry::FarField::clamped
+          : geometry::FarField::exact;
   return b;
 }
 
@@ -178,8 +221,16 @@ void read_localization(const ResourceFinder& rf, mupf::LocalizationSetup& setup,
                        int max_particles) {
   rf.validateGroup("filter", filter_keys());
   rf.validateGroup("localize", localize_keys());
+  // The preset first: the other keys of both groups override it.
+  const Group localize{rf, rf.findNestedResourceFinder("localize"), "localize"};
+  if (localize.rf.check("preset"))
+    mupf::apply_preset(
+        mupf::preset_from_string(localize.choice(
+            "preset", "fast",
+            {mupf::to_string(mupf::Preset::fast), mupf::to_string(mupf::Preset::thorough)})),
+        setup);
   read_filter(Group{rf, rf.findNestedResourceFinder("filter"), "filter"}, setup, max_particles);
-  read_localize(Group{rf, rf.findNestedResourceFinder("localize"), "localize"}, setup);
+  read_localize(localize, setup);
 }
 
 }  // namespace vtloc::settings

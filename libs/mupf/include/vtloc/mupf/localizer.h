@@ -33,6 +33,12 @@ struct LocalizerOptions {
       (geometry::Vector6() << 1e-4, 1e-4, 1e-4, 4e-3, 4e-3, 4e-3).finished();
   geometry::Vector6 q_end = (geometry::Vector6() << 1e-6, 1e-6, 1e-6, 1e-5, 1e-5, 1e-5).finished();
   int memory_window = 4;
+  /// Coarse to fine: after round(keep_after_fraction · steps) steps only the keep_particles
+  /// particles that best explain the data (likelihood of up to rank_points evenly spaced points
+  /// at the step's σ) go on. 0 keeps them all.
+  int keep_particles = 0;
+  double keep_after_fraction = 0.25;
+  int rank_points = 200;
   /// Final refinement of the MAP: iterated UKF corrections on all points, each from the best
   /// pose so far with a small covariance as trust region (damped Gauss-Newton); a pass is kept
   /// only if it raises the likelihood of all points. 0 disables.
@@ -44,11 +50,29 @@ struct LocalizerOptions {
   /// symmetric objects). 0 or 1 disables.
   int rotation_hypotheses = 12;
   double hypothesis_margin = 1.0;
+  /// Refinement passes of each hypothesis while they are compared (0: refine_iterations); the
+  /// winner, if it is not the estimate, is then refined with refine_iterations.
+  int hypothesis_iterations = 0;
+  /// Points the screening uses (an evenly spaced subset of the refinement's; 0: all of them).
+  int hypothesis_points = 0;
+  /// Passes and points of the last polish on refine_backend (0: refine_iterations and
+  /// refine_max_points).
+  int polish_iterations = 0;
+  int polish_max_points = 0;
   /// Backend of a last refinement pass after the hypotheses (e.g. the exact one when the filter
   /// runs on a grid); null: none beyond the filter's backend.
   std::shared_ptr<const geometry::NearestPointBackend> refine_backend;
   /// Optional free-space term for the visual points (camera position and signed distance).
   FreeSpace free_space;
+};
+
+/// Where a localisation's time went (wall seconds, steady clock).
+struct LocalizationTimings {
+  double steps = 0.0;       // the filter's schedule
+  double refine = 0.0;      // refinement of the MAP
+  double hypotheses = 0.0;  // the rotation hypotheses' refinements
+  double polish = 0.0;      // the last pass on the refine backend
+  double total = 0.0;
 };
 
 struct LocalizationResult {
@@ -60,6 +84,7 @@ struct LocalizationResult {
   double final_effective_sample_size = 0.0;
   bool cancelled = false;  // the stop token was requested before the end (see the top)
   int steps_done = 0;      // schedule steps completed (options.steps when not cancelled)
+  LocalizationTimings timings;
 };
 
 /// Progress callback: (step done, total steps).

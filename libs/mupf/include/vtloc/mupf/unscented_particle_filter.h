@@ -60,6 +60,13 @@ class UnscentedParticleFilter {
   const UnscentedTransform& unscented() const { return ut_; }
   /// Change α, β, κ (λ and the weights are recomputed).
   void set_unscented(const UnscentedParameters& p) { ut_.set_parameters(p); }
+  /// Switch the Saha MAP (config().compute_map) for the next steps: a caller that reads the
+  /// estimate only after its last step skips the O(N²) search on the others.
+  void set_compute_map(bool on) { config_.compute_map = on; }
+  /// Keep only the particles at `indices` (distinct, in range; in that order), with their
+  /// weights renormalised; the step count and the random streams go on. Throws
+  /// std::invalid_argument on an empty, repeated or out-of-range index list.
+  void retain(const std::vector<std::size_t>& indices);
 
  private:
   FilterConfig config_;
