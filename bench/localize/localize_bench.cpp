@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <random>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -25,6 +26,7 @@ namespace {
 const char* const kHelp =
     R"(usage: vtloc-localize-bench [--mesh LIST] [--trials N] [--threads LIST] [--preset LIST]
                             [--points LIST] [--grid-cell M] [--grid-margin M] [--grid-band M]
+                            [--grid-far-field clamped|exact]
                             [--json]
                             [--data-dir DIR]
 
@@ -36,7 +38,8 @@ the cloud's centroid; free space from the camera). Per mesh, preset, cloud size 
 it prints the success rate (< 10 mm and < 5 deg, symmetric objects up to their symmetries), the
 median errors, the median and 90th-percentile time of a localisation, the median of each part
 of it (filter steps, refinement, rotation hypotheses, exact polish) and, per mesh, the time to
-build the model (exact backend, grid, free space).
+build the model (exact backend, grid, free space) and the median cost of one grid lookup then
+(the machine's speed at the time: compare runs by it).
 
   --mesh LIST      comma-separated presets or libcgal-demo meshes rescaled to 0.2 m
                    (default thesis_box,elephant,cow: the accuracy test's)
@@ -48,6 +51,9 @@ build the model (exact backend, grid, free space).
   --grid-cell M    grid cell (default: the tools' and the daemon's, mupf::BackendSetup)
   --grid-margin M  grid margin around the mesh (default: as --grid-cell)
   --grid-band M    the grid's exact band (default: as --grid-cell; 0: every node exact)
+  --grid-far-field clamped|exact
+                   answers beyond the grid (default: as --grid-cell)
+The model is built with the grid cache off, so that its time is the build's.
   --json           one JSON record per case instead of the table
   --data-dir DIR   where meshes/ is (default $VTLOC_DATA_DIR, else build/data)
 )";
@@ -99,8 +105,32 @@ void print_case(const Case& c) {
   std::fflush(stdout);
 }
 
-nlohmann::json case_json(const Case& c, const mupf::ModelTimings& build) {
+// The median cost of one grid lookup at random points of the grid box, on one thread: the
+// machine's speed at the time of the run (a shared machine's varies), to compare runs by.
+double grid_lookup_ns(const geometry::GridBackend& grid) {
+  tbb::global_control one(tbb::global_control::max_allowed_parallelism, 1);
+  std::mt19937_64 rng(9);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const Eigen::AlignedBox3d box = grid.bounds();
+  std::vector<geometry::Vector3> q(100000);
+  for (auto& p : q)
+    p = box.min() + box.sizes().cwiseProduct(geometry::Vector3(u(rng), u(rng), u(rng)));
+  std::vector<double> ns;
+  double sink = 0.0;
+  for (int rep = 0; rep < 5; ++rep) {
+    const auto t0 = std::chrono::steady_clock::now();
+    for (const auto& p : q) sink += grid.squared_distance(p);
+    ns.push_back(
+        std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0).count() /
+        static_cast<double>(q.size()));
+  }
+  if (sink < 0) std::printf("%g", sink);  // keeps the loop
+  return median(ns);
+}
+
+nlohmann::json case_json(const Case& c, const mupf::ModelTimings& build, double lookup_ns) {
   return {{"record", "localization"},
+          {"grid_lookup_ns", lookup_ns},
           {"mesh", c.mesh},
           {"faces", c.faces},
           {"preset", c.preset},
@@ -131,6 +161,7 @@ int run(int argc, char** argv) {
   int trials = 20;
   bool json = false;
   mupf::BackendSetup backend;
+  backend.grid_cache = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto value = [&]() -> std::string {
@@ -159,6 +190,11 @@ int run(int argc, char** argv) {
           throw std::invalid_argument("--preset: fast or thorough, got '" + p + "'");
     } else if (a == "--grid-cell") {
       backend.grid_cell = cli::parse_double(a, value());
+    } else if (a == "--grid-far-field") {
+      const std::string v = value();
+      if (v != "clamped" && v != "exact")
+        throw std::invalid_argument("--grid-far-field: clamped or exact, got '" + v + "'");
+      backend.far_field = v == "clamped" ? geometry::FarField::clamped : geometry::FarField::exact;
     } else if (a == "--grid-band") {
       backend.grid_band = cli::parse_double(a, value());
     } else if (a == "--grid-margin") {
@@ -179,13 +215,14 @@ int run(int argc, char** argv) {
     // The model is built on all cores, as the tools and the daemon build it at start-up.
     const auto object = test::load_object(mesh, backend);
     const mupf::ModelTimings build = object->model.timings;
+    const double lookup_ns = grid_lookup_ns(*object->grid);
     if (!json)
       std::printf(
           "# %s: %zu faces; model built in %.0f ms (exact %.0f, grid %.0f, free space "
-          "%.0f)\n",
+          "%.0f); one grid lookup takes %.1f ns on this machine now\n",
           mesh.c_str(), object->mesh.faces.size(),
           1e3 * (build.exact + build.grid + build.free_space), 1e3 * build.exact, 1e3 * build.grid,
-          1e3 * build.free_space);
+          1e3 * build.free_space, lookup_ns);
     for (const auto& preset : presets) {
       for (int n : points) {
         // The clouds do not depend on the threads: made once per size.
@@ -229,7 +266,7 @@ int run(int argc, char** argv) {
             c.cloud_points.push_back(static_cast<double>(run.cloud_points));
           }
           if (json)
-            std::cout << case_json(c, build).dump() << "\n" << std::flush;
+            std::cout << case_json(c, build, lookup_ns).dump() << "\n" << std::flush;
           else
             print_case(c);
         }

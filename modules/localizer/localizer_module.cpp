@@ -67,6 +67,10 @@ void LocalizerModule::open_ports() {
   contacts_in_.open(getName("contacts:i"), contacts_opts);
   contacts_in_.useCallback([this](ports::Bottle& b) { on_contacts(b); });
   velocity_in_.open(getName("velocity:i"), velocity_opts);
+  // Strict: every velocity message is integrated, in order (queued up to max_pending, a few
+  // MB). Latest-only would drop the messages that arrive while a tracking step holds the state,
+  // and the first one read after a pause would then start the motion late (seen under ASan).
+  velocity_in_.setStrict();
   velocity_in_.useCallback([this](ports::Vector& v) { on_velocity(v); });
   attach(rpc_);
   rpc_.open(getName("rpc"), rpc_opts);  // last: once it exists, everything is ready

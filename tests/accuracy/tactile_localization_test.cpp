@@ -3,6 +3,9 @@
 // the faces they touch, so some poses stay ambiguous: the test asserts a modest floor.
 #include <gtest/gtest.h>
 
+#include <set>
+#include <tuple>
+
 #include "scenario.h"
 
 using namespace vtloc;
@@ -40,8 +43,22 @@ TEST(TactileLocalization, ThesisBoxWithMemory) {
     const auto r = mupf::localize(cfg, object->grid, {}, contacts, opt);
     const auto out = test::evaluate(*object, r.map, truth, 0.0);
     ok += out.success();
-    std::printf("  tactile box seed %2d: dt %.1f mm, drot %.2f deg %s\n", s,
-                1000 * out.translation_error, out.rotation_error_deg, out.success() ? "" : "FAIL");
+    // The box sides the contacts touch (their closest faces' normals at the truth).
+    std::set<std::tuple<int, int, int>> sides;
+    for (const auto& p : contacts) {
+      std::size_t face = 0;
+      object->exact->closest(truth.inverse_transform(p), face);
+      const auto& f = object->mesh.faces[face];
+      const geometry::Vector3 n =
+          (object->mesh.vertices[f[1]] - object->mesh.vertices[f[0]])
+              .cross(object->mesh.vertices[f[2]] - object->mesh.vertices[f[0]])
+              .normalized();
+      sides.insert({static_cast<int>(std::lround(n.x())), static_cast<int>(std::lround(n.y())),
+                    static_cast<int>(std::lround(n.z()))});
+    }
+    std::printf("  tactile box seed %2d: dt %.1f mm, drot %.2f deg, %zu sides touched %s\n", s,
+                1000 * out.translation_error, out.rotation_error_deg, sides.size(),
+                out.success() ? "" : "FAIL");
     std::fflush(stdout);
   }
   const double rate = static_cast<double>(ok) / seeds;

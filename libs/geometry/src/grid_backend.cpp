@@ -37,6 +37,13 @@ GridBackend::GridBackend(std::shared_ptr<const ExactBackend> exact, const GridOp
   std::copy(node_values.begin(), node_values.end(), &nodes_.front().ox);
 }
 
+GridBackend::GridBackend(std::shared_ptr<const ExactBackend> exact, const GridOptions& options,
+                         const std::function<void(std::span<float>)>& fill)
+    : exact_(std::move(exact)) {
+  init_lattice(options);
+  fill(std::span<float>(&nodes_.front().ox, 4 * nodes_.size()));
+}
+
 std::span<const float> GridBackend::node_values() const {
   return {&nodes_.front().ox, 4 * nodes_.size()};
 }

@@ -149,19 +149,20 @@ std::shared_ptr<const GridBackend> read_grid(const std::filesystem::path& file,
   const std::uint64_t nodes = static_cast<std::uint64_t>(got.nx) * got.ny * got.nz;
   if (got.nx < 2 || got.ny < 2 || got.nz < 2 || got.floats != 4 * nodes || nodes > 4e8)
     throw std::runtime_error("inconsistent node counts");
-  std::vector<float> values(got.floats);
-  if (!in.read(reinterpret_cast<char*>(values.data()),
-               static_cast<std::streamsize>(values.size() * sizeof(float))))
-    throw std::runtime_error("truncated nodes");
-  std::uint64_t sum = 0;
-  if (!in.read(reinterpret_cast<char*>(&sum), sizeof sum)) throw std::runtime_error("truncated");
-  if (sum != checksum(values)) throw std::runtime_error("checksum mismatch (corrupt)");
-  if (in.peek() != std::char_traits<char>::eof())
-    throw std::runtime_error("trailing bytes after the nodes");
-  auto grid = std::make_shared<const GridBackend>(std::move(exact), options, values);
-  const Eigen::Vector3i n = grid->node_counts();
-  if (n.x() != got.nx || n.y() != got.ny || n.z() != got.nz)
-    throw std::runtime_error("its lattice differs from the options'");
+  auto grid =
+      std::make_shared<const GridBackend>(std::move(exact), options, [&](std::span<float> values) {
+        if (values.size() != got.floats)
+          throw std::runtime_error("its lattice differs from the options'");
+        if (!in.read(reinterpret_cast<char*>(values.data()),
+                     static_cast<std::streamsize>(values.size_bytes())))
+          throw std::runtime_error("truncated nodes");
+        std::uint64_t sum = 0;
+        if (!in.read(reinterpret_cast<char*>(&sum), sizeof sum))
+          throw std::runtime_error("truncated");
+        if (sum != checksum(values)) throw std::runtime_error("checksum mismatch (corrupt)");
+        if (in.peek() != std::char_traits<char>::eof())
+          throw std::runtime_error("trailing bytes after the nodes");
+      });
   return grid;
 }
 

@@ -28,8 +28,8 @@ LocalizerOptions preset_schedule(Preset preset) {
   o.refine_iterations = 40;  // converged (the loop stops once the trust region has collapsed)
   o.hypothesis_iterations = 4;
   o.hypothesis_points = 150;
-  o.polish_iterations = 4;
-  o.polish_max_points = 300;
+  o.polish_iterations = 2;
+  o.polish_max_points = 600;
   return o;
 }
 

@@ -31,6 +31,7 @@
 // lies on (or within the grid's bound of) the surface, so the distance is an upper bound of the
 // true one up to that bound, and its relative error shrinks as q moves away (the far field of a
 // global localisation's prior, where particles only need a direction towards the object).
+#include <functional>
 #include <memory>
 #include <span>
 #include <vector>
@@ -66,6 +67,10 @@ class GridBackend final : public NearestPointBackend {
   /// std::invalid_argument when their count does not match the options' lattice.
   GridBackend(std::shared_ptr<const ExactBackend> exact, const GridOptions& options,
               std::span<const float> node_values);
+  /// The same with the values written in place by `fill` (given the 4 × node count floats; it
+  /// throws to abandon the grid), e.g. straight from a file.
+  GridBackend(std::shared_ptr<const ExactBackend> exact, const GridOptions& options,
+              const std::function<void(std::span<float>)>& fill);
   /// The nodes' (ox, oy, oz, s), x fastest: 4 × node_counts().prod() floats.
   std::span<const float> node_values() const;
 
