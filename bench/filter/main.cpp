@@ -287,6 +287,7 @@ int main(int argc, char** argv) {
       g.cell_size = grid_cell;
       g.margin = grid_margin;
       g.far_field = tools_backend.far_field;
+      g.band = tools_backend.grid_band;
       m.grid = std::make_shared<geometry::GridBackend>(m.exact, g);
       meshes.push_back(std::move(m));
     }
