@@ -10,9 +10,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
-#include <sstream>
 #include <system_error>
-#include <vector>
 
 namespace vtloc::geometry {
 namespace {
@@ -35,7 +33,7 @@ class Hash {
       word(w);
     }
     std::uint64_t tail = 0;
-    std::memcpy(&tail, p + i, n - i);
+    if (n > i) std::memcpy(&tail, p + i, n - i);
     word(tail ^ (static_cast<std::uint64_t>(n - i) << 56));
   }
   template <class T>
