@@ -28,16 +28,6 @@ GridBackend::GridBackend(std::shared_ptr<const ExactBackend> exact, const GridOp
 }
 
 GridBackend::GridBackend(std::shared_ptr<const ExactBackend> exact, const GridOptions& options,
-                         std::span<const float> node_values)
-    : exact_(std::move(exact)) {
-  init_lattice(options);
-  if (node_values.size() != 4 * nodes_.size())
-    throw std::invalid_argument("grid node values: " + std::to_string(node_values.size()) +
-                                " floats for " + std::to_string(nodes_.size()) + " nodes");
-  std::copy(node_values.begin(), node_values.end(), &nodes_.front().ox);
-}
-
-GridBackend::GridBackend(std::shared_ptr<const ExactBackend> exact, const GridOptions& options,
                          const std::function<void(std::span<float>)>& fill)
     : exact_(std::move(exact)) {
   init_lattice(options);
@@ -160,12 +150,14 @@ ClosestPoint GridBackend::clamped_lookup(const Vector3& q) const {
   return out;
 }
 
+ClosestPoint GridBackend::outside_closest(const Vector3& q) const {
+  if (far_field_ == FarField::clamped && q.allFinite()) return clamped_lookup(q);
+  return exact_->closest(q);
+}
+
 inline ClosestPoint GridBackend::lookup(const Vector3& q) const {
   float v[4];
-  if (!interpolate(q, v)) {
-    if (far_field_ == FarField::clamped && q.allFinite()) return clamped_lookup(q);
-    return exact_->closest(q);
-  }
+  if (!interpolate(q, v)) return outside_closest(q);
   const Vector3 o(v[0], v[1], v[2]);
   const double d = std::abs(static_cast<double>(v[3]));
   const double len = o.norm();
@@ -192,34 +184,14 @@ void GridBackend::closest_batch(std::span<const Vector3> queries,
   for (std::size_t i = 0; i < queries.size(); ++i) out[i] = lookup(queries[i]);
 }
 
-namespace {
-
-void answer_outside(const void* context, const grid_kernel::PoseMap& pm, const double p[3],
-                    double h[3], double* squared) {
-  const auto& exact = *static_cast<const ExactBackend*>(context);
-  Matrix3 r;
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) r(i, j) = pm.r[i][j];
-  const Vector3 t(pm.t[0], pm.t[1], pm.t[2]);
-  const ClosestPoint c = exact.closest(r.transpose() * (Vector3(p[0], p[1], p[2]) - t));
-  const Vector3 root = r * c.point + t;
-  h[0] = root.x();
-  h[1] = root.y();
-  h[2] = root.z();
-  *squared = c.squared_distance;
-}
-
-}  // namespace
-
-void GridBackend::answer_outside_clamped(const void* context, const grid_kernel::PoseMap& pm,
-                                         const double p[3], double h[3], double* squared) {
+void GridBackend::answer_outside(const void* context, const grid_kernel::PoseMap& pm,
+                                 const double p[3], double h[3], double* squared) {
   const auto& grid = *static_cast<const GridBackend*>(context);
   Matrix3 r;
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) r(i, j) = pm.r[i][j];
   const Vector3 t(pm.t[0], pm.t[1], pm.t[2]);
-  const Vector3 q = r.transpose() * (Vector3(p[0], p[1], p[2]) - t);
-  const ClosestPoint c = q.allFinite() ? grid.clamped_lookup(q) : grid.exact_->closest(q);
+  const ClosestPoint c = grid.outside_closest(r.transpose() * (Vector3(p[0], p[1], p[2]) - t));
   const Vector3 root = r * c.point + t;
   h[0] = root.x();
   h[1] = root.y();
@@ -255,18 +227,9 @@ void GridBackend::closest_from_poses(std::span<const Pose> poses, std::span<cons
                                    {nx_ - 1.0, ny_ - 1.0, nz_ - 1.0},
                                    {nx_ - 2, ny_ - 2, nz_ - 2}};
   static_assert(sizeof(Vector3) == 3 * sizeof(double), "points are read as x y z triples");
-  const bool clamped = far_field_ == FarField::clamped;
-  const grid_kernel::Batch batch{
-      maps.data(),
-      k,
-      points.data()->data(),
-      m,
-      points_out,
-      ld,
-      squared_out,
-      squared_ld,
-      clamped ? &answer_outside_clamped : &answer_outside,
-      clamped ? static_cast<const void*>(this) : static_cast<const void*>(exact_.get())};
+  const grid_kernel::Batch batch{maps.data(),     k,   points.data()->data(), m,
+                                 points_out,      ld,  squared_out,           squared_ld,
+                                 &answer_outside, this};
   switch (simd_level()) {
     case SimdLevel::avx2:
       grid_kernel::run_avx2(grid, batch);

@@ -63,12 +63,8 @@ class GridBackend final : public NearestPointBackend {
   GridBackend(std::shared_ptr<const ExactBackend> exact, const GridOptions& options = {});
   explicit GridBackend(const TriangleMesh& mesh, const GridOptions& options = {});
   /// A grid whose node values were built before (node_values() of a grid with the same exact
-  /// backend and options, e.g. read from the grid cache): no build. Throws
-  /// std::invalid_argument when their count does not match the options' lattice.
-  GridBackend(std::shared_ptr<const ExactBackend> exact, const GridOptions& options,
-              std::span<const float> node_values);
-  /// The same with the values written in place by `fill` (given the 4 × node count floats; it
-  /// throws to abandon the grid), e.g. straight from a file.
+  /// backend and options), written in place by `fill`, given the 4 × node count floats (it
+  /// throws to abandon the grid): the grid cache reads them straight from its file. No build.
   GridBackend(std::shared_ptr<const ExactBackend> exact, const GridOptions& options,
               const std::function<void(std::span<float>)>& fill);
   /// The nodes' (ox, oy, oz, s), x fastest: 4 × node_counts().prod() floats.
@@ -130,9 +126,11 @@ class GridBackend final : public NearestPointBackend {
   ClosestPoint lookup(const Vector3& q) const;
   // The clamped far field's answer for a finite query outside the grid.
   ClosestPoint clamped_lookup(const Vector3& q) const;
-  // The fused kernel's answer outside the grid with the clamped far field (context: this).
-  static void answer_outside_clamped(const void* context, const grid_kernel::PoseMap& pose,
-                                     const double p[3], double h[3], double* squared);
+  // The answer outside the grid (or for a non-finite query): clamped or exact, by far_field_.
+  ClosestPoint outside_closest(const Vector3& q) const;
+  // The fused kernel's answer outside the grid (context: this), by outside_closest.
+  static void answer_outside(const void* context, const grid_kernel::PoseMap& pose,
+                             const double p[3], double h[3], double* squared);
 
   std::shared_ptr<const ExactBackend> exact_;
   Vector3 origin_ = Vector3::Zero();
