@@ -208,19 +208,27 @@ int main(int argc, char** argv) {
         std::chrono::duration<double, std::milli>(std::max(50.0, 10.0 * median(step_ms))));
     int seq = 0, resent = 0;
     for (int k = 0; k < o.samples + 20; ++k) {  // the first 20 warm up
-      contacts_out.setEnvelope(vp::Stamp{seq, 0.01 * (seq + 1)});
-      contacts_out.write(as_bottle(contacts_at(truth, k)));
+      // The step count before the contacts are written: at sample 0 no velocity stream runs
+      // yet, so the daemon may step on the contacts at once (on wall time), and an estimate
+      // arriving before this read would be taken for the old one, then waited past for ever.
       std::int64_t before;
       {
         std::lock_guard<std::mutex> lock(m);
         before = last_steps;
       }
+      contacts_out.setEnvelope(vp::Stamp{seq, 0.01 * (seq + 1)});
+      contacts_out.write(as_bottle(contacts_at(truth, k)));
       const auto give_up = Clock::now() + std::chrono::seconds(60);
       Clock::time_point sent;
       bool got = false;
       while (!got) {
-        if (Clock::now() > give_up)
-          throw std::runtime_error("no estimate within 60 s of sample " + std::to_string(k));
+        if (Clock::now() > give_up) {
+          vp::Bottle status;
+          rpc.write(vp::Bottle::fromString("status"), status);
+          throw std::runtime_error("no estimate within 60 s of sample " + std::to_string(k) +
+                                   " (last estimate steps " + std::to_string(before) +
+                                   "; localizer status: " + status.toString() + ")");
+        }
         velocity_out.setEnvelope(vp::Stamp{seq, 0.01 * (seq + 1)});
         ++seq;
         sent = Clock::now();
