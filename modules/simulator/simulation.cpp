@@ -4,10 +4,10 @@
 #include <stdexcept>
 
 #include "vtloc/geometry/object_library.h"
-#include "vtloc/robot/simulated_robot.h"
 #include "vtloc/sim/depth_camera.h"
 #include "vtloc/sim/scenario.h"
 #include "vtloc/sim/thesis_cloud.h"
+#include "vtloc/sim/world_errors.h"
 
 namespace vtloc::simulator {
 
@@ -22,15 +22,22 @@ Simulation::Simulation(const SimulatorSettings& settings) : settings_(settings) 
   sim::Scenario scenario = sim::thesis_scenario(mesh, settings.mass);
   if (settings.perturbation > 0)
     sim::perturb_thesis_pose(scenario, settings.seed, settings.perturbation);
+  // The world's errors as vtloc-experiment applies them for the same seed.
+  sim::apply_world_errors(settings.errors, settings.seed, scenario);
   world_ = std::make_unique<sim::World>(scenario);
   sim::ContactSensorConfig sensing;
   sensing.encoder_offset = settings.encoder_offset;
-  contact_sensor_ = std::make_unique<sim::ContactSensor>(*world_, sensing);
+  sim::apply_skin_errors(settings.errors, sensing);
+  robot_ = std::make_unique<robot::SimulatedRobot>(*world_, sensing, settings.errors.encoders,
+                                                   settings.seed);
   if (settings.cloud_mode == CloudMode::thesis)
     thesis_cloud_ =
         std::make_unique<sim::ThesisCloud>(settings.thesis, settings.seed ^ kCloudStream);
-  if (settings.cloud_mode == CloudMode::camera)
-    camera_ = std::make_unique<sim::DepthCamera>(settings.camera, settings.seed ^ kCameraStream);
+  if (settings.cloud_mode == CloudMode::camera) {
+    sim::DepthCameraConfig camera = settings.camera;
+    sim::apply_camera_errors(settings.errors, camera);
+    camera_ = std::make_unique<sim::DepthCamera>(camera, settings.seed ^ kCameraStream);
+  }
 }
 
 Simulation::~Simulation() = default;
@@ -38,29 +45,34 @@ Simulation::~Simulation() = default;
 double Simulation::time() const { return world_->time(); }
 
 TickOutput Simulation::tick() {
-  const sim::HandJoints& offset = contact_sensor_->config().encoder_offset;
   if (command_) {
     if (command_age() > settings_.command_timeout) {
       command_->linear_velocity.setZero();
       command_->angular_velocity.setZero();
     }
-    world_->set_hand_command(robot::simulated_command(*command_, *world_, offset));
+    robot_->command(*command_);
   }
-  world_->run_until(world_->time() + settings_.control_period);
+  robot_->advance(settings_.control_period);
   TickOutput out;
   out.time = world_->time();
-  out.contacts = contact_sensor_->read(*world_);
-  contacts_ = out.contacts;
-  out.state = robot::simulated_state(*world_, offset, out.contacts);
-  encoder_velocity_.apply(out.state);
-  out.velocity_pivot = encoder_velocity_.interval_start();
+  out.contacts = robot_->contacts();
+  out.state = robot_->state();
+  out.velocity_pivot = robot_->velocity_pivot();
 
   if (thesis_cloud_) {
     sim::PointCloud cloud;
     if (thesis_cloud_->poll(*world_, cloud)) out.cloud = std::move(cloud);
   } else if (camera_ && out.time + 1e-9 >= next_camera_) {
-    out.cloud = camera_->capture(*world_).object_points;
+    in_flight_.push_back(camera_->capture(*world_).object_points);
     next_camera_ = out.time + settings_.camera_period;
+  }
+  // A camera cloud is delivered once its latency has passed, stamped with the delivery time:
+  // it shows the scene as it was `camera_latency` before the hand state it arrives with.
+  if (!in_flight_.empty() &&
+      out.time + 1e-9 >= in_flight_.front().time + settings_.errors.camera_latency) {
+    out.cloud = std::move(in_flight_.front());
+    in_flight_.pop_front();
+    out.cloud->time = out.time;
   }
   // Due at multiples of the period (a small tolerance absorbs the timestep's rounding).
   if (out.time + 1e-9 >= next_ground_truth_) {
@@ -88,8 +100,6 @@ double Simulation::command_age() const { return command_ ? world_->time() - comm
 
 geometry::Pose Simulation::object_pose() const { return world_->object_pose(); }
 
-control::RobotState Simulation::state() const {
-  return robot::simulated_state(*world_, contact_sensor_->config().encoder_offset, contacts_);
-}
+control::RobotState Simulation::state() const { return robot_->state(); }
 
 }  // namespace vtloc::simulator

@@ -2,14 +2,14 @@
 // The simulated session: the world and the robot of libs/sim advanced one control period at a
 // time. The robot holds the last command it was given (robot/simulated_robot.h); the phases are
 // vtloc-controller's. Knows nothing of ports or clocks; the module publishes what a tick yields.
+#include <deque>
 #include <memory>
 #include <optional>
 
 #include "simulator_settings.h"
 #include "vtloc/control/robot.h"
-#include "vtloc/robot/encoder_velocity.h"
 #include "vtloc/robot/robot_messages.h"
-#include "vtloc/sim/contact_sensor.h"
+#include "vtloc/robot/simulated_robot_loop.h"
 
 namespace vtloc::simulator {
 
@@ -47,14 +47,14 @@ class Simulation {
  private:
   SimulatorSettings settings_;
   std::unique_ptr<sim::World> world_;
-  std::unique_ptr<sim::ContactSensor> contact_sensor_;
+  std::unique_ptr<robot::SimulatedRobot> robot_;  // encoders, skin, encoder velocity
   std::unique_ptr<sim::ThesisCloud> thesis_cloud_;
   std::unique_ptr<sim::DepthCamera> camera_;
   std::optional<control::RobotCommand> command_;
   double command_time_ = 0.0;
-  sim::Contacts contacts_;
-  robot::EncoderVelocity encoder_velocity_;  // the state's velocity from the encoders
   double next_camera_ = 0.0;
+  /// Captured clouds waiting for the camera's latency to pass (sim::WorldErrors::camera_latency).
+  std::deque<sim::PointCloud> in_flight_;
   double next_ground_truth_ = 0.0;
 };
 

@@ -21,8 +21,11 @@ geometry::Vector3 vec3(const ports::SettingsReader& r, const std::string& key,
 
 SimulatorSettings read_settings(const ResourceFinder& rf) {
   rf.validateKeys({"name", "object", "mass", "seed", "perturbation", "period", "real_time_factor",
-                   "fast_step", "control_period", "ground_truth_period", "cloud", "camera",
-                   "robot"});
+                   "fast_step", "control_period", "ground_truth_period", "cloud", "camera", "robot",
+                   "world"});
+  std::vector<std::string> world_keys = {"preset", "errors"};
+  for (const auto& k : sim::world_error_keys()) world_keys.push_back(k.name);
+  rf.validateGroup("world", world_keys);
   rf.validateGroup("robot", {"yaw_offset_deg", "wrist_offset", "command_timeout"});
   rf.validateGroup("cloud", {"mode", "points", "noise", "period", "observer", "occlusion"});
   rf.validateGroup("camera", {"width", "height", "fov_deg", "noise", "outliers", "eye", "target"});
@@ -79,6 +82,40 @@ SimulatorSettings read_settings(const ResourceFinder& rf) {
     s.camera.pose = sim::look_at(eye, target);
   } catch (const std::exception& e) {
     cam.fail("eye", std::string("and target: ") + e.what());
+  }
+
+  const auto world_rf = rf.findNestedResourceFinder("world");
+  const ports::SettingsReader world(world_rf, "world");
+  s.errors = world.choice("preset", "ideal", {"ideal", "robot"}) == "robot"
+                 ? sim::WorldErrors::robot()
+                 : sim::WorldErrors::ideal();
+  if (world_rf.check("errors")) {
+    std::vector<sim::ErrorCategory> on;
+    const ports::Bottle list = world_rf.findGroup("errors");  // errors encoders skin ...
+    for (std::size_t i = 1; i < list.size(); ++i) {
+      const std::string name = list.get(i).asString();
+      if (name == "none") continue;
+      try {
+        on.push_back(sim::error_category_from_string(name));
+      } catch (const std::exception& e) {
+        world.fail("errors", e.what());
+      }
+    }
+    s.errors = sim::WorldErrors::only(on);
+  }
+  for (const auto& k : sim::world_error_keys()) {
+    if (!world_rf.check(k.name)) continue;
+    const double value = world.finite_numbers(k.name, {0.0})[0];
+    try {
+      sim::set_world_error(s.errors, k.name, value);
+    } catch (const std::exception& e) {
+      world.fail(k.name, e.what());
+    }
+  }
+  try {
+    s.errors.validate();
+  } catch (const std::exception& e) {
+    world.fail("preset", e.what());
   }
   return s;
 }

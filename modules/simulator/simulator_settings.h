@@ -6,6 +6,7 @@
 #include "vtloc/ports/resource_finder.h"
 #include "vtloc/sim/depth_camera.h"
 #include "vtloc/sim/thesis_cloud.h"
+#include "vtloc/sim/world_errors.h"
 
 namespace vtloc::simulator {
 
@@ -34,6 +35,9 @@ struct SimulatorSettings {
   sim::ThesisCloudConfig thesis;  // [cloud]
   sim::DepthCameraConfig camera;  // [camera]
   double camera_period = 0.5;
+  /// [world]: the world's errors (sim::WorldErrors): `preset ideal|robot`, `errors LIST`, and
+  /// each value by its key.
+  sim::WorldErrors errors = sim::WorldErrors::ideal();
 };
 
 /// Throws ports::ConfigError (file, line, key, "did you mean") on unknown keys or bad values.

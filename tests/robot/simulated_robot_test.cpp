@@ -20,7 +20,9 @@ TEST(SimulatedRobot, EncoderOffsetsApplyToTheStateAndAreUndoneForCommands) {
   sim::Contacts contacts;
   contacts.fingertips.push_back({});
   contacts.fingertips.back().finger = sim::Finger::ring;
-  const control::RobotState s = simulated_state(world, offset, contacts);
+  SimulatedEncoders encoders(offset);
+  encoders.update(world);
+  const control::RobotState s = simulated_state(world, encoders, contacts);
   EXPECT_EQ(s.time, world.time());
   EXPECT_LT((s.wrist.position - (q.wrist + offset.wrist)).norm(), 1e-12);
   EXPECT_NEAR(control::wrist_yaw(s.wrist), q.yaw + 0.1, 1e-12);
@@ -34,7 +36,7 @@ TEST(SimulatedRobot, EncoderOffsetsApplyToTheStateAndAreUndoneForCommands) {
   hold.wrist = s.wrist;
   hold.fingers = s.fingers;
   hold.angular_velocity = {0.3, -0.2, 0.5};  // tilt rates have no joint: only z is kept
-  const sim::HandCommand c = simulated_command(hold, world, offset);
+  const sim::HandCommand c = simulated_command(hold, encoders);
   EXPECT_LT((c.position.wrist - q.wrist).norm(), 1e-12);
   EXPECT_NEAR(c.position.yaw, q.yaw, 1e-12);
   EXPECT_NEAR(c.position.finger(sim::Finger::middle)[1], q.finger(sim::Finger::middle)[1], 1e-12);

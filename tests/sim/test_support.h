@@ -52,11 +52,12 @@ struct Rig {
   /// The 100 Hz loop until the controller is idle or `limit` seconds pass.
   void run(double limit) {
     const double end = world.time() + limit;
+    robot::SimulatedEncoders encoders(sensor.config().encoder_offset);
     while (world.time() < end) {
-      contacts = sensor.read(world);
-      const HandJoints& offset = sensor.config().encoder_offset;
-      last = controller.update(robot::simulated_state(world, offset, contacts));
-      world.set_hand_command(robot::simulated_command(last.command, world, offset));
+      encoders.update(world);
+      contacts = sensor.read(world, encoders.reading());
+      last = controller.update(robot::simulated_state(world, encoders, contacts));
+      world.set_hand_command(robot::simulated_command(last.command, encoders));
       world.step(5);
       if (controller.idle()) break;
     }

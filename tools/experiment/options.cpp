@@ -1,9 +1,14 @@
 #include "options.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cstdio>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
+#include <vector>
+
+#include "vtloc/ports/ini_suggest.h"
 
 namespace vtloc::experiment {
 
@@ -40,6 +45,18 @@ usage: vtloc-experiment --scenario translation|rotation
 options:
   --object-size L    rescale the object so that its largest side is L metres (mesh files often
                      come in other units)
+  --world robot|ideal
+                     the simulated world's errors (default robot: every category below but
+                     extrinsics at its cited default, conf/README.md; ideal: none, the thesis's
+                     perfect world)
+  --errors LIST      the ideal world with only these categories on (comma separated: encoders,
+                     controller, object, skin, camera, extrinsics; none = ideal)
+  --world-set K=V    set one value of the world's errors (the keys of simulator.ini's [world]
+                     group, conf/README.md); repeatable, applied after --world and --errors
+  --input measured|commanded
+                     the filters' input: the hand's motion from its encoders' readings (default
+                     when the encoder errors are on, as on a real robot) or the commanded
+                     fingertip velocity (default otherwise)
   --mismatch-deg A   kinematic offset of the wrist yaw encoder (deg) (default 0)
   --mismatch-frame hand|root
                      corrected filter: the offset moves with the hand (default) or is fixed in
@@ -52,8 +69,9 @@ options:
   --clouds N         clouds used for visual localisation (default 4)
   --cloud thesis|depth
                      thesis: 100 points on the faces facing the thesis observer, sigma 5.5 mm
-                     (default); depth: the ray-cast depth camera in the head (160 x 120,
-                     occlusion by the hand, sigma 2 mm, segmented by the geom each ray hits)
+                     (default without the camera errors); depth: the ray-cast depth camera in
+                     the head (160 x 120, occlusion by the hand, segmented by the geom each ray
+                     hits; sigma 2 mm, or the RGB-D errors when on: the default then)
   --localize-steps N filter steps of the localiser over the clouds (default 30)
   --perturbation F   scale of the initial pose perturbation, 0 = exact thesis pose (default 1:
                      +-2 cm in x and y, +-10 deg in yaw)
@@ -135,6 +153,8 @@ FilterKind parse_filter(const std::string& name) {
 std::optional<Options> parse_options(int argc, char** argv) {
   Options o;
   bool have_scenario = false, have_filter = false, have_object = false;
+  std::optional<bool> measured_input, depth_camera;
+  std::vector<std::pair<std::string, double>> world_values;
   for (int i = 1; i < argc; ++i) {
     const std::string flag = argv[i];
     auto value = [&]() -> std::string {
@@ -183,6 +203,42 @@ std::optional<Options> parse_options(int argc, char** argv) {
     } else if (flag == "--mismatch-deg") {
       o.mismatch_deg = parse_number<double>(flag, value());
       if (std::abs(o.mismatch_deg) > 45) throw std::invalid_argument("--mismatch-deg: |A| <= 45");
+    } else if (flag == "--world") {
+      const std::string v = value();
+      if (v == "robot") {
+        o.world = sim::WorldErrors::robot();
+      } else if (v == "ideal") {
+        o.world = sim::WorldErrors::ideal();
+      } else {
+        throw std::invalid_argument("--world: expected robot or ideal, got '" + v + "'");
+      }
+      o.world_name = v;
+    } else if (flag == "--errors") {
+      const std::string v = value();
+      std::vector<sim::ErrorCategory> on;
+      if (v != "none") {
+        std::stringstream list(v);
+        for (std::string name; std::getline(list, name, ',');) {
+          try {
+            on.push_back(sim::error_category_from_string(name));
+          } catch (const std::exception& e) {
+            throw std::invalid_argument(std::string("--errors: ") + e.what());
+          }
+        }
+      }
+      o.world = sim::WorldErrors::only(on);
+      o.world_name = v == "none" ? "ideal" : v;
+    } else if (flag == "--world-set") {
+      const std::string v = value();
+      const auto eq = v.find('=');
+      if (eq == std::string::npos || eq == 0)
+        throw std::invalid_argument("--world-set: expected KEY=VALUE, got '" + v + "'");
+      world_values.emplace_back(v.substr(0, eq), parse_number<double>(flag, v.substr(eq + 1)));
+    } else if (flag == "--input") {
+      const std::string v = value();
+      if (v != "measured" && v != "commanded")
+        throw std::invalid_argument("--input: expected measured or commanded, got '" + v + "'");
+      measured_input = v == "measured";
     } else if (flag == "--trials") {
       o.trials = parse_number<int>(flag, value());
       if (o.trials < 1) throw std::invalid_argument("--trials: must be >= 1");
@@ -204,7 +260,7 @@ std::optional<Options> parse_options(int argc, char** argv) {
       if (v != "thesis" && v != "depth") {
         throw std::invalid_argument("--cloud: expected thesis or depth, got '" + v + "'");
       }
-      o.depth_camera = v == "depth";
+      depth_camera = v == "depth";
     } else if (flag == "--localize-steps") {
       o.localize_steps = parse_number<int>(flag, value());
       if (o.localize_steps < 1) throw std::invalid_argument("--localize-steps: must be >= 1");
@@ -275,6 +331,25 @@ std::optional<Options> parse_options(int argc, char** argv) {
       throw std::invalid_argument("unknown option '" + flag + "' (see --help)");
     }
   }
+  std::vector<std::string> world_keys;
+  for (const auto& k : sim::world_error_keys()) world_keys.push_back(k.name);
+  for (const auto& [key, v] : world_values) {
+    try {
+      sim::set_world_error(o.world, key, v);
+    } catch (const std::exception& e) {
+      const bool known = std::find(world_keys.begin(), world_keys.end(), key) != world_keys.end();
+      throw std::invalid_argument(std::string("--world-set: ") + e.what() +
+                                  (known ? std::string() : ports::did_you_mean(key, world_keys)));
+    }
+    o.world_name += "+" + key;
+  }
+  try {
+    o.world.validate();
+  } catch (const std::exception& e) {
+    throw std::invalid_argument(std::string("--world-set: ") + e.what());
+  }
+  o.measured_input = measured_input.value_or(o.world.encoders_on());
+  o.depth_camera = depth_camera.value_or(o.world.camera_on());
   if (!have_scenario) throw std::invalid_argument("--scenario is required (see --help)");
   if (!have_filter) throw std::invalid_argument("--filter is required (see --help)");
   if (!have_object) throw std::invalid_argument("--object is required (see --help)");
@@ -287,7 +362,8 @@ std::optional<Options> parse_options(int argc, char** argv) {
         o.filters != std::vector<FilterKind>{FilterKind::corrected})
       refuse("the daemons run one tracking filter: use --filter standard or corrected");
     if (o.object != "box" && o.object != "thesis_box") refuse("only --object box for now");
-    if (o.depth_camera) refuse("--cloud depth is not mirrored by the simulator's camera yet");
+    if (o.depth_camera && !o.world.camera_on())
+      refuse("--cloud depth without the camera errors is not mirrored by the simulator yet");
     if (o.start_from_truth) refuse("--start truth needs the true pose inside the filter");
     if (!o.angular_input) refuse("--linear-input is not a robot state the simulator publishes");
     if (o.velocity_bias != 0.0) refuse("--velocity-bias is not a robot error the simulator has");

@@ -8,6 +8,7 @@
 #include "vtloc/control/hand_controller.h"
 #include "vtloc/mupf/mismatch_correction.h"
 #include "vtloc/mupf/tracking_setup.h"
+#include "vtloc/sim/world_errors.h"
 
 namespace vtloc::experiment {
 
@@ -35,8 +36,15 @@ struct Options {
   int particles = mupf::TrackingSetup{}.particles;
   int clouds = 4;             // clouds (0.5 s apart) for visual localisation
   bool depth_camera = false;  // ray-cast depth camera instead of the thesis cloud
-  int localize_steps = 30;    // filter steps of the static localiser over the clouds
-  double perturbation = 1;    // scale of the per-trial random initial-pose perturbation
+  /// The world's errors (sim::WorldErrors): --world robot (default) or ideal, --errors LIST,
+  /// --world-set KEY=VALUE; `world_name` says which for the summary.
+  sim::WorldErrors world = sim::WorldErrors::robot();
+  std::string world_name = "robot";
+  /// The filters' input: the hand's motion as its encoders measured it (default when the
+  /// encoder errors are on) or the commanded fingertip velocity (the ideal world's default).
+  bool measured_input = true;
+  int localize_steps = 30;  // filter steps of the static localiser over the clouds
+  double perturbation = 1;  // scale of the per-trial random initial-pose perturbation
   bool quiet = false;
   /// Run each trial through the daemons (through_modules.h); the simulator's real-time factor.
   bool through_modules = false;

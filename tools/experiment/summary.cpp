@@ -123,13 +123,14 @@ std::string format_table(const RunSummary& s) {
   std::string out;
   char line[512];
   std::snprintf(line, sizeof line,
-                "scenario %s, object %s, mismatch %.1f deg, %d trials (seed %llu): "
-                "localisation success %.0f %%, approach success %.0f %%, median step %.2f ms, "
-                "physics real-time factor %.1f\n",
-                to_string(s.options.scenario), s.options.object.c_str(), s.options.mismatch_deg,
-                s.trials, static_cast<unsigned long long>(s.options.seed),
-                100 * s.localization_success_rate, 100 * s.approach_success_rate, s.median_step_ms,
-                s.real_time_factor);
+                "scenario %s, object %s, world %s (input %s, %s clouds), mismatch %.1f deg, %d "
+                "trials (seed %llu): localisation success %.0f %%, approach success %.0f %%, "
+                "median step %.2f ms, physics real-time factor %.1f\n",
+                to_string(s.options.scenario), s.options.object.c_str(),
+                s.options.world_name.c_str(), s.options.measured_input ? "measured" : "commanded",
+                s.options.depth_camera ? "camera" : "thesis", s.options.mismatch_deg, s.trials,
+                static_cast<unsigned long long>(s.options.seed), 100 * s.localization_success_rate,
+                100 * s.approach_success_rate, s.median_step_ms, s.real_time_factor);
   out += line;
   std::snprintf(line, sizeof line, "%-16s %-13s %6s | %8s %8s %8s | %8s %8s %8s | %8s %8s\n",
                 "filter", "phase", "steps", "t_med_mm", "t_rms_mm", "t_max_mm", "r_med_deg",
@@ -175,6 +176,12 @@ nlohmann::json to_json(const RunSummary& s) {
   j["scenario"] = to_string(s.options.scenario);
   j["object"] = s.options.object;
   j["mismatch_deg"] = s.options.mismatch_deg;
+  j["world"] = s.options.world_name;
+  j["input"] = s.options.measured_input ? "measured" : "commanded";
+  j["cloud"] = s.options.depth_camera ? "camera" : "thesis";
+  j["world_errors"] = nlohmann::json::object();
+  for (const auto& k : sim::world_error_keys())
+    j["world_errors"][k.name] = sim::get_world_error(s.options.world, k.name);
   j["seed"] = s.options.seed;
   j["particles"] = s.options.particles;
   j["approach_success_rate"] = s.approach_success_rate;

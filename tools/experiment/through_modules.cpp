@@ -95,20 +95,23 @@ std::string localizer_ini(const Options& o, std::uint64_t seed, const fs::path& 
     << num(t.start_position_sigma) << "\ninit_rotation_sigma_deg "
     << num(t.start_rotation_sigma * 180.0 / std::numbers::pi) << "\nprocess_noise "
     << list(t.process_noise) << "\npush_cross_noise_ratio " << num(t.push_cross_noise_ratio)
-    << "\nresample_threshold " << num(t.resample_threshold) << "\nestimate "
-    << (t.mean_estimate ? "mean" : "map") << "\n\n[matching]\nframe "
-    << mupf::to_string(o.mismatch_frame) << "\n";
+    << "\npush_window " << num(t.push_window) << "\nresample_threshold "
+    << num(t.resample_threshold) << "\nestimate " << (t.mean_estimate ? "mean" : "map")
+    << "\n\n[matching]\nframe " << mupf::to_string(o.mismatch_frame) << "\n";
   return s.str();
 }
 
 /// The simulator's: the in-process trial's world (thesis scene, seeded perturbation, encoder
-/// offset, thesis clouds every 0.5 s, the 10 ms control period).
+/// offset, the world's errors, thesis or camera clouds every 0.5 s, the 10 ms control period).
 std::string simulator_ini(const Options& o, std::uint64_t seed, double mass) {
   std::ostringstream s;
   s << "// written by vtloc-experiment --through-modules\nobject thesis_box\nmass " << num(mass)
     << "\nseed " << seed << "\nperturbation " << num(o.perturbation) << "\nreal_time_factor "
     << num(o.real_time_factor) << "\ncontrol_period 0.01\nground_truth_period 0.01\n\n[robot]\n"
-    << "yaw_offset_deg " << num(o.mismatch_deg) << "\n\n[cloud]\nmode thesis\nperiod 0.5\n";
+    << "yaw_offset_deg " << num(o.mismatch_deg) << "\n\n[cloud]\nmode "
+    << (o.depth_camera ? "camera" : "thesis") << "\nperiod 0.5\n\n[world]\npreset ideal\n";
+  for (const auto& k : sim::world_error_keys())
+    s << k.name << ' ' << num(sim::get_world_error(o.world, k.name)) << '\n';
   return s.str();
 }
 

@@ -11,10 +11,11 @@
 #include "vtloc/geometry/object_library.h"
 #include "vtloc/mupf/localization_setup.h"
 #include "vtloc/mupf/prior.h"
-#include "vtloc/robot/simulated_robot.h"
+#include "vtloc/robot/simulated_robot_loop.h"
 #include "vtloc/sim/contact_sensor.h"
 #include "vtloc/sim/depth_camera.h"
 #include "vtloc/sim/thesis_cloud.h"
+#include "vtloc/sim/world_errors.h"
 
 namespace vtloc::experiment {
 
@@ -27,25 +28,22 @@ double seconds_since(Clock::time_point t) {
 
 constexpr double kControlPeriod = 0.01;  // s: controller, contacts and tactile steps at 100 Hz
 
-/// The closed loop of world, contact sensor and controller, advanced one control period at a time.
-/// The controller sees the robot as vtloc-controller does: encoder state, touch flags.
+/// The closed loop of the simulated robot and the controller, advanced one control period at a
+/// time. The controller sees the robot as vtloc-controller does: encoder state, touch flags.
 struct Loop {
-  sim::World& world;
-  sim::ContactSensor& sensor;
+  robot::SimulatedRobot& robot;
   control::HandController& controller;
   TrialRecord& record;
   double physics_s = 0.0;
   control::ControlOutput out;
-  sim::Contacts contacts;
+  const sim::Contacts& contacts() const { return robot.contacts(); }
 
   void period() {
     const auto t0 = Clock::now();
-    const sim::HandJoints& offset = sensor.config().encoder_offset;
-    out = controller.update(robot::simulated_state(world, offset, contacts));
-    world.set_hand_command(robot::simulated_command(out.command, world, offset));
-    world.run_until(world.time() + kControlPeriod);
-    contacts = sensor.read(world);
-    if (!contacts.fingertips.empty()) record.contacts.push_back(contacts);
+    out = controller.update(robot.state());
+    robot.command(out.command);
+    robot.advance(kControlPeriod);
+    if (!contacts().fingertips.empty()) record.contacts.push_back(contacts());
     physics_s += seconds_since(t0);
   }
 };
@@ -75,19 +73,25 @@ TrialRecord run_trial(const Options& options, const ObjectModel& object, int ind
   record.seed = options.seed + static_cast<std::uint64_t>(index);
 
   // The world: the thesis pose, perturbed per trial.
+  // The world: the thesis pose, perturbed per trial, with the errors of --world (per-trial
+  // friction drawn from the trial's seed).
   sim::Scenario scenario = sim::thesis_scenario(object.mesh, object.mass);
   scenario.object.layered_collision = options.layered_collision;
   sim::perturb_thesis_pose(scenario, record.seed, options.perturbation);
+  sim::apply_world_errors(options.world, record.seed, scenario);
   sim::World world(scenario);
   sim::ContactSensorConfig sensing;
   sensing.encoder_offset.yaw = options.mismatch_deg * std::numbers::pi / 180.0;
-  sim::ContactSensor sensor(world, sensing);
+  sim::apply_skin_errors(options.world, sensing);
+  robot::SimulatedRobot robot(world, sensing, options.world.encoders, record.seed);
   control::ControllerConfig control_config;
   control_config.drag_along_face_normal = options.drag_along_normal;
   control::HandController controller(scenario.hand.geometry, control_config, object.mesh);
   sim::ThesisCloud thesis_cloud({}, record.seed ^ 0x9e3779b97f4a7c15ULL);
-  sim::DepthCamera depth_camera({}, record.seed ^ 0x5851f42d4c957f2dULL);
-  Loop loop{world, sensor, controller, record, 0.0, {}, {}};
+  sim::DepthCameraConfig camera_config;
+  sim::apply_camera_errors(options.world, camera_config);
+  sim::DepthCamera depth_camera(camera_config, record.seed ^ 0x5851f42d4c957f2dULL);
+  Loop loop{robot, controller, record, 0.0, {}};
 
   // The library's object model on the exact backend (the daemon's default is the grid).
   mupf::BackendSetup exact;
@@ -173,7 +177,7 @@ TrialRecord run_trial(const Options& options, const ObjectModel& object, int ind
       const double end = world.time() + start.matching.duration;
       while (world.time() < end - 1e-9) {
         loop.period();
-        const auto points = measured_points(loop.contacts);
+        const auto points = measured_points(loop.contacts());
         if (points.size() < start.matching.min_contacts) continue;
         for (auto& f : filters) {
           if (f->kind() != FilterKind::corrected) continue;
@@ -197,12 +201,13 @@ TrialRecord run_trial(const Options& options, const ObjectModel& object, int ind
         record.matched_yaw_deg = axis.z() * 180.0 / std::numbers::pi;
         record.kinematic_yaw_deg = -options.mismatch_deg;
         double sum = 0.0;
-        const auto points = measured_points(loop.contacts);
+        const auto points = measured_points(loop.contacts());
         for (const Vector3& p : points) sum += (c->transform(p) - undo.transform(p)).norm();
         record.matched_residual_mm = points.empty() ? 0.0 : 1000.0 * sum / points.size();
       }
     }
-    // Push or rotation with tactile tracking; the input is the commanded fingertip velocity.
+    // Push or rotation with tactile tracking; the input is the commanded fingertip velocity, or
+    // the hand's motion as its encoders measured it (--input measured).
     if (rotation) {
       controller.rotate(estimate);
     } else {
@@ -212,7 +217,13 @@ TrialRecord run_trial(const Options& options, const ObjectModel& object, int ind
     const double input_gain = 1.0 + options.velocity_bias;  // the filters' input only
     do {
       loop.period();
-      if (options.angular_input && loop.out.angular_velocity.squaredNorm() > 0.0) {
+      if (options.measured_input) {
+        // The encoders' velocity over the period just run, about the wrist where it began: the
+        // rigid motion the encoders saw (what vtloc-simulator publishes on velocity:o).
+        const control::RobotState& s = robot.state();
+        input.set_velocity(input_gain * s.linear_velocity, input_gain * s.angular_velocity,
+                           robot.velocity_pivot());
+      } else if (options.angular_input && loop.out.angular_velocity.squaredNorm() > 0.0) {
         // The hand turns about a fixed vertical through the pivot: the rigid motion is that
         // rotation alone (the fingertip's own velocity is a consequence of it, not an extra
         // translation on top of it).
@@ -221,7 +232,7 @@ TrialRecord run_trial(const Options& options, const ObjectModel& object, int ind
         input.set_velocity(input_gain * loop.out.fingertip_velocity);
       }
       input.advance(kControlPeriod);
-      const auto points = measured_points(loop.contacts);
+      const auto points = measured_points(loop.contacts());
       if (points.size() < 2) continue;  // skipped step: the input keeps accumulating
       const mupf::MotionInput u = input.take();
       for (auto& f : filters) {

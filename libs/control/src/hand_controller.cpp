@@ -196,9 +196,10 @@ void HandController::close_fingers(double dt, const std::array<bool, kFingerCoun
     const auto i = static_cast<std::size_t>(f);
     auto& target = ref_.position.flexion[i];
     if (latch && (latched_[i] || exhausted_[i])) continue;
+    touch_count_[i] = touching[i] ? touch_count_[i] + 1 : 0;
     if (touching[i]) {
       // Stop where the finger touches and press slightly: the servo's spring is the grip.
-      if (latch) {
+      if (latch && touch_count_[i] >= config_.touch_confirm) {
         latched_[i] = true;
         for (int l = 0; l < 2; ++l) target[l] = encoders.flexion[i][l] + config_.press;
       }
@@ -250,6 +251,7 @@ void HandController::start_pending(double time, const HandJoints& encoders) {
         ref_.position.finger(f) = {config_.open_flexion, config_.open_flexion};
       }
       latched_.fill(false);
+      touch_count_.fill(0);
       exhausted_.fill(false);
       approach_done_ = false;
       phase_ = Phase::approach_arm;

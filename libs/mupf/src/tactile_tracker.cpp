@@ -48,12 +48,32 @@ StepResult TactileTracker::match(const std::vector<geometry::Vector3>& raw,
   return r;
 }
 
+MotionInput TactileTracker::recent_motion(const MotionInput& input) {
+  recent_.push_back(input);
+  double span = 0.0;
+  for (const MotionInput& u : recent_) span += u.dt;
+  while (recent_.size() > 1 && span - recent_.front().dt >= options_.push_window) {
+    span -= recent_.front().dt;
+    recent_.pop_front();
+  }
+  MotionInput window;
+  for (const MotionInput& u : recent_) {
+    window.displacement = u.displacement * window.displacement;
+    window.dt += u.dt;
+  }
+  return window;
+}
+
 StepResult TactileTracker::track(const std::vector<geometry::Vector3>& raw,
                                  const MotionInput& given) {
   MotionInput input = given;
-  if (!input.process_noise)
-    input.process_noise = push_aligned_noise(main_.core().config().process_noise,
-                                             options_.push_cross_noise_ratio, input);
+  const MotionInput recent = recent_motion(given);
+  if (!input.process_noise) {
+    // The push's direction from the recent motion, the noise for this step's dt.
+    const auto q = push_aligned_noise(main_.core().config().process_noise,
+                                      options_.push_cross_noise_ratio, recent);
+    input.process_noise = q;
+  }
   if (correction_.known()) {
     // A root-frame correction does not depend on the auxiliary estimate any more.
     if (correction_.frame() == MismatchFrame::hand) aux_.step(tactile_step(raw, input));

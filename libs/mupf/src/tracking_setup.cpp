@@ -45,6 +45,8 @@ TactileTracker make_tactile_tracker(const FilterConfig& model, const TrackingSet
                                     const geometry::Pose& start, bool corrected) {
   if (!(tracking.push_cross_noise_ratio >= 0.0))
     throw std::invalid_argument("tracking: push_cross_noise_ratio must be >= 0");
+  if (!(tracking.push_window >= 0.0 && tracking.push_window <= 10.0))
+    throw std::invalid_argument("tracking: push_window must be in [0, 10] s");
   FilterConfig config = tracking_filter_config(model, tracking);
   config.validate();
   TactileTrackerOptions options;
@@ -52,6 +54,7 @@ TactileTracker make_tactile_tracker(const FilterConfig& model, const TrackingSet
   options.mean_estimate = tracking.mean_estimate;
   options.mismatch_frame = matching.frame;
   options.push_cross_noise_ratio = tracking.push_cross_noise_ratio;
+  options.push_window = tracking.push_window;
   return TactileTracker(
       config, std::move(backend), start,
       particles_around(start, config.particles, tracking.start_position_sigma,

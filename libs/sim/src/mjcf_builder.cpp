@@ -71,7 +71,8 @@ void write_finger(std::ostringstream& x, const Scenario& s, Finger f) {
   };
   auto capsule = [&](double length) {
     x << "<geom type=\"capsule\" fromto=\"0 0 0 " << -length << " 0 0\" size=\"" << h.phalanx_radius
-      << "\" mass=\"" << h.phalanx_mass << "\" contype=\"" << kHandContype
+      << "\" mass=\"" << h.phalanx_mass << "\" friction=\"" << c.fingertip_friction
+      << " 0.005 0.0001\" contype=\"" << kHandContype
       << "\" conaffinity=\"0\" rgba=\"0.8 0.7 0.6 1\"/>\n";
   };
   x << "        <body name=\"" << name << "_proximal\" pos=\"" << vec(g.base) << "\">\n          ";
@@ -85,7 +86,8 @@ void write_finger(std::ostringstream& x, const Scenario& s, Finger f) {
   capsule(g.distal_length);
   x << "            <geom name=\"" << tip_geom_name(f) << "\" type=\"sphere\" pos=\""
     << -g.distal_length << " 0 0\" size=\"" << h.tip_radius << "\" mass=\"" << h.tip_mass
-    << "\" contype=\"" << kHandContype << "\" conaffinity=\"0\" rgba=\"0.9 0.5 0.3 1\"/>\n";
+    << "\" friction=\"" << c.fingertip_friction << " 0.005 0.0001\" contype=\"" << kHandContype
+    << "\" conaffinity=\"0\" rgba=\"0.9 0.5 0.3 1\"/>\n";
   x << "          </body>\n        </body>\n";
 }
 

@@ -1,5 +1,6 @@
 #include "vtloc/sim/world.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <memory>
@@ -124,8 +125,28 @@ World::World(Scenario scenario) : impl_(std::make_unique<Impl>()) {
   }
   w.first_actuator_pos = require_id(m, mjOBJ_ACTUATOR, "wrist_x_pos");
 
+  const int table = require_id(m, mjOBJ_GEOM, detail::kTableGeom);
+  for (int p = 0; p < m->npair; ++p) {
+    if (m->pair_geom1[p] == table || m->pair_geom2[p] == table) w.table_pairs.push_back(p);
+  }
+  const TableConfig& t = w.scenario.table;
+  if (t.friction_variation < 0 || !(t.friction_length > 0) || t.static_friction_ratio < 1 ||
+      t.stick_speed < 0 || w.scenario.hand.reference_lag < 0 ||
+      w.scenario.hand.tracking_error < 0 || !(w.scenario.hand.tracking_error_time > 0)) {
+    throw std::invalid_argument(
+        "sim: friction_variation >= 0, friction_length > 0, static_friction_ratio >= 1, "
+        "stick_speed >= 0, reference_lag >= 0, tracking_error >= 0, tracking_error_time > 0");
+  }
+  w.friction_model = t.friction_variation > 0 || t.static_friction_ratio > 1;
+  // Independent streams of the one world seed.
+  w.friction_field =
+      detail::FrictionField(t.friction_length, w.scenario.seed ^ 0x243f6a8885a308d3ULL);
+  w.reference = std::make_unique<detail::ControllerReference>(
+      w.scenario.hand, w.scenario.seed ^ 0x13198a2e03707344ULL);
+
   w.write_joints(w.data, w.scenario.hand.initial);
   w.command.position = w.scenario.hand.initial;
+  w.reference->reset(w.command);
   mj_forward(w.model, w.data);
   if (w.scenario.record_ground_truth) w.ground_truth.push_back({0.0, w.object_pose_now()});
 }
@@ -139,11 +160,10 @@ const std::string& World::mjcf() const { return impl_->xml; }
 double World::time() const { return impl_->data->time; }
 double World::timestep() const { return impl_->model->opt.timestep; }
 
-void World::step(int steps) {
-  Impl& w = *impl_;
-  mjData* d = w.data;
-  const HandCommand& c = w.command;
-  const int a = w.first_actuator_pos;
+void World::Impl::set_controls() {
+  const HandCommand& c = reference->follow(command, model->opt.timestep);
+  mjData* d = data;
+  const int a = first_actuator_pos;
   for (int i = 0; i < 3; ++i) {
     d->ctrl[a + i] = c.position.wrist[i];
     d->ctrl[a + 4 + i] = c.wrist_velocity[i];
@@ -154,7 +174,33 @@ void World::step(int steps) {
     for (int l = 0; l < 2; ++l)
       d->ctrl[a + 8 + 2 * static_cast<int>(f) + l] = c.position.flexion[f][l];
   }
+}
+
+void World::Impl::set_table_friction() {
+  if (!friction_model) return;
+  const TableConfig& t = scenario.table;
+  const mjtNum* q = data->qpos + object_qpos;  // world frame
+  const Vector3 local = Vector3(q[0], q[1], q[2]) - t.top_centre_world;
+  double mu = t.friction *
+              std::max(0.05, 1.0 + t.friction_variation * friction_field(local.x(), local.y()));
+  const mjtNum* v = data->qvel + object_dof;
+  if (std::hypot(v[0], v[1]) < t.stick_speed) mu *= t.static_friction_ratio;
+  for (int p : table_pairs) {
+    model->pair_friction[5 * p] = mu;
+    model->pair_friction[5 * p + 1] = mu;
+  }
+}
+
+double World::Impl::table_friction_now() const {
+  return table_pairs.empty() ? 0.0 : model->pair_friction[5 * table_pairs.front()];
+}
+
+void World::step(int steps) {
+  Impl& w = *impl_;
+  mjData* d = w.data;
   for (int s = 0; s < steps; ++s) {
+    w.set_controls();
+    w.set_table_friction();
     // mj_step1 has already run for the current state (constructor or previous iteration), so
     // qfrc_bias is the exact gravity and Coriolis load of the hand now, and positions, contacts
     // and geom poses read between steps all describe the same state.
@@ -217,5 +263,13 @@ Vector3 World::object_angular_velocity() const {
 const std::vector<TimedPose>& World::ground_truth() const { return impl_->ground_truth; }
 void World::clear_ground_truth() { impl_->ground_truth.clear(); }
 Pose World::root_in_world() const { return impl_->root_in_world; }
+void World::apply_object_force(const Vector3& force) {
+  const Vector3 f = impl_->root_in_world.orientation * force;
+  mjtNum* x = impl_->data->xfrc_applied + 6 * impl_->object_body;
+  for (int i = 0; i < 3; ++i) x[i] = f[i];
+}
+
+double World::table_friction() const { return impl_->table_friction_now(); }
+HandCommand World::servo_reference() const { return impl_->reference->last(); }
 
 }  // namespace vtloc::sim

@@ -3,10 +3,12 @@
 #include <mujoco/mujoco.h>
 
 #include <array>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "vtloc/sim/world.h"
+#include "world_models.h"
 
 namespace vtloc::sim {
 
@@ -40,6 +42,12 @@ struct World::Impl {
   int first_actuator_pos = 0;  // wrist pos (4), wrist vel (4), fingers (8)
   HandCommand command;
   std::vector<TimedPose> ground_truth;
+  /// The controller's lag and tracking error between `command` and the servos' references.
+  std::unique_ptr<detail::ControllerReference> reference;
+  /// Contact pairs of the table with the object (their friction follows the friction model).
+  std::vector<int> table_pairs;
+  detail::FrictionField friction_field;
+  bool friction_model = false;  // variation or stick–slip configured
 
   ~Impl();
 
@@ -55,6 +63,11 @@ struct World::Impl {
   /// Writes the hand joints into any mjData of this model.
   void write_joints(mjData* d, const HandJoints& joints) const;
   Pose object_pose_now() const;
+  /// The servos' references for this step: the command through the controller's model.
+  void set_controls();
+  /// The table's friction for this step: the field at the object's position, stick or slide.
+  void set_table_friction();
+  double table_friction_now() const;
 };
 
 }  // namespace vtloc::sim

@@ -39,11 +39,13 @@ std::string temp_dir(const std::string& name) {
   return dir.string();
 }
 
+// The ideal world unless `extra` says otherwise (a later --world wins).
 nlohmann::json run_json(const std::string& scenario, const std::string& filters,
                         const std::string& dir, const std::string& extra = "", int trials = 1) {
-  const Result r = run("--scenario " + scenario + " --filter " + filters +
-                       " --object box --trials " + std::to_string(trials) +
-                       " --seed 3 --json --quiet --no-plots --out " + dir + " " + extra);
+  const Result r =
+      run("--scenario " + scenario + " --filter " + filters + " --object box --trials " +
+          std::to_string(trials) + " --seed 3 --json --quiet --no-plots --world ideal --out " +
+          dir + " " + extra);
   EXPECT_EQ(r.status, 0);
   return nlohmann::json::parse(r.out);
 }
@@ -175,6 +177,14 @@ TEST(Experiment, BadInputFailsWithAReason) {
             0);
   EXPECT_NE(run("--scenario translation --filter standard --object box --velocity-bias x").status,
             0);
+  EXPECT_NE(run("--scenario translation --filter standard --object box --world real").status, 0);
+  EXPECT_NE(run("--scenario translation --filter standard --object box --errors skn").status, 0);
+  EXPECT_NE(
+      run("--scenario translation --filter standard --object box --world-set skin_miss=2").status,
+      0);
+  EXPECT_NE(
+      run("--scenario translation --filter standard --object box --world-set skin=0.1").status, 0);
+  EXPECT_NE(run("--scenario translation --filter standard --object box --input both").status, 0);
   EXPECT_EQ(run("--help").status, 0);
 }
 

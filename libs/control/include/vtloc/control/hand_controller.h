@@ -46,6 +46,9 @@ struct ControllerConfig {
   /// The approach succeeds when every finger touches or is fully closed without touching (it
   /// passed beside a narrow object), and at least this many touch.
   int min_touching = 2;
+  /// A finger latches once its skin has reported touch in this many consecutive updates (it
+  /// stops closing from the first): a single spurious reading of the skin does not stop it.
+  int touch_confirm = 3;
   // Approach geometry: the middle knuckle sits `knuckle_outset` beyond the far face (the palm
   // stays outside the object's footprint), high enough that the curling fingertip, which drops
   // about `contact_drop` below the knuckle before it comes back, meets the face at
@@ -166,7 +169,8 @@ class HandController {
   HandJoints home_;
   std::vector<ArmSegment> segments_;
   std::array<bool, kFingerCount> latched_{};
-  std::array<bool, kFingerCount> exhausted_{};  // closed to the limit without touching
+  std::array<int, kFingerCount> touch_count_{};  // consecutive touching updates per finger
+  std::array<bool, kFingerCount> exhausted_{};   // closed to the limit without touching
   MinimumJerk push_path_;
   ConstantVelocity pull_path_;
   VerticalRotation tip_rotation_, wrist_rotation_;

@@ -6,6 +6,7 @@
 // raw (kinematic) contacts while the hand holds still (match), and while tracking the raw contacts
 // are corrected into the visual frame (MismatchCorrection) before they reach the main filter.
 // Particles are point samples (FilterConfig::carry_covariance = false, see there).
+#include <deque>
 #include <memory>
 #include <vector>
 
@@ -26,6 +27,10 @@ struct TactileTrackerOptions {
   /// noise across the motion scaled by this ratio (push_aligned_noise, tracking_setup.h);
   /// 1 = the configured Q as it is.
   double push_cross_noise_ratio = 1.0;
+  /// Whether the hand pushes, and along which direction, is judged from its motion over the
+  /// last `push_window` seconds of input (0: the step's own): measured encoders quantise the
+  /// wrist, so one 10 ms step's direction can be tens of degrees off the push's.
+  double push_window = 0.3;
 };
 
 class TactileTracker {
@@ -56,9 +61,12 @@ class TactileTracker {
   const PointFilter& auxiliary() const { return aux_; }
 
  private:
+  /// The input of the last push_window seconds, this step's included.
+  MotionInput recent_motion(const MotionInput& input);
   const geometry::Pose& estimate_of(const PointFilter& f) const;
 
   TactileTrackerOptions options_;
+  std::deque<MotionInput> recent_;
   PointFilter main_;
   PointFilter aux_;
   geometry::Pose visual_;

@@ -32,6 +32,9 @@ struct TrackingSetup {
   /// on the pushed face cannot observe a drift across it (README, "push-aligned noise").
   /// 1 = isotropic, as in the thesis.
   double push_cross_noise_ratio = 0.01;
+  /// Seconds of recent input that decide whether the hand pushes and along which direction
+  /// (TactileTrackerOptions::push_window).
+  double push_window = 0.3;
   double resample_threshold = 0.5;  // resample when N_eff < threshold · N
   bool mean_estimate = true;        // the particles' weighted mean, or the Saha MAP
 };

@@ -34,6 +34,25 @@ struct DepthCameraConfig {
   double outlier_fraction = 0.0;  // fraction of object points moved along their ray
   double outlier_range = 0.05;    // outliers move by U(-range, range) along the ray (m)
   double max_range = 3.0;         // m
+  // An RGB-D sensor's errors (sim::WorldErrors, category camera; off by default), on the
+  // object's pixels:
+  /// Axial noise σ_z = base + quadratic · (z − reference)² along the optical axis (m) and
+  /// lateral noise of σ_px pixels (σ_L = σ_px · z / f), as Nguyen et al. (2012) measured.
+  double axial_noise_base = 0.0;
+  double axial_noise_quadratic = 0.0;  // 1/m
+  double axial_noise_reference = 0.4;  // m
+  double lateral_noise_px = 0.0;
+  /// Depth quantised in steps of depth_step · z² (disparity quantisation, Khoshelham and
+  /// Elberink 2012); 0 = none.
+  double depth_step = 0.0;  // 1/m
+  /// At a depth edge (a 4-neighbour nearer or farther by more than edge_jump) a pixel takes,
+  /// with this probability, a depth drawn between its own and the neighbour's (flying pixels).
+  double flying_pixels = 0.0;
+  double edge_jump = 0.02;  // m
+  double holes = 0.0;       // fraction of object pixels with no depth
+  /// The camera's pose as the robot believes it: points are expressed through `pose * error`
+  /// while the rays leave from `pose` (identity: exact extrinsics).
+  Pose extrinsics_error = Pose::identity();
 };
 
 enum class PixelLabel : std::uint8_t { none = 0, object = 1, hand = 2, scene = 3 };

@@ -16,6 +16,14 @@ struct TableConfig {
   double thickness = 0.03;
   /// Sliding friction of the object on the table (the thesis used 0.1 for the table).
   double friction = 0.1;
+  /// Relative RMS variation of the friction along the table (a smooth random field drawn from
+  /// Scenario::seed with this correlation length, m); 0 = uniform.
+  double friction_variation = 0.0;
+  double friction_length = 0.05;
+  /// Static over kinetic friction: while the object slides slower than `stick_speed` (m/s) the
+  /// table holds it with `friction × static_friction_ratio` (stick–slip when > 1).
+  double static_friction_ratio = 1.0;
+  double stick_speed = 0.002;
 };
 
 struct ObjectConfig {
@@ -53,6 +61,16 @@ struct HandConfig {
   double finger_armature = 2e-4;    // kg m^2
   double finger_max_torque = 0.3;   // N m
   bool gravity_compensation = true;
+  /// Friction of the fingertips (MuJoCo takes the larger of a fingertip's and the object's, so
+  /// the fingertips slide on the object only when both are low).
+  double fingertip_friction = 1.0;
+  /// The Cartesian controller: the wrist's reference follows the commanded one through a
+  /// first-order lag of this time constant (s; 0 = none), plus a slowly varying position error
+  /// (an Ornstein–Uhlenbeck process of σ `tracking_error` m and correlation `tracking_error_time`
+  /// s, drawn from Scenario::seed).
+  double reference_lag = 0.0;
+  double tracking_error = 0.0;
+  double tracking_error_time = 0.5;
 };
 
 struct Scenario {
@@ -64,6 +82,8 @@ struct Scenario {
   double timestep = 0.002;  // s
   /// Record the object's ground-truth pose at every physics step.
   bool record_ground_truth = true;
+  /// Seeds the world's own random models (the friction field, the controller's tracking error).
+  std::uint64_t seed = 1;
 };
 
 /// The thesis set-up with the given object: robot at (0, 0, 0.6) yaw pi in the world, table top

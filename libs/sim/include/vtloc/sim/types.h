@@ -41,7 +41,7 @@ struct FingertipContact {
   /// Fingertip sphere centre from the same (possibly offset) kinematics.
   Vector3 tip_centre = Vector3::Zero();
   /// Ground truth from the physics engine: contact position and normal (pointing from the object
-  /// into the fingertip), root frame.
+  /// into the fingertip), root frame; NaN and zero for a spurious reading of the skin.
   Vector3 true_point = Vector3::Zero();
   Vector3 true_normal = Vector3::Zero();
 };

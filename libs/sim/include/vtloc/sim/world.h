@@ -60,6 +60,14 @@ class World {
   void clear_ground_truth();
 
   Pose root_in_world() const;
+  /// An external force on the object's centre of mass (root frame, N), held until changed: a
+  /// disturbance, or a probe of the friction model.
+  void apply_object_force(const Vector3& force);
+  /// The object–table friction coefficient of the last step (TableConfig's friction model).
+  double table_friction() const;
+  /// The wrist references the servos tracked in the last step (the command through the
+  /// Cartesian controller's lag and tracking error, HandConfig).
+  HandCommand servo_reference() const;
 
   struct Impl;
   /// Internal access for the sensors of this library (not part of the stable API).
