@@ -398,5 +398,61 @@ TEST(SimulatorConfig, WrongKeyInTheFileIsOneLineErrorAndNonZeroExit) {
   EXPECT_NE(lines[0].find("sim.ini"), std::string::npos) << lines[0];
 }
 
+// [world]: a bad value or an unknown key of the world's errors is a one-line error naming it.
+TEST(SimulatorConfig, BadWorldErrorsAreOneLineErrorsNamingTheKey) {
+  ScratchDir dir("simulator-world");
+  for (const auto& [text, key] :
+       std::vector<std::pair<std::string, std::string>>{{"[world]\nskin_miss 2\n", "skin_miss"},
+                                                        {"[world]\nskin_mis 0.1\n", "skin_mis"},
+                                                        {"[world]\npreset real\n", "preset"},
+                                                        {"[world]\nerrors skin eyes\n", "eyes"}}) {
+    dir.write("sim.ini", "object thesis_box\n" + text);
+    const auto r = run_tool("vtloc-simulator", {"--from", dir.file("sim.ini")}, dir.path(), 30.0);
+    ASSERT_FALSE(r.signaled);
+    EXPECT_EQ(r.exit_code, 1) << text;
+    const auto lines = r.err_lines();
+    ASSERT_EQ(lines.size(), 1u) << r.err;
+    EXPECT_NE(lines[0].find(key), std::string::npos) << lines[0];
+  }
+}
+
+// The robot preset runs behind the same ports: the camera's first cloud (captured at the first
+// tick) arrives after the camera's latency, mostly on the box, and the state carries the
+// encoders' quantised wrist.
+TEST_F(SimulatorTest, TheRobotWorldRunsBehindTheSamePorts) {
+  ports::BufferedPort<ports::PointCloudXYZ> clouds;
+  clouds.open("/qa/cloud:i", options_);
+  ASSERT_NO_FATAL_FAILURE(start_simulator({"--real_time_factor", "1", "--seed", "8",
+                                           "--cloud::mode", "camera", "--world::preset", "robot"}));
+  connect("/vtloc-simulator/cloud:o", "/qa/cloud:i");
+  const ports::PointCloudXYZ* c = clouds.read(true);
+  ASSERT_NE(c, nullptr);
+  ports::Stamp stamp;
+  ASSERT_TRUE(clouds.getEnvelope(stamp));
+  EXPECT_GE(stamp.time, 0.1 - 1e-9);  // camera_latency
+  ASSERT_GT(c->points.size(), 100u);
+  const auto mesh = geometry::make_preset("thesis_box");
+  geometry::ExactBackend exact(mesh);
+  const Pose thesis = Pose::from_euler_zyx({-0.40, 0.0, -0.0725}, 2.17, 0, 0);
+  std::size_t near = 0;
+  for (const auto& p : c->points) {
+    const Vector3 q(p.x, p.y, p.z);
+    near += exact.closest(thesis.inverse_transform(q)).squared_distance < 0.005 * 0.005;
+  }
+  EXPECT_GT(near, 0.9 * c->points.size());  // flying pixels are the rest
+  ports::BufferedPort<ports::Bottle> state;
+  state.open("/qa/state:i", options_);
+  connect("/vtloc-simulator/right_hand/state:o", "/qa/state:i");
+  const ports::Bottle* s = state.read(true);
+  ASSERT_NE(s, nullptr);
+  const ports::Bottle wrist = s->findGroup("wrist");
+  ASSERT_EQ(wrist.size(), 8u);
+  const double step = 2.0 * std::acos(-1.0) / 4096.0 * 0.3;  // encoder_position_step
+  for (std::size_t i = 1; i <= 3; ++i) {
+    const double k = wrist.get(i).asFloat64() / step;
+    EXPECT_NEAR(k, std::round(k), 1e-6) << wrist.toString();
+  }
+}
+
 }  // namespace
 }  // namespace vtloc::test
