@@ -95,9 +95,10 @@ std::string localizer_ini(const Options& o, std::uint64_t seed, const fs::path& 
     << num(t.start_position_sigma) << "\ninit_rotation_sigma_deg "
     << num(t.start_rotation_sigma * 180.0 / std::numbers::pi) << "\nprocess_noise "
     << list(t.process_noise) << "\npush_cross_noise_ratio " << num(t.push_cross_noise_ratio)
-    << "\npush_window " << num(t.push_window) << "\nresample_threshold "
-    << num(t.resample_threshold) << "\nestimate " << (t.mean_estimate ? "mean" : "map")
-    << "\n\n[matching]\nframe " << mupf::to_string(o.mismatch_frame) << "\n";
+    << "\npush_window " << num(t.push_window) << "\ncontact_persistence " << t.contact_persistence
+    << "\nresample_threshold " << num(t.resample_threshold) << "\nestimate "
+    << (t.mean_estimate ? "mean" : "map") << "\n\n[matching]\nframe "
+    << mupf::to_string(o.mismatch_frame) << "\n";
   return s.str();
 }
 

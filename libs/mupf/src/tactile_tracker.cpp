@@ -28,6 +28,7 @@ TactileTracker::TactileTracker(FilterConfig config,
                                const geometry::Pose& visual_estimate, ParticleSet particles,
                                TactileTrackerOptions options)
     : options_(options),
+      persistence_({options.contact_persistence, ContactPersistenceOptions{}.radius}),
       main_(point_samples(config), backend),
       aux_(point_samples(config), backend),
       visual_(visual_estimate),
@@ -43,7 +44,7 @@ const geometry::Pose& TactileTracker::estimate_of(const PointFilter& f) const {
 StepResult TactileTracker::match(const std::vector<geometry::Vector3>& raw,
                                  const MotionInput& input) {
   if (!options_.corrected) throw std::logic_error("tactile tracker: match() needs corrected");
-  const StepResult r = aux_.step(tactile_step(raw, input));
+  const StepResult r = aux_.step(tactile_step(persistence_.filter(raw), input));
   correction_ = MismatchCorrection(estimate_of(aux_), visual_, options_.mismatch_frame);
   return r;
 }
@@ -64,8 +65,9 @@ MotionInput TactileTracker::recent_motion(const MotionInput& input) {
   return window;
 }
 
-StepResult TactileTracker::track(const std::vector<geometry::Vector3>& raw,
+StepResult TactileTracker::track(const std::vector<geometry::Vector3>& all_raw,
                                  const MotionInput& given) {
+  const std::vector<geometry::Vector3> raw = persistence_.filter(all_raw);
   MotionInput input = given;
   const MotionInput recent = recent_motion(given);
   if (!input.process_noise) {

@@ -47,6 +47,8 @@ TactileTracker make_tactile_tracker(const FilterConfig& model, const TrackingSet
     throw std::invalid_argument("tracking: push_cross_noise_ratio must be >= 0");
   if (!(tracking.push_window >= 0.0 && tracking.push_window <= 10.0))
     throw std::invalid_argument("tracking: push_window must be in [0, 10] s");
+  if (!(tracking.contact_persistence >= 1 && tracking.contact_persistence <= 100))
+    throw std::invalid_argument("tracking: contact_persistence must be in [1, 100]");
   FilterConfig config = tracking_filter_config(model, tracking);
   config.validate();
   TactileTrackerOptions options;
@@ -55,6 +57,7 @@ TactileTracker make_tactile_tracker(const FilterConfig& model, const TrackingSet
   options.mismatch_frame = matching.frame;
   options.push_cross_noise_ratio = tracking.push_cross_noise_ratio;
   options.push_window = tracking.push_window;
+  options.contact_persistence = static_cast<std::size_t>(tracking.contact_persistence);
   return TactileTracker(
       config, std::move(backend), start,
       particles_around(start, config.particles, tracking.start_position_sigma,

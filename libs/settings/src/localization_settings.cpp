@@ -113,6 +113,8 @@ void read_tracking(const GroupReader& g, mupf::TrackingSetup& t, int max_particl
   t.process_noise = g.vec6_non_negative("process_noise", t.process_noise);
   t.push_cross_noise_ratio = g.non_negative("push_cross_noise_ratio", t.push_cross_noise_ratio);
   t.push_window = g.non_negative("push_window", t.push_window);
+  t.contact_persistence =
+      static_cast<int>(g.integer("contact_persistence", t.contact_persistence, 1, 100));
   t.resample_threshold = g.fraction("resample_threshold", t.resample_threshold);
   t.mean_estimate =
       g.choice("estimate", t.mean_estimate ? "mean" : "map", {"mean", "map"}) == "mean";
@@ -130,14 +132,10 @@ void read_matching(const GroupReader& g, mupf::MatchingSetup& m) {
 }
 
 const std::vector<std::string>& tracking_keys() {
-  static const std::vector<std::string> k = {"particles",
-                                             "init_position_sigma",
-                                             "init_rotation_sigma_deg",
-                                             "process_noise",
-                                             "push_cross_noise_ratio",
-                                             "push_window",
-                                             "resample_threshold",
-                                             "estimate"};
+  static const std::vector<std::string> k = {
+      "particles",           "init_position_sigma",    "init_rotation_sigma_deg",
+      "process_noise",       "push_cross_noise_ratio", "push_window",
+      "contact_persistence", "resample_threshold",     "estimate"};
   return k;
 }
 const std::vector<std::string>& matching_keys() {

@@ -10,6 +10,7 @@
 #include <memory>
 #include <vector>
 
+#include "vtloc/mupf/contact_persistence.h"
 #include "vtloc/mupf/mismatch_correction.h"
 #include "vtloc/mupf/point_filter.h"
 
@@ -31,6 +32,9 @@ struct TactileTrackerOptions {
   /// last `push_window` seconds of input (0: the step's own): measured encoders quantise the
   /// wrist, so one 10 ms step's direction can be tens of degrees off the push's.
   double push_window = 0.3;
+  /// Raw contacts count once they persisted over this many consecutive contact sets
+  /// (ContactPersistence; 1 = at once; the library's assembly, TrackingSetup, uses 2).
+  std::size_t contact_persistence = 1;
 };
 
 class TactileTracker {
@@ -53,7 +57,8 @@ class TactileTracker {
 
   const geometry::Pose& estimate() const { return estimate_; }
   const geometry::Pose& visual_estimate() const { return visual_; }
-  /// Contacts handed to the main filter by the last track() (after any correction).
+  /// Contacts handed to the main filter by the last track() (after persistence and any
+  /// correction).
   const std::vector<geometry::Vector3>& last_points() const { return last_points_; }
   const MismatchCorrection& correction() const { return correction_; }
   const TactileTrackerOptions& options() const { return options_; }
@@ -67,6 +72,7 @@ class TactileTracker {
 
   TactileTrackerOptions options_;
   std::deque<MotionInput> recent_;
+  ContactPersistence persistence_;
   PointFilter main_;
   PointFilter aux_;
   geometry::Pose visual_;

@@ -35,6 +35,9 @@ struct TrackingSetup {
   /// Seconds of recent input that decide whether the hand pushes and along which direction
   /// (TactileTrackerOptions::push_window).
   double push_window = 0.3;
+  /// Consecutive contact sets a contact must persist over before it counts (a skin's single
+  /// spurious readings stay out; TactileTrackerOptions::contact_persistence).
+  int contact_persistence = 2;
   double resample_threshold = 0.5;  // resample when N_eff < threshold · N
   bool mean_estimate = true;        // the particles' weighted mean, or the Saha MAP
 };
