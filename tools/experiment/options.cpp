@@ -363,7 +363,7 @@ std::optional<Options> parse_options(int argc, char** argv) {
       refuse("the daemons run one tracking filter: use --filter standard or corrected");
     if (o.object != "box" && o.object != "thesis_box") refuse("only --object box for now");
     if (o.depth_camera && !o.world.camera_on())
-      refuse("--cloud depth without the camera errors is not mirrored by the simulator yet");
+      refuse("--cloud depth without a camera error is not mirrored by the simulator yet");
     if (o.start_from_truth) refuse("--start truth needs the true pose inside the filter");
     if (!o.angular_input) refuse("--linear-input is not a robot state the simulator publishes");
     if (o.velocity_bias != 0.0) refuse("--velocity-bias is not a robot error the simulator has");

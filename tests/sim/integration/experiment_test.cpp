@@ -104,6 +104,32 @@ TEST(Experiment, TranslationShortRun) {
   std::filesystem::remove_all(dir);
 }
 
+// The robot world (every error of sim::WorldErrors::robot(): encoders, controller, friction,
+// skin, RGB-D camera), the filters fed the encoders' measured motion: touch must still earn its
+// keep in the push. Ten trials, seeds 1-10 (single push trials range 2.1-3.4 mm for the standard
+// filter and 1.7-6.5 mm for prediction-only, so only the pooled run carries the comparison).
+// Measured 2026-12-18: standard 2.69 mm / 0.99 deg, prediction-only 3.28 mm; issue 13's target
+// for the standard filter is 3 mm / 2 deg.
+TEST(Experiment, RobotWorldPushStandardBeatsPredictionOnly) {
+  const std::string dir = temp_dir("robot");
+  const Result r =
+      run("--scenario translation --filter standard,prediction-only --object box "
+          "--trials 10 --seed 1 --json --quiet --no-plots --no-exports --world robot "
+          "--out " +
+          dir);
+  ASSERT_EQ(r.status, 0);
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["world"], "robot");
+  EXPECT_EQ(j["input"], "measured");
+  EXPECT_EQ(j["cloud"], "camera");
+  EXPECT_EQ(j["localization_success_rate"], 1.0);
+  EXPECT_EQ(j["approach_success_rate"], 1.0);
+  EXPECT_LT(rmse_mm(j, "standard"), 3.5);
+  EXPECT_LT(rmse_deg(j, "standard"), 2.0);
+  EXPECT_LT(rmse_mm(j, "standard"), rmse_mm(j, "prediction-only"));
+  std::filesystem::remove_all(dir);
+}
+
 TEST(Experiment, RotationShortRun) {
   const std::string dir = temp_dir("rotation");
   const auto j = run_json("rotation", "standard,prediction-only,vision-only", dir);

@@ -94,7 +94,11 @@ struct WorldErrors {
   static WorldErrors only(const std::vector<ErrorCategory>& categories);
 
   bool encoders_on() const;
-  bool camera_on() const { return camera_model; }
+  /// Whether a camera error is on (the RGB-D model or an extrinsics error): the clouds must
+  /// then come from the camera for the error to exist.
+  bool camera_on() const {
+    return camera_model || camera_extrinsics_position != 0 || camera_extrinsics_rotation != 0;
+  }
   /// Throws std::invalid_argument naming the key on a value out of range.
   void validate() const;
 };
