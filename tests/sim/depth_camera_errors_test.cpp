@@ -48,6 +48,28 @@ TEST(DepthCameraErrors, AxialNoiseGrowsAsNguyenEtAlMeasured) {
   EXPECT_NEAR(std::sqrt(sum / n), 1.0, 0.03);
 }
 
+TEST(DepthCameraErrors, LateralNoiseMovesPointsAcrossPixelsByTheConfiguredSpread) {
+  World world(box_scenario());
+  DepthCameraConfig c = noiseless();
+  c.lateral_noise_px = 0.8;
+  DepthCamera camera(c, 4);
+  const DepthFrame f = camera.capture(world);
+  const CameraIntrinsics& k = c.intrinsics;
+  // Each point lies on the ray of its pixel moved by N(0, σ_px²) per axis, at its depth.
+  double sum = 0;
+  const std::size_t n = f.object_points.points.size();
+  ASSERT_GT(n, 300u);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vector3 q = c.pose.inverse_transform(f.object_points.points[i]);
+    const int pixel = f.object_pixels[i];
+    const double du = k.fx * q.x() / q.z() + k.cx - pixel % k.width;
+    const double dv = k.fy * q.y() / q.z() + k.cy - pixel / k.width;
+    sum += du * du + dv * dv;
+    EXPECT_NEAR(q.z(), f.depth[pixel], 1e-5);  // the depth stays
+  }
+  EXPECT_NEAR(std::sqrt(sum / (2 * n)), 0.8, 0.05);
+}
+
 TEST(DepthCameraErrors, DepthIsQuantisedInStepsGrowingWithTheSquareOfTheDepth) {
   World world(box_scenario());
   DepthCameraConfig c = noiseless();
