@@ -151,3 +151,34 @@ TEST(TactileTracker, OneStrayContactCannotDragTheDefaultTactileLikelihood) {
   EXPECT_LT(robust, 0.004);
   EXPECT_GT(gaussian, 0.008);
 }
+
+// Whether the hand pushes, and along which direction, is judged over the recent motion: steps
+// that zig-zag ±60° about root x (what a push looks like through quantised encoders, 10 ms at a
+// time) still get their noise along x, so the particles spread along the push and hardly across
+// it; judged step by step (push_window 0) they spread across it as much.
+TEST(TactileTracker, ThePushDirectionIsJudgedOverTheRecentMotion) {
+  auto spread_across = [](double window) {
+    TrackingScene s;
+    s.cfg.particles = 200;
+    s.cfg.process_noise << 1e-4, 1e-4, 1e-9, 1e-9, 1e-9, 1e-9;
+    mupf::TactileTrackerOptions o;
+    o.push_cross_noise_ratio = 0.01;
+    o.push_window = window;
+    mupf::TactileTracker tracker = s.tracker(o);
+    const double a = 60.0 * std::acos(-1.0) / 180.0;
+    for (int k = 0; k < 100; ++k) {
+      mupf::MotionInput step;
+      step.dt = 0.01;
+      const double side = k % 2 ? 1.0 : -1.0;
+      step.displacement.position = 0.0008 * geometry::Vector3(std::cos(a), side * std::sin(a), 0);
+      tracker.track({}, step);  // prediction only
+    }
+    double mean = 0, var = 0;
+    const auto& p = tracker.main().core().particles();
+    for (const auto& q : p) mean += q.state.position.y() / p.size();
+    for (const auto& q : p) var += std::pow(q.state.position.y() - mean, 2) / p.size();
+    return std::sqrt(var);
+  };
+  const double windowed = spread_across(0.3), per_step = spread_across(0.0);
+  EXPECT_LT(windowed, 0.4 * per_step) << windowed << " m against " << per_step << " m";
+}
