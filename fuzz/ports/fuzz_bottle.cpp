@@ -39,6 +39,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       if (d == Dialect::yarp4) check(again == b);
       (void)b.toString();
     } else if (mode == 2) {
+      try {
+        // YARP 3.12.3's token rules: no round trip (its quirks lose information), no crash.
+        Bottle b3 = Bottle::fromString(in, Dialect::yarp3, limits());
+        (void)b3.toString();
+        (void)Bottle::fromBinary(b3.toBinary(Dialect::yarp3), Dialect::yarp3, limits());
+      } catch (const ParseError&) {
+      }
       Bottle b = Bottle::fromString(in, Dialect::yarp4, limits());
       check(Bottle::fromString(b.toString(), Dialect::yarp4, limits()) == b);
       check(Bottle::fromBinary(b.toBinary(Dialect::yarp4), Dialect::yarp4, limits()) == b);

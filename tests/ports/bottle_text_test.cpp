@@ -123,9 +123,11 @@ TEST(BottleText, ErrorsNamePositionAndReason) {
   }
   EXPECT_THROW(Bottle::fromString("a )"), ParseError);
   EXPECT_THROW(Bottle::fromString("\"open"), ParseError);
-  EXPECT_THROW(Bottle::fromString("[go"), ParseError);
-  EXPECT_THROW(Bottle::fromString("{1 2 256}"), ParseError);
-  EXPECT_THROW(Bottle::fromString("{1 x}"), ParseError);
+  // YARP 3.12.3 accepts "[go" (as [g]) and "{1 2 256}", "{1 x}" (bytes cut to 8 bits, non-numbers
+  // 0): see bottle_text_yarp_test.cpp. Only the 4.x dialect's strict parser rejects them.
+  EXPECT_THROW(Bottle::fromString("[go", Dialect::yarp4), ParseError);
+  EXPECT_THROW(Bottle::fromString("{1 2 256}", Dialect::yarp4), ParseError);
+  EXPECT_THROW(Bottle::fromString("{1 x}", Dialect::yarp4), ParseError);
 }
 
 TEST(BottleText, DepthLimit) {

@@ -1,8 +1,11 @@
 // YARP text form of Bottles: parsing (BottleImpl::fromString/smartAdd) and printing.
 #include <cerrno>
 #include <cfloat>
+#include <clocale>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <limits>
 
 #include "vtloc/ports/bottle.h"
 #include "vtloc/ports/errors.h"
@@ -13,6 +16,8 @@ namespace {
 bool is_separator(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == ','; }
 bool is_digit(char c) { return c >= '0' && c <= '9'; }
 bool is_hex(char c) { return is_digit(c) || (c >= 'a' && c <= 'f') || (c >= 'A' && c <= 'F'); }
+
+// ---- 4.x dialect: vtloc's strict parser (unchanged; the 3.x one below follows YARP 3.12.3).
 
 // Integer syntax: [+-]digits or [+-]0x<1..8 hex digits>.
 bool parse_integer(const std::string& t, std::int64_t& out) {
@@ -209,12 +214,258 @@ class TextParser {
   std::size_t items_ = 0;
 };
 
-std::string format_float(double v, int digits) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*g", digits, v);
+// ---- 3.x dialect: the token rules of YARP 3.12.3 (BottleImpl::fromString and smartAdd,
+// Storable.cpp's Store*::fromString[Nested], numeric.h's from_string), quirks included: labs
+// depend on them. The one deliberate difference: where YARP silently drops the rest of the text
+// (an unterminated string, an unbalanced bracket, a trailing backslash) this throws ParseError.
+
+// The C library reads and writes floats in the current locale; YARP swaps its decimal point
+// for '.' both ways (numeric.h to_string/from_string), so does vtloc.
+char locale_decimal_point() {
+  const char* p = std::localeconv()->decimal_point;
+  return (p != nullptr && p[0] != '\0') ? p[0] : '.';
+}
+
+enum class NumberKind : std::uint8_t { none, integer, floating };
+
+// smartAdd's scan: which tokens are numbers, and of which kind.
+NumberKind classify_number(const std::string& t) {
+  bool number_like = true;
+  bool leading = true;  // still in the run of 0, +, -, x at the start ("preamble")
+  bool hex = false;
+  std::size_t x_at = 0;
+  int dots = 0;
+  int signs = 0;
+  bool floating = false;  // a '.', an 'e'/'E' outside hex, or inf/-inf/nan
+  if (t == "inf" || t == "-inf" || t == "nan") {
+    floating = true;  // note: "+inf" and "-nan" are not in the list, so they are strings
+  } else {
+    for (std::size_t i = 0; i < t.size(); ++i) {
+      const char c = t[i];
+      if (c == '.') {
+        floating = true;
+        if (++dots > 1) number_like = false;  // "1.2.3" is a string
+      }
+      if (!hex && (c == 'e' || c == 'E')) floating = true;
+      if (leading && (c == 'x' || c == 'X')) {
+        hex = true;
+        x_at = i;
+        continue;
+      }
+      if (leading && (c == '0' || c == '+' || c == '-')) {
+        if (c != '0' && ++signs > 1) number_like = false;  // "+-5" is a string
+        continue;
+      }
+      leading = false;
+      // Signs and exponents may appear anywhere: "1-2" and "1e" pass this test.
+      const bool allowed = is_digit(c) || c == '.' || c == 'e' || c == 'E' || c == '+' ||
+                           c == '-' || (hex && is_hex(c));
+      if (!allowed) {
+        number_like = false;
+        break;
+      }
+    }
+  }
+  if (hex && t.size() - (x_at + 1) > 8) number_like = false;  // only 32-bit hex: 9 digits = string
+  const char c0 = t[0];
+  const bool starts_number =
+      is_digit(c0) || c0 == '+' || c0 == '-' || c0 == '.' || c0 == 'i' || c0 == 'n';
+  if (!number_like || !starts_number || (c0 == '.' && t.size() == 1)) return NumberKind::none;
+  return floating ? NumberKind::floating : NumberKind::integer;
+}
+
+// StoreInt64::fromString: strtoll with base 0 and no error check. So "010" is octal 8, "08" and
+// "1-2" stop at the first bad character (0 and 1), "+" and "-" are 0, and values beyond int64
+// saturate to INT64_MAX / INT64_MIN.
+std::int64_t yarp3_integer(const std::string& t) {
+  return static_cast<std::int64_t>(std::strtoll(t.c_str(), nullptr, 0));
+}
+
+// numeric.h from_string<float64_t>: inf, -inf and nan by name; otherwise strtod, and 0.0 unless it
+// consumes the whole token. So "1e", "-e5" and "-." are 0.0, and "1e999" is inf.
+double yarp3_float(const std::string& t) {
+  if (t == "inf") return std::numeric_limits<double>::infinity();
+  if (t == "-inf") return -std::numeric_limits<double>::infinity();
+  if (t == "nan") return std::numeric_limits<double>::quiet_NaN();
+  std::string local = t;
+  const std::size_t dot = local.find('.');
+  if (dot != std::string::npos) local[dot] = locale_decimal_point();
+  char* end = nullptr;
+  const double v = std::strtod(local.c_str(), &end);
+  if (end == local.c_str() || end != local.c_str() + local.size()) return 0.0;
+  return v;
+}
+
+// StoreString::fromStringNested: a token that starts with '"' loses its first and last
+// characters, whatever they are; a backslash keeps the next character, except that \n, \r and \0
+// become LF, CR and NUL. There is no \t: "\t" is the letter t.
+std::string yarp3_unescape(const std::string& t) {
+  std::string out;
+  const bool quoted = !t.empty() && t[0] == '"';
+  bool escaped = false;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    if (quoted && (i == 0 || i + 1 == t.size())) continue;
+    const char c = t[i];
+    if (escaped) {
+      escaped = false;
+      out.push_back(c == 'n' ? '\n' : c == 'r' ? '\r' : c == '0' ? '\0' : c);
+    } else if (c == '\\') {
+      escaped = true;
+    } else {
+      out.push_back(c);
+    }
+  }
+  return out;
+}
+
+// A blob byte is Value::asInt32() of the item, cut to 8 bits (StoreBlob::fromString): strings,
+// lists and blobs give 0, floats are truncated. YARP's float-to-int cast is undefined out of
+// range; on x86-64 it gives INT32_MIN, whose low byte (0) is used here.
+std::uint8_t yarp3_blob_byte(const Value& v) {
+  std::int64_t i = 0;
+  if (v.isInteger() || v.isVocab32()) {
+    i = v.asInt64();
+  } else if (v.isFloat()) {
+    const double f = v.asFloat64();
+    if (std::isfinite(f) && f > -2147483649.0 && f < 2147483648.0) i = static_cast<std::int64_t>(f);
+  }
+  return static_cast<std::uint8_t>(static_cast<std::uint64_t>(i) & 0xFF);
+}
+
+class Yarp3TextParser {
+ public:
+  explicit Yarp3TextParser(const BottleLimits& limits) : limits_(limits) {}
+
+  // BottleImpl::fromString: splits `line` (which starts at byte `base` of the whole text) into
+  // tokens and adds each. A separator (space, tab, CR, LF, comma) ends a token only outside
+  // quotes and outside (), {}; brackets [] do not nest, so "[a b]" is the two tokens "[a" and
+  // "b]". Brackets glue words: "a(b)" and "(a)(b)" are single tokens.
+  void parse_line(std::string_view line, std::size_t base, Bottle& out, std::size_t depth) {
+    bool quoted = false;
+    bool escaped = false;
+    bool trailing_backslash = false;
+    int parens = 0;
+    int braces = 0;
+    std::size_t start = std::string_view::npos;        // where the current token began
+    std::size_t first_close = std::string_view::npos;  // a ')' or '}' that went below zero
+    // YARP appends a space to the text, which ends the last token.
+    for (std::size_t k = 0; k <= line.size(); ++k) {
+      const char c = k < line.size() ? line[k] : ' ';
+      if (escaped) {
+        escaped = false;
+        trailing_backslash = k == line.size();  // it swallowed the final space
+        continue;  // the character stays in the token (the backslash too)
+      }
+      if (c == '"') quoted = !quoted;
+      if (!quoted) {
+        if (c == '(') ++parens;
+        if (c == ')') --parens;
+        if (c == '{') ++braces;
+        if (c == '}') --braces;
+        if ((parens < 0 || braces < 0) && first_close == std::string_view::npos) first_close = k;
+      }
+      if (c == '\\') {
+        escaped = true;
+      } else if (!quoted && is_separator(c) && parens == 0 && braces == 0) {
+        if (start != std::string_view::npos)
+          add_token(std::string(line.substr(start, k - start)), base + start, out, depth);
+        start = std::string_view::npos;
+        first_close = std::string_view::npos;
+        continue;
+      }
+      if (start == std::string_view::npos) start = k;
+    }
+    if (start == std::string_view::npos) return;
+    // YARP drops this last token (and everything after a stray ')' or '}') without a word.
+    if (trailing_backslash) fail("trailing '\\'", base + line.size() - 1);
+    if (quoted) fail("unterminated string", base + start);
+    if (first_close != std::string_view::npos)
+      fail(std::string("unexpected '") + line[first_close] + "'", base + first_close);
+    fail(parens > 0 ? "unbalanced '('" : "unbalanced '{'", base + start);
+  }
+
+ private:
+  [[noreturn]] static void fail(const std::string& why, std::size_t at) {
+    throw ParseError("bottle text: " + why, at);
+  }
+
+  // BottleImpl::smartAdd (and fromString's "null" check) for one token.
+  void add_token(const std::string& t, std::size_t at, Bottle& out, std::size_t depth) {
+    if (++items_ > limits_.max_items) fail("too many items", at);
+    if (t == "null") {
+      out.add(Value::makeVocab32("null"));
+      return;
+    }
+    switch (classify_number(t)) {
+      case NumberKind::integer: {
+        // Read as int64, kept as int32 when it fits.
+        const std::int64_t v = yarp3_integer(t);
+        if (v >= INT32_MIN && v <= INT32_MAX)
+          out.add(Value::makeInt32(static_cast<std::int32_t>(v)));
+        else
+          out.add(Value::makeInt64(v));
+        return;
+      }
+      case NumberKind::floating:
+        out.add(Value::makeFloat64(yarp3_float(t)));
+        return;
+      case NumberKind::none:
+        break;
+    }
+    // The inner text of "(...)", "[...]" and "{...}" drops the first and the last character,
+    // whatever the last one is ("(a)b" is the list of "a)" which is dropped: see parse_line).
+    const auto inner = [&t] { return t.size() >= 2 ? t.substr(1, t.size() - 2) : std::string(); };
+    if (t[0] == '(') {
+      if (depth + 1 > limits_.max_depth) fail("lists nested too deeply", at);
+      Bottle sub;
+      parse_line(inner(), at + 1, sub, depth + 1);
+      out.add(Value::makeList(std::move(sub)));
+    } else if (t[0] == '[') {
+      // StoreVocab32: the first 4 characters, NULs included; "[go" is [g], "[" is 0 (false).
+      out.add(Value::makeVocab32(inner()));
+    } else if (t[0] == '{') {
+      if (depth + 1 > limits_.max_depth) fail("lists nested too deeply", at);
+      Bottle items;
+      parse_line(inner(), at + 1, items, depth + 1);
+      std::string bytes;
+      bytes.reserve(items.size());
+      for (std::size_t k = 0; k < items.size(); ++k)
+        bytes.push_back(static_cast<char>(yarp3_blob_byte(items.get(k))));
+      out.add(Value::makeBlob(std::move(bytes)));
+    } else {
+      std::string s = yarp3_unescape(t);
+      // Unquoted true/false are vocabs, also when spelt with escapes (tru\e).
+      if (t[0] != '"' && s == "true")
+        out.add(Value::makeVocab32Code('1'));
+      else if (t[0] != '"' && s == "false")
+        out.add(Value::makeVocab32Code(0));
+      else
+        out.add(Value::makeString(std::move(s)));
+    }
+  }
+
+  const BottleLimits& limits_;
+  std::size_t items_ = 0;
+};
+
+// numeric.h to_string, used by StoreFloat32::toString and StoreFloat64::toString alike: "%.*g"
+// with DECIMAL_DIG (21 on x86-64) significant digits also for float32, which is widened to double
+// (0.1f prints as 0.100000001490116119385). The locale's decimal point becomes '.'. ".0" is
+// appended when there is neither a point nor an 'e', except to exactly inf, -inf and nan, so a
+// negative NaN prints as "-nan.0" (it reads back as a string).
+std::string format_float(double v) {
+  char buf[64 + DECIMAL_DIG];
+  std::snprintf(buf, sizeof buf, "%.*g", DECIMAL_DIG, v);
   std::string s(buf);
-  // YARP appends ".0" to integral values so that they read back as floats.
-  if (s.find_first_of(".eEni") == std::string::npos) s += ".0";
+  const char* point = std::localeconv()->decimal_point;
+  const std::size_t at = (point != nullptr && point[0] != '\0') ? s.find(point) : std::string::npos;
+  if (at != std::string::npos) {
+    s[at] = '.';
+    const std::size_t len = std::char_traits<char>::length(point);
+    if (len > 1) s.erase(at + 1, len - 1);
+  } else if (s.find('e') == std::string::npos && s != "inf" && s != "-inf" && s != "nan") {
+    s += ".0";
+  }
   return s;
 }
 
@@ -236,7 +487,10 @@ std::string bracket(char open, const std::string& inner, char close) {
 }  // namespace
 
 Bottle Bottle::fromString(std::string_view text, Dialect d, const BottleLimits& limits) {
-  return TextParser(text, d, limits).parse();
+  if (d == Dialect::yarp4) return TextParser(text, d, limits).parse();
+  Bottle b;
+  Yarp3TextParser(limits).parse_line(text, 0, b, 0);
+  return b;
 }
 
 std::string quote_if_needed(std::string_view s) {
@@ -280,9 +534,8 @@ std::string Value::toString() const {
     case Kind::int64:
       return std::to_string(i_);
     case Kind::float32:
-      return format_float(f_, FLT_DECIMAL_DIG);
     case Kind::float64:
-      return format_float(f_, DECIMAL_DIG);
+      return format_float(f_);
     case Kind::vocab32:
       if (i_ == '1') return "true";
       if (i_ == 0) return "false";

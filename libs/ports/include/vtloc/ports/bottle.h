@@ -23,7 +23,7 @@ struct BottleLimits {
 class Bottle {
  public:
   Bottle() = default;
-  // Parses YARP text form (throws ParseError); uses the default dialect for long vocabs.
+  // Parses YARP text form (throws ParseError) with the rules of the default dialect.
   explicit Bottle(std::string_view text);
   Bottle(std::initializer_list<Value> items) : items_(items) {}
 
@@ -64,6 +64,9 @@ class Bottle {
 
   // ---- text form
   std::string toString() const;
+  // yarp3: YARP 3.12.3's token rules, quirks included ("010" is 8, "1e" is 0.0, "a(b)" one
+  // string), except that text YARP would silently drop throws ParseError. yarp4: vtloc's strict
+  // parser (decimal integers, malformed numbers stay strings, bad blobs and "[go" throw).
   static Bottle fromString(std::string_view text, Dialect d = default_dialect(),
                            const BottleLimits& limits = {});
 
