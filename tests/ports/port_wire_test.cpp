@@ -151,6 +151,43 @@ TEST(PortWire, TelnetRpcAndAdminOverTextAck) {
   EXPECT_EQ(a->read_line(), "<ACK>");
 }
 
+// An RFModule's replies over a text carrier, as YARP's RFModuleRespondHandler::read writes them
+// (each Bottle written in text mode is its text and CR LF, BufferedConnectionWriter::appendLine):
+// a reply headed by [many] (or the string "many") one line per item after the head, a list item as
+// its contents; an empty reply writes nothing; any other reply one line. A port that is not an
+// RFModule's writes every reply as one line, [many] included.
+TEST(PortWire, RfModuleTextRepliesAreOneLinePerItemAfterMany) {
+  RpcServer server;
+  server.setHandler([](const Bottle& request, Bottle& reply) {
+    const std::string what = request.get(0).asString();
+    if (what == "many") reply = Bottle("[many] \"a b\" (x 1) 2");
+    if (what == "string") reply = Bottle("\"many\" z");
+    if (what == "plain") reply = Bottle("[ok] 3");
+  });
+  server.setTextReplies(TextReplies::rfmodule);
+  server.open("/mod/rpc", local());
+  auto s = dial(server.port().core());
+  s->write("CONNACK /telnet\r\n");
+  EXPECT_EQ(s->read_line(), "Welcome /telnet");
+  s->write("d\r\nmany\r\n");
+  EXPECT_EQ(s->read_line(), "\"a b\"");
+  EXPECT_EQ(s->read_line(), "x 1");
+  EXPECT_EQ(s->read_line(), "2");
+  EXPECT_EQ(s->read_line(), "<ACK>");
+  s->write("d\r\nstring\r\n");
+  EXPECT_EQ(s->read_line(), "z");
+  EXPECT_EQ(s->read_line(), "<ACK>");
+  s->write("d\r\nnothing\r\n");
+  EXPECT_EQ(s->read_line(), "<ACK>");  // no line for the empty reply
+  s->write("d\r\nplain\r\n");
+  EXPECT_EQ(s->read_line(), "[ok] 3");
+  EXPECT_EQ(s->read_line(), "<ACK>");
+  // The byte form of the [many] reply: CR LF after every line.
+  EXPECT_EQ(text_reply_lines(Bottle("[many] a (b c)"), TextReplies::rfmodule), "a\r\nb c\r\n");
+  EXPECT_EQ(text_reply_lines(Bottle("[many] a (b c)"), TextReplies::as_is), "[many] a (b c)\r\n");
+  EXPECT_EQ(text_reply_lines(Bottle(), TextReplies::as_is), "\r\n");
+}
+
 TEST(PortWire, OurOutputSendsYarpBytes) {
   // A raw listener plays the part of a stock `yarp read /r`.
   TcpListener l("127.0.0.1", 0);

@@ -310,10 +310,13 @@ TEST(RFModule, AttachInstallsTheHandlerOnAServer) {
     void setHandler(std::function<void(const vp::Bottle&, vp::Bottle&)> h) {
       handler = std::move(h);
     }
+    vp::TextReplies text = vp::TextReplies::as_is;
+    void setTextReplies(vp::TextReplies t) { text = t; }
   } server;
   Counting m;
   m.attach(server);
   ASSERT_TRUE(server.handler);
+  EXPECT_EQ(server.text, vp::TextReplies::rfmodule);  // text replies as YARP's RFModule writes
   vp::Bottle reply;
   server.handler(vp::Bottle("quit"), reply);
   EXPECT_EQ(reply.toString(), "[bye]");

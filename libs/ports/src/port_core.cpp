@@ -443,4 +443,28 @@ bool PortCore::request(std::string_view object, const std::string& envelope, Bot
   }
 }
 
+std::string text_reply_lines(const Bottle& reply, TextReplies style) {
+  if (style == TextReplies::as_is) return reply.toString() + "\r\n";
+  if (reply.empty()) return {};
+  // YARP compares the head's plain text (Value::toString, no brackets or quotes) with "many":
+  // the vocab [many] and the string "many" both count.
+  const Value& head = reply.get(0);
+  const bool many = (head.isVocab32() && head.toString() == "[many]") ||
+                    (head.isString() && head.asString() == "many");
+  if (!many) return reply.toString() + "\r\n";
+  std::string out;
+  for (std::size_t i = 1; i < reply.size(); ++i) {
+    const Value& v = reply.get(i);
+    if (v.isList()) {
+      out += v.asList()->toString();
+    } else {
+      Bottle one;
+      one.add(v);
+      out += one.toString();
+    }
+    out += "\r\n";
+  }
+  return out;
+}
+
 }  // namespace vtloc::ports

@@ -181,7 +181,8 @@ struct InputServer {
           log_warn(who() + ": malformed text message ignored: " + e.what());
         }
         if (acks)
-          s.write((msg.wants_reply ? reply.toString() + "\r\n" : std::string()) + "<ACK>\r\n");
+          s.write((msg.wants_reply ? text_reply_lines(reply, core.textReplies()) : std::string()) +
+                  "<ACK>\r\n");
         continue;
       }
       log_warn(who() + ": port command '" + line + "' not understood");

@@ -87,6 +87,8 @@ class Port {
   void setReader(std::function<void(const Message& msg, Bottle* reply)> cb) {
     callback_ = std::move(cb);
   }
+  // How replies go back over text carriers (port_core.h; set before open()).
+  void setTextReplies(TextReplies style) { core_.setTextReplies(style); }
 
  private:
   std::string nextEnvelope();

@@ -71,6 +71,14 @@ using MessageHandler = std::function<void(Message& msg, Bottle* reply)>;
 // Serves connections whose magic is NAME_SER (the name server), given the stream.
 using RawCarrierHandler = std::function<void(TcpStream& stream)>;
 
+// How a reply goes back over a text carrier: as one line (a port's own reply), or as YARP's
+// RFModule writes it (RFModuleRespondHandler::read): nothing for an empty reply, and a reply
+// headed by [many] one line per item after it (a list item as its contents).
+enum class TextReplies { as_is, rfmodule };
+
+// The reply's text-carrier lines, each ending in CR LF.
+std::string text_reply_lines(const Bottle& reply, TextReplies style);
+
 class PortCore {
  public:
   PortCore();
@@ -80,6 +88,8 @@ class PortCore {
 
   void setHandler(MessageHandler h);  // before open()
   void setRawCarrierHandler(RawCarrierHandler h);
+  void setTextReplies(TextReplies style) { text_replies_ = style; }  // before open()
+  TextReplies textReplies() const { return text_replies_; }
 
   // Applies YARP_PORT_PREFIX / YARP_RENAME<safe> / YARP_PORTNUMBER<safe>, listens, registers.
   // Throws std::runtime_error with the reason (bad name, cannot listen, no name server).
@@ -150,6 +160,7 @@ class PortCore {
   std::atomic<bool> open_{false};
   MessageHandler handler_;
   RawCarrierHandler raw_handler_;
+  TextReplies text_replies_ = TextReplies::as_is;
   std::unique_ptr<TcpListener> listener_;
   std::thread accept_thread_;
   mutable std::mutex inputs_mutex_;

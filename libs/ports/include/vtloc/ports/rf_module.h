@@ -27,6 +27,7 @@
 #include <string>
 
 #include "vtloc/ports/bottle.h"
+#include "vtloc/ports/port_core.h"
 #include "vtloc/ports/resource_finder.h"
 
 namespace vtloc::ports {
@@ -60,10 +61,12 @@ class RFModule {
   // One RPC request as attach() handles it; returns whether YARP would send the reply
   // (non-empty). An exception from respond() becomes the reply `[fail] "what"`.
   bool handleRpc(const Bottle& command, Bottle& reply);
-  // Any server with setHandler(std::function<void(const Bottle&, Bottle&)>), i.e. RpcServer.
+  // Any server with setHandler(std::function<void(const Bottle&, Bottle&)>) and setTextReplies,
+  // i.e. RpcServer.
   template <class Server>
   void attach(Server& server) {
     server.setHandler([this](const Bottle& command, Bottle& reply) { handleRpc(command, reply); });
+    server.setTextReplies(TextReplies::rfmodule);
   }
 
   // YARP's naming helper: getName() is "/name", getName("rpc") is "/name/rpc".

@@ -17,6 +17,8 @@ class RpcServer {
   RpcServer() = default;
   // Handler runs in the connection's thread (one per client); set before open().
   void setHandler(RpcHandler h);
+  // How replies go back over text carriers (port_core.h; set before open()).
+  void setTextReplies(TextReplies style) { port_.setTextReplies(style); }
   void open(const std::string& name, PortOptions opts = {});
   void close() { port_.close(); }
   const std::string& name() const { return port_.name(); }
