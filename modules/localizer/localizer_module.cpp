@@ -84,9 +84,14 @@ void LocalizerModule::on_cloud(CloudMessage& m) {
     refusal =
         s.received == 0 ? "empty cloud" : "no finite point within max_coordinate of the origin";
   if (!refusal.empty()) {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      last_cloud_refusal_ = refusal;
+    }
+    // Counted (status `ignored`) only once recorded: a client that sees the count and then asks
+    // to localise must find the refusal (ModuleEnv.LocalizeRefusesStaleAndDegenerateClouds
+    // failed under ASan when the count came first).
     cloud_log_.ignored(refusal);
-    std::lock_guard<std::mutex> lock(mutex_);
-    last_cloud_refusal_ = refusal;
     return;
   }
   if (s.dropped > 0) cloud_log_.ignored(s.dropped_note() + " (the others are kept)");
