@@ -24,7 +24,8 @@ SimulatorSettings read_settings(const ResourceFinder& rf) {
                    "fast_step", "control_period", "ground_truth_period", "cloud", "camera", "robot",
                    "world"});
   std::vector<std::string> world_keys = {"preset", "errors"};
-  for (const auto& k : sim::world_error_keys()) world_keys.push_back(k.name);
+  const auto& names = sim::world_error_names();
+  world_keys.insert(world_keys.end(), names.begin(), names.end());
   rf.validateGroup("world", world_keys);
   rf.validateGroup("robot", {"yaw_offset_deg", "wrist_offset", "command_timeout"});
   rf.validateGroup("cloud", {"mode", "points", "noise", "period", "observer", "occlusion"});

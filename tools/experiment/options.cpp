@@ -331,8 +331,7 @@ std::optional<Options> parse_options(int argc, char** argv) {
       throw std::invalid_argument("unknown option '" + flag + "' (see --help)");
     }
   }
-  std::vector<std::string> world_keys;
-  for (const auto& k : sim::world_error_keys()) world_keys.push_back(k.name);
+  const std::vector<std::string>& world_keys = sim::world_error_names();
   for (const auto& [key, v] : world_values) {
     try {
       sim::set_world_error(o.world, key, v);

@@ -131,14 +131,18 @@ const std::vector<WorldErrorKey> kKeys = {
      "deg, error of the camera orientation", nullptr},
 };
 
-double* encoder_field(WorldErrors& e, const std::string& key) {
+/// The EncoderErrors member a key names (a member pointer of WorldErrors cannot reach into it),
+/// const or not as `e` is.
+template <class Errors>
+auto* encoder_field(Errors& e, const std::string& key) {
+  using Field = decltype(&e.encoders.delay);
   if (key == "encoder_position_step") return &e.encoders.position_step;
   if (key == "encoder_yaw_step") return &e.encoders.yaw_step;
   if (key == "encoder_position_noise") return &e.encoders.position_noise;
   if (key == "encoder_yaw_noise") return &e.encoders.yaw_noise;
   if (key == "encoder_velocity_scale_error") return &e.encoders.velocity_scale_error;
   if (key == "encoder_delay") return &e.encoders.delay;
-  return nullptr;
+  return static_cast<Field>(nullptr);
 }
 
 /// Copies the values of one category from `from` into `to`.
@@ -209,9 +213,17 @@ void WorldErrors::validate() const {
 
 const std::vector<WorldErrorKey>& world_error_keys() { return kKeys; }
 
+const std::vector<std::string>& world_error_names() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> n;
+    for (const auto& k : kKeys) n.push_back(k.name);
+    return n;
+  }();
+  return names;
+}
+
 double get_world_error(const WorldErrors& errors, const std::string& key) {
-  WorldErrors copy = errors;
-  if (const double* f = encoder_field(copy, key)) return *f;
+  if (const double* f = encoder_field(errors, key)) return *f;
   if (key == kCameraModelKey) return errors.camera_model ? 1.0 : 0.0;
   if (key == "camera_extrinsics_rotation_deg") return errors.camera_extrinsics_rotation / kDeg;
   for (const auto& k : kKeys) {

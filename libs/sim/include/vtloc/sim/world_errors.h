@@ -111,6 +111,8 @@ struct WorldErrorKey {
   double WorldErrors::*field;  // nullptr for the camera_model flag (encoded as 0/1)
 };
 const std::vector<WorldErrorKey>& world_error_keys();
+/// The keys' names, in the same order.
+const std::vector<std::string>& world_error_names();
 /// Sets the named value; throws std::invalid_argument on an unknown key or a value out of
 /// range.
 void set_world_error(WorldErrors& errors, const std::string& key, double value);
