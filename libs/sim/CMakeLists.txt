@@ -3,4 +3,4 @@
 # Eigen and geometry.
 find_package(mujoco REQUIRED)
 vtloc_add_library(vtloc_sim DIR ${CMAKE_CURRENT_SOURCE_DIR} DEPS vtloc_geometry Eigen3::Eigen
-  PRIVATE_DEPS mujoco::mujoco)
+  PRIVATE_DEPS mujoco::mujoco TBB::tbb)

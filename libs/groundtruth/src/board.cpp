@@ -328,6 +328,17 @@ geometry::Pose board_to_object(const geometry::Vector3& box_size) {
   return p;
 }
 
+geometry::Pose sheet_to_object(const BoardSpec& spec, const geometry::Vector3& box_size) {
+  validate(spec);
+  geometry::Pose p = board_to_object(box_size);
+  const double margin = 0.5 * spec.marker_side;
+  if (spec.width() + 2 * margin > box_size.x() || spec.height() + 2 * margin > box_size.y()) {
+    throw std::invalid_argument("board sheet: the printed board is larger than the box's top face");
+  }
+  p.position -= geometry::Vector3(margin, margin, 0.0);
+  return p;
+}
+
 geometry::Pose object_pose(const geometry::Pose& board_in_root, const geometry::Vector3& size) {
   return board_in_root * board_to_object(size);
 }

@@ -11,6 +11,7 @@
 #include <stdexcept>
 
 #include "aruco_internal.h"
+#include "vtloc/groundtruth/board_texture.h"
 
 namespace vtloc::groundtruth {
 
@@ -34,16 +35,8 @@ GrayImage render_board(const BoardSpec& spec, const CameraModel& camera,
   if (!std::isfinite(options.margin)) {
     throw std::invalid_argument("render_board: margin must be finite");
   }
-  const double margin = options.margin < 0.0 ? 0.5 * spec.marker_side : options.margin;
 
-  // One pixel per bit cell (marker bits plus a one-cell black border) for every marker.
-  const auto dict = detail::dictionary(spec.dictionary);
-  const int cells = dict->markerSize + 2;
-  std::vector<cv::Mat> markers(static_cast<std::size_t>(spec.marker_count()));
-  for (int i = 0; i < spec.marker_count(); ++i) {
-    cv::aruco::drawMarker(dict, spec.first_marker + i, cells, markers[static_cast<std::size_t>(i)],
-                          1);
-  }
+  const BoardTexture texture(spec, options.margin);
 
   // Board plane in the camera frame, in OpenCV's board frame (origin top-left, x right, y down):
   // a point (X, Y) of the printed board is at t + X r1 + Y r2.
@@ -53,25 +46,9 @@ GrayImage render_board(const BoardSpec& spec, const CameraModel& camera,
   const geometry::Vector3 r1 = R.col(0), r2 = R.col(1), n = R.col(2);
   const geometry::Vector3 t = cv_board_in_camera.position;
   const double n_dot_t = n.dot(t);
-
-  const double pitch = spec.marker_side + spec.marker_gap;
-  const double board_w = spec.width(), board_h = spec.height();
+  const double board_h = spec.height();
   const auto colour_at = [&](double X, double Y) -> double {
-    if (X < -margin || Y < -margin || X > board_w + margin || Y > board_h + margin) {
-      return options.background;
-    }
-    if (X < 0.0 || Y < 0.0 || X >= board_w || Y >= board_h) return 255.0;
-    const int col = static_cast<int>(std::floor(X / pitch));
-    const int row = static_cast<int>(std::floor(Y / pitch));
-    const double lx = X - col * pitch, ly = Y - row * pitch;
-    if (col >= spec.markers_x || row >= spec.markers_y || lx >= spec.marker_side ||
-        ly >= spec.marker_side) {
-      return 255.0;  // in a gap
-    }
-    const cv::Mat& m = markers[static_cast<std::size_t>(row * spec.markers_x + col)];
-    const int cx = std::min(cells - 1, static_cast<int>(lx / spec.marker_side * cells));
-    const int cy = std::min(cells - 1, static_cast<int>(ly / spec.marker_side * cells));
-    return m.at<std::uint8_t>(cy, cx);
+    return texture.grey(X, board_h - Y).value_or(options.background);
   };
 
   const int k = options.supersample;

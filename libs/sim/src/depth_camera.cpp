@@ -1,8 +1,11 @@
 #include "vtloc/sim/depth_camera.h"
 
+#include <tbb/parallel_for.h>
+
 #include <cmath>
 #include <stdexcept>
 
+#include "scene_rays.h"
 #include "world_impl.h"
 
 namespace vtloc::sim {
@@ -75,29 +78,26 @@ DepthFrame DepthCamera::capture(const World& world) {
   frame.height = k.height;
   frame.depth.assign(static_cast<std::size_t>(k.width) * k.height, 0.0f);
   frame.labels.assign(frame.depth.size(), PixelLabel::none);
-  const mjtNum eye[3] = {eye_world.x(), eye_world.y(), eye_world.z()};
   // The true depth image first: the sensor's errors at edges need the neighbours' depths.
-  for (int v = 0; v < k.height; ++v) {
+  const detail::SceneRays rays(m, d, w.ray_groups, k, eye_world, cam_to_world);
+  tbb::parallel_for(0, k.height, [&](int v) {
     for (int u = 0; u < k.width; ++u) {
-      const Vector3 ray_cam((u - k.cx) / k.fx, (v - k.cy) / k.fy, 1.0);
-      const Vector3 dir = (cam_to_world * ray_cam).normalized();
-      const mjtNum vec[3] = {dir.x(), dir.y(), dir.z()};
-      int geom = -1;
-      const mjtNum dist = mj_ray(m, d, eye, vec, w.ray_groups.data(), 1, -1, &geom);
-      if (dist < 0 || dist > config_.max_range || geom < 0) continue;
+      const detail::RayHit hit = rays.cast(u, v);
+      if (hit.distance < 0 || hit.distance > config_.max_range || hit.geom < 0) continue;
       const int pixel = v * k.width + u;
+      const Vector3 ray_cam((u - k.cx) / k.fx, (v - k.cy) / k.fy, 1.0);
       // Depth along the optical axis: the ray's length times the cosine to the axis.
-      frame.depth[pixel] = static_cast<float>(dist / ray_cam.norm());
+      frame.depth[pixel] = static_cast<float>(hit.distance / ray_cam.norm());
       PixelLabel label = PixelLabel::scene;
-      if (geom == w.object_geom) {
+      if (hit.geom == w.object_geom) {
         label = PixelLabel::object;
-      } else if (m->body_rootid[m->geom_bodyid[geom]] == m->body_rootid[hand_root] &&
-                 m->geom_bodyid[geom] != 0) {
+      } else if (m->body_rootid[m->geom_bodyid[hit.geom]] == m->body_rootid[hand_root] &&
+                 m->geom_bodyid[hit.geom] != 0) {
         label = PixelLabel::hand;
       }
       frame.labels[pixel] = label;
     }
-  }
+  });
 
   const auto& c = config_;
   std::normal_distribution<double> normal(0.0, 1.0);

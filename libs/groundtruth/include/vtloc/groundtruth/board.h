@@ -108,6 +108,11 @@ std::optional<BoardEstimate> estimate_board_pose(const ImageView& image, const B
 /// face, board origin at a corner of that face: the object (box centre) in the board frame,
 /// translation (w/2, d/2, -h/2), identity rotation. Throws for non-positive or non-finite sizes.
 geometry::Pose board_to_object(const geometry::Vector3& box_size);
+/// The same for the printed sheet of board_printout (the markers in a white margin of half a
+/// marker side) glued in the corner of the top face: the board origin half a marker side in
+/// from the face's corner along x and y, so every marker has its white quiet zone (a marker on
+/// the face's edge is seen against the box's side and is often not detected).
+geometry::Pose sheet_to_object(const BoardSpec& spec, const geometry::Vector3& box_size);
 /// Object pose in the root frame from the board pose: board_in_root * board_to_object(size).
 geometry::Pose object_pose(const geometry::Pose& board_in_root, const geometry::Vector3& box_size);
 /// The board pose that gives `object_in_root` (inverse of object_pose).
