@@ -34,7 +34,12 @@ void BM_ColourCapture(benchmark::State& state) {
   sim::ColourCamera camera(c, 1);
   camera.set_object_texture(groundtruth::board_on_object(
       groundtruth::BoardTexture(scene().spec), groundtruth::sheet_to_object(scene().spec, kBox)));
-  for (auto _ : state) benchmark::DoNotOptimize(camera.capture(scene().world));
+  // As vtloc-simulator renders: the state copied into a snapshot, the image made from it.
+  sim::SceneSnapshot snapshot(scene().world);
+  for (auto _ : state) {
+    snapshot.update(scene().world);
+    benchmark::DoNotOptimize(camera.capture(snapshot));
+  }
   state.counters["images/s"] =
       benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }

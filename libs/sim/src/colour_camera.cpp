@@ -84,21 +84,68 @@ std::optional<Eigen::Vector3d> primitive_normal(const mjModel* m, const mjData* 
 
 }  // namespace
 
+// Only what rays read: the geoms' poses (mj_rayMesh and mju_rayGeom read nothing else of mjData).
+struct SceneSnapshot::Impl {
+  const World::Impl* world = nullptr;
+  std::uint64_t world_id = 0;
+  mjData* data = nullptr;
+  Pose object_pose;
+  ~Impl() {
+    if (data) mj_deleteData(data);
+  }
+};
+
+SceneSnapshot::SceneSnapshot(const World& world) : impl_(std::make_unique<Impl>()) {
+  impl_->world = &world.impl();
+  impl_->world_id = world.impl().id;
+  impl_->data = mj_makeData(world.impl().model);
+  if (!impl_->data) throw std::runtime_error("scene snapshot: MuJoCo could not allocate its data");
+  update(world);
+}
+
+SceneSnapshot::~SceneSnapshot() = default;
+
+void SceneSnapshot::update(const World& world) {
+  const World::Impl& w = world.impl();
+  if (&w != impl_->world)
+    throw std::invalid_argument("scene snapshot: not the world it was made of");
+  const int n = w.model->ngeom;
+  std::copy_n(w.data->geom_xpos, 3 * n, impl_->data->geom_xpos);
+  std::copy_n(w.data->geom_xmat, 9 * n, impl_->data->geom_xmat);
+  impl_->data->time = w.data->time;
+  impl_->object_pose = w.object_pose_now();
+}
+
+double SceneSnapshot::time() const { return impl_->data->time; }
+
+bool SceneSnapshot::of(const World& world) const {
+  return &world.impl() == impl_->world && world.impl().id == impl_->world_id;
+}
+
 ColourCamera::ColourCamera(ColourCameraConfig config, std::uint64_t seed)
     : config_(std::move(config)), rng_(seed) {
   validate(config_);
 }
 
 RgbdImage ColourCamera::capture(const World& world) {
-  const World::Impl& w = world.impl();
+  if (scratch_ && scratch_->of(world)) {
+    scratch_->update(world);
+  } else {
+    scratch_ = std::make_unique<SceneSnapshot>(world);
+  }
+  return capture(*scratch_);
+}
+
+RgbdImage ColourCamera::capture(const SceneSnapshot& scene) {
+  const World::Impl& w = *scene.impl().world;
   const mjModel* m = w.model;
-  const mjData* d = w.data;
+  const mjData* d = scene.impl().data;
   const ColourCameraConfig& c = config_;
   const CameraIntrinsics& k = c.intrinsics;
   const Eigen::Vector3d eye = w.to_world(c.pose.position);
   const detail::SceneRays rays(m, d, w.ray_groups, k, eye,
                                w.root_in_world.orientation * c.pose.orientation);
-  const Pose object_from_root = w.object_pose_now().inverse();
+  const Pose object_from_root = scene.impl().object_pose.inverse();
   const Eigen::Vector3d up = w.root_in_world.orientation * Eigen::Vector3d::UnitZ();
 
   // Normal of a surface without an analytic one (meshes): from two neighbouring rays on it.

@@ -1,6 +1,7 @@
 #include "vtloc/sim/world.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstring>
 #include <memory>
@@ -83,6 +84,8 @@ Pose World::Impl::object_pose_now() const {
 
 World::World(Scenario scenario) : impl_(std::make_unique<Impl>()) {
   Impl& w = *impl_;
+  static std::atomic<std::uint64_t> worlds{0};
+  w.id = ++worlds;
   w.scenario = std::move(scenario);
   w.root_in_world = w.scenario.root_in_world;
   w.root_in_world.orientation.normalize();

@@ -13,6 +13,8 @@
 namespace vtloc::sim {
 
 struct World::Impl {
+  /// Unique per world made in this process (a later world may reuse a dead one's address).
+  std::uint64_t id = 0;
   Scenario scenario;
   std::string xml;
   mjModel* model = nullptr;

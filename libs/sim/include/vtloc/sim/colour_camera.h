@@ -5,6 +5,7 @@
 // marker board).
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <random>
 #include <vector>
@@ -40,17 +41,41 @@ struct RgbdImage {
   std::vector<float> depth;       ///< row-major, along the optical axis (m), 0 = nothing
 };
 
+/// What a camera sees of a world at one instant, copied so that the image can be rendered on
+/// another thread while the world steps on (the world must outlive the snapshot: they share
+/// its model). update() copies the state again without allocating.
+class SceneSnapshot {
+ public:
+  explicit SceneSnapshot(const World& world);
+  ~SceneSnapshot();
+  SceneSnapshot(const SceneSnapshot&) = delete;
+  SceneSnapshot& operator=(const SceneSnapshot&) = delete;
+  void update(const World& world);
+  double time() const;
+  bool of(const World& world) const;
+
+  struct Impl;
+  const Impl& impl() const { return *impl_; }
+
+ private:
+  std::unique_ptr<Impl> impl_;
+};
+
 class ColourCamera {
  public:
   ColourCamera(ColourCameraConfig config, std::uint64_t seed);
   void set_object_texture(SurfaceTexture texture) { texture_ = std::move(texture); }
+  /// Renders the world now (through a snapshot kept for the next capture of the same world:
+  /// making one allocates MuJoCo's data, which costs more than the image).
   RgbdImage capture(const World& world);
+  RgbdImage capture(const SceneSnapshot& scene);
   const ColourCameraConfig& config() const { return config_; }
 
  private:
   ColourCameraConfig config_;
   SurfaceTexture texture_;
   std::mt19937_64 rng_;
+  std::unique_ptr<SceneSnapshot> scratch_;
 };
 
 }  // namespace vtloc::sim
