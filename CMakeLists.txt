@@ -74,6 +74,7 @@ file(REMOVE_RECURSE ${CMAKE_BINARY_DIR}/test-cache)
 # Libraries, in dependency order (see docs in README: ports, geometry, mupf, sim; render: the
 # off-screen display for VTK).
 add_subdirectory(libs/ports)
+add_subdirectory(libs/dataset)
 add_subdirectory(libs/geometry)
 add_subdirectory(libs/mupf)
 add_subdirectory(libs/control)
