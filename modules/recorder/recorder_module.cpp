@@ -168,8 +168,14 @@ bool RecorderModule::close() {
   rpc_.close();
   if (queue_) {
     std::lock_guard<std::mutex> control(control_mutex_);
+    bool was_recording = false;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      was_recording = recording_;
+    }
     const std::uint64_t records = stop_session();
-    if (sessions_ > 0) recorder_log().info("stopped: " + std::to_string(records) + " records");
+    if (was_recording)
+      recorder_log().info("stopped: " + std::to_string(records) + " records of this session");
     queue_.reset();
   }
   return true;

@@ -60,6 +60,7 @@ class BufferedPort {
   // ---- writing
   T& prepare() { return prepared_; }  // reused between writes: clear it before filling
   void setEnvelope(const Stamp& s) { envelope_ = s; }
+  void clearEnvelope() { envelope_.reset(); }  // the next writes go without one
   void setAutoStamp(bool on) { auto_stamp_ = on; }
   // Returns at once; strict first waits for the previous write on every output.
   void write(bool strict = false) {
