@@ -14,10 +14,7 @@ PlayerSettings read_settings(const ports::ResourceFinder& rf) {
   rf.validateKeys(top_level_keys());
   PlayerSettings s;
   const ports::SettingsReader top(rf);
-  s.name = rf.getString("name", s.name);
-  while (!s.name.empty() && s.name.front() == '/') s.name.erase(s.name.begin());
-  if (s.name.empty() || s.name.find_first_of(" \t\n") != std::string::npos)
-    top.fail("name", "must be a non-empty port name without spaces");
+  s.name = top.port_prefix("name", s.name);
   const std::string dir = rf.getString("dir", "");
   if (dir.empty()) top.fail("dir", "is required: the folder of the recording (--dir FOLDER)");
   std::error_code ec;

@@ -57,10 +57,7 @@ RecorderSettings read_settings(const ports::ResourceFinder& rf) {
   rf.validateKeys(top_level_keys());
   RecorderSettings s;
   const ports::SettingsReader top(rf);
-  s.name = rf.getString("name", s.name);
-  while (!s.name.empty() && s.name.front() == '/') s.name.erase(s.name.begin());
-  if (s.name.empty() || s.name.find_first_of(" \t\n") != std::string::npos)
-    top.fail("name", "must be a non-empty port name without spaces");
+  s.name = top.port_prefix("name", s.name);
   s.output_dir = ports::read_output_dir(top, "output_dir");
   s.session = rf.getString("session", s.session);
   try {

@@ -12,7 +12,7 @@
 #include <mutex>
 #include <sstream>
 
-#include "../integration_ports/fixture.h"
+#include "../integration_ports/rpc_env.h"
 #include "vtloc/ports/admin_client.h"
 #include "vtloc/ports/buffered_port.h"
 #include "vtloc/ports/rpc.h"
@@ -101,34 +101,8 @@ class Reader {
 
 }  // namespace
 
-class Dataset : public YarpEnv {
+class Dataset : public RpcEnv {
  protected:
-  std::unique_ptr<vp::RpcClient> rpc(const std::string& server) {
-    auto c = std::make_unique<vp::RpcClient>();
-    c->open("/test/rpc" + std::to_string(++clients_), port_options());
-    c->setTimeout(std::chrono::seconds(30));
-    std::string why;
-    EXPECT_TRUE(c->connect(server, &why)) << why;
-    return c;
-  }
-  vp::Bottle call(vp::RpcClient& c, const std::string& text) {
-    vp::Bottle reply;
-    std::string why;
-    EXPECT_TRUE(c.write(vp::Bottle::fromString(text), reply, &why)) << text << ": " << why;
-    return reply;
-  }
-  bool connect(const std::string& from, const std::string& to) {
-    const vp::AdminResult r = vp::connect_ports(vp::NameClient(addr_), from, to, "tcp");
-    EXPECT_TRUE(r.ok) << from << " -> " << to << ": " << r.message;
-    return r.ok;
-  }
-  bool wait_connected(const std::string& from, const std::string& to) {
-    for (int i = 0; i < scaled_attempts(400); ++i) {
-      if (vp::connection_carrier(vp::NameClient(addr_), from, to)) return true;
-      std::this_thread::sleep_for(std::chrono::milliseconds(25));
-    }
-    return false;
-  }
   bool wait_state(vp::RpcClient& c, const std::string& state) {
     for (int i = 0; i < scaled_attempts(400); ++i) {
       if (call(c, "status").find("state").asString() == state) return true;
@@ -146,7 +120,7 @@ class Dataset : public YarpEnv {
     vp::BufferedPort<vp::Bottle> src;
     src.open("/test/src:o", port_options());
     EXPECT_TRUE(wait_registered("/vtloc-recorder/rpc"));
-    EXPECT_TRUE(wait_connected("/test/src:o", "/vtloc-recorder/test/src:o:i"));
+    EXPECT_TRUE(wait_connected(addr_, "/test/src:o", "/vtloc-recorder/test/src:o:i"));
     auto wall = [] {
       return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch())
           .count();
@@ -165,7 +139,7 @@ class Dataset : public YarpEnv {
       src.writeStrict();
     }
     src.waitForWrite();
-    auto c = rpc("/vtloc-recorder/rpc");
+    auto c = rpc_client("/vtloc-recorder/rpc");
     for (int i = 0; i < scaled_attempts(200); ++i) {
       if (call(*c, "status").find("records").asInt64() >= kMessages) break;
       std::this_thread::sleep_for(std::chrono::milliseconds(25));
@@ -178,8 +152,6 @@ class Dataset : public YarpEnv {
     recorder->wait();
     return home_ / "rec" / "s1" / "test" / "src_o";
   }
-
-  int clients_ = 0;
 };
 
 TEST_F(Dataset, RecordsLineByLineAsTheDumperAndReplaysWithTheRecordedTiming) {
@@ -221,7 +193,7 @@ TEST_F(Dataset, RecordsLineByLineAsTheDumperAndReplaysWithTheRecordedTiming) {
   ASSERT_TRUE(wait_registered("/vtloc-player/rpc"));
   Reader reader("/test/reader:i", port_options());
   ASSERT_TRUE(connect("/replay/test/src:o", "/test/reader:i"));
-  auto c = rpc("/vtloc-player/rpc");
+  auto c = rpc_client("/vtloc-player/rpc");
   const vp::Bottle help = call(*c, "help");
   for (const char* word : {"play", "pause", "stop", "seek", "speed", "loop", "status"})
     EXPECT_NE(help.toString().find(std::string("\"") + word), std::string::npos) << word;
@@ -332,7 +304,7 @@ TEST_F(Dataset, BadLinesAreSkippedAndCountedAndHalfWrittenFoldersRefused) {
   ASSERT_TRUE(wait_registered("/vtloc-player/rpc"));
   Reader reader("/test/reader:i", port_options());
   ASSERT_TRUE(connect("/replay/robot/a:o", "/test/reader:i"));
-  auto c = rpc("/vtloc-player/rpc");
+  auto c = rpc_client("/vtloc-player/rpc");
   const vp::Bottle s = call(*c, "status");
   EXPECT_EQ(s.find("skipped_lines").asInt64(), 3) << s.toString();
   EXPECT_EQ(s.find("truncated").asInt64(), 1) << s.toString();

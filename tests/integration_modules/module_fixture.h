@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "../integration_ports/fixture.h"
+#include "../integration_ports/rpc_env.h"
 #include "vtloc/geometry/metrics.h"
 #include "vtloc/geometry/object_library.h"
 #include "vtloc/geometry/ray_caster.h"
@@ -103,45 +104,8 @@ inline PoseError pose_error(const vg::Pose& estimate, const vg::Pose& truth) {
           vg::symmetric_rotation_error(estimate, truth, sym) * 180.0 / std::numbers::pi};
 }
 
-/// Waits (bounded) until the name server lists the connection from -> to.
-inline bool wait_connected(const vp::NameServerAddress& addr, const std::string& from,
-                           const std::string& to) {
-  for (int i = 0; i < test::scaled_attempts(600); ++i) {
-    if (vp::connection_carrier(vp::NameClient(addr), from, to)) return true;
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  }
-  return false;
-}
-
-class ModuleEnv : public YarpEnv {
+class ModuleEnv : public RpcEnv {
  protected:
-  /// An RPC client connected to `server` (long reply timeout: localize takes seconds).
-  std::unique_ptr<vp::RpcClient> rpc_client(const std::string& server) {
-    auto c = std::make_unique<vp::RpcClient>();
-    c->open("/test/rpc" + std::to_string(++clients_), port_options());
-    c->setTimeout(std::chrono::seconds(120));
-    std::string why;
-    EXPECT_TRUE(c->connect(server, &why)) << why;
-    return c;
-  }
-
-  vp::Bottle call(vp::RpcClient& c, const std::string& text) {
-    vp::Bottle reply;
-    std::string why;
-    EXPECT_TRUE(c.write(vp::Bottle::fromString(text), reply, &why)) << text << ": " << why;
-    return reply;
-  }
-
-  /// Polls `status` until `key` has at least `value` (bounded; a hang guard, not a timing test).
-  bool wait_status(vp::RpcClient& c, const std::string& key, double value) {
-    for (int i = 0; i < test::scaled_attempts(400); ++i) {
-      const vp::Bottle s = call(c, "status");
-      if (s.find(key).asFloat64(-1) >= value) return true;
-      std::this_thread::sleep_for(std::chrono::milliseconds(25));
-    }
-    return false;
-  }
-
   /// Waits until the localizer has received the velocity message stamped `time` and a cycle has
   /// applied all the motion integrated up to it (a loaded machine delays both).
   bool wait_motion_applied(vp::RpcClient& c, double time) {
@@ -153,12 +117,6 @@ class ModuleEnv : public YarpEnv {
       std::this_thread::sleep_for(std::chrono::milliseconds(25));
     }
     return false;
-  }
-
-  bool connect(const std::string& from, const std::string& to) {
-    const vp::AdminResult r = vp::connect_ports(vp::NameClient(addr_), from, to, "tcp");
-    EXPECT_TRUE(r.ok) << from << " -> " << to << ": " << r.message;
-    return r.ok;
   }
 
   /// Opens `port` as `name` and connects it to `to`.
@@ -191,7 +149,6 @@ class ModuleEnv : public YarpEnv {
     return path;
   }
 
-  int clients_ = 0;
   int captures_ = 0;
 };
 

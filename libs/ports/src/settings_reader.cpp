@@ -87,4 +87,12 @@ std::vector<double> SettingsReader::non_negative_numbers(
   return v;
 }
 
+std::string SettingsReader::port_prefix(const std::string& key, const std::string& fallback) const {
+  std::string name = rf_.getString(key, fallback);
+  while (!name.empty() && name.front() == '/') name.erase(name.begin());
+  if (name.empty() || name.find_first_of(" \t\n") != std::string::npos)
+    fail(key, "must be a non-empty port name without spaces");
+  return name;
+}
+
 }  // namespace vtloc::ports

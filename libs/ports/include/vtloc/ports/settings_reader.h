@@ -45,6 +45,8 @@ class SettingsReader {
   /// As finite_numbers(), each >= 0.
   std::vector<double> non_negative_numbers(const std::string& key,
                                            const std::vector<double>& fallback) const;
+  /// A module's port prefix (`name`): leading '/' dropped, non-empty, without blanks.
+  std::string port_prefix(const std::string& key, const std::string& fallback) const;
 
  private:
   ResourceFinder rf_;
