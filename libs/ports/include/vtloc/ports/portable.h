@@ -2,7 +2,7 @@
 // What a port can carry: a type T with wire functions found by argument-dependent lookup,
 //   void write_wire(const T&, std::string& out, Dialect);
 //   void read_wire(T&, std::string_view bytes, Dialect, const BottleLimits&);  // throws ParseError
-// Bottle, Vector, Matrix, Stamp and PointCloudXYZ provide them.
+// Bottle, Vector, Matrix, Stamp, PointCloudXYZ, Image and ImageOf<P> (image.h) provide them.
 
 #include <string>
 #include <string_view>
