@@ -247,6 +247,13 @@ TEST(Image, EmptyImages) {
   EXPECT_EQ(tall.width, 0);
   EXPECT_EQ(tall.height, 3);
   EXPECT_TRUE(tall.pixels.empty());
+  // 0 x INT32_MAX takes no time either way (fuzz_image found the writer visiting each empty
+  // row: 12 s in Release; now microseconds, so a bound of 1 s cannot fail on a loaded machine).
+  const auto start = std::chrono::steady_clock::now();
+  const ImageMono no_columns = read_as<ImageMono>(wire(ImageMono(0, INT32_MAX)));
+  EXPECT_EQ(no_columns.height, INT32_MAX);
+  EXPECT_EQ(wire(no_columns).size(), kImageHeaderBytes);
+  EXPECT_LT(std::chrono::steady_clock::now() - start, 1s);
   // ... but an empty image with pixel bytes is inconsistent.
   std::string with_bytes = bytes + std::string(8, '\0');
   set_i32(with_bytes, 36, 8);

@@ -244,7 +244,7 @@ void write_image_rows(std::int32_t code, std::int32_t width, std::int32_t height
   put_i32(out, tag::blob);
   put_i32(out, size);
   const char* src = static_cast<const char*>(pixels);
-  for (std::size_t y = 0; y < rows; ++y) {
+  for (std::size_t y = 0; y < rows && stride != 0; ++y) {  // 0 x 2^30 has no rows to visit
     const std::size_t at = out.size();
     out.append(src + y * row, row);
     if (std::endian::native == std::endian::big && sample_bytes > 1) {
