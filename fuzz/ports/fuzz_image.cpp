@@ -1,0 +1,71 @@
+// Fuzzes the image decoder (image.h). Byte 0 picks the reader: the generic Image, ImageOf<
+// PixelRgb>, <PixelMono> or <PixelFloat>, or the text form (Bottle text, as a text carrier
+// delivers it, then the generic reader). Only ParseError may come out; whatever decodes must
+// write again and decode to the same bytes.
+#include <cstddef>
+#include <cstdint>
+#include <cstdlib>
+#include <string>
+#include <string_view>
+
+#include "vtloc/ports/bottle.h"
+#include "vtloc/ports/errors.h"
+#include "vtloc/ports/image.h"
+
+using namespace vtloc::ports;
+
+namespace {
+BottleLimits limits() {
+  BottleLimits l;
+  l.max_bytes = 1 << 20;
+  l.max_items = 1 << 16;
+  return l;
+}
+void check(bool ok) {
+  if (!ok) std::abort();
+}
+// Decodes `bytes` as T, then checks that writing and decoding again is stable.
+template <typename T>
+void round_trip(std::string_view bytes) {
+  T image;
+  read_wire(image, bytes, Dialect::yarp3, limits());
+  std::string once;
+  write_wire(image, once, Dialect::yarp3);
+  T again;
+  read_wire(again, once, Dialect::yarp3, limits());
+  std::string twice;
+  write_wire(again, twice, Dialect::yarp3);
+  check(once == twice);
+}
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  if (size < 1) return 0;
+  std::string_view in(reinterpret_cast<const char*>(data) + 1, size - 1);
+  try {
+    switch (data[0] % 5) {
+      case 0: {
+        round_trip<Image>(in);
+        Image image;
+        read_wire(image, in, Dialect::yarp3, limits());
+        check(image.bytes.size() == image.row_bytes() * static_cast<std::size_t>(image.height));
+        break;
+      }
+      case 1:
+        round_trip<ImageRgb>(in);
+        break;
+      case 2:
+        round_trip<ImageMono>(in);
+        break;
+      case 3:
+        round_trip<ImageFloat>(in);
+        break;
+      default:
+        round_trip<Image>(
+            Bottle::fromString(in, Dialect::yarp3, limits()).toBinary(Dialect::yarp3));
+        break;
+    }
+  } catch (const ParseError&) {
+  }
+  return 0;
+}
