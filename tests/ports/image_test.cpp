@@ -62,7 +62,7 @@ Image flex(std::int32_t code, std::int32_t w, std::int32_t h, std::vector<std::u
 
 std::string wire_of(const Image& im, std::int32_t quantum = kYarpImageQuantum) {
   std::string out;
-  write_image(im, out, quantum);
+  write_image(im, out, Dialect::yarp3, quantum);
   return out;
 }
 
@@ -104,10 +104,29 @@ TEST(Image, RgbGoldenAsCapturedFromYarp3) {
                                  " 10 11 12 13 14 15 16 17 18 19 1A 1B 1C 1D 1E 00");
   EXPECT_EQ(to_hex(wire(rgb_5x2())), to_hex(golden));
   EXPECT_EQ(read_as<ImageRgb>(golden), rgb_5x2());
-  // The dialect does not enter: no float tags in an image.
+}
+
+TEST(Image, QuantumFieldPerDialect) {
+  // YARP 4.0.0's ImageNetworkHeader has one NetInt32 quantum where 3.12.3 has NetInt16 quantum
+  // and NetInt16 topIsLow (= 1): bytes 40..43 are 08 00 00 00 instead of 08 00 01 00.
+  std::string v4_golden = wire(rgb_5x2());
+  v4_golden[42] = 0;
   std::string v4;
   write_wire(rgb_5x2(), v4, Dialect::yarp4);
-  EXPECT_EQ(v4, golden);
+  EXPECT_EQ(to_hex(v4), to_hex(v4_golden));
+  // Either form reads in either dialect.
+  for (Dialect d : {Dialect::yarp3, Dialect::yarp4}) {
+    for (const std::string& bytes : {v4, wire(rgb_5x2())}) {
+      ImageRgb im;
+      read_wire(im, bytes, d, {});
+      EXPECT_EQ(im, rgb_5x2());
+    }
+  }
+  // A high half other than 0 or 1 (for 4.x a quantum over 65535, which no writer uses, and for
+  // 3.x a topIsLow that is not a bool) is refused.
+  std::string odd = v4;
+  odd[42] = 2;
+  expect_refused<ImageRgb>(odd, "high half (3.x: topIsLow) is 2");
 }
 
 TEST(Image, MonoGoldenFromYarpSource) {
@@ -459,15 +478,17 @@ TEST(Image, GiganticSizesAreRefusedBeforeAllocating) {
 
 TEST(Image, WriterRefusesInconsistentImages) {
   std::string out;
-  EXPECT_THROW(write_image(flex(VOCAB_PIXEL_RGB, 2, 2, {1, 2, 3}), out), std::invalid_argument);
-  EXPECT_THROW(write_image(flex(pixel_vocab('h', 's', 'v', '.'), 1, 1, {1}), out),
+  const Dialect d = Dialect::yarp3;
+  EXPECT_THROW(write_image(flex(VOCAB_PIXEL_RGB, 2, 2, {1, 2, 3}), out, d), std::invalid_argument);
+  EXPECT_THROW(write_image(flex(pixel_vocab('h', 's', 'v', '.'), 1, 1, {1}), out, d),
                std::invalid_argument);
-  EXPECT_THROW(write_image(flex(VOCAB_PIXEL_MONO, -1, 1, {}), out), std::invalid_argument);
-  EXPECT_THROW(write_image(flex(VOCAB_PIXEL_MONO, 1, 1, {1}), out, 0), std::invalid_argument);
-  EXPECT_THROW(write_image(flex(VOCAB_PIXEL_MONO, 1, 1, {1}), out, 32768), std::invalid_argument);
+  EXPECT_THROW(write_image(flex(VOCAB_PIXEL_MONO, -1, 1, {}), out, d), std::invalid_argument);
+  EXPECT_THROW(write_image(flex(VOCAB_PIXEL_MONO, 1, 1, {1}), out, d, 0), std::invalid_argument);
+  EXPECT_THROW(write_image(flex(VOCAB_PIXEL_MONO, 1, 1, {1}), out, d, 32768),
+               std::invalid_argument);
   ImageRgb bad(2, 2);
   bad.pixels.pop_back();
-  EXPECT_THROW(write_image(bad, out), std::invalid_argument);
+  EXPECT_THROW(write_image(bad, out, d), std::invalid_argument);
   EXPECT_THROW(ImageMono(-1, 2), std::invalid_argument);
   EXPECT_TRUE(out.empty());
 }
@@ -483,6 +504,12 @@ TEST(Image, TextFormIsTheBottleYarpPrints) {
   for (Dialect d : {Dialect::yarp3, Dialect::yarp4}) {
     EXPECT_EQ(to_hex(Bottle::fromString(text, d).toBinary(d)), to_hex(bytes));
   }
+  // 4.x: the quantum field is the int32 8.
+  std::string v4;
+  write_wire(rgb_5x2(), v4, Dialect::yarp4);
+  const std::string text4 = Bottle::fromBinary(v4, Dialect::yarp4).toString();
+  EXPECT_EQ(text4.substr(0, 29), "[mat] [rgb] (3 32 8 5 2) {1 2");
+  EXPECT_EQ(to_hex(Bottle::fromString(text4, Dialect::yarp4).toBinary(Dialect::yarp4)), to_hex(v4));
 }
 
 namespace {

@@ -163,9 +163,11 @@ ImageWire parse_image_wire(std::string_view bytes, const BottleLimits& limits) {
     throw ParseError("image: blob of " + std::to_string(blob) + " bytes for an image size of " +
                          std::to_string(size),
                      kBlobLen);
-  // YARP writes 1; YARP 3.4 and older sent the quantum as one int32, i.e. 0 here.
+  // YARP 3.5 to 3.12 write topIsLow 1 here; 4.x (and 3.4 and older) send the quantum as one
+  // int32, so 0. Either dialect takes both.
   if (top_is_low != 0 && top_is_low != 1)
-    throw ParseError("image: topIsLow field is " + std::to_string(top_is_low) + ", not 0 or 1",
+    throw ParseError("image: the quantum field's high half (3.x: topIsLow) is " +
+                         std::to_string(top_is_low) + ", not 0 or 1",
                      kTopIsLow);
   const std::size_t have = bytes.size() - kImageHeaderBytes;
   if (have != static_cast<std::size_t>(size))
@@ -206,7 +208,7 @@ namespace detail {
 
 void write_image_rows(std::int32_t code, std::int32_t width, std::int32_t height,
                       const void* pixels, std::size_t byte_count, std::size_t sample_bytes,
-                      std::string& out, std::int32_t quantum) {
+                      std::string& out, Dialect d, std::int32_t quantum) {
   if (quantum < 1 || quantum > kMaxQuantum)
     throw std::invalid_argument("image: quantum " + std::to_string(quantum) + " not in 1..32767");
   if (width < 0 || height < 0) throw std::invalid_argument("image: negative size");
@@ -237,8 +239,12 @@ void write_image_rows(std::int32_t code, std::int32_t width, std::int32_t height
   put_i32(out, 5);  // quantum and topIsLow share one int32
   put_i32(out, static_cast<std::int32_t>(px));
   put_i32(out, size);
-  put_le(out, static_cast<std::int16_t>(quantum));
-  put_le(out, static_cast<std::int16_t>(1));  // topIsLow as YARP writes it
+  if (d == Dialect::yarp3) {
+    put_le(out, static_cast<std::int16_t>(quantum));
+    put_le(out, static_cast<std::int16_t>(1));  // topIsLow as YARP 3 writes it
+  } else {
+    put_i32(out, quantum);
+  }
   put_i32(out, width);
   put_i32(out, height);
   put_i32(out, tag::blob);
@@ -303,12 +309,12 @@ void convert_pixels(const ImageWire& wire, PixelCode to, void* out) {
 
 }  // namespace detail
 
-void write_image(const Image& image, std::string& out, std::int32_t quantum) {
+void write_image(const Image& image, std::string& out, Dialect d, std::int32_t quantum) {
   detail::write_image_rows(image.pixel_code, image.width, image.height, image.bytes.data(),
-                           image.bytes.size(), 1, out, quantum);
+                           image.bytes.size(), 1, out, d, quantum);
 }
 
-void write_wire(const Image& image, std::string& out, Dialect) { write_image(image, out); }
+void write_wire(const Image& image, std::string& out, Dialect d) { write_image(image, out, d); }
 
 void read_wire(Image& image, std::string_view bytes, Dialect, const BottleLimits& limits) {
   const ImageWire wire = parse_image_wire(bytes, limits);

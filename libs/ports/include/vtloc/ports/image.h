@@ -1,20 +1,23 @@
 #pragma once
-// yarp::sig::Image on the wire, as YARP 3.x (and 4.0) writes and reads it (sig/Image.cpp,
+// yarp::sig::Image on the wire, as YARP 3.12.3 and 4.0.0 write and read it (sig/Image.cpp,
 // sig/ImageNetworkHeader.h). The message is a Bottle-shaped 60-byte header, then the pixels:
 //   int32 256 (LIST), int32 4, int32 9 (VOCAB32), 'mat', int32 9, int32 pixel code,
 //   int32 257 (LIST|INT32), int32 5, int32 depth (bytes per pixel), int32 image size,
-//   int16 quantum, int16 topIsLow (YARP writes 1), int32 width, int32 height,
-//   int32 12 (BLOB), int32 image size,
+//   3.x: int16 quantum, int16 topIsLow (always 1) | 4.x: int32 quantum,
+//   int32 width, int32 height, int32 12 (BLOB), int32 image size,
 // and then `height` rows, top row first, each width*depth bytes padded with zeros to a multiple
 // of the quantum (image size = height * padded row). Multi-byte samples are little-endian.
+// The writer follows the dialect in the quantum field (a 4.x reader takes 3.x's 8 | 1 << 16 as
+// quantum 65544 and its size check fails); the reader takes either form in both dialects.
 //
-// In memory there is no padding: rows are tightly packed. `ImageOf<PixelRgb>`, `ImageOf<
-// PixelMono>` and `ImageOf<PixelFloat>` (depth in metres) are what YARP's typed images are;
-// their reader converts the pixel codes where the conversion means something and refuses the
-// rest (ParseError). `Image` holds any pixel code listed below as it came (YARP's FlexImage).
+// In memory there is no padding: rows are tightly packed. ImageOf<PixelRgb>, ImageOf<PixelMono>
+// and ImageOf<PixelFloat> (depth in metres) are YARP's typed images; their reader converts the
+// pixel codes where the conversion means something and refuses the rest (ParseError). `Image`
+// holds any pixel code listed below as it came (YARP's FlexImage).
 //
 // A text connection carries the header and pixels as that Bottle's text, "[mat] [rgb] (3 32
-// 65544 5 2) {...}", both ways, as YARP's convertTextMode() does; it reads back as the image.
+// 65544 5 2) {...}" (4.x: "(3 32 8 5 2)"), both ways, as YARP's convertTextMode() does; it
+// reads back as the image.
 
 #include <cstddef>
 #include <cstdint>
@@ -151,7 +154,8 @@ struct ImageWire {
 
 // Validates one image message (all of `bytes`) and finds its rows. Throws ParseError on a
 // message over limits.max_bytes, a truncated or inconsistent header (constant fields, an
-// unlisted pixel code, depth vs code, negative sizes, quantum < 1 or image size vs width,
+// unlisted pixel code, depth vs code, negative sizes, quantum < 1, a quantum field whose high
+// half is neither 0 (4.x, and 3.4 and older) nor 1 (3.x's topIsLow), or image size vs width,
 // height, depth and quantum), or pixel bytes missing or left over. A message whose width or
 // height is 0 is an empty image: YARP's reader takes it without looking at code or quantum.
 ImageWire parse_image_wire(std::string_view bytes, const BottleLimits& limits);
@@ -159,18 +163,19 @@ ImageWire parse_image_wire(std::string_view bytes, const BottleLimits& limits);
 // The message for `image` with rows padded to `quantum` (1..32767). Throws
 // std::invalid_argument for an unlisted pixel code, a negative size, a byte count that is not
 // width*height*pixel size, or a quantum out of range.
-void write_image(const Image& image, std::string& out, std::int32_t quantum = kYarpImageQuantum);
+void write_image(const Image& image, std::string& out, Dialect d,
+                 std::int32_t quantum = kYarpImageQuantum);
 template <typename P>
-void write_image(const ImageOf<P>& image, std::string& out,
+void write_image(const ImageOf<P>& image, std::string& out, Dialect d,
                  std::int32_t quantum = kYarpImageQuantum);
 
-// Port payloads (portable.h). The dialect does not matter: an image has no float tags.
+// Port payloads (portable.h), rows padded to kYarpImageQuantum.
 void write_wire(const Image& image, std::string& out, Dialect d);
 // Takes the message's pixel code as it is (any listed code).
 void read_wire(Image& image, std::string_view bytes, Dialect d, const BottleLimits& limits);
 template <typename P>
-void write_wire(const ImageOf<P>& image, std::string& out, Dialect) {
-  write_image(image, out);
+void write_wire(const ImageOf<P>& image, std::string& out, Dialect d) {
+  write_image(image, out, d);
 }
 // Converts to P where meaningful (throws ParseError otherwise; see image_reading_from):
 //  PixelRgb:   rgb; bgr (channels swapped); rgba, bgra (alpha dropped); mono (grey r = g = b).
@@ -189,18 +194,19 @@ namespace detail {
 // native order (1: bytes as they are).
 void write_image_rows(std::int32_t code, std::int32_t width, std::int32_t height,
                       const void* pixels, std::size_t byte_count, std::size_t sample_bytes,
-                      std::string& out, std::int32_t quantum);
-// Checks that `wire` converts to `to` within limits (throws ParseError), then writes the
-// converted pixels, native byte order, to `out` (wire.width*wire.height pixels of `to`).
+                      std::string& out, Dialect d, std::int32_t quantum);
+// Throws ParseError unless `wire` converts to `to` within limits (checked before allocating).
 void check_conversion(const ImageWire& wire, PixelCode to, const BottleLimits& limits);
+// Writes the converted pixels, native byte order, to `out`: wire.width*wire.height pixels of
+// `to`. Only after check_conversion accepted the pair.
 void convert_pixels(const ImageWire& wire, PixelCode to, void* out);
 }  // namespace detail
 
 template <typename P>
-void write_image(const ImageOf<P>& image, std::string& out, std::int32_t quantum) {
+void write_image(const ImageOf<P>& image, std::string& out, Dialect d, std::int32_t quantum) {
   detail::write_image_rows(ImageOf<P>::pixel_code, image.width, image.height, image.pixels.data(),
                            image.pixels.size() * sizeof(P),
-                           std::is_same_v<P, PixelFloat> ? sizeof(float) : 1, out, quantum);
+                           std::is_same_v<P, PixelFloat> ? sizeof(float) : 1, out, d, quantum);
 }
 
 template <typename P>
