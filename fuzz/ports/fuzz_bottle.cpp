@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <string_view>
 
+#include "fuzz_support.h"
 #include "vtloc/ports/bottle.h"
 #include "vtloc/ports/errors.h"
 #include "vtloc/ports/point_cloud.h"
@@ -12,17 +13,8 @@
 
 using namespace vtloc::ports;
 
-namespace {
-BottleLimits limits() {
-  BottleLimits l;
-  l.max_bytes = 1 << 20;
-  l.max_items = 1 << 16;
-  return l;
-}
-void check(bool ok) {
-  if (!ok) std::abort();
-}
-}  // namespace
+using vtloc::ports::fuzz::check;
+using vtloc::ports::fuzz::limits;
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size < 1) return 0;

@@ -8,22 +8,17 @@
 #include <string>
 #include <string_view>
 
+#include "fuzz_support.h"
 #include "vtloc/ports/bottle.h"
 #include "vtloc/ports/errors.h"
 #include "vtloc/ports/image.h"
 
 using namespace vtloc::ports;
 
+using vtloc::ports::fuzz::check;
+using vtloc::ports::fuzz::limits;
+
 namespace {
-BottleLimits limits() {
-  BottleLimits l;
-  l.max_bytes = 1 << 20;
-  l.max_items = 1 << 16;
-  return l;
-}
-void check(bool ok) {
-  if (!ok) std::abort();
-}
 // Decodes `bytes` as T, then checks that writing and decoding again is stable.
 template <typename T>
 void round_trip(std::string_view bytes, Dialect d) {

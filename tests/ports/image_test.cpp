@@ -7,6 +7,7 @@
 
 #include <climits>
 #include <cstring>
+#include <optional>
 #include <thread>
 
 #include "hex.h"
@@ -519,6 +520,22 @@ PortOptions local() {
   o.timeout = 5000ms;
   return o;
 }
+
+// Writes `image` from a Port to a strict BufferedPort<R> over `carrier`; what R read, if it
+// arrived within 5 s (fast_tcp has no ack to wait for).
+template <typename R, typename T>
+std::optional<R> through_ports(const T& image, Carrier carrier) {
+  BufferedPort<R> r;
+  r.setStrict();
+  r.open("/img:i", local());
+  Port w;
+  w.open("/img:o", local());
+  if (!w.addOutput(r.core().contact(), carrier) || !w.write(image)) return std::nullopt;
+  for (auto until = std::chrono::steady_clock::now() + 5s; std::chrono::steady_clock::now() < until;
+       std::this_thread::sleep_for(1ms))
+    if (R* got = r.read(false)) return *got;
+  return std::nullopt;
+}
 }  // namespace
 
 TEST(Image, ThroughBufferedPortsOverTcpAndFastTcp) {
@@ -539,42 +556,20 @@ TEST(Image, ThroughBufferedPortsOverTcpAndFastTcp) {
   EXPECT_EQ(*got, im);
 
   // A depth image over fast_tcp, and a BGR one read by a mono reader.
-  BufferedPort<ImageFloat> rd;
-  rd.setStrict();
-  rd.open("/depth:i", local());
-  Port wd;
-  wd.open("/depth:o", local());
-  ASSERT_TRUE(wd.addOutput(rd.core().contact(), Carrier::fast_tcp));
   ImageFloat depth(64, 48, 1.25f);
   depth(63, 47) = 0.0f;
-  ASSERT_TRUE(wd.write(depth));
-  ImageFloat* gd = rd.read();
-  ASSERT_NE(gd, nullptr);
-  EXPECT_EQ(*gd, depth);
-
-  BufferedPort<ImageMono> rm;
-  rm.setStrict();
-  rm.open("/mono:i", local());
-  Port wm;
-  wm.open("/bgr:o", local());
-  ASSERT_TRUE(wm.addOutput(rm.core().contact()));
-  ASSERT_TRUE(wm.write(flex(VOCAB_PIXEL_BGR, 2, 1, {0, 0, 255, 30, 60, 90})));
-  ImageMono* gm = rm.read();
-  ASSERT_NE(gm, nullptr);
-  EXPECT_EQ(gm->pixels, (std::vector<std::uint8_t>{85, 60}));
+  EXPECT_EQ(through_ports<ImageFloat>(depth, Carrier::fast_tcp), depth);
+  const auto mono =
+      through_ports<ImageMono>(flex(VOCAB_PIXEL_BGR, 2, 1, {0, 0, 255, 30, 60, 90}), Carrier::tcp);
+  ASSERT_TRUE(mono.has_value());
+  EXPECT_EQ(mono->pixels, (std::vector<std::uint8_t>{85, 60}));
 }
 
 TEST(Image, ThroughATextCarrierAsYarpDoes) {
-  BufferedPort<ImageRgb> r;
-  r.setStrict();
-  r.open("/img:i", local());
-  Port w;
-  w.open("/img:o", local());
-  ASSERT_TRUE(w.addOutput(r.core().contact(), Carrier::text_ack));
-  ASSERT_TRUE(w.write(rgb_5x2()));
-  ImageRgb* got = r.read();
-  ASSERT_NE(got, nullptr);
-  EXPECT_EQ(*got, rgb_5x2());
+  // The writer sends the Bottle text, the reader parses it back into the binary image.
+  EXPECT_EQ(through_ports<ImageRgb>(rgb_5x2(), Carrier::text_ack), rgb_5x2());
+  EXPECT_EQ(through_ports<ImageFloat>(ImageFloat(2, 3, 0.75f), Carrier::text),
+            ImageFloat(2, 3, 0.75f));
 }
 
 TEST(Image, APortReaderIgnoresARefusedImage) {

@@ -26,30 +26,20 @@ std::size_t padded(std::size_t row, std::size_t quantum) {
   return rem == 0 ? row : row + (quantum - rem);
 }
 
-// Where each channel of an 8-bit colour or grey pixel is, and how many bytes a pixel takes.
+// Where each channel of an 8-bit colour or grey pixel is, and how many bytes a pixel takes:
+// the pixel codes an RGB or mono reader converts from.
 struct Channels {
+  std::int32_t code;
   std::size_t r, g, b, step;
 };
-bool channels_of(std::int32_t code, Channels& c) {
-  switch (code) {
-    case VOCAB_PIXEL_RGB:
-      c = {0, 1, 2, 3};
-      return true;
-    case VOCAB_PIXEL_BGR:
-      c = {2, 1, 0, 3};
-      return true;
-    case VOCAB_PIXEL_RGBA:
-      c = {0, 1, 2, 4};
-      return true;
-    case VOCAB_PIXEL_BGRA:
-      c = {2, 1, 0, 4};
-      return true;
-    case VOCAB_PIXEL_MONO:
-      c = {0, 0, 0, 1};
-      return true;
-    default:
-      return false;
-  }
+constexpr Channels kChannels[] = {
+    {VOCAB_PIXEL_RGB, 0, 1, 2, 3},  {VOCAB_PIXEL_BGR, 2, 1, 0, 3},  {VOCAB_PIXEL_RGBA, 0, 1, 2, 4},
+    {VOCAB_PIXEL_BGRA, 2, 1, 0, 4}, {VOCAB_PIXEL_MONO, 0, 0, 0, 1},
+};
+const Channels* channels_of(std::int32_t code) {
+  for (const Channels& c : kChannels)
+    if (c.code == code) return &c;
+  return nullptr;
 }
 
 std::string name(std::int32_t code) { return pixel_code_name(code); }
@@ -101,11 +91,10 @@ std::string pixel_code_name(std::int32_t code) {
 
 std::string image_reading_from(std::int32_t from, PixelCode to) {
   const std::string what = "image: a " + name(from) + " image cannot be read as " + name(to);
-  Channels c;
   switch (to) {
     case VOCAB_PIXEL_RGB:
     case VOCAB_PIXEL_MONO:
-      if (channels_of(from, c)) return "";
+      if (channels_of(from) != nullptr) return "";
       if (from == VOCAB_PIXEL_MONO16)
         return what + ": YARP would keep only the low byte of each 16-bit sample";
       if (from == VOCAB_PIXEL_MONO_FLOAT) return what + ": metres are not intensities";
@@ -288,8 +277,7 @@ void convert_pixels(const ImageWire& wire, PixelCode to, void* out) {
     }
     return;
   }
-  Channels c{};
-  channels_of(wire.pixel_code, c);  // check_conversion accepted it
+  const Channels& c = *channels_of(wire.pixel_code);  // check_conversion accepted it
   auto* o = static_cast<std::uint8_t*>(out);
   for (std::int32_t y = 0; y < wire.height; ++y) {
     const auto* s = reinterpret_cast<const std::uint8_t*>(wire.pixels.data()) +
