@@ -2,7 +2,8 @@
   <!-- The thesis experiment in simulation, as processes: vtloc-simulator is the world and the
        robot (its right hand behind right_hand/state:o and right_hand/command:i), vtloc-localizer
        the filter, vtloc-controller the control module that runs the phases and drives the
-       localizer over its RPC, vtloc-viewer the 3D view. With a name server running
+       localizer over its RPC, vtloc-gtruth-tracker the ground truth from the marker board in
+       the simulator's camera images (as in the real set-up), vtloc-viewer the 3D view. With a name server running
        (vtloc-server):
          vtloc-manager --application app/vtloc-thesis.xml --run --connect
          vtloc rpc /vtloc-controller/rpc      (or yarp rpc; type help, run translation, ...)
@@ -16,7 +17,7 @@
 
   <module>
     <name>vtloc-simulator</name>
-    <parameters>--from simulator.ini</parameters>
+    <parameters>--from simulator.ini --rgb::enabled true</parameters>
     <node>localhost</node>
   </module>
 
@@ -38,6 +39,15 @@
     <dependencies>
       <port timeout="20.0">/vtloc-simulator/right_hand/state:o</port>
       <port timeout="60.0">/vtloc-localizer/rpc</port>
+    </dependencies>
+  </module>
+
+  <module>
+    <name>vtloc-gtruth-tracker</name>
+    <parameters>--from gtruth-tracker.ini</parameters>
+    <node>localhost</node>
+    <dependencies>
+      <port timeout="20.0">/vtloc-simulator/camera/rgb:o</port>
     </dependencies>
   </module>
 
@@ -78,6 +88,13 @@
   <connection>
     <from>/vtloc-simulator/velocity:o</from>
     <to>/vtloc-localizer/velocity:i</to>
+    <protocol>tcp</protocol>
+  </connection>
+
+  <!-- The ground truth of the real set-up: the camera's images to the board tracker. -->
+  <connection>
+    <from>/vtloc-simulator/camera/rgb:o</from>
+    <to>/vtloc-gtruth-tracker/image:i</to>
     <protocol>tcp</protocol>
   </connection>
 

@@ -3,4 +3,4 @@
 file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(vtloc-simulator ${sources})
 target_link_libraries(vtloc-simulator PRIVATE vtloc_robot vtloc_control vtloc_ports vtloc_sim
-  vtloc_geometry Threads::Threads)
+  vtloc_groundtruth vtloc_geometry Threads::Threads)

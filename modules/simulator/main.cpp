@@ -24,6 +24,8 @@ be overridden on the command line, group keys as --cloud::points 200. Unknown ke
   [robot]  yaw_offset_deg, wrist_offset x y z (encoder offsets), command_timeout S (default 0.2)
   [cloud]  mode thesis|camera|off, points, noise, period, observer x y z, occlusion
   [camera] width, height, fov_deg, noise, outliers, eye x y z, target x y z (mode camera)
+  [rgb]    enabled, width, height, fov_deg | fx fy cx cy, eye, target, period, supersample,
+           noise, ambient, board SPEC|none, board_offset x y z: the RGB-D camera's images
 
 Ports (prefix /<name>; envelope time = simulated time):
   cloud:o               yarp::sig::PointCloud<DataXYZ>, object points in the root frame (m)
@@ -34,6 +36,8 @@ Ports (prefix /<name>; envelope time = simulated time):
   velocity:o            yarp::sig::Vector vx vy vz wx wy wz px py pz: the hand's motion
                         from the encoders (wrist velocity, angular velocity, wrist as pivot)
   ground_truth:o        Bottle x y z qx qy qz qw, object frame -> root frame
+  camera/rgb:o          ImageOf<PixelRgb> with the marker board on the object ([rgb] enabled)
+  camera/depth:o        ImageOf<PixelFloat>: depth registered to it (m along the optical axis)
   rpc                   help, reset, status, quit
 The hand's phases (approach, push, rotate, ...) are vtloc-controller's.
 

@@ -80,6 +80,10 @@ TickOutput Simulation::tick() {
     while (next_ground_truth_ <= out.time + 1e-9)
       next_ground_truth_ += settings_.ground_truth_period;
   }
+  if (settings_.images.enabled && out.time + 1e-9 >= next_image_) {
+    out.image_due = true;
+    while (next_image_ <= out.time + 1e-9) next_image_ += settings_.images.period;
+  }
   return out;
 }
 

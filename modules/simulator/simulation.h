@@ -20,6 +20,7 @@ struct TickOutput {
   control::Vector3 velocity_pivot;             // wrist at the start of the velocity's interval
   std::optional<sim::PointCloud> cloud;        // when one is due
   std::optional<sim::TimedPose> ground_truth;  // when one is due
+  bool image_due = false;                      // [rgb]: an RGB-D image of the world now
 };
 
 class Simulation {
@@ -43,6 +44,8 @@ class Simulation {
   /// False once the object was pushed off the table (it then lies on the floor).
   bool object_on_table() const { return world_->object_on_table(); }
   control::RobotState state() const;
+  /// The world, for the cameras' snapshots.
+  const sim::World& world() const { return *world_; }
 
  private:
   SimulatorSettings settings_;
@@ -56,6 +59,7 @@ class Simulation {
   /// Captured clouds waiting for the camera's latency to pass (sim::WorldErrors::camera_latency).
   std::deque<sim::PointCloud> in_flight_;
   double next_ground_truth_ = 0.0;
+  double next_image_ = 0.0;
 };
 
 }  // namespace vtloc::simulator

@@ -39,6 +39,11 @@ bool SimulatorModule::configure(ports::ResourceFinder& rf) {
   velocity_port_.open(getName("velocity:o"));
   ground_truth_port_.open(getName("ground_truth:o"));
   command_port_.open(getName("right_hand/command:i"), command_opts);
+  if (settings_.images.enabled) {
+    rgb_port_.open(getName("camera/rgb:o"));
+    depth_port_.open(getName("camera/depth:o"));
+    make_images();
+  }
   command_port_.useCallback([this](ports::Bottle& b) { onCommand(b); });
   attach(rpc_);
   rpc_.open(getName("rpc"));
@@ -74,7 +79,9 @@ bool SimulatorModule::updateModule() {
     }
   }
   while (sim_->time() + 0.5 * settings_.control_period < target && !isStopping()) {
-    publish(sim_->tick());
+    const TickOutput out = sim_->tick();
+    publish(out);
+    if (out.image_due && images_) images_->offer(sim_->world(), settings_.real_time_factor == 0);
   }
   if (object_on_table_ && !sim_->object_on_table()) {
     object_on_table_ = false;
@@ -160,9 +167,33 @@ void SimulatorModule::publish(const TickOutput& out) {
   velocity_port_.write();
 }
 
+void SimulatorModule::make_images() {
+  images_ = std::make_unique<CameraImages>(
+      settings_.images, sim_->world(), settings_.seed ^ 0x94d049bb133111ebULL,
+      [this](const sim::RgbdImage& image) { publish_image(image); });
+}
+
+void SimulatorModule::publish_image(const sim::RgbdImage& image) {
+  const ports::Stamp stamp{image_seq_++, image.time};
+  auto& rgb = rgb_port_.prepare();
+  rgb.resize(image.width, image.height);
+  for (std::size_t i = 0; i < rgb.pixels.size(); ++i)
+    rgb.pixels[i] = {image.rgb[3 * i], image.rgb[3 * i + 1], image.rgb[3 * i + 2]};
+  rgb_port_.setEnvelope(stamp);
+  rgb_port_.write();
+  auto& depth = depth_port_.prepare();
+  depth.width = image.width;
+  depth.height = image.height;
+  depth.pixels = image.depth;
+  depth_port_.setEnvelope(stamp);
+  depth_port_.write();
+}
+
 void SimulatorModule::reset() {
   std::lock_guard<std::mutex> lock(mutex_);
+  images_.reset();  // its snapshot belongs to the old world
   sim_ = std::make_unique<Simulation>(settings_);
+  if (settings_.images.enabled) make_images();
   object_on_table_ = sim_->object_on_table();
   wall_start_ = Clock::now();
   sim_start_ = sim_->time();
@@ -188,6 +219,10 @@ ports::Bottle SimulatorModule::status() const {
   add_pair(b, "commands", commands_);
   add_pair(b, "command_age", sim_->command_age());
   add_pair(b, "ignored_commands", command_log_.total());
+  if (images_) {
+    add_pair(b, "images", images_->rendered());
+    add_pair(b, "dropped_images", images_->dropped());
+  }
   return b;
 }
 
@@ -208,7 +243,10 @@ bool SimulatorModule::interruptModule() {
 }
 
 bool SimulatorModule::close() {
+  images_.reset();
   rpc_.close();
+  rgb_port_.close();
+  depth_port_.close();
   command_port_.close();
   cloud_port_.close();
   contacts_port_.close();

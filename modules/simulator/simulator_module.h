@@ -13,15 +13,20 @@
 //                                  motion from the encoders (wrist velocity, angular velocity,
 //                                  the wrist as pivot), every control period
 //   /<name>/ground_truth:o         Bottle x y z qx qy qz qw: object frame -> root frame
+//   /<name>/camera/rgb:o           ImageOf<PixelRgb> ([rgb] enabled): the colour camera, the
+//                                  marker board on the object
+//   /<name>/camera/depth:o         ImageOf<PixelFloat>, the depth registered to it (m, 0: none)
 //   /<name>/rpc                    help, reset, status, quit
 // Every message carries an envelope stamp whose time is the simulated time of the data.
 #include <chrono>
 #include <memory>
 #include <mutex>
 
+#include "camera_images.h"
 #include "simulation.h"
 #include "vtloc/ports/buffered_port.h"
 #include "vtloc/ports/ignored_input_log.h"
+#include "vtloc/ports/image.h"
 #include "vtloc/ports/log.h"
 #include "vtloc/ports/point_cloud.h"
 #include "vtloc/ports/rf_module.h"
@@ -51,6 +56,8 @@ class SimulatorModule : public ports::RFModule {
   void publish(const TickOutput& out);
   void onCommand(ports::Bottle& b);
   void reset();  // with mutex_ held
+  void make_images();
+  void publish_image(const sim::RgbdImage& image);  // on the renderer's thread
   ports::Bottle status() const;
 
   SimulatorSettings settings_;
@@ -68,6 +75,10 @@ class SimulatorModule : public ports::RFModule {
   ports::BufferedPort<ports::Bottle> command_port_;
   ports::BufferedPort<ports::Vector> velocity_port_;
   ports::BufferedPort<ports::Bottle> ground_truth_port_;
+  ports::BufferedPort<ports::ImageRgb> rgb_port_;
+  ports::BufferedPort<ports::ImageFloat> depth_port_;
+  std::int32_t image_seq_ = 0;            // the renderer's thread only
+  std::unique_ptr<CameraImages> images_;  // [rgb] enabled; after sim_, before it dies
   ports::IgnoredInputLog command_log_{simulator_log(), "right_hand/command:i"};
   ports::RpcServer rpc_;
   ports::rpc::CommandTable commands_table_;

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "vtloc/geometry/mesh_ops.h"
+#include "vtloc/geometry/object_library.h"
 #include "vtloc/ports/settings_reader.h"
 
 namespace vtloc::simulator {
@@ -17,12 +19,62 @@ geometry::Vector3 vec3(const ports::SettingsReader& r, const std::string& key,
   return {v[0], v[1], v[2]};
 }
 
+// [rgb]: the camera as [camera] gives it (field of view, eye, target) or with explicit
+// intrinsics, and the board on the object.
+void read_image_settings(const ResourceFinder& rf, SimulatorSettings& s) {
+  const auto rgb_rf = rf.findNestedResourceFinder("rgb");
+  const ports::SettingsReader rgb(rgb_rf, "rgb");
+  ImageSettings& im = s.images;
+  im.enabled = rgb_rf.check("enabled") && rgb_rf.getBool("enabled", false);
+  sim::ColourCameraConfig& c = im.camera;
+  const int width = static_cast<int>(rgb.integer("width", c.intrinsics.width, 1, 4096));
+  const int height = static_cast<int>(rgb.integer("height", c.intrinsics.height, 1, 4096));
+  const double fov = rgb.positive("fov_deg", 60.0);
+  if (fov >= 180) rgb.fail("fov_deg", "must be < 180");
+  c.intrinsics = sim::CameraIntrinsics::from_fov(width, height, fov * std::numbers::pi / 180);
+  c.intrinsics.fx = rgb.positive("fx", c.intrinsics.fx);
+  c.intrinsics.fy = rgb.positive("fy", c.intrinsics.fy);
+  c.intrinsics.cx = rgb.finite_numbers("cx", {c.intrinsics.cx})[0];
+  c.intrinsics.cy = rgb.finite_numbers("cy", {c.intrinsics.cy})[0];
+  const auto eye = vec3(rgb, "eye", s.camera.pose.position);
+  const auto target = vec3(rgb, "target", {-0.40, 0.0, -0.07});
+  try {
+    c.pose = sim::look_at(eye, target);
+  } catch (const std::exception& e) {
+    rgb.fail("eye", std::string("and target: ") + e.what());
+  }
+  im.period = rgb.positive("period", im.period);
+  c.supersample = static_cast<int>(rgb.integer("supersample", c.supersample, 1, 4));
+  c.noise_sigma = rgb.non_negative("noise", 2.0);
+  c.ambient = rgb.fraction("ambient", c.ambient);
+  const std::string board = rgb_rf.getString("board", "6x4:0.027:0.005");
+  im.board = board != "none";
+  if (im.board) {
+    try {
+      im.board_spec = groundtruth::parse_board_spec(board);
+    } catch (const std::exception& e) {
+      rgb.fail("board", e.what());
+    }
+    const geometry::Vector3 size =
+        geometry::bounding_box(geometry::resolve_object(s.object)).sizes();
+    if (rgb_rf.check("board_offset")) {
+      im.object_in_board.position = vec3(rgb, "board_offset", geometry::Vector3::Zero());
+    } else {
+      try {
+        im.object_in_board = groundtruth::sheet_to_object(im.board_spec, size);
+      } catch (const std::exception& e) {
+        rgb.fail("board", std::string(e.what()) + " (set board_offset, or board none)");
+      }
+    }
+  }
+}
+
 }  // namespace
 
 SimulatorSettings read_settings(const ResourceFinder& rf) {
   rf.validateKeys({"name", "object", "mass", "seed", "perturbation", "period", "real_time_factor",
                    "fast_step", "control_period", "ground_truth_period", "cloud", "camera", "robot",
-                   "world"});
+                   "world", "rgb"});
   std::vector<std::string> world_keys = {"preset", "errors"};
   const auto& names = sim::world_error_names();
   world_keys.insert(world_keys.end(), names.begin(), names.end());
@@ -30,6 +82,9 @@ SimulatorSettings read_settings(const ResourceFinder& rf) {
   rf.validateGroup("robot", {"yaw_offset_deg", "wrist_offset", "command_timeout"});
   rf.validateGroup("cloud", {"mode", "points", "noise", "period", "observer", "occlusion"});
   rf.validateGroup("camera", {"width", "height", "fov_deg", "noise", "outliers", "eye", "target"});
+  rf.validateGroup(
+      "rgb", {"enabled", "width", "height", "fov_deg", "fx", "fy", "cx", "cy", "eye", "target",
+              "period", "supersample", "noise", "ambient", "board", "board_offset"});
 
   SimulatorSettings s;
   const ports::SettingsReader top(rf);
@@ -84,6 +139,8 @@ SimulatorSettings read_settings(const ResourceFinder& rf) {
   } catch (const std::exception& e) {
     cam.fail("eye", std::string("and target: ") + e.what());
   }
+
+  read_image_settings(rf, s);
 
   const auto world_rf = rf.findNestedResourceFinder("world");
   const ports::SettingsReader world(world_rf, "world");

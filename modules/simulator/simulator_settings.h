@@ -3,7 +3,9 @@
 #include <cstdint>
 #include <string>
 
+#include "vtloc/groundtruth/board.h"
 #include "vtloc/ports/resource_finder.h"
+#include "vtloc/sim/colour_camera.h"
 #include "vtloc/sim/depth_camera.h"
 #include "vtloc/sim/thesis_cloud.h"
 #include "vtloc/sim/world_errors.h"
@@ -11,6 +13,19 @@
 namespace vtloc::simulator {
 
 enum class CloudMode { thesis, camera, off };
+
+/// [rgb]: the RGB-D camera's images (camera/rgb:o, camera/depth:o) and the marker board on the
+/// object that vtloc-gtruth-tracker follows.
+struct ImageSettings {
+  bool enabled = false;
+  sim::ColourCameraConfig camera;
+  double period = 0.1;  // simulated s between images
+  bool board = true;    // the board glued on the object
+  groundtruth::BoardSpec board_spec;
+  /// The object frame in the board frame (groundtruth::sheet_to_object for a box: the printed
+  /// sheet in the corner of the top face; `board_offset` gives its translation).
+  geometry::Pose object_in_board;
+};
 
 struct SimulatorSettings {
   std::string name = "vtloc-simulator";  // port prefix
@@ -38,6 +53,7 @@ struct SimulatorSettings {
   /// [world]: the world's errors (sim::WorldErrors): `preset ideal|robot`, `errors LIST`, and
   /// each value by its key.
   sim::WorldErrors errors = sim::WorldErrors::ideal();
+  ImageSettings images;  // [rgb]
 };
 
 /// Throws ports::ConfigError (file, line, key, "did you mean") on unknown keys or bad values.

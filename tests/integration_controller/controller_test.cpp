@@ -212,15 +212,16 @@ TEST_F(ControllerEnv, LocalizerKilledDuringAPushStopsTheHand) {
 }
 
 // app/vtloc-thesis.xml under vtloc-manager: every module up, the robot and localizer
-// connections made, and the controller's `localize` (through the localizer) within 1 cm / 5 deg
-// of the simulator's ground truth.
+// connections made, the controller's `localize` (through the localizer) within 1 cm / 5 deg
+// of the simulator's ground truth, and the board tracker publishing from the camera's images.
 TEST_F(ControllerEnv, TheThesisApplicationRunsUnderTheManager) {
   const char* source_dir = std::getenv("VTLOC_SOURCE_DIR");
   ASSERT_NE(source_dir, nullptr);
   const std::filesystem::path app = std::filesystem::path(source_dir) / "app" / "vtloc-thesis.xml";
   auto m = start({"vtloc-manager", "--application", app.string(), "--run", "--connect",
                   "--stop-after", "200"});
-  for (const char* port : {kSimulator, kLocalizer, kController, "/vtloc-viewer/rpc"})
+  for (const char* port :
+       {kSimulator, kLocalizer, kController, "/vtloc-viewer/rpc", "/vtloc-gtruth-tracker/rpc"})
     ASSERT_TRUE(wait_registered(port)) << port;
   ASSERT_TRUE(
       wait_connected(addr_, "/vtloc-simulator/right_hand/state:o", "/vtloc-controller/state:i"));
@@ -228,6 +229,8 @@ TEST_F(ControllerEnv, TheThesisApplicationRunsUnderTheManager) {
                              "/vtloc-simulator/right_hand/command:i"));
   ASSERT_TRUE(wait_connected(addr_, "/vtloc-simulator/velocity:o", "/vtloc-localizer/velocity:i"));
   ASSERT_TRUE(wait_connected(addr_, "/vtloc-simulator/cloud:o", "/vtloc-localizer/cloud:i"));
+  ASSERT_TRUE(
+      wait_connected(addr_, "/vtloc-simulator/camera/rgb:o", "/vtloc-gtruth-tracker/image:i"));
   auto sim = rpc_client(kSimulator);
   auto loc = rpc_client(kLocalizer);
   auto ctl = rpc_client(kController);
@@ -247,6 +250,9 @@ TEST_F(ControllerEnv, TheThesisApplicationRunsUnderTheManager) {
               e.rotation_deg);
   EXPECT_LT(e.translation_m, 0.01);
   EXPECT_LT(e.rotation_deg, 5.0);
+  // The board tracker follows the simulator's camera.
+  auto tracker = rpc_client("/vtloc-gtruth-tracker/rpc");
+  EXPECT_TRUE(wait_status(*tracker, "poses", 1)) << call(*tracker, "status").toString();
   m->signal(SIGINT);
   EXPECT_EQ(m->wait(), 0);
   EXPECT_TRUE(wait_unregistered(kController));

@@ -18,6 +18,7 @@
 #include "vtloc/geometry/object_library.h"
 #include "vtloc/ports/admin_client.h"
 #include "vtloc/ports/buffered_port.h"
+#include "vtloc/ports/image.h"
 #include "vtloc/ports/name_client.h"
 #include "vtloc/ports/point_cloud.h"
 #include "vtloc/ports/rpc.h"
@@ -398,14 +399,11 @@ TEST(SimulatorConfig, WrongKeyInTheFileIsOneLineErrorAndNonZeroExit) {
   EXPECT_NE(lines[0].find("sim.ini"), std::string::npos) << lines[0];
 }
 
-// [world]: a bad value or an unknown key of the world's errors is a one-line error naming it.
-TEST(SimulatorConfig, BadWorldErrorsAreOneLineErrorsNamingTheKey) {
-  ScratchDir dir("simulator-world");
-  for (const auto& [text, key] :
-       std::vector<std::pair<std::string, std::string>>{{"[world]\nskin_miss 2\n", "skin_miss"},
-                                                        {"[world]\nskin_mis 0.1\n", "skin_mis"},
-                                                        {"[world]\npreset real\n", "preset"},
-                                                        {"[world]\nerrors skin eyes\n", "eyes"}}) {
+// Each (ini text, key) starts the simulator on that file: it exits 1 with one line naming key.
+void expect_one_line_errors(const std::string& dir_name,
+                            const std::vector<std::pair<std::string, std::string>>& cases) {
+  ScratchDir dir(dir_name);
+  for (const auto& [text, key] : cases) {
     dir.write("sim.ini", "object thesis_box\n" + text);
     const auto r = run_tool("vtloc-simulator", {"--from", dir.file("sim.ini")}, dir.path(), 30.0);
     ASSERT_FALSE(r.signaled);
@@ -413,6 +411,78 @@ TEST(SimulatorConfig, BadWorldErrorsAreOneLineErrorsNamingTheKey) {
     const auto lines = r.err_lines();
     ASSERT_EQ(lines.size(), 1u) << r.err;
     EXPECT_NE(lines[0].find(key), std::string::npos) << lines[0];
+  }
+}
+
+// [world]: a bad value or an unknown key of the world's errors is a one-line error naming it.
+TEST(SimulatorConfig, BadWorldErrorsAreOneLineErrorsNamingTheKey) {
+  expect_one_line_errors("simulator-world", {{"[world]\nskin_miss 2\n", "skin_miss"},
+                                             {"[world]\nskin_mis 0.1\n", "skin_mis"},
+                                             {"[world]\npreset real\n", "preset"},
+                                             {"[world]\nerrors skin eyes\n", "eyes"}});
+}
+
+// [rgb]: a board that does not fit on the object, a bad spec or value: one line naming the key.
+TEST(SimulatorConfig, BadCameraImageSettingsAreOneLineErrorsNamingTheKey) {
+  expect_one_line_errors("simulator-rgb",
+                         {{"[rgb]\nboard 6x4:0.05:0.01\n", "board"},  // larger than the box's top
+                          {"[rgb]\nboard 6x4:0.027\n", "board"},      // not a spec
+                          {"[rgb]\nsupersample 9\n", "supersample"},
+                          {"[rgb]\nperiod 0\n", "period"},
+                          {"[rgb]\nwidht 320\n", "widht"}});
+}
+
+// [rgb] enabled: colour and depth images of the configured size at the configured period of
+// simulated time, both with the image's stamp; the depth at the image centre is the distance
+// along the optical axis to the box's top (the camera looks at a point 5 cm under its centre).
+TEST_F(SimulatorTest, CameraImagesArriveWithTheirStampsAndTheirDepth) {
+  ports::BufferedPort<ports::ImageRgb> rgb;
+  ports::BufferedPort<ports::ImageFloat> depth;
+  rgb.setStrict();
+  depth.setStrict();
+  rgb.open("/qa/rgb:i", options_);
+  depth.open("/qa/depth:i", options_);
+  ASSERT_NO_FATAL_FAILURE(
+      start_simulator({"--real_time_factor", "0", "--rgb::enabled", "true", "--rgb::width", "160",
+                       "--rgb::height", "120", "--rgb::period", "0.2"}));
+  connect("/vtloc-simulator/camera/rgb:o", "/qa/rgb:i");
+  connect("/vtloc-simulator/camera/depth:o", "/qa/depth:i");
+  // The two connections start at different times: images are matched by their stamps.
+  std::map<int, double> rgb_times, depth_times;
+  std::map<int, float> centre_depth;
+  for (int i = 0; i < 4; ++i) {
+    const ports::ImageRgb* c = rgb.read(true);
+    ASSERT_NE(c, nullptr);
+    EXPECT_EQ(c->width, 160);
+    EXPECT_EQ(c->height, 120);
+    ports::Stamp stamp;
+    ASSERT_TRUE(rgb.getEnvelope(stamp));
+    rgb_times[stamp.seq] = stamp.time;
+    const ports::ImageFloat* d = depth.read(true);
+    ASSERT_NE(d, nullptr);
+    ASSERT_EQ(d->width, 160);
+    ASSERT_EQ(d->height, 120);
+    ASSERT_TRUE(depth.getEnvelope(stamp));
+    depth_times[stamp.seq] = stamp.time;
+    centre_depth[stamp.seq] = 0.25f * ((*d)(79, 59) + (*d)(80, 59) + (*d)(79, 60) + (*d)(80, 60));
+  }
+  // The optical axis from the eye (-0.06, -0.034, 0.33) to (-0.40, 0, -0.07) meets the top of
+  // the resting box (z = -0.045) at this depth.
+  const Vector3 eye(-0.06, -0.034, 0.33), axis = (Vector3(-0.40, 0.0, -0.07) - eye).normalized();
+  const double expected = (-0.045 - eye.z()) / axis.z();
+  int both = 0;
+  for (const auto& [seq, time] : depth_times) {
+    EXPECT_NEAR(centre_depth[seq], expected, 0.003) << "image " << seq;
+    if (rgb_times.count(seq)) {
+      EXPECT_EQ(rgb_times[seq], time);
+      ++both;
+    }
+  }
+  EXPECT_GE(both, 2);
+  // The first at the first tick, then at the multiples of the period.
+  for (const auto& [seq, time] : rgb_times) {
+    if (seq == 0) continue;
+    EXPECT_NEAR(std::remainder(time, 0.2), 0.0, 1e-6) << "image " << seq;
   }
 }
 

@@ -3,6 +3,7 @@
 #include "vtloc/geometry/pose.h"
 
 #include <cmath>
+#include <stdexcept>
 
 namespace vtloc::geometry {
 namespace {
@@ -168,6 +169,24 @@ Vector6 se3_log(const Pose& pose) {
   twist.head<3>() = V_inv * pose.position;
   twist.tail<3>() = w;
   return twist;
+}
+
+Pose look_at(const Vector3& eye, const Vector3& target) {
+  const Vector3 forward = target - eye;
+  if (forward.norm() < 1e-9) throw std::invalid_argument("look_at: eye and target coincide");
+  const Vector3 z = forward.normalized();
+  Vector3 x = z.cross(Vector3::UnitZ());  // image x (right) is horizontal
+  if (x.norm() < 1e-9) throw std::invalid_argument("look_at: viewing direction is vertical");
+  x.normalize();
+  const Vector3 y = z.cross(x);  // image y points down
+  Matrix3 r;
+  r.col(0) = x;
+  r.col(1) = y;
+  r.col(2) = z;
+  Pose p;
+  p.position = eye;
+  p.orientation = Eigen::Quaterniond(r).normalized();
+  return p;
 }
 
 }  // namespace vtloc::geometry

@@ -24,24 +24,6 @@ CameraIntrinsics CameraIntrinsics::from_fov(int width, int height, double fov_y)
   return k;
 }
 
-Pose look_at(const Vector3& eye, const Vector3& target) {
-  const Vector3 forward = target - eye;
-  if (forward.norm() < 1e-9) throw std::invalid_argument("look_at: eye and target coincide");
-  const Vector3 z = forward.normalized();
-  Vector3 x = z.cross(Vector3::UnitZ());  // image x (right) is horizontal
-  if (x.norm() < 1e-9) throw std::invalid_argument("look_at: viewing direction is vertical");
-  x.normalize();
-  const Vector3 y = z.cross(x);  // image y points down
-  Eigen::Matrix3d r;
-  r.col(0) = x;
-  r.col(1) = y;
-  r.col(2) = z;
-  Pose p;
-  p.position = eye;
-  p.orientation = Eigen::Quaterniond(r).normalized();
-  return p;
-}
-
 DepthCamera::DepthCamera(DepthCameraConfig config, std::uint64_t seed)
     : config_(std::move(config)), rng_(seed) {
   const CameraIntrinsics& k = config_.intrinsics;

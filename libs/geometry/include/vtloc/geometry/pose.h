@@ -58,4 +58,9 @@ struct Pose {
 Pose se3_exp(const Vector6& twist);
 Vector6 se3_log(const Pose& pose);
 
+/// Pose of a camera optical frame (z forward, x right, y down) at `eye` looking at `target`,
+/// with the frame's z as "up". Throws std::invalid_argument if eye == target or the view is
+/// vertical.
+Pose look_at(const Vector3& eye, const Vector3& target);
+
 }  // namespace vtloc::geometry

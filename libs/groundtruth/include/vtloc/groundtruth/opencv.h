@@ -14,4 +14,12 @@ std::optional<BoardEstimate> estimate_board_pose(const cv::Mat& image, const Boa
                                                  const CameraModel& camera,
                                                  const EstimateOptions& options = {});
 
+/// Draws on an 8-bit BGR image (the camera's): the outline of every board marker the estimate
+/// used, where its pose puts it (green), with its id, and the axes of each frame in
+/// `frames_in_root` (x red, y green, z blue, `axis_length` m long). Points behind the camera
+/// are not drawn. Throws std::invalid_argument for another image type or size.
+void draw_estimate(cv::Mat& bgr, const BoardEstimate& estimate, const BoardSpec& spec,
+                   const CameraModel& camera, const std::vector<geometry::Pose>& frames_in_root,
+                   double axis_length = 0.05);
+
 }  // namespace vtloc::groundtruth

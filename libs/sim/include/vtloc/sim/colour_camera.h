@@ -65,6 +65,8 @@ class ColourCamera {
  public:
   ColourCamera(ColourCameraConfig config, std::uint64_t seed);
   void set_object_texture(SurfaceTexture texture) { texture_ = std::move(texture); }
+  /// Restarts the pixel noise's generator.
+  void reseed(std::uint64_t seed) { rng_.seed(seed); }
   /// Renders the world now (through a snapshot kept for the next capture of the same world:
   /// making one allocates MuJoCo's data, which costs more than the image).
   RgbdImage capture(const World& world);

@@ -21,10 +21,7 @@ struct CameraIntrinsics {
   static CameraIntrinsics from_fov(int width, int height, double fov_y);
 };
 
-/// Pose of a camera optical frame (z forward, x right, y down) at `eye` looking at `target`,
-/// with the root's z as "up". Throws std::invalid_argument if eye == target or the view is
-/// vertical.
-Pose look_at(const Vector3& eye, const Vector3& target);
+using geometry::look_at;
 
 struct DepthCameraConfig {
   CameraIntrinsics intrinsics;
