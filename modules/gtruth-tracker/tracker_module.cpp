@@ -20,7 +20,11 @@ bool TrackerModule::configure(ports::ResourceFinder& rf) {
   settings_ = read_settings(rf);
   setName(settings_.name);
   running_ = settings_.start;
-  if (settings_.smoothing) smoother_.emplace(settings_.smoother);
+  groundtruth::BoardTrackerConfig tracking{settings_.board, settings_.camera,
+                                           settings_.object_in_board, settings_.estimate,
+                                           std::nullopt};
+  if (settings_.smoothing) tracking.smoothing = settings_.smoother;
+  tracker_.emplace(tracking);
   ports::PortOptions image_opts;
   // The camera's image and a margin (3 bytes a pixel, rows padded, the header): larger
   // messages are refused before they are read.
@@ -77,9 +81,9 @@ void TrackerModule::on_image(ImageMessage& m) {
   const groundtruth::ImageView view{
       image.width, image.height, 3, 0,
       reinterpret_cast<const std::uint8_t*>(last_image_->pixels.data())};
-  std::optional<groundtruth::BoardEstimate> estimate;
+  std::optional<groundtruth::TrackedPose> tracked;
   try {
-    estimate = groundtruth::estimate_board_pose(view, settings_.board, cam, settings_.estimate);
+    tracked = tracker_->track(view, stamp.time);
   } catch (const std::exception& e) {
     last_reason_ = std::string("board estimation failed: ") + e.what();
     image_log_.ignored(last_reason_);
@@ -88,23 +92,15 @@ void TrackerModule::on_image(ImageMessage& m) {
   processing_ms_.push_back(
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - begin).count());
   if (processing_ms_.size() > 100) processing_ms_.pop_front();
-  if (!estimate) {
+  if (!tracked) {
     ++no_board_;
-    last_reason_ = "board not seen: fewer than " + std::to_string(settings_.estimate.min_markers) +
-                   " of its markers found in the last image";
+    last_reason_ = tracker_->why() + " in the last image";
     return;
   }
-  last_estimate_ = estimate;
-  geometry::Pose pose = estimate->board_in_root * settings_.object_in_board;
-  if (smoother_) {
-    // A time that does not advance (a replay, a restarted camera) restarts the smoothing.
-    if (smoother_->initialised() && !(stamp.time > last_time_)) smoother_->reset();
-    pose = smoother_->update(stamp.time, pose);
-  }
-  last_time_ = stamp.time;
-  last_pose_ = pose;
+  last_estimate_ = tracked->board;
+  last_pose_ = tracked->object_in_root;
   last_reason_ = "tracking";
-  publish(pose, stamp);
+  publish(tracked->object_in_root, stamp);
 }
 
 void TrackerModule::publish(const geometry::Pose& p, const ports::Stamp& stamp) {

@@ -16,7 +16,7 @@
 #include "image_message.h"
 #include "tracker_settings.h"
 #include "vtloc/groundtruth/board.h"
-#include "vtloc/groundtruth/smoother.h"
+#include "vtloc/groundtruth/board_tracker.h"
 #include "vtloc/ports/buffered_port.h"
 #include "vtloc/ports/ignored_input_log.h"
 #include "vtloc/ports/log.h"
@@ -53,15 +53,14 @@ class TrackerModule : public ports::RFModule {
   TrackerSettings settings_;
   mutable std::mutex mutex_;  // everything below (image callback vs RPC)
   bool running_ = true;
-  std::optional<groundtruth::PoseSmoother> smoother_;
+  std::optional<groundtruth::BoardTracker> tracker_;  // made in configure
   std::uint64_t images_ = 0, poses_ = 0, no_board_ = 0, stopped_images_ = 0;
   std::string last_reason_ = "no image yet";
   std::optional<ports::ImageRgb> last_image_;
   std::optional<groundtruth::BoardEstimate> last_estimate_;  // of last_image_
   std::optional<geometry::Pose> last_pose_;                  // published, object in root
-  double last_time_ = 0.0;
-  std::deque<double> processing_ms_;  // the last 100 images'
-  std::int32_t own_seq_ = 0;          // for images that came without a Stamp
+  std::deque<double> processing_ms_;                         // the last 100 images'
+  std::int32_t own_seq_ = 0;                                 // for images that came without a Stamp
 
   ports::BufferedPort<ImageMessage> image_port_;
   ports::BufferedPort<ports::Bottle> pose_port_;

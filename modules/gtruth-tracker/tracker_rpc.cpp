@@ -43,7 +43,7 @@ ports::rpc::CommandTable TrackerModule::make_commands() {
        [this](const Bottle&, Bottle& reply) {
          std::lock_guard<std::mutex> lock(mutex_);
          running_ = false;
-         if (smoother_) smoother_->reset();
+         tracker_->reset();
          ports::rpc::ok(reply);
        }},
       {"set-offset",
@@ -77,8 +77,8 @@ void TrackerModule::rpc_status(Bottle& reply) {
   std::vector<double> ms(processing_ms_.begin(), processing_ms_.end());
   std::sort(ms.begin(), ms.end());
   add_pair(reply, "processing_ms_median", ms.empty() ? 0.0 : ms[ms.size() / 2]);
-  add_pose(reply, "offset", settings_.object_in_board);
-  add_pair(reply, "smoothing", std::string(smoother_ ? "on" : "off"));
+  add_pose(reply, "offset", tracker_->config().object_in_board);
+  add_pair(reply, "smoothing", std::string(tracker_->config().smoothing ? "on" : "off"));
 }
 
 void TrackerModule::rpc_set_offset(const Bottle& command, Bottle& reply) {
@@ -93,8 +93,7 @@ void TrackerModule::rpc_set_offset(const Bottle& command, Bottle& reply) {
   try {
     const geometry::Pose offset = offset_from_numbers(v);
     std::lock_guard<std::mutex> lock(mutex_);
-    settings_.object_in_board = offset;
-    if (smoother_) smoother_->reset();
+    tracker_->set_offset(offset);
   } catch (const std::exception& e) {
     fail(reply, std::string("set-offset: ") + e.what());
     return;
@@ -126,7 +125,8 @@ void TrackerModule::rpc_snapshot(const Bottle& command, Bottle& reply) {
                       const_cast<ports::PixelRgb*>(image.pixels.data()));
     cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
     if (last_estimate_) {
-      const geometry::Pose object = last_estimate_->board_in_root * settings_.object_in_board;
+      const geometry::Pose object =
+          last_estimate_->board_in_root * tracker_->config().object_in_board;
       groundtruth::draw_estimate(bgr, *last_estimate_, settings_.board, settings_.camera,
                                  {last_estimate_->board_in_root, object});
     }
