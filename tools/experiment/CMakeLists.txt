@@ -11,6 +11,6 @@ if(NOT VTK_FOUND)  # sim.experiment needs the tool: fail the configure instead o
 endif()
 file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(vtloc-experiment ${sources})
-target_link_libraries(vtloc-experiment PRIVATE vtloc_ports vtloc_robot vtloc_control vtloc_sim vtloc_mupf vtloc_geometry vtloc_render
+target_link_libraries(vtloc-experiment PRIVATE vtloc_ports vtloc_robot vtloc_control vtloc_sim vtloc_groundtruth vtloc_mupf vtloc_geometry vtloc_render
   nlohmann_json::nlohmann_json ${VTK_LIBRARIES})
 vtk_module_autoinit(TARGETS vtloc-experiment MODULES ${VTK_LIBRARIES})

@@ -72,6 +72,10 @@ options:
                      (default without the camera errors); depth: the ray-cast depth camera in
                      the head (160 x 120, occlusion by the hand, segmented by the geom each ray
                      hits; sigma 2 mm, or the RGB-D errors when on: the default then)
+  --tracker          also measure the ground-truth tracker of the real set-up: the colour
+                     camera's 640 x 480 image of the marker board on the object every 0.1 s
+                     of tracking, its board pose (libs/groundtruth), and each filter's error
+                     to it beside the error to the simulator's truth (box objects; offline)
   --localize-steps N filter steps of the localiser over the clouds (default 30)
   --perturbation F   scale of the initial pose perturbation, 0 = exact thesis pose (default 1:
                      +-2 cm in x and y, +-10 deg in yaw)
@@ -261,6 +265,8 @@ std::optional<Options> parse_options(int argc, char** argv) {
         throw std::invalid_argument("--cloud: expected thesis or depth, got '" + v + "'");
       }
       depth_camera = v == "depth";
+    } else if (flag == "--tracker") {
+      o.tracker = true;
     } else if (flag == "--localize-steps") {
       o.localize_steps = parse_number<int>(flag, value());
       if (o.localize_steps < 1) throw std::invalid_argument("--localize-steps: must be >= 1");
@@ -368,6 +374,10 @@ std::optional<Options> parse_options(int argc, char** argv) {
     if (o.velocity_bias != 0.0) refuse("--velocity-bias is not a robot error the simulator has");
     if (o.layered_collision || o.object_size > 0)
       refuse("--layered-collision and --object-size are not simulator settings");
+    if (o.tracker)
+      refuse(
+          "--tracker runs the library's tracker in process (app/vtloc-thesis.xml runs the "
+          "vtloc-gtruth-tracker daemon)");
   } else if (o.real_time_factor != 1.0) {
     throw std::invalid_argument("--real-time-factor needs --through-modules");
   }

@@ -36,6 +36,10 @@ struct Options {
   int particles = mupf::TrackingSetup{}.particles;
   int clouds = 4;             // clouds (0.5 s apart) for visual localisation
   bool depth_camera = false;  // ray-cast depth camera instead of the thesis cloud
+  /// The ground-truth tracker of the real set-up beside the simulator's truth: during tracking,
+  /// the colour camera's image of the board on the object every 0.1 s (vtloc-simulator's [rgb]
+  /// camera) through groundtruth::BoardTracker, and each filter's error to its poses.
+  bool tracker = false;
   /// The world's errors (sim::WorldErrors): --world robot (default) or ideal, --errors LIST,
   /// --world-set KEY=VALUE; `world_name` says which for the summary.
   sim::WorldErrors world = sim::WorldErrors::robot();

@@ -28,15 +28,14 @@ double maximum(const std::vector<double>& v) {
   return v.empty() ? 0.0 : *std::max_element(v.begin(), v.end());
 }
 
-ErrorStats stats(const std::vector<const StepRecord*>& steps) {
+ErrorStats stats(const std::vector<PoseError>& errors, const std::vector<double>& ms) {
   ErrorStats s;
-  s.count = steps.size();
-  std::vector<double> t, r, a, ms;
-  for (const StepRecord* p : steps) {
-    t.push_back(p->error.translation_mm);
-    r.push_back(p->error.rotation_deg);
-    a.push_back(p->error.add_s_mm);
-    ms.push_back(p->step_ms);
+  s.count = errors.size();
+  std::vector<double> t, r, a;
+  for (const PoseError& e : errors) {
+    t.push_back(e.translation_mm);
+    r.push_back(e.rotation_deg);
+    a.push_back(e.add_s_mm);
   }
   s.translation_median_mm = median(t);
   s.translation_rmse_mm = rmse(t);
@@ -47,6 +46,16 @@ ErrorStats stats(const std::vector<const StepRecord*>& steps) {
   s.add_s_median_mm = median(a);
   s.step_median_ms = median(ms);
   return s;
+}
+
+ErrorStats stats(const std::vector<const StepRecord*>& steps) {
+  std::vector<PoseError> errors;
+  std::vector<double> ms;
+  for (const StepRecord* p : steps) {
+    errors.push_back(p->error);
+    ms.push_back(p->step_ms);
+  }
+  return stats(errors, ms);
 }
 
 nlohmann::json stats_json(const ErrorStats& s) {
@@ -69,6 +78,7 @@ RunSummary summarise(const Options& options, const std::vector<TrialRecord>& tri
   r.trials = static_cast<int>(trials.size());
   const std::string main = to_string(options.filters.front());
   std::vector<const StepRecord*> main_steps, last_visual;
+  std::vector<PoseError> tracker_errors;
   double simulated = 0.0, physics = 0.0;
   int localized = 0, approached = 0;
   for (const TrialRecord& t : trials) {
@@ -82,6 +92,9 @@ RunSummary summarise(const Options& options, const std::vector<TrialRecord>& tri
       if (s.phase == "visual") last = &s;
     }
     if (last) last_visual.push_back(last);
+    r.tracker_images += t.tracker_images;
+    tracker_errors.insert(tracker_errors.end(), t.tracker_to_truth.begin(),
+                          t.tracker_to_truth.end());
     if (t.matched) {
       ++r.matched_trials;
       r.matched_yaw_deg += t.matched_yaw_deg;
@@ -99,6 +112,7 @@ RunSummary summarise(const Options& options, const std::vector<TrialRecord>& tri
     r.approach_success_rate = static_cast<double>(approached) / trials.size();
   }
   r.real_time_factor = physics > 0 ? simulated / physics : 0.0;
+  r.tracker_vs_truth = stats(tracker_errors, {});
   std::vector<double> ms;
   for (const StepRecord* s : main_steps) ms.push_back(s->step_ms);
   r.median_step_ms = median(ms);
@@ -114,6 +128,14 @@ RunSummary summarise(const Options& options, const std::vector<TrialRecord>& tri
       }
     }
     f.tracking = stats(tactile);
+    std::vector<PoseError> to_tracker;
+    std::vector<double> ms_to_tracker;
+    for (const StepRecord* p : tactile) {
+      if (!p->error_to_tracker) continue;
+      to_tracker.push_back(*p->error_to_tracker);
+      ms_to_tracker.push_back(p->step_ms);
+    }
+    f.tracking_vs_tracker = stats(to_tracker, ms_to_tracker);
     r.filters.push_back(f);
   }
   return r;
@@ -156,6 +178,15 @@ std::string format_table(const RunSummary& s) {
   }
   if (!s.filters.empty()) row("(shared)", "localisation", s.filters.front().localization);
   for (const FilterSummary& f : s.filters) row(f.name, "tracking", f.tracking);
+  if (s.options.tracker) {
+    std::snprintf(line, sizeof line,
+                  "against the ground-truth tracker (%zu poses of %d images; the tracker against "
+                  "the simulator's truth: t_rms %.2f mm, r_rms %.3f deg):\n",
+                  s.tracker_vs_truth.count, s.tracker_images,
+                  s.tracker_vs_truth.translation_rmse_mm, s.tracker_vs_truth.rotation_rmse_deg);
+    out += line;
+    for (const FilterSummary& f : s.filters) row(f.name, "vs tracker", f.tracking_vs_tracker);
+  }
   return out;
 }
 
@@ -194,7 +225,14 @@ nlohmann::json to_json(const RunSummary& s) {
                      {"residual_mm", s.matched_residual_mm}};
   }
   j["filters"] = nlohmann::json::object();
-  for (const FilterSummary& f : s.filters) j["filters"][f.name] = stats_json(f.tracking);
+  for (const FilterSummary& f : s.filters) {
+    j["filters"][f.name] = stats_json(f.tracking);
+    if (s.options.tracker) j["filters"][f.name]["vs_tracker"] = stats_json(f.tracking_vs_tracker);
+  }
+  if (s.options.tracker) {
+    j["tracker"] = stats_json(s.tracker_vs_truth);
+    j["tracker"]["images"] = s.tracker_images;
+  }
   return j;
 }
 

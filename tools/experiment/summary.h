@@ -18,8 +18,9 @@ struct ErrorStats {
 
 struct FilterSummary {
   std::string name;
-  ErrorStats localization;  // final visual estimate of each trial (shared by all filters)
-  ErrorStats tracking;      // every tactile step of every trial
+  ErrorStats localization;         // final visual estimate of each trial (shared by all filters)
+  ErrorStats tracking;             // every tactile step of every trial
+  ErrorStats tracking_vs_tracker;  // --tracker: the steps with a tracker pose, against it
 };
 
 struct RunSummary {
@@ -34,6 +35,9 @@ struct RunSummary {
   // of the exact one (deg), mean residual between the two on the contacts (mm).
   int matched_trials = 0;
   double matched_yaw_deg = 0, kinematic_yaw_deg = 0, matched_residual_mm = 0;
+  // --tracker: images taken, and the tracker's poses against the simulator's truth.
+  int tracker_images = 0;
+  ErrorStats tracker_vs_truth;
 };
 
 RunSummary summarise(const Options& options, const std::vector<TrialRecord>& trials);

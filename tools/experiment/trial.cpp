@@ -7,6 +7,7 @@
 #include <random>
 
 #include "filters.h"
+#include "tracker_rig.h"
 #include "vtloc/control/hand_controller.h"
 #include "vtloc/geometry/object_library.h"
 #include "vtloc/mupf/localization_setup.h"
@@ -100,6 +101,10 @@ TrialRecord run_trial(const Options& options, const ObjectModel& object, int ind
   const auto& backend = model.backend;
   const ErrorMetric metric(object.mesh, backend, geometry::symmetries_for_object(object.name), 300,
                            7);
+  // --tracker: the set-up's ground-truth tracker on the simulator's colour camera.
+  std::optional<TrackerRig> tracker_rig;
+  if (options.tracker) tracker_rig.emplace(object.mesh, record.seed);
+  std::optional<Pose> tracked_now;  // the tracker's pose of an image taken this period
   auto add_step = [&](const std::string& filter, int step, const std::string& phase,
                       const Pose& estimate, int points, double ms) {
     StepRecord s;
@@ -110,6 +115,7 @@ TrialRecord run_trial(const Options& options, const ObjectModel& object, int ind
     s.truth = world.object_pose();
     s.estimate = estimate;
     s.error = metric(s.truth, estimate);
+    if (tracked_now) s.error_to_tracker = metric(*tracked_now, estimate);
     s.points = points;
     s.step_ms = ms;
     record.steps.push_back(std::move(s));
@@ -217,6 +223,13 @@ TrialRecord run_trial(const Options& options, const ObjectModel& object, int ind
     const double input_gain = 1.0 + options.velocity_bias;  // the filters' input only
     do {
       loop.period();
+      tracked_now.reset();
+      if (tracker_rig && tracker_rig->due(world.time())) {
+        ++record.tracker_images;
+        tracked_now = tracker_rig->track(world);
+        if (tracked_now)
+          record.tracker_to_truth.push_back(metric(world.object_pose(), *tracked_now));
+      }
       if (options.measured_input) {
         // The encoders' velocity over the period just run, about the wrist where it began: the
         // rigid motion the encoders saw (what vtloc-simulator publishes on velocity:o).

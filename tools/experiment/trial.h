@@ -1,6 +1,7 @@
 #pragma once
 // One trial of an experiment: the simulated world, the sensors, the hand controller and the
 // filters, run through localisation, approach and the push or rotation.
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,8 @@ struct StepRecord {
   geometry::Pose truth;
   geometry::Pose estimate;
   PoseError error;
+  /// --tracker: the error to the ground-truth tracker's pose of the image taken at this step.
+  std::optional<PoseError> error_to_tracker;
   int points = 0;
   double step_ms = 0.0;
 };
@@ -34,6 +37,9 @@ struct TrialRecord {
   std::vector<sim::PointCloud> clouds;
   std::vector<sim::Contacts> contacts;
   std::vector<sim::TimedPose> ground_truth;
+  /// --tracker: images taken, and the tracker's error to the simulator's truth per pose.
+  int tracker_images = 0;
+  std::vector<PoseError> tracker_to_truth;
   double simulated_s = 0.0;
   double wall_s = 0.0;
   double physics_wall_s = 0.0;  // wall time spent in the physics and sensors only

@@ -130,6 +130,28 @@ TEST(Experiment, RobotWorldPushStandardBeatsPredictionOnly) {
   std::filesystem::remove_all(dir);
 }
 
+// --tracker: the set-up's ground-truth tracker on the simulated colour camera during the push.
+// Its poses agree with the simulator's truth within the tracker's targets (1.5 mm, 0.5 deg), so
+// the filter's error to it is its error to the truth within that: the measure a lab has.
+TEST(Experiment, TrackerReportsTheErrorAgainstTheBoard) {
+  const std::string dir = temp_dir("tracker");
+  const auto j = run_json("translation", "standard", dir, "--tracker --no-exports");
+  check_common(j);
+  const auto& t = j["tracker"];
+  EXPECT_GT(t["images"].get<int>(), 30);
+  EXPECT_GE(t["steps"].get<int>(), 0.8 * t["images"].get<int>());  // the board is seen
+  EXPECT_LT(t["translation_rmse_mm"].get<double>(), 1.5);
+  EXPECT_LT(t["rotation_rmse_deg"].get<double>(), 0.5);
+  const auto& vs = j["filters"]["standard"]["vs_tracker"];
+  EXPECT_GT(vs["steps"].get<int>(), 20);
+  EXPECT_NEAR(vs["translation_rmse_mm"].get<double>(), rmse_mm(j, "standard"), 1.5);
+  // Offline only: the daemons' tracker runs in app/vtloc-thesis.xml.
+  EXPECT_NE(run("--scenario translation --filter standard --object box --tracker --through-modules")
+                .status,
+            0);
+  std::filesystem::remove_all(dir);
+}
+
 TEST(Experiment, RotationShortRun) {
   const std::string dir = temp_dir("rotation");
   const auto j = run_json("rotation", "standard,prediction-only,vision-only", dir);
