@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "vtloc/dataset/dataset_folder.h"
+#include "vtloc/dataset/image_files.h"
 #include "vtloc/ports/name_client.h"
 
 namespace vtloc::player {
@@ -54,8 +55,14 @@ bool PlayerModule::configure(ports::ResourceFinder& rf) {
       throw std::runtime_error(port +
                                " is registered already (is the recorded source running? "
                                "--prefix P replays beside it)");
-    auto out = std::make_unique<ports::BufferedPort<ports::Bottle>>();
-    out->open(port);
+    Output out;
+    if (d.info.type == dataset::kBottleType) {
+      out.bottle = std::make_unique<ports::BufferedPort<ports::Bottle>>();
+      out.bottle->open(port);
+    } else {
+      out.image = std::make_unique<ports::BufferedPort<ports::Image>>();
+      out.image->open(port);
+    }
     outputs_.push_back(std::move(out));
   }
   playback_ = std::make_unique<dataset::Playback>(dataset::make_timeline(datasets_));
@@ -76,15 +83,50 @@ bool PlayerModule::configure(ports::ResourceFinder& rf) {
   return true;
 }
 
-void PlayerModule::send(const dataset::TimelineEntry& e) {
-  const dataset::DataRecord& r = datasets_[e.dataset].records[e.record];
-  ports::BufferedPort<ports::Bottle>& out = *outputs_[e.dataset];
-  out.prepare() = r.message;
+namespace {
+
+// The recorded envelope (or none), then the write.
+template <typename T>
+void write_with_envelope(ports::BufferedPort<T>& out, const dataset::DataRecord& r, bool strict) {
   if (r.seq >= 0)
     out.setEnvelope(ports::Stamp{r.seq, r.stamps.front()});
   else
     out.clearEnvelope();  // recorded without one
-  out.write(settings_.strict);
+  out.write(strict);
+}
+
+// The image file a record of an Image or Depth folder names ("00000012.ppm [rgb]"): a file of
+// that folder only.
+std::filesystem::path image_file(const dataset::Dataset& d, const dataset::DataRecord& r) {
+  const std::string name = r.message.size() >= 1 ? r.message.get(0).asString() : "";
+  if (name.empty() || name.find('/') != std::string::npos || name == "." || name == "..")
+    throw std::invalid_argument("line " + std::to_string(r.line) + " of " +
+                                (d.folder / "data.log").string() +
+                                " does not name an image file of its folder");
+  return d.folder / name;
+}
+
+}  // namespace
+
+void PlayerModule::send(const dataset::TimelineEntry& e) {
+  const dataset::Dataset& d = datasets_[e.dataset];
+  const dataset::DataRecord& r = d.records[e.record];
+  Output& out = outputs_[e.dataset];
+  if (out.bottle) {
+    out.bottle->prepare() = r.message;
+    write_with_envelope(*out.bottle, r, settings_.strict);
+    return;
+  }
+  ports::Image image;
+  try {
+    image = dataset::read_image_file(image_file(d, r));
+  } catch (const std::exception& e) {
+    ++bad_images_;
+    player_log().warn(std::string("image skipped: ") + e.what());
+    return;
+  }
+  out.image->prepare() = std::move(image);
+  write_with_envelope(*out.image, r, settings_.strict);
 }
 
 void PlayerModule::run() {
@@ -138,10 +180,7 @@ bool PlayerModule::close() {
     wake_.notify_all();
     thread_.join();
   }
-  for (auto& out : outputs_) {
-    out->waitForWrite();
-    out->close();
-  }
+  for (auto& out : outputs_) out.finish();
   outputs_.clear();
   return true;
 }

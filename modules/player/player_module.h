@@ -11,6 +11,7 @@
 // vtloc's keeps the recorded count, so a reader sees the sequence numbers the source sent.
 // A bad line of data.log is skipped (counted in status, logged at most a few lines a second);
 // an unreadable or half-written folder stops the start with the file and line.
+#include <atomic>
 #include <condition_variable>
 #include <memory>
 #include <mutex>
@@ -21,6 +22,7 @@
 #include "vtloc/dataset/dataset_reader.h"
 #include "vtloc/dataset/playback.h"
 #include "vtloc/ports/buffered_port.h"
+#include "vtloc/ports/image.h"
 #include "vtloc/ports/log.h"
 #include "vtloc/ports/rf_module.h"
 #include "vtloc/ports/rpc.h"
@@ -58,7 +60,18 @@ class PlayerModule : public ports::RFModule {
 
   PlayerSettings settings_;
   std::vector<dataset::Dataset> datasets_;
-  std::vector<std::unique_ptr<ports::BufferedPort<ports::Bottle>>> outputs_;  // per dataset
+  /// Per dataset: a Bottle port, or an image port for Image and Depth folders.
+  struct Output {
+    std::unique_ptr<ports::BufferedPort<ports::Bottle>> bottle;
+    std::unique_ptr<ports::BufferedPort<ports::Image>> image;
+    std::string name() const { return bottle ? bottle->name() : image->name(); }
+    void finish() {  // what is queued goes out, then the port closes
+      if (bottle) bottle->waitForWrite(), bottle->close();
+      if (image) image->waitForWrite(), image->close();
+    }
+  };
+  std::vector<Output> outputs_;
+  std::atomic<std::uint64_t> bad_images_{0};  // image files that could not be read (skipped)
   std::size_t skipped_lines_ = 0, truncated_ = 0;
   ports::RpcServer rpc_;
   ports::rpc::CommandTable commands_ = make_commands();

@@ -110,11 +110,12 @@ void PlayerModule::rpc_status(ports::Bottle& reply) {
   add_pair(reply, "finished", p.finished());
   add_pair(reply, "skipped_lines", static_cast<std::uint64_t>(skipped_lines_));
   add_pair(reply, "truncated", static_cast<std::uint64_t>(truncated_));
+  add_pair(reply, "bad_images", bad_images_.load());
   add_pair(reply, "dir", settings_.dir.string());
   ports::Bottle& list = ports::rpc::add_key(reply, "datasets");
   for (std::size_t i = 0; i < datasets_.size(); ++i) {
     ports::Bottle& d = list.addList();
-    d.addString(outputs_[i]->name());
+    d.addString(outputs_[i].name());
     add_pair(d, "folder", datasets_[i].folder.string());
     add_pair(d, "messages", static_cast<std::uint64_t>(datasets_[i].records.size()));
     add_pair(d, "skipped_lines", static_cast<std::uint64_t>(datasets_[i].skipped.size()));

@@ -23,6 +23,9 @@ key can be overridden on the command line. Unknown keys are errors.
   ports LIST             ports recorded as Bottles (repeat --ports or give "/a /b")
   point_cloud_ports LIST ports sending yarp::sig::PointCloud<DataXYZ>, recorded as Bottles of
                          (x y z) points
+  image_ports LIST       ports sending images: each a .ppm (colour) or .pgm (grey) file and a
+                         line "00000012.ppm [rgb]", as yarpdatadumper --type image
+  depth_ports LIST       ports sending float depth images: .float files, as --type depth
   autostart BOOL         record at launch when ports are given (default true)
   stamp auto|rx|tx|tx+rx the time stamps of each line, as the dumper's flags: auto (none: the
                          sender's time when an envelope came, else the receiver's), rx
@@ -38,7 +41,7 @@ vtloc-player replay them.
 Ports (prefix /<name>):
   <source>:i   one input per recorded source (e.g. /vtloc-recorder/sim/cloud:o:i), connected
                from the source through the name server (again whenever the connection is lost)
-  rpc          help, add PORT [bottle|point_cloud], remove PORT, start [SESSION], stop, status,
+  rpc          help, add PORT [bottle|point_cloud|image|depth], remove PORT, start [SESSION], stop, status,
                quit
 
 Needs a running name server (vtloc-server). Stops on quit, SIGINT or SIGTERM, writing what it

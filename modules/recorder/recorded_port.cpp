@@ -1,27 +1,85 @@
 #include "recorded_port.h"
 
 #include <chrono>
+#include <stdexcept>
 
+#include "vtloc/dataset/image_files.h"
 #include "vtloc/dataset/info_log.h"
 #include "vtloc/ports/admin_client.h"
+#include "vtloc/ports/image.h"
 #include "vtloc/ports/point_cloud.h"
 #include "vtloc/ports/portable.h"
 
 namespace vtloc::recorder {
 
 std::string payload_kind_name(PayloadKind k) {
-  return k == PayloadKind::point_cloud ? "point_cloud" : "bottle";
+  switch (k) {
+    case PayloadKind::point_cloud:
+      return "point_cloud";
+    case PayloadKind::image:
+      return "image";
+    case PayloadKind::depth:
+      return "depth";
+    default:
+      return "bottle";
+  }
 }
 
 std::optional<PayloadKind> payload_kind_from(const std::string& name) {
-  if (name == "bottle") return PayloadKind::bottle;
-  if (name == "point_cloud") return PayloadKind::point_cloud;
+  for (PayloadKind k :
+       {PayloadKind::bottle, PayloadKind::point_cloud, PayloadKind::image, PayloadKind::depth}) {
+    if (name == payload_kind_name(k)) return k;
+  }
   return std::nullopt;
 }
 
+std::string dataset_type(PayloadKind kind) {
+  if (kind == PayloadKind::image) return dataset::kImageType;
+  if (kind == PayloadKind::depth) return dataset::kDepthType;
+  return dataset::kBottleType;  // a cloud is recorded as a Bottle too
+}
+
+namespace {
+
+// The image to write for an image or depth message: as it came when the file format holds its
+// pixels, converted (by the port layer's rules) otherwise.
+ports::Image recorded_image(PayloadKind kind, std::string_view bytes, ports::Dialect d,
+                            const ports::BottleLimits& limits) {
+  ports::Image any;
+  ports::read_wire(any, bytes, d, limits);
+  if (kind == PayloadKind::depth) {
+    if (any.pixel_code != ports::VOCAB_PIXEL_MONO_FLOAT)
+      throw std::invalid_argument("a depth port must send float images (dec), not " +
+                                  ports::pixel_code_name(any.pixel_code));
+    return any;
+  }
+  if (any.pixel_code == ports::VOCAB_PIXEL_MONO || any.pixel_code == ports::VOCAB_PIXEL_RGB)
+    return any;
+  ports::ImageRgb rgb;
+  ports::read_wire(rgb, bytes, d, limits);  // bgr, rgba, bgra; refuses the rest
+  ports::Image out{ports::VOCAB_PIXEL_RGB, rgb.width, rgb.height, {}};
+  out.bytes.resize(rgb.pixels.size() * 3);
+  for (std::size_t i = 0; i < rgb.pixels.size(); ++i) {
+    out.bytes[3 * i] = rgb.pixels[i].r;
+    out.bytes[3 * i + 1] = rgb.pixels[i].g;
+    out.bytes[3 * i + 2] = rgb.pixels[i].b;
+  }
+  return out;
+}
+
+}  // namespace
+
 std::string message_text(PayloadKind kind, std::string_view bytes, ports::Dialect d,
-                         const ports::BottleLimits& limits) {
+                         const ports::BottleLimits& limits, const std::filesystem::path& folder,
+                         std::uint64_t number) {
   ports::Bottle b;
+  if (kind == PayloadKind::image || kind == PayloadKind::depth) {
+    const ports::Image image = recorded_image(kind, bytes, d, limits);
+    const std::string file =
+        dataset::image_file_name(number, dataset::image_extension(image.pixel_code));
+    dataset::write_image_file(folder / file, image);
+    return file + " [" + ports::pixel_code_name(image.pixel_code) + "]";
+  }
   if (kind == PayloadKind::point_cloud) {
     ports::PointCloudXYZ cloud;
     ports::read_wire(cloud, bytes, d, limits);
@@ -51,8 +109,7 @@ RecordedPort::RecordedPort(std::string source, PayloadKind kind, const std::stri
       flags_(flags),
       dialect_(options.dialect),
       on_arrival_(std::move(on_arrival)),
-      writer_(folder_, dataset::kBottleType,
-              dataset::stamp_header(flags)) {  // the cloud is recorded as a Bottle too
+      writer_(folder_, dataset_type(kind), dataset::stamp_header(flags)) {
   limits_.max_bytes = options.max_message_bytes;
   port_.setReader([this](const ports::Message& msg, ports::Bottle*) {
     Arrival a{wall_now(), msg.envelope, msg.object};
@@ -103,15 +160,14 @@ std::string RecordedPort::write(const Arrival& a) {
       // not a Stamp: recorded as a message without one, as the dumper's getEnvelope fails
     }
   }
+  std::lock_guard<std::mutex> lock(mutex_);
   std::string text;
   try {
-    text = message_text(kind_, a.object, dialect_, limits_);
+    text = message_text(kind_, a.object, dialect_, limits_, folder_, writer_.records());
   } catch (const std::exception& e) {
     ++undecodable_;
-    return std::string("not a ") + (kind_ == PayloadKind::bottle ? "Bottle" : "point cloud") +
-           ": " + e.what();
+    return "not recorded as " + payload_kind_name(kind_) + ": " + e.what();
   }
-  std::lock_guard<std::mutex> lock(mutex_);
   writer_.record(dataset::line_stamps(flags_, envelope, a.rx_time), text);
   return "";
 }

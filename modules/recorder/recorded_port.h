@@ -9,8 +9,10 @@
 // Payloads: PayloadKind::bottle records any message that decodes as a Bottle (Vectors, Stamps,
 // lists...) as its toString(); point_cloud decodes a yarp::sig::PointCloud<DataXYZ> (not a
 // Bottle on the wire) and records it as the Bottle of (x y z) points that the localizer and the
-// viewer accept too, so that the replay is a Bottle any YARP player can send. An image kind would
-// write the image to a file in the folder and record the dumper's "00000012.ppm [rgb]" line.
+// viewer accept too, so that the replay is a Bottle any YARP player can send; image and depth
+// write each image to a file of the folder and the dumper's "00000012.ppm [rgb]" line, as its
+// --type image and --type depth do (libs/dataset image_files.h): image records mono images as
+// .pgm and colour ones (rgb, or bgr, rgba, bgra converted) as .ppm, depth float images as .float.
 #include <atomic>
 #include <cstdint>
 #include <filesystem>
@@ -27,13 +29,18 @@
 
 namespace vtloc::recorder {
 
-enum class PayloadKind { bottle, point_cloud };
+enum class PayloadKind { bottle, point_cloud, image, depth };
 std::string payload_kind_name(PayloadKind k);
 std::optional<PayloadKind> payload_kind_from(const std::string& name);
 
-/// The data.log text of one message body (throws ports::ParseError when it does not decode).
+/// The info.log type of a kind's folder ("Bottle", "Image", "Depth").
+std::string dataset_type(PayloadKind kind);
+
+/// The data.log text of one message body (throws ports::ParseError when it does not decode);
+/// an image or depth message is written as file `number` of `folder` first.
 std::string message_text(PayloadKind kind, std::string_view bytes, ports::Dialect d,
-                         const ports::BottleLimits& limits);
+                         const ports::BottleLimits& limits, const std::filesystem::path& folder,
+                         std::uint64_t number);
 
 /// A message as it arrived: the receiver's time, its envelope text and its body.
 struct Arrival {

@@ -17,8 +17,9 @@ ports::rpc::CommandTable RecorderModule::make_commands() {
   using ports::Bottle;
   return ports::rpc::CommandTable({
       {"add",
-       "add PORT [bottle|point_cloud]: record PORT too (at once when recording); point_cloud "
-       "records a yarp::sig::PointCloud<DataXYZ> as a Bottle of (x y z) points",
+       "add PORT [bottle|point_cloud|image|depth]: record PORT too (at once when recording); "
+       "point_cloud records a yarp::sig::PointCloud<DataXYZ> as a Bottle of (x y z) points, "
+       "image and depth each image as a file (.ppm, .pgm; .float)",
        [this](const Bottle& c, Bottle& r) { rpc_add(c, r); }},
       {"remove", "remove PORT: stop recording PORT (its folder is kept)",
        [this](const Bottle& c, Bottle& r) { rpc_remove(c, r); }},
@@ -41,7 +42,7 @@ void RecorderModule::rpc_add(const ports::Bottle& command, ports::Bottle& reply)
   const std::optional<PayloadKind> kind = payload_kind_from(kind_name);
   if (command.size() < 2 || command.size() > 3 || port.empty() || port.front() != '/' ||
       port.find_first_of(" \t") != std::string::npos || !kind) {
-    fail(reply, "usage: add /PORT [bottle|point_cloud]");
+    fail(reply, "usage: add /PORT [bottle|point_cloud|image|depth]");
     return;
   }
   std::lock_guard<std::mutex> control(control_mutex_);

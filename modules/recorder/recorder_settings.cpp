@@ -10,9 +10,9 @@ namespace vtloc::recorder {
 
 const std::vector<std::string>& top_level_keys() {
   static const std::vector<std::string> k = {
-      "name",           "output_dir",   "session",           "overwrite",
-      "autostart",      "ports",        "point_cloud_ports", "stamp",
-      "connect_period", "flush_period", "max_message_bytes", "max_queue_mb"};
+      "name",           "output_dir",        "session",           "overwrite",   "autostart",
+      "ports",          "point_cloud_ports", "image_ports",       "depth_ports", "stamp",
+      "connect_period", "flush_period",      "max_message_bytes", "max_queue_mb"};
   return k;
 }
 
@@ -70,10 +70,16 @@ RecorderSettings read_settings(const ports::ResourceFinder& rf) {
   for (const std::string& p : port_list(rf, "ports")) s.ports.push_back({p, PayloadKind::bottle});
   for (const std::string& p : port_list(rf, "point_cloud_ports"))
     s.ports.push_back({p, PayloadKind::point_cloud});
+  for (const std::string& p : port_list(rf, "image_ports"))
+    s.ports.push_back({p, PayloadKind::image});
+  for (const std::string& p : port_list(rf, "depth_ports"))
+    s.ports.push_back({p, PayloadKind::depth});
   for (std::size_t i = 0; i < s.ports.size(); ++i)
     for (std::size_t j = 0; j < i; ++j)
       if (s.ports[i].port == s.ports[j].port)
-        top.fail(s.ports[i].kind == PayloadKind::bottle ? "ports" : "point_cloud_ports",
+        top.fail(s.ports[i].kind == PayloadKind::bottle
+                     ? "ports"
+                     : payload_kind_name(s.ports[i].kind) + "_ports",
                  s.ports[i].port + " is listed twice");
   const std::string stamp = top.choice("stamp", "auto", {"auto", "rx", "tx", "tx+rx"});
   s.stamps.rx_time = stamp == "rx" || stamp == "tx+rx";

@@ -9,12 +9,14 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <mutex>
 #include <sstream>
 
 #include "../integration_ports/rpc_env.h"
 #include "vtloc/ports/admin_client.h"
 #include "vtloc/ports/buffered_port.h"
+#include "vtloc/ports/image.h"
 #include "vtloc/ports/rpc.h"
 
 namespace vtloc::test {
@@ -335,6 +337,119 @@ TEST_F(Dataset, BadLinesAreSkippedAndCountedAndHalfWrittenFoldersRefused) {
   EXPECT_NE(line.find((dir / "b" / "info.log").string() + ":3: no \"[<time>] /<port>"),
             std::string::npos)
       << line;
+}
+
+// Images as the dumper's --type image and --type depth record them: one file per message
+// (.ppm for colour, .pgm for grey, .float for depth) named in data.log with the pixel code; the
+// player sends them back on their port as images, with their envelopes, and a file that has
+// gone bad is skipped and counted.
+TEST_F(Dataset, ImagesAreRecordedAsFilesAndReplayedAsImages) {
+  const auto out = home_ / "rec";
+  auto recorder = start({"vtloc-recorder", "--image_ports", "/test/rgb:o /test/mono:o",
+                         "--depth_ports", "/test/depth:o", "--output_dir", out.string(),
+                         "--session", "img", "--connect_period", "0.1", "--flush_period", "0.1"});
+  vp::BufferedPort<vp::ImageRgb> rgb;
+  vp::BufferedPort<vp::ImageMono> mono;
+  vp::BufferedPort<vp::ImageFloat> depth;
+  rgb.open("/test/rgb:o", port_options());
+  mono.open("/test/mono:o", port_options());
+  depth.open("/test/depth:o", port_options());
+  ASSERT_TRUE(wait_registered("/vtloc-recorder/rpc"));
+  for (const char* p : {"/test/rgb:o", "/test/mono:o", "/test/depth:o"})
+    ASSERT_TRUE(wait_connected(addr_, p, std::string("/vtloc-recorder") + p + ":i")) << p;
+  // Three frames each, every pixel different.
+  for (int i = 0; i < 3; ++i) {
+    vp::ImageRgb& c = rgb.prepare();
+    c.resize(5, 3);
+    for (std::size_t k = 0; k < c.pixels.size(); ++k)
+      c.pixels[k] = {static_cast<std::uint8_t>(k + i), static_cast<std::uint8_t>(2 * k),
+                     static_cast<std::uint8_t>(255 - k)};
+    rgb.setEnvelope({10 + i, 100.0 + i});
+    rgb.writeStrict();
+    vp::ImageMono& m = mono.prepare();
+    m.resize(4, 2);
+    for (std::size_t k = 0; k < m.pixels.size(); ++k)
+      m.pixels[k] = static_cast<std::uint8_t>(7 * k + i);
+    mono.setEnvelope({20 + i, 100.0 + i});
+    mono.writeStrict();
+    vp::ImageFloat& d = depth.prepare();
+    d.resize(3, 2);
+    for (std::size_t k = 0; k < d.pixels.size(); ++k) d.pixels[k] = 0.5f + 0.125f * k + i;
+    depth.setEnvelope({30 + i, 100.0 + i});
+    depth.writeStrict();
+  }
+  rgb.waitForWrite();
+  mono.waitForWrite();
+  depth.waitForWrite();
+  auto c = rpc_client("/vtloc-recorder/rpc");
+  for (int i = 0; i < scaled_attempts(200); ++i) {
+    if (call(*c, "status").find("records").asInt64() >= 9) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(25));
+  }
+  EXPECT_EQ(call(*c, "stop").find("records").asInt64(), 9);
+  call(*c, "quit");
+  recorder->wait();
+
+  // The files, as the dumper names and writes them.
+  const auto session = out / "img" / "test";
+  EXPECT_NE(file_text(session / "rgb_o" / "info.log").find("Type: Image;"), std::string::npos);
+  EXPECT_NE(file_text(session / "depth_o" / "info.log").find("Type: Depth;"), std::string::npos);
+  const auto rgb_lines = lines_of(file_text(session / "rgb_o" / "data.log"));
+  ASSERT_EQ(rgb_lines.size(), 3u);
+  EXPECT_EQ(rgb_lines[1], "11 101.000000 00000001.ppm [rgb]");
+  EXPECT_EQ(lines_of(file_text(session / "mono_o" / "data.log"))[0],
+            "20 100.000000 00000000.pgm [mono]");
+  EXPECT_EQ(lines_of(file_text(session / "depth_o" / "data.log"))[2],
+            "32 102.000000 00000002.float [dec]");
+  const std::string ppm = file_text(session / "rgb_o" / "00000000.ppm");
+  ASSERT_EQ(ppm.size(), std::string("P6\n5 3\n255\n").size() + 45);
+  EXPECT_EQ(ppm.substr(0, 11), "P6\n5 3\n255\n");
+  EXPECT_EQ(static_cast<unsigned char>(ppm[11 + 3 * 4 + 2]), 255 - 4);  // pixel 4's blue
+  const std::string flt = file_text(session / "depth_o" / "00000000.float");
+  ASSERT_EQ(flt.size(), 16u + 6 * 4);
+  std::uint64_t dims[2];
+  std::memcpy(dims, flt.data(), 16);
+  EXPECT_EQ(dims[0], 2u);  // height first, as YARP's SaveFloatRaw
+  EXPECT_EQ(dims[1], 3u);
+
+  // Spoil the second rgb file: the player skips it and says so.
+  std::ofstream(session / "rgb_o" / "00000001.ppm", std::ios::trunc) << "P6\n5 3\n255\nshort";
+  auto player = start({"vtloc-player", "--dir", (out / "img").string(), "--prefix", "/replay"});
+  ASSERT_TRUE(wait_registered("/vtloc-player/rpc"));
+  vp::BufferedPort<vp::ImageRgb> rgb_in;
+  vp::BufferedPort<vp::ImageFloat> depth_in;
+  rgb_in.setStrict();
+  depth_in.setStrict();
+  rgb_in.open("/test/rgb:i", port_options());
+  depth_in.open("/test/depth:i", port_options());
+  ASSERT_TRUE(connect("/replay/test/rgb:o", "/test/rgb:i"));
+  ASSERT_TRUE(connect("/replay/test/depth:o", "/test/depth:i"));
+  auto p = rpc_client("/vtloc-player/rpc");
+  EXPECT_EQ(call(*p, "play").get(0).asString(), "ok");
+  std::vector<int> rgb_seqs;
+  for (int i = 0; i < 2; ++i) {
+    const vp::ImageRgb* got = rgb_in.read(true);
+    ASSERT_NE(got, nullptr);
+    vp::Stamp st;
+    ASSERT_TRUE(rgb_in.getEnvelope(st));
+    rgb_seqs.push_back(st.seq);
+    ASSERT_EQ(got->width, 5);
+    ASSERT_EQ(got->height, 3);
+    const int frame = st.seq - 10;
+    EXPECT_EQ(got->pixels[4].r, 4 + frame);
+    EXPECT_EQ(got->pixels[4].b, 255 - 4);
+  }
+  EXPECT_EQ(rgb_seqs, (std::vector<int>{10, 12}));  // 11 was spoilt
+  for (int i = 0; i < 3; ++i) {
+    const vp::ImageFloat* got = depth_in.read(true);
+    ASSERT_NE(got, nullptr);
+    ASSERT_EQ(got->pixels.size(), 6u);
+    EXPECT_FLOAT_EQ(got->pixels[5], 0.5f + 0.125f * 5 + i);
+  }
+  ASSERT_TRUE(wait_state(*p, "stopped"));
+  EXPECT_EQ(call(*p, "status").find("bad_images").asInt64(), 1);
+  call(*p, "quit");
+  player->wait();
 }
 
 }  // namespace vtloc::test

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "vtloc/dataset/dataset_error.h"
+#include "vtloc/dataset/image_files.h"
 
 namespace vtloc::dataset {
 
@@ -12,9 +13,10 @@ Dataset load_dataset(const std::filesystem::path& folder) {
   Dataset d;
   d.folder = folder;
   d.info = read_info_log(folder / "info.log");
-  if (d.info.type != kBottleType)
+  if (d.info.type != kBottleType && d.info.type != kImageType && d.info.type != kDepthType)
     throw DatasetError(folder / "info.log", 1,
-                       "type \"" + d.info.type + "\" is not replayed (only \"Bottle\" so far)");
+                       "type \"" + d.info.type +
+                           "\" is not replayed (Bottle, Image with ppm/pgm files, Depth)");
   const std::filesystem::path data_file = folder / "data.log";
   std::ifstream in(data_file, std::ios::binary);
   if (!in) throw DatasetError(data_file, 0, "cannot be opened");

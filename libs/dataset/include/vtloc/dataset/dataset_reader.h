@@ -28,7 +28,8 @@ struct Dataset {
 };
 
 /// Throws DatasetError (file and line) for an unreadable or half-written folder: info.log
-/// missing or malformed (read_info_log), a type other than Bottle, data.log missing.
+/// missing or malformed (read_info_log), a type other than Bottle, Image or Depth, data.log
+/// missing. An Image or Depth record's message names its file (image_files.h), read when sent.
 Dataset load_dataset(const std::filesystem::path& folder);
 
 }  // namespace vtloc::dataset
