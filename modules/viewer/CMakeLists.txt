@@ -11,6 +11,7 @@ endif()
 file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(vtloc-viewer ${sources} ${CMAKE_SOURCE_DIR}/modules/localizer/point_messages.cpp)
 target_include_directories(vtloc-viewer PRIVATE ${CMAKE_SOURCE_DIR}/modules/localizer)
-target_link_libraries(vtloc-viewer PRIVATE vtloc_ports vtloc_geometry vtloc_render
+target_link_libraries(vtloc-viewer PRIVATE vtloc_robot vtloc_control vtloc_ports vtloc_geometry
+  vtloc_render
   ${VTK_LIBRARIES} Threads::Threads)
 vtk_module_autoinit(TARGETS vtloc-viewer MODULES ${VTK_LIBRARIES})

@@ -6,7 +6,7 @@
 
 namespace vtloc::viewer {
 
-geometry::Pose pose_from_bottle(const ports::Bottle& b, double max_coordinate) {
+PoseMessage pose_from_bottle(const ports::Bottle& b, double max_coordinate) {
   if (b.size() != 7 && b.size() != 11) {
     throw std::invalid_argument(
         "a pose needs 7 numbers (x y z qx qy qz qw) or the estimate's 11, got " +
@@ -33,7 +33,14 @@ geometry::Pose pose_from_bottle(const ports::Bottle& b, double max_coordinate) {
   if (!(n >= 0.9 && n <= 1.1))
     throw std::invalid_argument("quaternion norm " + std::to_string(n) + " is not 1");
   pose.orientation = q.normalized();
-  return pose;
+  PoseMessage m{pose, std::nullopt};
+  if (b.size() == 11) {
+    const double steps = b.get(10).asFloat64();
+    if (!(steps >= 0 && steps < 1e18 && std::floor(steps) == steps))
+      throw std::invalid_argument("steps (item 10) is not a whole number >= 0");
+    m.steps = static_cast<std::uint64_t>(steps);
+  }
+  return m;
 }
 
 }  // namespace vtloc::viewer

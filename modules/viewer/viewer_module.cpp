@@ -24,7 +24,8 @@ bool ViewerModule::configure(ports::ResourceFinder& rf) {
   geometry::TriangleMesh mesh = geometry::resolve_object(settings_.mesh, settings_.mesh_size);
   display_ = std::make_unique<render::OffscreenDisplay>();
   if (!display_->available()) throw std::runtime_error("no display for VTK: " + display_->reason());
-  renderer_ = std::make_unique<SceneRenderer>(std::move(mesh), settings_.camera, settings_.style);
+  symmetries_ = geometry::symmetries_for_object(settings_.mesh);
+  renderer_ = std::make_unique<SceneRenderer>(std::move(mesh), settings_);
 
   ports::PortOptions pose_opts, cloud_opts, contacts_opts, rpc_opts;
   pose_opts.max_message_bytes = 4096;
@@ -32,40 +33,69 @@ bool ViewerModule::configure(ports::ResourceFinder& rf) {
   contacts_opts.max_message_bytes = settings_.max_contacts * 48 + 4096;
   rpc_opts.max_message_bytes = 64 * 1024;
   estimate_in_.open(getName("estimate:i"), pose_opts);
-  estimate_in_.useCallback([this](ports::Bottle& b) { on_pose(b, false); });
+  estimate_in_.useCallback([this](ports::Bottle& b) { on_pose(b, PoseInput::estimate); });
   truth_in_.open(getName("truth:i"), pose_opts);
-  truth_in_.useCallback([this](ports::Bottle& b) { on_pose(b, true); });
+  truth_in_.useCallback([this](ports::Bottle& b) { on_pose(b, PoseInput::truth); });
+  tracker_in_.open(getName("tracker:i"), pose_opts);
+  tracker_in_.useCallback([this](ports::Bottle& b) { on_pose(b, PoseInput::tracker); });
+  hand_in_.open(getName("hand:i"), pose_opts);
+  hand_in_.useCallback([this](ports::Bottle& b) { on_hand(b); });
   cloud_in_.open(getName("cloud:i"), cloud_opts);
   cloud_in_.useCallback([this](localizer::CloudMessage& m) { on_cloud(m); });
   contacts_in_.open(getName("contacts:i"), contacts_opts);
   contacts_in_.useCallback([this](ports::Bottle& b) { on_contacts(b); });
   attach(rpc_);
   rpc_.open(getName("rpc"), rpc_opts);  // last: once it exists, everything is ready
-  viewer_log().info(
-      "ready: " + rpc_.name() + " (and estimate:i, truth:i, cloud:i, contacts:i), mesh " +
-      settings_.mesh + ", output " + settings_.output_dir.string() +
-      (display_->started_xvfb() ? ", private Xvfb" : ", DISPLAY") +
-      (settings_.period > 0 ? ", recording every " + std::to_string(settings_.period) + " s"
-                            : std::string()));
+  viewer_log().info("ready: " + rpc_.name() +
+                    " (and estimate:i, truth:i, tracker:i, cloud:i, contacts:i, hand:i), mesh " +
+                    settings_.mesh + ", output " + settings_.output_dir.string() +
+                    (display_->started_xvfb() ? ", private Xvfb" : ", DISPLAY") +
+                    (settings_.period > 0
+                         ? ", recording every " + std::to_string(settings_.period) + " s"
+                         : std::string()));
   return true;
 }
 
-void ViewerModule::on_pose(ports::Bottle& b, bool truth) {
-  geometry::Pose pose;
+void ViewerModule::on_pose(ports::Bottle& b, PoseInput input) {
+  PoseMessage m;
   try {
-    pose = pose_from_bottle(b, settings_.max_coordinate);
+    m = pose_from_bottle(b, settings_.max_coordinate);
   } catch (const std::exception& e) {
-    (truth ? truth_log_ : estimate_log_).ignored(e.what());
+    (input == PoseInput::truth     ? truth_log_
+     : input == PoseInput::tracker ? tracker_log_
+                                   : estimate_log_)
+        .ignored(e.what());
     return;
   }
   std::lock_guard<std::mutex> lock(mutex_);
-  if (truth) {
-    scene_.truth = pose;
-    ++truths_;
-  } else {
-    scene_.estimate = pose;
-    ++estimates_;
+  switch (input) {
+    case PoseInput::truth:
+      scene_.truth = m.pose;
+      ++truths_;
+      break;
+    case PoseInput::tracker:
+      scene_.tracker = m.pose;
+      ++tracker_poses_;
+      break;
+    case PoseInput::estimate:
+      scene_.estimate = m.pose;
+      scene_.steps = m.steps;
+      ++estimates_;
+      break;
   }
+}
+
+void ViewerModule::on_hand(ports::Bottle& b) {
+  HandDrawing hand;
+  try {
+    hand = hand_from_bottle(b, settings_.max_coordinate);
+  } catch (const std::exception& e) {
+    hand_log_.ignored(e.what());
+    return;
+  }
+  std::lock_guard<std::mutex> lock(mutex_);
+  scene_.hand = hand;
+  ++hand_states_;
 }
 
 void ViewerModule::on_cloud(localizer::CloudMessage& m) {
@@ -94,9 +124,15 @@ void ViewerModule::on_contacts(ports::Bottle& b) {
   ++contact_messages_;
 }
 
+SceneInfo ViewerModule::current_info() {
+  return scene_info(scene_.estimate, scene_.truth, scene_.tracker, scene_.steps, symmetries_);
+}
+
 Scene ViewerModule::current_scene() {
   std::lock_guard<std::mutex> lock(mutex_);
-  return scene_;
+  Scene s = scene_;
+  s.info = info_lines(current_info(), s.estimate.has_value());
+  return s;
 }
 
 bool ViewerModule::updateModule() {
@@ -104,7 +140,8 @@ bool ViewerModule::updateModule() {
   {
     std::lock_guard<std::mutex> lock(mutex_);
     if (recording_stopped_) return true;
-    if (estimates_ + truths_ + clouds_ + contact_messages_ == 0) return true;  // nothing yet
+    if (estimates_ + truths_ + tracker_poses_ + clouds_ + contact_messages_ + hand_states_ == 0)
+      return true;  // nothing yet
     if (frames_ >= settings_.max_frames) {
       recording_stopped_ = true;
       viewer_log().info("recording stopped: max_frames " + std::to_string(settings_.max_frames) +
@@ -128,8 +165,9 @@ bool ViewerModule::updateModule() {
       std::error_code ec;
       if (!std::filesystem::exists(path, ec)) break;
     }
-    renderer_->render(current_scene(), path);
+    const CameraPose camera = renderer_->render(current_scene(), path);
     std::lock_guard<std::mutex> lock(mutex_);
+    last_camera_ = camera;
     ++frames_;
     count_written(path);
     last_file_ = path.string();
@@ -145,6 +183,8 @@ bool ViewerModule::updateModule() {
 bool ViewerModule::interruptModule() {
   estimate_in_.interrupt();
   truth_in_.interrupt();
+  tracker_in_.interrupt();
+  hand_in_.interrupt();
   cloud_in_.interrupt();
   contacts_in_.interrupt();
   rpc_.interrupt();
@@ -155,6 +195,8 @@ bool ViewerModule::close() {
   rpc_.close();
   estimate_in_.close();
   truth_in_.close();
+  tracker_in_.close();
+  hand_in_.close();
   cloud_in_.close();
   contacts_in_.close();
   renderer_.reset();  // joins the render thread before the display goes away

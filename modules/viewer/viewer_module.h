@@ -4,8 +4,11 @@
 //   /<name>/estimate:i   pose: the localizer's estimate (x y z qx qy qz qw phi theta psi steps)
 //                        or x y z qx qy qz qw
 //   /<name>/truth:i      pose, the same two layouts (the simulator's ground_truth:o sends 7)
+//   /<name>/tracker:i    pose, the same layouts: the ground-truth tracker's (a second truth)
 //   /<name>/cloud:i      yarp::sig::PointCloud<DataXYZ>, or a Bottle of (x y z) points
 //   /<name>/contacts:i   Bottle of (x y z) contact points
+//   /<name>/hand:i       the robot state (libs/robot robot_messages.h; the simulator's
+//                        right_hand/state:o): the fingertips are drawn from its joints
 //   /<name>/rpc          help, snapshot [FILE.png], clear, status, quit
 //
 // Only the newest message of each input is kept; a malformed one is logged (at most one line
@@ -19,6 +22,7 @@
 #include <string>
 
 #include "point_messages.h"
+#include "scene_info.h"
 #include "scene_renderer.h"
 #include "viewer_settings.h"
 #include "vtloc/ports/buffered_port.h"
@@ -47,7 +51,9 @@ class ViewerModule : public ports::RFModule {
   bool close() override;
 
  private:
-  void on_pose(ports::Bottle& b, bool truth);
+  enum class PoseInput { estimate, truth, tracker };
+  void on_pose(ports::Bottle& b, PoseInput input);
+  void on_hand(ports::Bottle& b);
   void on_cloud(localizer::CloudMessage& m);
   void on_contacts(ports::Bottle& b);
 
@@ -55,7 +61,8 @@ class ViewerModule : public ports::RFModule {
   void rpc_snapshot(const ports::Bottle& command, ports::Bottle& reply);
   void rpc_clear(ports::Bottle& reply);
   void rpc_status(ports::Bottle& reply);
-  Scene current_scene();
+  Scene current_scene();     // with its info lines
+  SceneInfo current_info();  // under mutex_
 
   ViewerSettings settings_;
   std::unique_ptr<render::OffscreenDisplay> display_;  // outlives renderer_
@@ -63,6 +70,8 @@ class ViewerModule : public ports::RFModule {
 
   ports::BufferedPort<ports::Bottle> estimate_in_;
   ports::BufferedPort<ports::Bottle> truth_in_;
+  ports::BufferedPort<ports::Bottle> tracker_in_;
+  ports::BufferedPort<ports::Bottle> hand_in_;
   ports::BufferedPort<localizer::CloudMessage> cloud_in_;
   ports::BufferedPort<ports::Bottle> contacts_in_;
   ports::RpcServer rpc_;
@@ -72,10 +81,15 @@ class ViewerModule : public ports::RFModule {
   ports::IgnoredInputLog truth_log_{viewer_log(), "truth:i"};
   ports::IgnoredInputLog cloud_log_{viewer_log(), "cloud:i"};
   ports::IgnoredInputLog contacts_log_{viewer_log(), "contacts:i"};
+  ports::IgnoredInputLog tracker_log_{viewer_log(), "tracker:i"};
+  ports::IgnoredInputLog hand_log_{viewer_log(), "hand:i"};
 
   std::mutex mutex_;  // guards the scene and the counters below
   Scene scene_;
   std::uint64_t estimates_ = 0, truths_ = 0, clouds_ = 0, contact_messages_ = 0;
+  std::uint64_t tracker_poses_ = 0, hand_states_ = 0;
+  geometry::SymmetryGroup symmetries_;  // of the mesh, for the rotation errors
+  std::optional<CameraPose> last_camera_;
   std::uint64_t snapshots_ = 0, snapshot_names_ = 0, frames_ = 0, render_failures_ = 0;
   std::uint64_t frame_names_ = 0;     // the next frame number tried (existing files are skipped)
   std::uintmax_t bytes_written_ = 0;  // PNGs of this run, against max_output_mb

@@ -23,6 +23,20 @@ void add_pose(ports::Bottle& reply, const std::string& key,
   for (double v : {p.x(), p.y(), p.z(), q.x(), q.y(), q.z(), q.w()}) l.addFloat64(v);
 }
 
+void add_camera(ports::Bottle& reply, const std::optional<CameraPose>& camera) {
+  ports::Bottle& l = ports::rpc::add_key(reply, "camera");  // eye x y z target x y z
+  if (!camera) return;
+  for (const auto* v : {&camera->eye, &camera->target})
+    for (int i = 0; i < 3; ++i) l.addFloat64((*v)[i]);
+}
+
+/// key_mm and key_deg, or nothing when that error is unknown.
+void add_error(ports::Bottle& reply, const std::string& key, const std::optional<PoseError>& e) {
+  if (!e) return;
+  add_pair(reply, key + "_mm", e->position_mm);
+  add_pair(reply, key + "_deg", e->rotation_deg);
+}
+
 }  // namespace
 
 // One row per command: the help list and the dispatch come from the same table.
@@ -34,9 +48,12 @@ ports::rpc::CommandTable ViewerModule::make_commands() {
        "directory (default snapshot-NNNNNN.png, the next free number); an existing file is "
        "replaced only with overwrite; replies with the absolute path",
        [this](const Bottle& command, Bottle& reply) { rpc_snapshot(command, reply); }},
-      {"clear", "clear: forget the estimate, the ground truth, the cloud and the contacts",
+      {"clear", "clear: forget the estimate, both truths, the cloud, the contacts and the hand",
        [this](const Bottle&, Bottle& reply) { rpc_clear(reply); }},
-      {"status", "status: inputs received, what is drawn, snapshots and recorded frames",
+      {"status",
+       "status: inputs received and ignored, what is drawn, the estimate's errors "
+       "(error_truth_mm/deg, error_tracker_mm/deg), steps, the last camera, snapshots and "
+       "recorded frames",
        [this](const Bottle&, Bottle& reply) { rpc_status(reply); }},
   });
 }
@@ -105,8 +122,9 @@ void ViewerModule::rpc_snapshot(const ports::Bottle& command, ports::Bottle& rep
     return;
   }
   const Scene scene = current_scene();
+  CameraPose camera;
   try {
-    renderer_->render(scene, path);
+    camera = renderer_->render(scene, path);
   } catch (const std::exception& e) {
     {
       std::lock_guard<std::mutex> lock(mutex_);
@@ -118,6 +136,7 @@ void ViewerModule::rpc_snapshot(const ports::Bottle& command, ports::Bottle& rep
   {
     std::lock_guard<std::mutex> lock(mutex_);
     ++snapshots_;
+    last_camera_ = camera;
     count_written(path);
     last_file_ = path.string();
   }
@@ -127,6 +146,8 @@ void ViewerModule::rpc_snapshot(const ports::Bottle& command, ports::Bottle& rep
   add_pair(reply, "truth", scene.truth ? 1 : 0);
   add_pair(reply, "cloud_points", scene.cloud.size());
   add_pair(reply, "contacts", scene.contacts.size());
+  add_pair(reply, "fingertips", scene.hand ? scene.hand->fingertips.size() : 0);
+  add_camera(reply, camera);
 }
 
 void ViewerModule::rpc_status(ports::Bottle& reply) {
@@ -136,12 +157,21 @@ void ViewerModule::rpc_status(ports::Bottle& reply) {
   add_pair(reply, "truths", truths_);
   add_pair(reply, "clouds", clouds_);
   add_pair(reply, "contact_messages", contact_messages_);
+  add_pair(reply, "tracker_poses", tracker_poses_);
+  add_pair(reply, "hand_states", hand_states_);
   add_pose(reply, "estimate", scene_.estimate);
   add_pose(reply, "truth", scene_.truth);
+  add_pose(reply, "tracker", scene_.tracker);
+  const SceneInfo info = current_info();
+  add_error(reply, "error_truth", info.to_truth);
+  add_error(reply, "error_tracker", info.to_tracker);
+  if (info.steps) add_pair(reply, "steps", *info.steps);
   add_pair(reply, "cloud_points", scene_.cloud.size());
   add_pair(reply, "contacts", scene_.contacts.size());
+  add_pair(reply, "fingertips", scene_.hand ? scene_.hand->fingertips.size() : 0);
   add_pair(reply, "ignored",
-           estimate_log_.total() + truth_log_.total() + cloud_log_.total() + contacts_log_.total());
+           estimate_log_.total() + truth_log_.total() + tracker_log_.total() + cloud_log_.total() +
+               contacts_log_.total() + hand_log_.total());
   add_pair(reply, "snapshots", snapshots_);
   add_pair(reply, "output_mb", static_cast<double>(bytes_written_) / 1e6);
   add_pair(reply, "frames", frames_);
@@ -149,6 +179,7 @@ void ViewerModule::rpc_status(ports::Bottle& reply) {
   add_pair(reply, "recording", settings_.period > 0 && !recording_stopped_ ? 1 : 0);
   add_pair(reply, "output_dir", settings_.output_dir.string());
   add_pair(reply, "last_file", last_file_);
+  add_camera(reply, last_camera_);
   add_pair(reply, "mesh", settings_.mesh);
 }
 

@@ -29,6 +29,11 @@ struct Reader : ports::SettingsReader {
 };
 
 void read_camera(const Reader& g, CameraSettings& c) {
+  c.auto_frame = g.choice("mode", c.auto_frame ? "auto" : "fixed", {"auto", "fixed"}) == "auto";
+  c.follow_time = g.non_negative("follow_time", c.follow_time);
+  c.margin = g.in_range("margin", c.margin, 1.0, 10.0);
+  c.min_radius = g.positive("min_radius", c.min_radius);
+  c.frame_axes = g.finder().getBool("frame_axes", c.frame_axes);
   c.eye = g.vec3("eye", c.eye);
   c.target = g.vec3("target", c.target);
   c.up = g.vec3("up", c.up);
@@ -39,6 +44,14 @@ void read_camera(const Reader& g, CameraSettings& c) {
   if (!(view.norm() > 1e-6)) g.fail("target", "must differ from eye");
   if (!(c.up.norm() > 1e-9) || !(view.normalized().cross(c.up.normalized()).norm() > 1e-6))
     g.fail("up", "must be non-zero and not parallel to target - eye");
+}
+
+void read_table(const Reader& g, TableSettings& t) {
+  t.show = g.finder().getBool("show", t.show);
+  t.centre = g.vec3("centre", t.centre);
+  t.length = g.positive("length", t.length);
+  t.width = g.positive("width", t.width);
+  t.color = g.color("color", t.color);
 }
 
 void read_style(const Reader& g, StyleSettings& s) {
@@ -52,31 +65,51 @@ void read_style(const Reader& g, StyleSettings& s) {
   s.contact_color = g.color("contact_color", s.contact_color);
   s.contact_radius = g.positive("contact_radius", s.contact_radius);
   s.legend = g.finder().getBool("legend", s.legend);
+  s.tracker_color = g.color("tracker_color", s.tracker_color);
+  s.hand_color = g.color("hand_color", s.hand_color);
+  s.fingertip_radius = g.positive("fingertip_radius", s.fingertip_radius);
+  s.axes = g.finder().getBool("axes", s.axes);
+  s.axes_length = g.positive("axes_length", s.axes_length);
+  s.scale_bar = g.finder().getBool("scale_bar", s.scale_bar);
+  s.scale_length = g.positive("scale_length", s.scale_length);
+  s.info = g.finder().getBool("info", s.info);
+  s.text_color = g.color("text_color", s.text_color);
 }
 
 }  // namespace
 
 const std::vector<std::string>& top_level_keys() {
-  static const std::vector<std::string> k = {
-      "name",           "mesh",       "mesh_size",     "output_dir",       "period",
-      "record_dir",     "max_frames", "max_output_mb", "max_cloud_points", "max_contacts",
-      "max_coordinate", "camera",     "style"};
+  static const std::vector<std::string> k = {"name",         "mesh",           "mesh_size",
+                                             "output_dir",   "period",         "record_dir",
+                                             "max_frames",   "max_output_mb",  "max_cloud_points",
+                                             "max_contacts", "max_coordinate", "camera",
+                                             "table",        "style"};
   return k;
 }
 const std::vector<std::string>& camera_keys() {
-  static const std::vector<std::string> k = {"eye", "target", "up", "fov_deg", "width", "height"};
+  static const std::vector<std::string> k = {"mode",    "eye",        "target",    "up",
+                                             "fov_deg", "width",      "height",    "follow_time",
+                                             "margin",  "min_radius", "frame_axes"};
+  return k;
+}
+const std::vector<std::string>& table_keys() {
+  static const std::vector<std::string> k = {"show", "centre", "length", "width", "color"};
   return k;
 }
 const std::vector<std::string>& style_keys() {
   static const std::vector<std::string> k = {
-      "background",  "estimate_color", "truth_color",   "truth_opacity",  "truth_edges",
-      "cloud_color", "point_size",     "contact_color", "contact_radius", "legend"};
+      "background",       "estimate_color", "truth_color",   "truth_opacity",
+      "truth_edges",      "cloud_color",    "point_size",    "contact_color",
+      "contact_radius",   "legend",         "tracker_color", "hand_color",
+      "fingertip_radius", "axes",           "axes_length",   "scale_bar",
+      "scale_length",     "info",           "text_color"};
   return k;
 }
 
 ViewerSettings read_settings(const ResourceFinder& rf) {
   rf.validateKeys(top_level_keys());
   rf.validateGroup("camera", camera_keys());
+  rf.validateGroup("table", table_keys());
   rf.validateGroup("style", style_keys());
 
   ViewerSettings s;
@@ -107,6 +140,7 @@ ViewerSettings read_settings(const ResourceFinder& rf) {
   }
 
   read_camera(Reader(rf.findNestedResourceFinder("camera"), "camera"), s.camera);
+  read_table(Reader(rf.findNestedResourceFinder("table"), "table"), s.table);
   read_style(Reader(rf.findNestedResourceFinder("style"), "style"), s.style);
   return s;
 }
