@@ -23,6 +23,7 @@
 #include <stdexcept>
 #include <system_error>
 
+#include "png_file.h"
 #include "scene_decorations.h"
 
 namespace vtloc::viewer {
@@ -214,27 +215,7 @@ class SceneRenderer::Vtk {
     image->SetInput(window_);
     image->ReadFrontBufferOff();
     image->Update();
-    // Hidden temporary name (not `"." + string`: GCC 12 -O3 reports a false -Wrestrict on it).
-    std::string tmp_name(1, '.');
-    tmp_name += png.filename().string();
-    tmp_name += ".tmp-";
-    tmp_name += std::to_string(::getpid());
-    const std::filesystem::path tmp = png.parent_path() / tmp_name;
-    vtkNew<vtkPNGWriter> writer;
-    writer->SetFileName(tmp.c_str());
-    writer->SetInputConnection(image->GetOutputPort());
-    writer->Write();
-    std::error_code ec;
-    if (writer->GetErrorCode() != vtkErrorCode::NoError || !std::filesystem::exists(tmp, ec)) {
-      std::filesystem::remove(tmp, ec);
-      throw std::runtime_error("cannot write " + png.string() + " (" +
-                               vtkErrorCode::GetStringFromErrorCode(writer->GetErrorCode()) + ")");
-    }
-    std::filesystem::rename(tmp, png, ec);
-    if (ec) {
-      std::filesystem::remove(tmp, ec);
-      throw std::runtime_error("cannot write " + png.string() + ": " + ec.message());
-    }
+    write_png(image->GetOutput(), png);
   }
 
  private:

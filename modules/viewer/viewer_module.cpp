@@ -3,6 +3,8 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "image_overlay.h"
+#include "png_file.h"
 #include "pose_message.h"
 #include "vtloc/geometry/object_library.h"
 #include "vtloc/ports/output_path.h"
@@ -25,9 +27,12 @@ bool ViewerModule::configure(ports::ResourceFinder& rf) {
   display_ = std::make_unique<render::OffscreenDisplay>();
   if (!display_->available()) throw std::runtime_error("no display for VTK: " + display_->reason());
   symmetries_ = geometry::symmetries_for_object(settings_.mesh);
+  edges_ = feature_edges(mesh);
   renderer_ = std::make_unique<SceneRenderer>(std::move(mesh), settings_);
 
-  ports::PortOptions pose_opts, cloud_opts, contacts_opts, rpc_opts;
+  ports::PortOptions pose_opts, cloud_opts, contacts_opts, image_opts, rpc_opts;
+  // Up to twice max_image_mb reaches on_image, to be counted there; larger is the port's refusal.
+  image_opts.max_message_bytes = static_cast<std::size_t>(2 * settings_.max_image_mb * 1e6) + 65536;
   pose_opts.max_message_bytes = 4096;
   cloud_opts.max_message_bytes = settings_.max_cloud_points * 48 + 4096;  // as the localizer's
   contacts_opts.max_message_bytes = settings_.max_contacts * 48 + 4096;
@@ -40,19 +45,21 @@ bool ViewerModule::configure(ports::ResourceFinder& rf) {
   tracker_in_.useCallback([this](ports::Bottle& b) { on_pose(b, PoseInput::tracker); });
   hand_in_.open(getName("hand:i"), pose_opts);
   hand_in_.useCallback([this](ports::Bottle& b) { on_hand(b); });
+  image_in_.open(getName("image:i"), image_opts);
+  image_in_.useCallback([this](RawImageMessage& m) { on_image(m); });
   cloud_in_.open(getName("cloud:i"), cloud_opts);
   cloud_in_.useCallback([this](localizer::CloudMessage& m) { on_cloud(m); });
   contacts_in_.open(getName("contacts:i"), contacts_opts);
   contacts_in_.useCallback([this](ports::Bottle& b) { on_contacts(b); });
   attach(rpc_);
   rpc_.open(getName("rpc"), rpc_opts);  // last: once it exists, everything is ready
-  viewer_log().info("ready: " + rpc_.name() +
-                    " (and estimate:i, truth:i, tracker:i, cloud:i, contacts:i, hand:i), mesh " +
-                    settings_.mesh + ", output " + settings_.output_dir.string() +
-                    (display_->started_xvfb() ? ", private Xvfb" : ", DISPLAY") +
-                    (settings_.period > 0
-                         ? ", recording every " + std::to_string(settings_.period) + " s"
-                         : std::string()));
+  viewer_log().info(
+      "ready: " + rpc_.name() +
+      " (and estimate:i, truth:i, tracker:i, cloud:i, contacts:i, hand:i, image:i), mesh " +
+      settings_.mesh + ", output " + settings_.output_dir.string() +
+      (display_->started_xvfb() ? ", private Xvfb" : ", DISPLAY") +
+      (settings_.period > 0 ? ", recording every " + std::to_string(settings_.period) + " s"
+                            : std::string()));
   return true;
 }
 
@@ -124,6 +131,56 @@ void ViewerModule::on_contacts(ports::Bottle& b) {
   ++contact_messages_;
 }
 
+void ViewerModule::on_image(RawImageMessage& m) {
+  const double limit = settings_.max_image_mb * 1e6;
+  if (static_cast<double>(m.bytes.size()) > limit) {
+    image_log_.ignored("message of " + std::to_string(m.bytes.size()) +
+                       " bytes, over max_image_mb " + std::to_string(settings_.max_image_mb));
+    return;
+  }
+  ports::ImageRgb image;
+  try {
+    ports::BottleLimits limits;
+    limits.max_bytes = static_cast<std::size_t>(limit);
+    ports::read_wire(image, m.bytes, m.dialect, limits);
+  } catch (const std::exception& e) {
+    image_log_.ignored(e.what());
+    return;
+  }
+  const ImageCamera& cam = settings_.image_camera;
+  if (image.width != cam.width || image.height != cam.height) {
+    image_log_.ignored(std::to_string(image.width) + "x" + std::to_string(image.height) +
+                       " image, [image_camera] is " + std::to_string(cam.width) + "x" +
+                       std::to_string(cam.height));
+    return;
+  }
+  std::lock_guard<std::mutex> lock(mutex_);
+  image_ = std::move(image);
+  ++images_;
+}
+
+bool ViewerModule::write_overlay(const Scene& scene, const std::filesystem::path& png) {
+  ports::ImageRgb image;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!image_) return false;
+    image = *image_;
+  }
+  std::vector<OverlayPose> poses;
+  if (scene.tracker) poses.push_back({*scene.tracker, settings_.style.tracker_color});
+  if (scene.estimate) poses.push_back({*scene.estimate, settings_.style.estimate_color});
+  draw_edges(image, settings_.image_camera, edges_, poses, settings_.style.overlay_line_width);
+  write_png(image, png);
+  std::lock_guard<std::mutex> lock(mutex_);
+  ++overlays_;
+  count_written(png);
+  return true;
+}
+
+std::filesystem::path overlay_path(const std::filesystem::path& png) {
+  return png.parent_path() / (png.stem().string() + "-image.png");
+}
+
 SceneInfo ViewerModule::current_info() {
   return scene_info(scene_.estimate, scene_.truth, scene_.tracker, scene_.steps, symmetries_);
 }
@@ -140,7 +197,9 @@ bool ViewerModule::updateModule() {
   {
     std::lock_guard<std::mutex> lock(mutex_);
     if (recording_stopped_) return true;
-    if (estimates_ + truths_ + tracker_poses_ + clouds_ + contact_messages_ + hand_states_ == 0)
+    if (estimates_ + truths_ + tracker_poses_ + clouds_ + contact_messages_ + hand_states_ +
+            images_ ==
+        0)
       return true;  // nothing yet
     if (frames_ >= settings_.max_frames) {
       recording_stopped_ = true;
@@ -163,9 +222,12 @@ bool ViewerModule::updateModule() {
                     static_cast<unsigned long long>(frame_names_++));
       path = ports::resolve_output_path(settings_.output_dir, settings_.record_dir + name, true);
       std::error_code ec;
-      if (!std::filesystem::exists(path, ec)) break;
+      if (!std::filesystem::exists(path, ec) && !std::filesystem::exists(overlay_path(path), ec))
+        break;
     }
-    const CameraPose camera = renderer_->render(current_scene(), path);
+    const Scene scene = current_scene();
+    const CameraPose camera = renderer_->render(scene, path);
+    write_overlay(scene, overlay_path(path));
     std::lock_guard<std::mutex> lock(mutex_);
     last_camera_ = camera;
     ++frames_;
@@ -185,6 +247,7 @@ bool ViewerModule::interruptModule() {
   truth_in_.interrupt();
   tracker_in_.interrupt();
   hand_in_.interrupt();
+  image_in_.interrupt();
   cloud_in_.interrupt();
   contacts_in_.interrupt();
   rpc_.interrupt();
@@ -197,6 +260,7 @@ bool ViewerModule::close() {
   truth_in_.close();
   tracker_in_.close();
   hand_in_.close();
+  image_in_.close();
   cloud_in_.close();
   contacts_in_.close();
   renderer_.reset();  // joins the render thread before the display goes away

@@ -45,10 +45,12 @@ ports::rpc::CommandTable ViewerModule::make_commands() {
   return ports::rpc::CommandTable({
       {"snapshot",
        "snapshot [FILE.png [overwrite]]: render the scene to FILE.png inside the output "
-       "directory (default snapshot-NNNNNN.png, the next free number); an existing file is "
-       "replaced only with overwrite; replies with the absolute path",
+       "directory (default snapshot-NNNNNN.png, the next free number) and, once image:i has "
+       "had an image, its overlay to FILE-image.png; an existing file is replaced only with "
+       "overwrite; replies with the absolute path, what was drawn, the camera and the image",
        [this](const Bottle& command, Bottle& reply) { rpc_snapshot(command, reply); }},
-      {"clear", "clear: forget the estimate, both truths, the cloud, the contacts and the hand",
+      {"clear",
+       "clear: forget the estimate, both truths, the cloud, the contacts, the hand and the image",
        [this](const Bottle&, Bottle& reply) { rpc_clear(reply); }},
       {"status",
        "status: inputs received and ignored, what is drawn, the estimate's errors "
@@ -66,6 +68,7 @@ void ViewerModule::rpc_clear(ports::Bottle& reply) {
   {
     std::lock_guard<std::mutex> lock(mutex_);
     scene_ = Scene{};
+    image_.reset();
   }
   ports::rpc::ok(reply);
 }
@@ -101,10 +104,12 @@ void ViewerModule::rpc_snapshot(const ports::Bottle& command, ports::Bottle& rep
     if (command.size() >= 2) {
       path = ports::resolve_output_path(settings_.output_dir, command.get(1).asString(), true);
       std::error_code ec;
-      if (!overwrite && std::filesystem::exists(path, ec)) {
-        fail(reply, "refused: " + path.string() +
-                        " exists (snapshot NAME overwrite replaces it; another name keeps it)");
-        return;
+      for (const auto& p : {path, overlay_path(path)}) {
+        if (!overwrite && std::filesystem::exists(p, ec) && (p == path || image_)) {
+          fail(reply, "refused: " + p.string() +
+                          " exists (snapshot NAME overwrite replaces it; another name keeps it)");
+          return;
+        }
       }
     } else {
       // The next number whose file does not exist yet (an earlier run's are kept).
@@ -114,7 +119,8 @@ void ViewerModule::rpc_snapshot(const ports::Bottle& command, ports::Bottle& rep
                       static_cast<unsigned long long>(++snapshot_names_));
         path = ports::resolve_output_path(settings_.output_dir, name, true);
         std::error_code ec;
-        if (!std::filesystem::exists(path, ec)) break;
+        if (!std::filesystem::exists(path, ec) && !std::filesystem::exists(overlay_path(path), ec))
+          break;
       }
     }
   } catch (const std::exception& e) {
@@ -133,6 +139,17 @@ void ViewerModule::rpc_snapshot(const ports::Bottle& command, ports::Bottle& rep
     fail(reply, std::string("render failed: ") + e.what());
     return;
   }
+  bool overlay = false;
+  try {
+    overlay = write_overlay(scene, overlay_path(path));
+  } catch (const std::exception& e) {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      ++render_failures_;
+    }
+    fail(reply, std::string("image overlay failed: ") + e.what());
+    return;
+  }
   {
     std::lock_guard<std::mutex> lock(mutex_);
     ++snapshots_;
@@ -148,6 +165,7 @@ void ViewerModule::rpc_snapshot(const ports::Bottle& command, ports::Bottle& rep
   add_pair(reply, "contacts", scene.contacts.size());
   add_pair(reply, "fingertips", scene.hand ? scene.hand->fingertips.size() : 0);
   add_camera(reply, camera);
+  add_pair(reply, "image", overlay ? overlay_path(path).string() : std::string());
 }
 
 void ViewerModule::rpc_status(ports::Bottle& reply) {
@@ -159,6 +177,8 @@ void ViewerModule::rpc_status(ports::Bottle& reply) {
   add_pair(reply, "contact_messages", contact_messages_);
   add_pair(reply, "tracker_poses", tracker_poses_);
   add_pair(reply, "hand_states", hand_states_);
+  add_pair(reply, "images", images_);
+  add_pair(reply, "overlays", overlays_);
   add_pose(reply, "estimate", scene_.estimate);
   add_pose(reply, "truth", scene_.truth);
   add_pose(reply, "tracker", scene_.tracker);

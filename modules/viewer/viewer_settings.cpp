@@ -1,6 +1,7 @@
 #include "viewer_settings.h"
 
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 #include <system_error>
 
@@ -54,6 +55,24 @@ void read_table(const Reader& g, TableSettings& t) {
   t.color = g.color("color", t.color);
 }
 
+void read_image_camera(const Reader& g, ImageCamera& c) {
+  c.width = static_cast<int>(g.integer("width", 640, 1, 8192));
+  c.height = static_cast<int>(g.integer("height", 480, 1, 8192));
+  const double fov = g.in_range("fov_deg", 60.0, 1.0, 170.0);
+  const double f = 0.5 * c.height / std::tan(0.5 * fov * std::numbers::pi / 180.0);
+  c.fx = g.positive("fx", f);
+  c.fy = g.positive("fy", f);
+  c.cx = g.finite_numbers("cx", {0.5 * (c.width - 1)})[0];
+  c.cy = g.finite_numbers("cy", {0.5 * (c.height - 1)})[0];
+  const geometry::Vector3 eye = g.vec3("eye", {-0.06, -0.034, 0.33});
+  const geometry::Vector3 target = g.vec3("target", {-0.40, 0.0, -0.07});
+  try {
+    c.optical_to_root = look_at_z_up(eye, target);
+  } catch (const std::invalid_argument& e) {
+    g.fail("target", e.what());
+  }
+}
+
 void read_style(const Reader& g, StyleSettings& s) {
   s.background = g.color("background", s.background);
   s.estimate_color = g.color("estimate_color", s.estimate_color);
@@ -74,6 +93,8 @@ void read_style(const Reader& g, StyleSettings& s) {
   s.scale_length = g.positive("scale_length", s.scale_length);
   s.info = g.finder().getBool("info", s.info);
   s.text_color = g.color("text_color", s.text_color);
+  s.overlay_line_width =
+      static_cast<int>(g.integer("overlay_line_width", s.overlay_line_width, 1, 16));
 }
 
 }  // namespace
@@ -90,6 +111,11 @@ const std::vector<std::string>& camera_keys() {
   static const std::vector<std::string> k = {"mode",    "eye",        "target",    "up",
                                              "fov_deg", "width",      "height",    "follow_time",
                                              "margin",  "min_radius", "frame_axes"};
+  return k;
+}
+const std::vector<std::string>& image_camera_keys() {
+  static const std::vector<std::string> k = {"width", "height", "fov_deg", "fx",    "fy",
+                                             "cx",    "cy",     "eye",     "target"};
   return k;
 }
 const std::vector<std::string>& table_keys() {
@@ -110,6 +136,7 @@ ViewerSettings read_settings(const ResourceFinder& rf) {
   rf.validateKeys(top_level_keys());
   rf.validateGroup("camera", camera_keys());
   rf.validateGroup("table", table_keys());
+  rf.validateGroup("image_camera", image_camera_keys());
   rf.validateGroup("style", style_keys());
 
   ViewerSettings s;
@@ -129,6 +156,7 @@ ViewerSettings read_settings(const ResourceFinder& rf) {
       top.integer("max_contacts", static_cast<std::int64_t>(s.max_contacts), 1, 10000));
   s.max_coordinate = top.positive("max_coordinate", s.max_coordinate);
   s.max_output_mb = top.positive("max_output_mb", s.max_output_mb);
+  s.max_image_mb = top.positive("max_image_mb", s.max_image_mb);
 
   s.output_dir = ports::read_output_dir(top, "output_dir");
   s.record_dir = rf.getString("record_dir", s.record_dir);
@@ -141,6 +169,8 @@ ViewerSettings read_settings(const ResourceFinder& rf) {
 
   read_camera(Reader(rf.findNestedResourceFinder("camera"), "camera"), s.camera);
   read_table(Reader(rf.findNestedResourceFinder("table"), "table"), s.table);
+  read_image_camera(Reader(rf.findNestedResourceFinder("image_camera"), "image_camera"),
+                    s.image_camera);
   read_style(Reader(rf.findNestedResourceFinder("style"), "style"), s.style);
   return s;
 }

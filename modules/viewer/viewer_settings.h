@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "image_camera.h"
 #include "vtloc/geometry/pose.h"
 #include "vtloc/ports/resource_finder.h"
 
@@ -62,6 +63,7 @@ struct StyleSettings {
   double scale_length = 0.1;                          // m (labelled in cm)
   bool info = true;  // bottom left: the estimate's errors to the truths and the filter's steps
   geometry::Vector3 text_color{0.15, 0.15, 0.15};  // of the scale bar and the info
+  int overlay_line_width = 2;                      // px, the model's edges on camera images
 };
 
 struct ViewerSettings {
@@ -76,6 +78,10 @@ struct ViewerSettings {
   std::size_t max_cloud_points = 200000;
   std::size_t max_contacts = 64;
   double max_coordinate = 10.0;  // m; points and poses farther from the origin are dropped
+  double max_image_mb = 16.0;    // image:i messages larger than this are dropped
+  /// [image_camera]: the camera of image:i (vtloc-simulator's [rgb] keys and defaults: 640x480,
+  /// fov_deg 60, eye -0.06 -0.034 0.33, target -0.40 0.0 -0.07; fx fy cx cy override fov_deg).
+  ImageCamera image_camera;
   CameraSettings camera;
   TableSettings table;
   StyleSettings style;
@@ -88,6 +94,7 @@ ViewerSettings read_settings(const ports::ResourceFinder& rf);
 const std::vector<std::string>& top_level_keys();
 const std::vector<std::string>& camera_keys();
 const std::vector<std::string>& table_keys();
+const std::vector<std::string>& image_camera_keys();
 const std::vector<std::string>& style_keys();
 
 }  // namespace vtloc::viewer
