@@ -191,7 +191,7 @@ void ViewerModule::rpc_status(ports::Bottle& reply) {
   add_pair(reply, "fingertips", scene_.hand ? scene_.hand->fingertips.size() : 0);
   add_pair(reply, "ignored",
            estimate_log_.total() + truth_log_.total() + tracker_log_.total() + cloud_log_.total() +
-               contacts_log_.total() + hand_log_.total());
+               contacts_log_.total() + hand_log_.total() + image_log_.total());
   add_pair(reply, "snapshots", snapshots_);
   add_pair(reply, "output_mb", static_cast<double>(bytes_written_) / 1e6);
   add_pair(reply, "frames", frames_);

@@ -104,7 +104,8 @@ const std::vector<std::string>& top_level_keys() {
                                              "output_dir",   "period",         "record_dir",
                                              "max_frames",   "max_output_mb",  "max_cloud_points",
                                              "max_contacts", "max_coordinate", "camera",
-                                             "table",        "style"};
+                                             "table",        "style",          "max_image_mb",
+                                             "image_camera"};
   return k;
 }
 const std::vector<std::string>& camera_keys() {

@@ -6,5 +6,6 @@ find_package(VTK COMPONENTS IOImage CommonCore CommonDataModel)
 if(NOT VTK_FOUND)
   message(FATAL_ERROR "VTK not found: the viewer tests need it (run scripts/install-deps)")
 endif()
-vtloc_add_gtests(LABEL integration LIBS vtloc_ports vtloc_geometry nlohmann_json::nlohmann_json
+vtloc_add_gtests(LABEL integration LIBS vtloc_robot vtloc_control vtloc_ports vtloc_geometry
+  nlohmann_json::nlohmann_json
   ${VTK_LIBRARIES} TIMEOUT 120)
