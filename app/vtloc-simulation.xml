@@ -78,4 +78,9 @@
     <to>/vtloc-viewer/contacts:i</to>
     <protocol>tcp</protocol>
   </connection>
+  <connection>
+    <from>/vtloc-simulator/right_hand/state:o</from>
+    <to>/vtloc-viewer/hand:i</to>
+    <protocol>tcp</protocol>
+  </connection>
 </application>

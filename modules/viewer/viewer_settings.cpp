@@ -129,7 +129,7 @@ const std::vector<std::string>& style_keys() {
       "truth_edges",      "cloud_color",    "point_size",    "contact_color",
       "contact_radius",   "legend",         "tracker_color", "hand_color",
       "fingertip_radius", "axes",           "axes_length",   "scale_bar",
-      "scale_length",     "info",           "text_color"};
+      "scale_length",     "info",           "text_color",    "overlay_line_width"};
   return k;
 }
 
