@@ -119,4 +119,20 @@
     <to>/vtloc-viewer/contacts:i</to>
     <protocol>tcp</protocol>
   </connection>
+  <!-- The viewer's hand, the tracker's pose and the camera image under the overlay. -->
+  <connection>
+    <from>/vtloc-simulator/right_hand/state:o</from>
+    <to>/vtloc-viewer/hand:i</to>
+    <protocol>tcp</protocol>
+  </connection>
+  <connection>
+    <from>/vtloc-gtruth-tracker/pose:o</from>
+    <to>/vtloc-viewer/tracker:i</to>
+    <protocol>tcp</protocol>
+  </connection>
+  <connection>
+    <from>/vtloc-simulator/camera/rgb:o</from>
+    <to>/vtloc-viewer/image:i</to>
+    <protocol>tcp</protocol>
+  </connection>
 </application>
