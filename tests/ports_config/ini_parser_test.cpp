@@ -41,7 +41,7 @@ TEST(IniParser, KeysValuesAndTypes) {
       "hex 0x10\n"
       "several 1 2.5 three\n"
       "eq = 7\n"
-      "tight=8\n"
+      "tight = 8\n"
       "enabled true\n");
   EXPECT_EQ(values(p, "name").get(0).asString(), "/localizer");
   EXPECT_TRUE(values(p, "period").get(0).isFloat64());
@@ -117,7 +117,7 @@ TEST(IniParser, ListsAndContinuationLines) {
   ASSERT_TRUE(long_list.isList());
   EXPECT_EQ(long_list.asList()->size(), 4u);
   EXPECT_EQ(p.lookup("after")->origin.line, 5);  // line numbers survive the continuation
-  EXPECT_EQ(values(p, "text").get(0).asString(), "first\nsecond");
+  EXPECT_EQ(values(p, "text").get(0).asString(), "firstsecond");  // joined as YARP joins
 }
 
 TEST(IniParser, GroupsMergeAndTypedSections) {
@@ -129,7 +129,7 @@ TEST(IniParser, GroupsMergeAndTypedSections) {
       "rate 30\n"
       "[filter]\n"  // merges into the first [filter]
       "sigma 0.5\n"
-      "particles 500\n"  // repeated key: the latest wins
+      "particles 500\n"  // repeated in a group: the first wins, as YARP's findGroup finds it
       "[camera left]\n"
       "fov 60\n"
       "[camera right]\n"
@@ -139,12 +139,12 @@ TEST(IniParser, GroupsMergeAndTypedSections) {
   const vp::IniEntry* filter = p.lookup("filter");
   ASSERT_TRUE(filter && filter->group);
   EXPECT_EQ(filter->group->keys(), (std::vector<std::string>{"particles", "sigma"}));
-  EXPECT_EQ(filter->group->lookup("particles")->values.get(0).asInt32(), 500);
+  EXPECT_EQ(filter->group->lookup("particles")->values.get(0).asInt32(), 300);
   EXPECT_EQ(values(p, "camera").toString(), "left right");
   EXPECT_EQ(p.lookup("right")->group->lookup("fov")->values.get(0).asInt32(), 62);
   // The YARP Bottle view: groups are sub-lists.
   EXPECT_EQ(vp::IniProperty::entry_bottle(*filter).toString(),
-            "filter (particles 500) (sigma 0.5)");
+            "filter (particles 300) (sigma 0.5)");
 }
 
 TEST(IniParser, VariablesFromEnvironmentConfigPathAndKeys) {
@@ -165,26 +165,19 @@ TEST(IniParser, VariablesFromEnvironmentConfigPathAndKeys) {
   EXPECT_EQ(values(p, "dir").get(0).asString(), "/some/where/meshes");
   EXPECT_EQ(values(p, "copy").get(0).asInt32(), 10);
   EXPECT_EQ(values(p, "price").get(0).asString(), "$5");
-  EXPECT_EQ(p.lookup("g")->group->lookup("inner")->values.get(0).asInt32(), 20);
+  // Only top-level keys are variables (YARP looks in the Property, not in the open group).
+  EXPECT_EQ(p.lookup("g")->group->lookup("inner")->values.get(0).asInt32(), 10);
   ::unsetenv("VTLOC_INI_TEST_UNSET");
-  EXPECT_EQ(error_of("a 1\nb $VTLOC_INI_TEST_UNSET\n"),
-            "t.ini:2: undefined variable '$VTLOC_INI_TEST_UNSET' (not in the environment nor "
-            "defined above)");
+  EXPECT_EQ(error_of("a 1\nb $VTLOC_INI_TEST_UNSET\n"), "");  // empty, warned
 }
 
-TEST(IniParser, MalformedInputNamesFileAndLine) {
-  EXPECT_EQ(error_of("a 1\nb \"open\nc 3\n"), "t.ini:2: unterminated quoted string");
-  EXPECT_EQ(error_of("a 1\n\nb (1 2\nc 3\n"),
-            "t.ini:3: unbalanced '(' or '{' (missing closing bracket)");
-  EXPECT_EQ(error_of("a 1\n[group\n"), "t.ini:2: section header without closing ']'");
-  EXPECT_EQ(error_of("[]\n"), "t.ini:1: empty section header []");
-  EXPECT_EQ(error_of("[g] x\n"), "t.ini:1: text after ']' in a section header");
-  EXPECT_EQ(error_of("[a b c]\n"), "t.ini:1: section header with more than two words: [a b c]");
-  EXPECT_EQ(error_of("x 1\n(1 2)\n"),
-            "t.ini:2: expected `key value...` or `[group]`, found '(1 2)'");
+// Texts YARP reads without a word (an unterminated string, a stray ')', [a b c], [g] x) load as
+// YARP reads them, warned (ini_yarp_golden_test.cpp); what remains an error names file and line.
+TEST(IniParser, ErrorsNameFileAndLine) {
   EXPECT_EQ(error_of("k 1\n[k]\n"), "t.ini:2: group [k] has the name of a key defined at t.ini:1");
-  const std::string bad_value = error_of("ok 1\nbad 1 2)\n");
-  EXPECT_EQ(bad_value.rfind("t.ini:2: bad value for key 'bad': ", 0), 0u) << bad_value;
+  EXPECT_EQ(error_of("[include a b c d]\n"),
+            "t.ini:1: expected [include FILE], [include SECTION FILE], [include TYPE SECTION "
+            "FILE] or [import CONTEXT FILE]");
 }
 
 TEST(IniParser, HardLimits) {
@@ -194,7 +187,8 @@ TEST(IniParser, HardLimits) {
   small.limits.max_file_bytes = 1000;
   EXPECT_EQ(error_of("a 1\nb " + std::string(100, 'x') + "\n", small),
             "t.ini:2: line longer than 64 bytes");
-  EXPECT_EQ(error_of("a (((((1)))))\n", small), "t.ini:1: lists nested deeper than 4");
+  EXPECT_EQ(error_of("a (((((1)))))\n", small),
+            "t.ini:1: bad line: bottle text: lists nested too deeply (at byte 6)");
   EXPECT_EQ(error_of(std::string(1001, '\n'), small), "t.ini: file larger than 1000 bytes");
   EXPECT_EQ(error_of("a (((((1)))))\n"), "");  // the default depth limit allows it
 }

@@ -41,7 +41,7 @@ class IsolatedEnv {
 TEST(CommandLine, OptionsFlagsGroupsAndValues) {
   const vp::IniProperty p = vp::parse_command_line(
       {"--name", "/loc", "--verbose", "--list", "1", "2", "3", "--paren", "(4 5)", "--filter::n",
-       "300", "--label", "two words", "--period=0.5", "--neg", "-1"});
+       "300", "--label", "two words", "--period", "0.5", "--neg", "-1"});
   EXPECT_EQ(p.keys(), (std::vector<std::string>{"name", "verbose", "list", "paren", "filter",
                                                 "label", "period", "neg"}));
   EXPECT_EQ(p.lookup("name")->values.get(0).asString(), "/loc");
@@ -53,14 +53,24 @@ TEST(CommandLine, OptionsFlagsGroupsAndValues) {
   EXPECT_EQ(p.lookup("label")->values.get(0).asString(), "two words");
   EXPECT_DOUBLE_EQ(p.lookup("period")->values.get(0).asFloat64(), 0.5);
   EXPECT_EQ(p.lookup("neg")->values.get(0).asInt32(), -1);
+  // As YARP (ini_yarp_golden_test.cpp): `--k=v` is one key, words before the first option
+  // and after a bare `--` are ignored; each is warned.
+  std::vector<std::string> warnings;
+  const vp::IniProperty q =
+      vp::parse_command_line({"stray", "--a", "1", "--", "lost", "--k=v"},
+                             [&warnings](const std::string& w) { warnings.push_back(w); });
+  EXPECT_EQ(q.keys(), (std::vector<std::string>{"a", "k=v"}));
+  EXPECT_EQ(warnings, (std::vector<std::string>{
+                          "<command line>: argument 1: 'stray' before the first --option is "
+                          "ignored (as YARP ignores it)",
+                          "<command line>: argument 5: 'lost' after a bare '--' is ignored (as "
+                          "YARP ignores it)",
+                          "<command line>: argument 6: '--k=v' is the option 'k=v' with no value, "
+                          "as in YARP (write --key value)"}));
   EXPECT_EQ(error_of([] {
-              vp::parse_command_line({"stray", "--a", "1"});
+              vp::parse_command_line({"--a::", "1"});
             }),
-            "<command line>: argument 1: unexpected 'stray' (options are written --key value)");
-  EXPECT_EQ(error_of([] {
-              vp::parse_command_line({"--a", "1", "--"});
-            }),
-            "<command line>: argument 3: empty option name '--'");
+            "<command line>: argument 1: empty key name");
 }
 
 TEST(ResourceFinder, CommandLineWinsOverFile) {

@@ -334,7 +334,8 @@ std::uint8_t yarp3_blob_byte(const Value& v) {
 
 class Yarp3TextParser {
  public:
-  explicit Yarp3TextParser(const BottleLimits& limits) : limits_(limits) {}
+  Yarp3TextParser(const BottleLimits& limits, bool keep_drops)
+      : limits_(limits), keep_drops_(keep_drops) {}
 
   // BottleImpl::fromString: splits `line` (which starts at byte `base` of the whole text) into
   // tokens and adds each. A separator (space, tab, CR, LF, comma) ends a token only outside
@@ -377,16 +378,28 @@ class Yarp3TextParser {
     }
     if (start == std::string_view::npos) return;
     // YARP drops this last token (and everything after a stray ')' or '}') without a word.
-    if (trailing_backslash) fail("trailing '\\'", base + line.size() - 1);
-    if (quoted) fail("unterminated string", base + start);
-    if (first_close != std::string_view::npos)
-      fail(std::string("unexpected '") + line[first_close] + "'", base + first_close);
-    fail(parens > 0 ? "unbalanced '('" : "unbalanced '{'", base + start);
+    if (trailing_backslash) drop("trailing '\\'", base + line.size() - 1, line.substr(start));
+    if (quoted) drop("unterminated string", base + start, line.substr(start));
+    if (first_close != std::string_view::npos) {
+      drop(std::string("unexpected '") + line[first_close] + "'", base + first_close,
+           line.substr(start));
+    }
+    drop(parens > 0 ? "unbalanced '('" : "unbalanced '{'", base + start, line.substr(start));
   }
+
+  // The first text YARP dropped ("" when none); only when keeping YARP's drops.
+  const std::string& dropped() const { return dropped_; }
 
  private:
   [[noreturn]] static void fail(const std::string& why, std::size_t at) {
     throw ParseError("bottle text: " + why, at);
+  }
+
+  // Text YARP drops: an error, or (keep_drops_) remembered and skipped as YARP does.
+  void drop(const std::string& why, std::size_t at, std::string_view text) {
+    if (!keep_drops_) fail(why, at);
+    if (!dropped_.empty()) return;
+    dropped_.append("'").append(text).append("' (").append(why).append(")");
   }
 
   // BottleImpl::smartAdd (and fromString's "null" check) for one token.
@@ -445,6 +458,8 @@ class Yarp3TextParser {
   }
 
   const BottleLimits& limits_;
+  bool keep_drops_;
+  std::string dropped_;
   std::size_t items_ = 0;
 };
 
@@ -489,7 +504,16 @@ std::string bracket(char open, const std::string& inner, char close) {
 Bottle Bottle::fromString(std::string_view text, Dialect d, const BottleLimits& limits) {
   if (d == Dialect::yarp4) return TextParser(text, d, limits).parse();
   Bottle b;
-  Yarp3TextParser(limits).parse_line(text, 0, b, 0);
+  Yarp3TextParser(limits, false).parse_line(text, 0, b, 0);
+  return b;
+}
+
+Bottle Bottle::fromStringAsYarp(std::string_view text, std::string& dropped,
+                                const BottleLimits& limits) {
+  Bottle b;
+  Yarp3TextParser parser(limits, true);
+  parser.parse_line(text, 0, b, 0);
+  dropped = parser.dropped();
   return b;
 }
 

@@ -2,6 +2,7 @@
 
 #include "vtloc/ports/errors.h"
 #include "vtloc/ports/ini_error.h"
+#include "vtloc/ports/log.h"
 
 namespace vtloc::ports {
 namespace {
@@ -44,23 +45,38 @@ IniProperty& target(IniProperty& top, std::string& key, std::size_t index) {
 
 }  // namespace
 
-IniProperty parse_command_line(const std::vector<std::string>& args) {
+IniProperty parse_command_line(const std::vector<std::string>& args,
+                               const std::function<void(const std::string&)>& warn) {
+  const auto say = [&warn](std::size_t index, const std::string& problem) {
+    const std::string message =
+        ConfigError(kCommandLineOrigin, 0, "argument " + std::to_string(index + 1) + ": " + problem)
+            .what();
+    if (warn) {
+      warn(message);
+    } else {
+      log_warn(message);
+    }
+  };
   IniProperty top;
-  for (std::size_t i = 0; i < args.size();) {
-    const std::string& arg = args[i];
-    if (arg.rfind("--", 0) != 0) {
-      fail(i, "unexpected '" + arg + "' (options are written --key value)");
-    }
-    std::string key = arg.substr(2);
-    if (key.empty()) fail(i, "empty option name '--'");
-    Bottle values;
+  std::size_t i = 0;
+  for (; i < args.size() && !args[i].starts_with("--"); ++i) {
+    say(i, "'" + args[i] + "' before the first --option is ignored (as YARP ignores it)");
+  }
+  while (i < args.size()) {
+    std::string key = args[i].substr(2);
     const std::size_t option_index = i;
-    if (const auto eq = key.find('='); eq != std::string::npos) {
-      append_argument(values, key.substr(eq + 1), i);
-      key.resize(eq);
+    Bottle values;
+    for (++i; i < args.size() && !args[i].starts_with("--"); ++i) {
+      if (key.empty()) {
+        say(i, "'" + args[i] + "' after a bare '--' is ignored (as YARP ignores it)");
+      } else {
+        append_argument(values, args[i], i);
+      }
     }
-    for (++i; i < args.size() && args[i].rfind("--", 0) != 0; ++i) {
-      append_argument(values, args[i], i);
+    if (key.empty()) continue;
+    if (key.find('=') != std::string::npos) {
+      say(option_index, "'--" + key + "' is the option '" + key +
+                            "' with no value, as in YARP (write --key value)");
     }
     IniProperty& where = target(top, key, option_index);
     where.put(key, std::move(values), {kCommandLineOrigin, 0});

@@ -3,130 +3,24 @@
 #include <cstdlib>
 #include <vector>
 
+#include "ini_lines.h"
 #include "ini_read_file.h"
 #include "vtloc/ports/errors.h"
 #include "vtloc/ports/ini_error.h"
+#include "vtloc/ports/log.h"
 
 namespace vtloc::ports {
 namespace {
-
-bool is_blank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n'; }
-
-std::string_view trim(std::string_view s) {
-  while (!s.empty() && is_blank(s.front())) s.remove_prefix(1);
-  while (!s.empty() && is_blank(s.back())) s.remove_suffix(1);
-  return s;
-}
-
-struct LogicalLine {
-  int line;  // physical line where it starts
-  std::string text;
-};
-
-// Joins physical lines while a bracket or quote is open and removes comments.
-std::vector<LogicalLine> logical_lines(std::string_view text, const std::string& file,
-                                       const IniLimits& limits) {
-  std::vector<LogicalLine> out;
-  std::string cur;
-  int line = 1;
-  int start = 1;
-  std::size_t depth = 0;
-  bool in_quote = false;
-  bool escape = false;
-  auto append = [&](char c) {
-    if (cur.empty() && !is_blank(c)) start = line;
-    if (cur.size() >= limits.max_line_bytes) {
-      throw ConfigError(file, start,
-                        "line longer than " + std::to_string(limits.max_line_bytes) + " bytes");
-    }
-    if (!cur.empty() || !is_blank(c)) cur += c;
-  };
-  auto emit = [&] {
-    const std::string_view t = trim(cur);
-    if (!t.empty()) out.push_back({start, std::string(t)});
-    cur.clear();
-  };
-  for (std::size_t i = 0; i < text.size(); ++i) {
-    const char c = text[i];
-    if (c == '\n') ++line;
-    if (escape) {
-      escape = false;
-      append(c);
-      continue;
-    }
-    if (c == '\\') {
-      escape = true;
-      append(c);
-      continue;
-    }
-    if (in_quote) {
-      if (c == '"') in_quote = false;
-      append(c);
-      continue;
-    }
-    if (c == '"') {
-      in_quote = true;
-      append(c);
-      continue;
-    }
-    const bool slash_comment = c == '/' && i + 1 < text.size() && text[i + 1] == '/';
-    const bool hash_comment = c == '#' && (cur.empty() || is_blank(cur.back()));
-    if (slash_comment || hash_comment) {
-      while (i + 1 < text.size() && text[i + 1] != '\n') ++i;
-      continue;
-    }
-    if (c == '(' || c == '{') {
-      if (++depth > limits.max_depth) {
-        throw ConfigError(file, line,
-                          "lists nested deeper than " + std::to_string(limits.max_depth));
-      }
-    } else if ((c == ')' || c == '}') && depth > 0) {
-      --depth;
-    }
-    if (c == '\n') {
-      if (depth == 0) {
-        emit();
-      } else {
-        append(' ');
-      }
-      continue;
-    }
-    if (c == '\r') continue;
-    append(c);
-  }
-  if (in_quote) throw ConfigError(file, start, "unterminated quoted string");
-  if (depth > 0) throw ConfigError(file, start, "unbalanced '(' or '{' (missing closing bracket)");
-  emit();
-  return out;
-}
-
-std::vector<std::string> header_tokens(std::string_view inner) {
-  std::vector<std::string> tokens;
-  std::size_t i = 0;
-  while (i < inner.size()) {
-    while (i < inner.size() && is_blank(inner[i])) ++i;
-    if (i >= inner.size()) break;
-    std::string token;
-    if (inner[i] == '"') {
-      const std::size_t close = inner.find('"', i + 1);
-      const std::size_t end = close == std::string_view::npos ? inner.size() : close;
-      token = std::string(inner.substr(i + 1, end - i - 1));
-      i = end + 1;
-    } else {
-      while (i < inner.size() && !is_blank(inner[i])) token += inner[i++];
-    }
-    tokens.push_back(std::move(token));
-  }
-  return tokens;
-}
 
 bool is_var_char(char c) {
   return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_';
 }
 
-std::string value_text(const IniEntry& e) {
-  if (e.values.size() == 1 && e.values.get(0).isString()) return e.values.get(0).asString();
-  return e.values.toString();
+// YARP's Value::toString: a string as it is, a list's items without the brackets.
+std::string plain_text(const Value& v) {
+  if (v.isString()) return v.asString();
+  if (const Bottle* list = v.asList()) return list->toString();
+  return v.toString();
 }
 
 class Parser {
@@ -140,12 +34,18 @@ class Parser {
     dir_ = parent.empty() ? std::string(".") : parent.string();
     IniProperty top;
     IniProperty* current = &top;
-    for (const auto& l : logical_lines(text, file, options_.limits)) {
+    const auto warn_at = [this](int line, const std::string& message) {
+      line_ = line;
+      warn(message);
+    };
+    for (const auto& l : ini_logical_lines(text, file, options_.limits, warn_at)) {
       line_ = l.line;
-      if (l.text.front() == '[') {
-        current = header(top, l.text);
+      const std::string expanded = expand(l.text, top);
+      // Only a '[' in column 0 starts a header, as in YARP (an indented one is a key line).
+      if (!expanded.empty() && expanded[0] == '[' && expanded.find(']') != std::string::npos) {
+        current = header(top, expanded);
       } else {
-        key_line(*current, expand(l.text, top, *current));
+        key_line(*current, expanded, current != &top);
       }
     }
     return top;
@@ -156,67 +56,127 @@ class Parser {
     throw ConfigError(file_, line_, problem);
   }
 
-  IniOrigin here() const { return {file_, line_}; }
-
-  std::string lookup_var(const std::string& name, const IniProperty& top,
-                         const IniProperty& current) const {
-    if (const char* env = std::getenv(name.c_str())) return env;
-    if (name == "CONFIG_PATH") return dir_;
-    if (const IniEntry* e = current.lookup(name); e && !e->group) return value_text(*e);
-    if (const IniEntry* e = top.lookup(name); e && !e->group) return value_text(*e);
-    fail("undefined variable '$" + name + "' (not in the environment nor defined above)");
+  void warn(const std::string& problem) const {
+    const std::string message = ConfigError(file_, line_, problem).what();
+    if (options_.warn) {
+      options_.warn(message);
+    } else {
+      log_warn(message);
+    }
   }
 
-  std::string expand(std::string_view s, const IniProperty& top, const IniProperty& current) const {
+  IniOrigin here() const { return {file_, line_}; }
+
+  // Property::expand's lookup: the environment (an empty variable counts as unset), the
+  // search path (CONFIG_PATH), then the top-level keys read so far (a group's keys are not
+  // visible, not even inside the group), then __YARP__; else empty.
+  std::string lookup_var(const std::string& name, const IniProperty& top) const {
+    const char* env = std::getenv(name.c_str());
+    if (env != nullptr && *env != '\0') return env;
+    if (name == "CONFIG_PATH") return dir_;
+    if (const IniEntry* e = top.lookup(name)) {
+      const Bottle b = IniProperty::entry_bottle(*e);
+      if (b.size() > 1) {
+        const std::string text = plain_text(b.get(1));
+        if (!text.empty()) return text;
+      }
+    }
+    if (name == "__YARP__") return "1";
+    if (name.empty()) {
+      warn(
+          "a '$' not followed by a variable name is dropped (as YARP drops it); write \\$ for "
+          "a dollar");
+    } else {
+      warn("undefined variable '$" + name + "' expands to nothing (as in YARP)");
+    }
+    return {};
+  }
+
+  // Property::expand: $NAME, ${NAME}, $(NAME); a backslash keeps the next character (both stay
+  // in the text, for the Bottle parser); backslashes in a value are doubled.
+  std::string expand(std::string_view s, const IniProperty& top) const {
+    if (s.find('$') == std::string_view::npos) return std::string(s);
     std::string out;
-    for (std::size_t i = 0; i < s.size(); ++i) {
-      if (s[i] == '\\' && i + 1 < s.size()) {
-        out += s.substr(i, 2);
-        ++i;
+    std::string name;
+    bool in_var = false;
+    bool braced = false;
+    bool escaped = false;
+    for (std::size_t i = 0; i <= s.size(); ++i) {
+      const char c = i < s.size() ? s[i] : '\0';
+      if (escaped) {
+        escaped = false;
+        if (in_var) {
+          if (c != '\0') name += c;
+        } else {
+          out += '\\';
+          if (c != '\0') out += c;
+        }
         continue;
       }
-      if (s[i] != '$' || i + 1 >= s.size()) {
-        out += s[i];
+      if (c == '\\') {
+        escaped = true;
         continue;
       }
-      std::string name;
-      std::size_t end;
-      if (s[i + 1] == '{' || s[i + 1] == '(') {
-        const char close = s[i + 1] == '{' ? '}' : ')';
-        end = s.find(close, i + 2);
-        if (end == std::string_view::npos) fail("unterminated variable reference");
-        name = std::string(s.substr(i + 2, end - i - 2));
-      } else {
-        end = i + 1;
-        while (end < s.size() && is_var_char(s[end])) name += s[end++];
-        --end;
+      if (in_var) {
+        if (is_var_char(c)) {
+          name += c;
+          continue;
+        }
+        if ((c == '(' || c == '{') && name.empty()) {
+          braced = true;
+          continue;
+        }
+        in_var = false;
+        for (const char v : lookup_var(name, top)) {
+          out += v;
+          if (v == '\\') out += v;
+        }
+        name.clear();
+        if (braced && (c == ')' || c == '}')) continue;
       }
-      if (name.empty()) {
-        out += '$';  // a lone '$' is literal
-        continue;
+      if (c == '$') {
+        in_var = true;
+        braced = false;
+      } else if (c != '\0') {
+        out += c;
       }
-      out += lookup_var(name, top, current);
-      i = end;
     }
     return out;
   }
 
-  void key_line(IniProperty& current, std::string_view text) {
-    std::size_t k = 0;
-    while (k < text.size() && !is_blank(text[k]) && text[k] != '=') ++k;
-    const std::string key(text.substr(0, k));
-    if (key.empty() || std::string_view("(){}\"[]").find(key.front()) != std::string_view::npos) {
-      fail("expected `key value...` or `[group]`, found '" + std::string(text.substr(0, 40)) + "'");
-    }
-    std::string_view rest = trim(text.substr(k));
-    if (!rest.empty() && rest.front() == '=') rest = trim(rest.substr(1));
+  // A `key values...` line: the whole line is YARP Bottle text and its first item is the key,
+  // so `k=v` is the key "k=v" with no value; a second item "=" is dropped (`k = v`).
+  void key_line(IniProperty& current, const std::string& text, bool in_group) {
     BottleLimits limits;
     limits.max_depth = options_.limits.max_depth;
-    Bottle values;
+    std::string dropped;
+    Bottle items;
     try {
-      values = Bottle::fromString(rest, default_dialect(), limits);
+      items = Bottle::fromStringAsYarp(text, dropped, limits);
     } catch (const ParseError& e) {
-      fail("bad value for key '" + key + "': " + e.what());
+      fail(std::string("bad line: ") + e.what());
+    }
+    if (!dropped.empty()) warn("YARP drops " + dropped + " from this line; so does vtloc");
+    if (items.size() == 0) return;
+    const std::string key = plain_text(items.get(0));
+    Bottle values = items.tail();
+    if (values.size() > 0 && values.get(0).isString() && values.get(0).asString() == "=") {
+      values = values.tail();
+    }
+    if (key.find('=') != std::string::npos) {
+      warn("'" + key +
+           "' is one key with no value in YARP (an '=' needs blanks around it: "
+           "`k = v`)");
+    } else if (values.size() > 0 && values.get(0).isString() &&
+               values.get(0).asString().starts_with("=")) {
+      warn("the value of '" + key + "' starts with '=' in YARP (an '=' needs blanks around it)");
+    }
+    if (in_group) {
+      if (const IniEntry* first = current.lookup(key)) {
+        warn("'" + key + "' repeated in a group: the first, from line " +
+             std::to_string(first->origin.line) + ", wins (YARP's findGroup finds the first)");
+        return;
+      }
     }
     current.put(key, std::move(values), here());
   }
@@ -262,15 +222,23 @@ class Parser {
     top.put(type, std::move(list), here());
   }
 
-  IniProperty* header(IniProperty& top, std::string_view text) {
-    if (text.back() != ']') {
-      fail(text.find(']') == std::string_view::npos ? "section header without closing ']'"
-                                                    : "text after ']' in a section header");
+  // `[...]` in column 0 (fromConfig): text after the first ']' is ignored. Without a blank
+  // inside, the whole text is the group name; with one, it is Bottle text: include, import,
+  // `[TYPE NAME]`, or (any other count) a group named by the whole text, blanks and all.
+  // `[]` goes back to the top level.
+  IniProperty* header(IniProperty& top, const std::string& text) {
+    const std::size_t stop = text.find(']');
+    if (text.find_first_not_of(" \t", stop + 1) != std::string::npos) {
+      warn("text after ']' is ignored (as YARP ignores it): '" + text.substr(stop + 1) + "'");
     }
-    const std::string inner = expand(text.substr(1, text.size() - 2), top, top);
-    const std::vector<std::string> t = header_tokens(inner);
-    if (t.empty()) fail("empty section header []");
-    if (t[0] == "include" && t.size() >= 2 && t.size() <= 4) {
+    const std::string inner = text.substr(1, stop - 1);
+    if (inner.empty()) return &top;
+    if (inner.find(' ') == std::string::npos) return &top.group(inner, here());
+    std::string dropped;
+    const Bottle words = Bottle::fromStringAsYarp(inner, dropped);
+    std::vector<std::string> t;
+    for (std::size_t k = 0; k < words.size(); ++k) t.push_back(plain_text(words.get(k)));
+    if (t.size() >= 2 && t[0] == "include" && t.size() <= 4) {
       IniProperty sub = include_file("", t.back());
       if (t.size() == 2) {
         top.merge(sub);
@@ -281,21 +249,21 @@ class Parser {
       }
       return &top;
     }
-    if (t[0] == "import" && t.size() == 3) {
+    if (t.size() == 3 && t[0] == "import") {
       top.merge(include_file(t[1], t[2]));
       return &top;
     }
-    if (t[0] == "include" || t[0] == "import") {
+    if (t.size() >= 2 && (t[0] == "include" || t[0] == "import")) {
       fail(
           "expected [include FILE], [include SECTION FILE], [include TYPE SECTION FILE] or "
           "[import CONTEXT FILE]");
     }
-    if (t.size() == 1) return &top.group(t[0], here());
     if (t.size() == 2) {
       append_to_list(top, t[0], t[1]);
       return &top.group(t[1], here());
     }
-    fail("section header with more than two words: [" + inner + "]");
+    warn("the group is named '" + inner + "', blanks included (as YARP names it)");
+    return &top.group(inner, here());
   }
 
   const IniParseOptions& options_;

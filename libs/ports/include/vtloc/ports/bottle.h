@@ -69,6 +69,11 @@ class Bottle {
   // parser (decimal integers, malformed numbers stay strings, bad blobs and "[go" throw).
   static Bottle fromString(std::string_view text, Dialect d = default_dialect(),
                            const BottleLimits& limits = {});
+  // The 3.x dialect exactly as YARP 3.12.3 reads it, its silent drops included: the text
+  // fromString refuses (an unterminated string, an unbalanced bracket, a trailing backslash,
+  // a stray ')') is skipped as YARP skips it, and `dropped` says what went ("" when nothing).
+  static Bottle fromStringAsYarp(std::string_view text, std::string& dropped,
+                                 const BottleLimits& limits = {});
 
   // ---- binary form (YARP "synch" form: int32 256+S, int32 count, items)
   std::string toBinary(Dialect d = default_dialect()) const;
