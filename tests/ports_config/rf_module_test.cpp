@@ -327,12 +327,12 @@ TEST(RFModule, RunModuleMainExplainsBadInputInOneLine) {
   {
     Counting m;
     vp::ResourceFinder rf;
-    const char* argv[] = {"/usr/bin/vtloc-x", "stray"};
+    // (A word before the first --option is ignored and warned, as in YARP.)
+    const char* argv[] = {"/usr/bin/vtloc-x", "--a::", "1"};
     testing::internal::CaptureStderr();
-    EXPECT_EQ(vp::run_module_main(m, rf, 2, argv), 1);
+    EXPECT_EQ(vp::run_module_main(m, rf, 3, argv), 1);
     EXPECT_EQ(testing::internal::GetCapturedStderr(),
-              "vtloc-x: <command line>: argument 1: unexpected 'stray' (options are written --key "
-              "value)\n");
+              "vtloc-x: <command line>: argument 1: empty key name\n");
     EXPECT_EQ(m.updates.load(), 0);
   }
   {
