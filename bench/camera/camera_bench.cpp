@@ -5,10 +5,12 @@
 #include <benchmark/benchmark.h>
 #include <tbb/global_control.h>
 
+#include "scene_rays.h"
 #include "vtloc/groundtruth/board.h"
 #include "vtloc/groundtruth/board_texture.h"
 #include "vtloc/sim/colour_camera.h"
 #include "vtloc/sim/depth_camera.h"
+#include "world_impl.h"
 
 namespace {
 
@@ -62,6 +64,42 @@ BENCHMARK(BM_DepthCapture)
     ->ArgNames({"threads"})
     ->Arg(1)
     ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+// The baseline the image tiles replaced: one mj_ray per pixel over every geom (640 x 480, the
+// depth camera's rays, one thread), against the tiled caster on the same rays.
+void BM_RaysPerPixel(benchmark::State& state) {
+  const sim::World::Impl& w = scene().world.impl();
+  const auto k = sim::CameraIntrinsics::from_fov(640, 480, 1.0471975511965976);
+  const sim::DepthCameraConfig c;
+  const Eigen::Vector3d eye = w.to_world(c.pose.position);
+  const Eigen::Quaterniond q = w.root_in_world.orientation * c.pose.orientation;
+  const bool tiled = state.range(0) == 1;
+  long hits = 0;
+  for (auto _ : state) {
+    const sim::detail::SceneRays rays(w.model, w.data, w.ray_groups, k, eye, q);
+    const mjtNum pnt[3] = {eye.x(), eye.y(), eye.z()};
+    for (int v = 0; v < k.height; ++v) {
+      for (int u = 0; u < k.width; ++u) {
+        if (tiled) {
+          hits += rays.cast(u, v).geom >= 0;
+        } else {
+          const Eigen::Vector3d d = rays.direction(u, v);
+          const mjtNum vec[3] = {d.x(), d.y(), d.z()};
+          int geom = -1;
+          mj_ray(w.model, w.data, pnt, vec, w.ray_groups.data(), 1, -1, &geom);
+          hits += geom >= 0;
+        }
+      }
+    }
+  }
+  benchmark::DoNotOptimize(hits);
+}
+BENCHMARK(BM_RaysPerPixel)
+    ->ArgNames({"tiled"})
+    ->Arg(0)
+    ->Arg(1)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
