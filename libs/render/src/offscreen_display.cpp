@@ -18,6 +18,15 @@ OffscreenDisplay::OffscreenDisplay() {
     available_ = true;
     return;
   }
+  // A parent that ignores SIGCHLD (yarpmanager's LocalBroker does, "avoiding zombie") hands
+  // that on through exec: Xvfb's own children (xkbcomp) are then reaped by the kernel, its
+  // wait fails with ECHILD, it cannot load its keymap and exits 1, and so would we. Reaping
+  // is ours to do (the destructor waits for Xvfb), so the default comes back.
+  struct sigaction chld {};
+  if (sigaction(SIGCHLD, nullptr, &chld) == 0 && chld.sa_handler == SIG_IGN) {
+    chld.sa_handler = SIG_DFL;
+    sigaction(SIGCHLD, &chld, nullptr);
+  }
   int fds[2];
   if (pipe(fds) != 0) {
     reason_ = std::string("pipe failed: ") + std::strerror(errno);

@@ -4,7 +4,8 @@
 // DISPLAY points at it; the destructor stops it and unsets DISPLAY again. The Xvfb runs in its
 // own process group (signals to ours do not reach it, so it outlives our window until we close
 // it) and gets SIGTERM if we die first (PR_SET_PDEATHSIG: construct it in a thread that lives
-// at least as long as the object, e.g. main()).
+// at least as long as the object, e.g. main()). An inherited SIG_IGN for SIGCHLD (a process
+// started by yarpmanager) is set back to the default first: Xvfb cannot start under it.
 #include <string>
 
 namespace vtloc::render {
