@@ -21,7 +21,9 @@ struct InputUnit {
   // A whole message has been read and its reply/ack is not yet written: closing the port waits
   // (bounded) for this to clear so that e.g. the [bye] of an RPC quit reaches the client.
   std::atomic<bool> busy{false};
-  std::thread::id thread_id;  // of `thread`, so close() from a handler does not wait on itself
+  std::thread::id thread_id;
+  std::atomic<long> tid{-1};  // the serving thread's kernel id (gettid), for [prop] [get]  // of
+                              // `thread`, so close() from a handler does not wait on itself
 };
 
 // Marks an InputUnit busy for the lifetime of the guard.

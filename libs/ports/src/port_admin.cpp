@@ -33,6 +33,40 @@ Bottle connection_info(const std::string& from, const std::string& to, std::stri
   return b;
 }
 
+// YARP 3.12.3's [help] list, word for word (a real port's reply, captured): yarpmanager and
+// users read it; the commands vtloc does not implement ([atch], [dtch], QoS [prop] [set])
+// answer [fail] as YARP's do when the feature is off.
+Bottle admin_help() {
+  Bottle b;
+  b.addVocab32("many");
+  for (const char* text : {
+           "[help]                  # give this help",
+           "[ver]                   # report protocol version information",
+           "[add] $portname         # add an output connection",
+           "[add] $portname $car    # add an output with a given protocol",
+           "[del] $portname         # remove an input or output connection",
+           "[list] [in]             # list input connections",
+           "[list] [out]            # list output connections",
+           "[list] [in]  $portname  # give details for input",
+           "[list] [out] $portname  # give details for output",
+           "[prop] [get]            # get all user-defined port properties",
+           "[prop] [get] $prop      # get a user-defined port property (prop, val)",
+           "[prop] [set] $prop $val # set a user-defined port property (prop, val)",
+           "[prop] [get] $portname  # get Qos properties of a connection to/from a port",
+           "[prop] [set] $portname  # set Qos properties of a connection to/from a port",
+           "[prop] [get] $cur_port  # get information about current process (e.g., scheduling "
+           "priority, pid)",
+           "[prop] [set] $cur_port  # set properties of the current process (e.g., scheduling "
+           "priority, pid)",
+           "[atch] [out] $prop      # attach a portmonitor plug-in to the port's output",
+           "[atch] [in]  $prop      # attach a portmonitor plug-in to the port's input",
+           "[dtch] [out]            # detach portmonitor plug-in from the port's output",
+           "[dtch] [in]             # detach portmonitor plug-in from the port's input",
+       })
+    b.addString(text);
+  return b;
+}
+
 }  // namespace
 
 Bottle PortCore::adminCommand(const Bottle& cmd) {
@@ -97,17 +131,8 @@ Bottle PortCore::adminCommand(const Bottle& cmd) {
                             "\r\nCould not find an incoming connection from " + target + "\r\n");
     return status(0, text);
   }
-  if (op == "help") {
-    Bottle b;
-    b.addVocab32("many");
-    b.addString("[help] # give this help");
-    b.addString("[ver] # report protocol version information");
-    b.addString("[add] $portname # add an output connection");
-    b.addString("[del] $portname # remove an input or output connection");
-    b.addString("[list] [in] # list input connections");
-    b.addString("[list] [out] # list output connections");
-    return b;
-  }
+  if (op == "help") return admin_help();
+  if (op == "prop") return propertyCommand(cmd);
   return Bottle::fromString("[fail] \"send [help] for list of valid commands\"");
 }
 

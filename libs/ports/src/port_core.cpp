@@ -218,6 +218,7 @@ bool PortCore::admitInput() {
 }
 
 void PortCore::acceptLoop() {
+  main_tid_ = static_cast<long>(::gettid());
   for (;;) {
     std::unique_ptr<TcpStream> s = listener_->accept();
     if (!s) return;

@@ -1,5 +1,7 @@
 // Serving one accepted connection: carrier detection, handshake, then messages until 'q',
 // EOF or a protocol error (which drops only this connection, with a logged reason).
+#include <unistd.h>
+
 #include "input_unit.h"
 #include "text_bottle_reader.h"
 #include "vtloc/ports/errors.h"
@@ -82,11 +84,11 @@ struct InputServer {
   void serve_binary(Carrier carrier) {
     std::string len4 = s.read_exact(4);
     unit.sender = decode_sender_name(s.read_exact(sender_name_length(len4)));
+    core.replaceInputsFrom(unit);
+    unit.ready = true;  // listed before the reply, as in serve_text
     s.write(encode_header_reply(core.contact().port));
     s.set_timeout(core.opts_.timeout);
     s.set_deadline(std::nullopt);  // the handshake is over; idle time between messages is free
-    core.replaceInputsFrom(unit);
-    unit.ready = true;
     const bool acks = carrier == Carrier::tcp;
     for (;;) {
       std::string prefix(kIndexPrefixSize, '\0');
@@ -132,7 +134,11 @@ struct InputServer {
           s.write(out);
         }
       } else {
-        log_warn(who() + ": port command '" + cmd.text + "' not understood");
+        // '*', '?', "/NAME", "!NAME", "~NAME", ...: acted on; their text goes back only on
+        // text carriers, as in YARP.
+        const std::string outcome = core.portCommand(cmd.text);
+        if (outcome.starts_with("Port command not understood"))
+          log_warn(who() + ": port command '" + cmd.text + "' not understood");
       }
       if (acks) s.write(encode_ack());
     }
@@ -142,11 +148,12 @@ struct InputServer {
 
   void serve_text(Carrier carrier) {
     unit.sender = s.read_line(1000);
+    // Listed before the welcome: a peer that asks the port right after it sees itself.
+    core.replaceInputsFrom(unit);
+    unit.ready = true;
     s.write("Welcome " + unit.sender + "\r\n");
     s.set_timeout(core.opts_.timeout);
     s.set_deadline(std::nullopt);
-    core.replaceInputsFrom(unit);
-    unit.ready = true;
     const bool acks = carrier == Carrier::text_ack;
     for (;;) {
       s.set_deadline(std::nullopt);
@@ -185,8 +192,8 @@ struct InputServer {
                   "<ACK>\r\n");
         continue;
       }
-      log_warn(who() + ": port command '" + line + "' not understood");
-      if (acks) s.write("<ACK>\r\n");
+      s.set_deadline(std::nullopt);
+      s.write(core.portCommand(line) + (acks ? "<ACK>\r\n" : ""));
     }
   }
 };
@@ -195,6 +202,7 @@ void PortCore::serve(std::shared_ptr<InputUnit> unit) {
   std::shared_ptr<TcpStream> stream = unit->stream;
   TcpStream& s = *stream;
   InputServer server{*this, *unit, s};
+  unit->tid = static_cast<long>(::gettid());
   try {
     s.set_timeout(opts_.handshake_timeout);
     // The whole handshake within handshake_timeout (a byte per second would pass a per-read one).

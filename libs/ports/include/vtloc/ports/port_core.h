@@ -10,6 +10,7 @@
 #include <functional>
 #include <limits>
 #include <list>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -127,8 +128,14 @@ class PortCore {
   bool request(std::string_view object, const std::string& envelope, Bottle& reply,
                std::string* why = nullptr);
 
-  // ---- admin commands ([ver] [list] [add] [del] [help]), as received on 'a' messages.
+  // ---- admin commands ([ver] [list] [add] [del] [help] [prop]), as received on 'a' messages.
   Bottle adminCommand(const Bottle& cmd);
+  // ---- the other port commands ('*', '?', "/NAME", "!NAME", "~NAME"; port_commands.cpp):
+  // performs one and returns its outcome as YARP's text lines (each ending in CR LF; "" for
+  // 'r', which is acknowledged but not implemented).
+  std::string portCommand(const std::string& command);
+  /// What '*' answers (`yarp ping`): the port's address, then its outputs and inputs.
+  std::string describe() const;
 
  private:
   friend struct InputServer;
@@ -148,6 +155,11 @@ class PortCore {
   // Lets connections that are handling a message write their reply before close() cuts them.
   void waitForRepliesInFlight(std::chrono::milliseconds limit);
   std::vector<std::shared_ptr<OutputUnit>> snapshotOutputs();
+  // [prop] (port_properties.cpp): get / set user properties, or describe the port itself
+  // ([prop] [get] /own-name) or one of its connections ([prop] [get] /peer).
+  Bottle propertyCommand(const Bottle& cmd);
+  void addSelfDescription(Bottle& result) const;
+  bool addConnectionDescription(Bottle& result, const std::string& peer) const;
   void dropOutput(const std::shared_ptr<OutputUnit>& u, const std::string& reason);
 
   std::string name_;
@@ -168,6 +180,9 @@ class PortCore {
   mutable std::mutex outputs_mutex_;
   std::vector<std::shared_ptr<OutputUnit>> outputs_;
   std::atomic<std::uint64_t> refused_inputs_{0};
+  std::atomic<long> main_tid_{-1};  // the accepting thread's id, as [prop] [get] reports it
+  mutable std::mutex properties_mutex_;
+  std::map<std::string, Value> properties_;  // [prop] [set] KEY VALUE
 };
 
 /// The process-wide bound on connections into all ports at once (default 4096); each port's
