@@ -216,6 +216,55 @@ TEST_F(NameServerTest, BotListIsWhatYarpCleanParses) {
             (std::vector<std::string>{"garbage collection done.", "*** end of message"}));
 }
 
+// Real `yarp clean --timeout 0.5` (YARP 3.12.3) against yarpserver and against vtloc-server,
+// captured: over an admin text_ack connection it sends `bot list`, probes each port, sends
+// NAME_SERVER unregister for each one that does not answer, then `gc` over a second admin
+// connection and prints the reply's text. yarpserver's line replies ("old") travel over such a
+// connection as raw lines and the terminator, then <ACK> (NameServerConnectionHandler's
+// appendText); vtloc-server sent a Bottle of quoted strings, so `yarp clean` printed
+// "Name server says: \"garbage collection done.\"" and `list` came back as one quoted line.
+TEST_F(NameServerTest, YarpCleanExchangeOverAdminConnections) {
+  TcpListener live("127.0.0.1", 0);
+  int dead_port = 0;
+  {
+    TcpListener gone("127.0.0.1", 0);
+    dead_port = gone.port();
+  }
+  NameClient nc(addr_);
+  nc.registerName(Contact{"/live", "127.0.0.1", live.port(), "tcp"});
+  nc.registerName(Contact{"/stale", "127.0.0.1", dead_port, "tcp"});
+  auto a = dial();
+  a->write("CONNACK admin\r\n");
+  EXPECT_EQ(a->read_exact(15), "Welcome admin\r\n");
+  a->write("d\r\nbot list\r\n");
+  const std::string listing = "ports (port (name \"/live\") (ip \"127.0.0.1\") (port_number " +
+                              std::to_string(live.port()) +
+                              ") (carrier tcp)) (port (name \"/root\") (ip \"127.0.0.1\") "
+                              "(port_number " +
+                              std::to_string(addr_.port) +
+                              ") (carrier tcp)) (port (name \"/stale\") (ip \"127.0.0.1\") "
+                              "(port_number " +
+                              std::to_string(dead_port) + ") (carrier tcp))\r\n<ACK>\r\n";
+  EXPECT_EQ(a->read_exact(listing.size()), listing);
+  a->write("d\r\nquery /live\r\n");
+  const std::string query = "registration name /live ip 127.0.0.1 port " +
+                            std::to_string(live.port()) +
+                            " type tcp\r\n*** end of message\r\n<ACK>\r\n";
+  EXPECT_EQ(a->read_exact(query.size()), query);
+  a->write("d\r\nquery /nothere\r\n");
+  EXPECT_EQ(a->read_exact(27), "*** end of message\r\n<ACK>\r\n");
+  auto u = dial();
+  u->write("NAME_SERVER unregister /stale\n");
+  EXPECT_EQ(u->read_exact(20), "*** end of message\r\n");
+  auto g = dial();
+  g->write("CONNACK admin\r\n");
+  EXPECT_EQ(g->read_exact(15), "Welcome admin\r\n");
+  g->write("d\r\ngc\r\n");
+  EXPECT_EQ(g->read_exact(53), "garbage collection done.\r\n*** end of message\r\n<ACK>\r\n");
+  EXPECT_FALSE(nc.query("/stale"));
+  EXPECT_TRUE(nc.query("/live"));
+}
+
 TEST_F(NameServerTest, ListFiltersByPrefixAsYarpserver) {
   NameClient nc(addr_);
   for (const char* n : {"/a", "/a/x", "/a/y", "/ab", "/b"})

@@ -51,6 +51,19 @@ Bottle& add_pair_list(Bottle& b, const std::string& key) {
   return l;
 }
 
+// An "old" reply (serversql's line replies) as the lines yarpserver writes: each sub-list's text
+// without quotes, each string as it is, then the terminator.
+std::string old_reply_lines(const Bottle& reply) {
+  std::string out;
+  for (std::size_t i = 1; i < reply.size(); ++i) {
+    const Value& v = reply.get(i);
+    std::string text = v.isList() ? without_quotes(v.asList()->toString())
+                                  : (v.isString() ? v.asString() : v.toString());
+    if (!text.empty()) out += text + "\r\n";
+  }
+  return out + "*** end of message\r\n";
+}
+
 }  // namespace
 
 NameServer::NameServer(NameServerOptions opts)
@@ -81,16 +94,9 @@ void NameServer::start() {
       *reply = std::move(r);
       return;
     }
-    // Line replies over a port connection: one string per line, quotes stripped.
-    for (std::size_t i = 1; i < r.size(); ++i) {
-      const Value& v = r.get(i);
-      if (v.isList()) {
-        if (std::string line = without_quotes(v.asList()->toString()); !line.empty())
-          reply->addString(line);
-      } else {
-        reply->add(v);
-      }
-    }
+    // As yarpserver (NameServerConnectionHandler): line replies go back as raw text lines and
+    // the terminator, on text and binary connections alike (`yarp clean` prints the gc line).
+    msg.raw_reply = old_reply_lines(r);
   });
   PortOptions po;
   po.bind_address = opts_.ip;
@@ -536,18 +542,11 @@ std::string NameServer::replyText(std::string_view line, const std::string& peer
     log_warn(opts_.name_space + ": malformed name-server request: " + e.what());
     reply = Bottle::fromString("old");
   }
-  std::string out;
   if (reply.get(0).toString() != "old") {
     // A Bottle reply ([ok], bot ...) is one line; its "[" or text ends the client's read.
     return reply.toString() + "\r\n";
   }
-  for (std::size_t i = 1; i < reply.size(); ++i) {
-    const Value& v = reply.get(i);
-    std::string text = v.isList() ? without_quotes(v.asList()->toString())
-                                  : (v.isString() ? v.asString() : v.toString());
-    if (!text.empty()) out += text + "\r\n";
-  }
-  return out + "*** end of message\r\n";
+  return old_reply_lines(reply);
 }
 
 }  // namespace vtloc::ports

@@ -125,10 +125,12 @@ struct InputServer {
         s.write(out);
       } else if (cmd.ch == 'd' || cmd.ch == 'D') {
         payload.erase(0, used);  // the object, without copying 100 kB clouds again
-        Message msg{std::move(payload), cmd.envelope(), unit.sender, carrier,
-                    cmd.wants_reply(),  s.remote().host};
+        Message msg{std::move(payload), cmd.envelope(),  unit.sender, carrier,
+                    cmd.wants_reply(),  s.remote().host, std::nullopt};
         Bottle reply = deliver(msg);
-        if (msg.wants_reply) {
+        if (msg.raw_reply) {
+          s.write(*msg.raw_reply);
+        } else if (msg.wants_reply) {
           std::string out;
           reply.appendBinary(out, core.opts_.dialect);  // raw, no index (§2.7)
           s.write(out);
@@ -179,7 +181,8 @@ struct InputServer {
         s.set_deadline(std::nullopt);
         Message msg{{},          line.size() > 2 ? line.substr(2) : std::string(),
                     unit.sender, carrier,
-                    ch == 'd',   s.remote().host};
+                    ch == 'd',   s.remote().host,
+                    std::nullopt};
         Bottle reply;
         try {
           msg.object = Bottle::fromString(text, core.opts_.dialect).toBinary(core.opts_.dialect);
@@ -187,7 +190,9 @@ struct InputServer {
         } catch (const ParseError& e) {
           log_warn(who() + ": malformed text message ignored: " + e.what());
         }
-        if (acks)
+        if (acks && msg.raw_reply)
+          s.write(*msg.raw_reply + "<ACK>\r\n");
+        else if (acks)
           s.write((msg.wants_reply ? text_reply_lines(reply, core.textReplies()) : std::string()) +
                   "<ACK>\r\n");
         continue;

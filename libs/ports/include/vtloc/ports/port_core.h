@@ -64,6 +64,9 @@ struct Message {
   Carrier carrier = Carrier::tcp;
   bool wants_reply = false;
   std::string remote_host;  // the sender's IP as this port sees it
+  // Set by a handler that answers as YARP's appendText does: these bytes go back verbatim
+  // instead of the reply Bottle (the name server's line replies).
+  std::optional<std::string> raw_reply;
 };
 
 // Called in the connection's thread. For reply-wanted messages `reply` is non-null; what it
