@@ -46,13 +46,16 @@ void PortCore::setRawCarrierHandler(RawCarrierHandler h) { raw_handler_ = std::m
 void PortCore::open(const std::string& requested, const PortOptions& opts) {
   if (open_) throw std::logic_error("port " + name_ + " is already open");
   opts_ = opts;
-  // Open-time environment, as Port::open: rename, then prefix; a fixed socket number.
+  // Open-time environment, as Port::open: YARP_PORTNUMBER and YARP_RENAME are both looked up
+  // under the requested name (real YARP 3.12.3: YARP_PORT_PREFIX=/pre YARP_PORTNUMBER_r=10123
+  // `yarp read /r` listens on 10123 as /pre/r; YARP_PORTNUMBER_pre_r is ignored), then the
+  // prefix goes in front of the (renamed) name.
+  if (std::string p = env("YARP_PORTNUMBER" + safe_name(requested));
+      !p.empty() && opts_.port_number == 0)
+    opts_.port_number = std::atoi(p.c_str());
   std::string name = requested;
   if (std::string r = env("YARP_RENAME" + safe_name(name)); !r.empty()) name = r;
   name = env("YARP_PORT_PREFIX") + name;
-  if (std::string p = env("YARP_PORTNUMBER" + safe_name(name));
-      !p.empty() && opts_.port_number == 0)
-    opts_.port_number = std::atoi(p.c_str());
   if (!is_valid_port_name(name))
     throw std::runtime_error("invalid port name '" + name +
                              "' (must start with '/', not end with '/', have no spaces)");
