@@ -9,6 +9,7 @@
 #include <regex>
 
 #include "hex.h"
+#include "local_port_options.h"
 #include "vtloc/ports/buffered_port.h"
 #include "vtloc/ports/name_server.h"
 #include "vtloc/ports/port.h"
@@ -22,12 +23,7 @@ using vtloc::ports::test::to_hex;
 
 namespace {
 
-PortOptions local() {
-  PortOptions o;
-  o.register_name = false;
-  o.timeout = 5000ms;
-  return o;
-}
+PortOptions local() { return vtloc::ports::test::local_port_options(5000ms); }
 
 std::unique_ptr<TcpStream> dial(const PortCore& core, const std::string& header) {
   auto s = TcpStream::connect({"127.0.0.1", core.contact().port}, 2000ms);
@@ -39,6 +35,19 @@ std::unique_ptr<TcpStream> dial(const PortCore& core, const std::string& header)
 // The next bytes must be exactly `expected` (the reply is read by its known length).
 void expect_bytes(TcpStream& s, const std::string& expected) {
   EXPECT_EQ(s.read_exact(expected.size()), expected);
+}
+
+// Sends `request`, then the reply must be exactly `reply`.
+void exchange(TcpStream& s, const std::string& request, const std::string& reply) {
+  s.write(request);
+  expect_bytes(s, reply);
+}
+
+// An admin connection (CONNACK admin), welcomed.
+std::unique_ptr<TcpStream> admin(const PortCore& core) {
+  auto a = dial(core, "CONNACK admin\r\n");
+  expect_bytes(*a, "Welcome admin\r\n");
+  return a;
 }
 
 std::string port_address(const PortCore& core) {
@@ -82,31 +91,23 @@ const std::string kCommandsHelp =
 TEST(PortAdminYarp, HelpIsYarpsList) {
   BufferedPort<Bottle> in;
   in.open("/r", local());
-  auto a = dial(in.core(), "CONNACK admin\r\n");
-  expect_bytes(*a, "Welcome admin\r\n");
-  a->write("a\r\n[help]\r\n");
-  expect_bytes(*a, kHelpReply);
+  auto a = admin(in.core());
+  exchange(*a, "a\r\n[help]\r\n", kHelpReply);
 }
 
 TEST(PortAdminYarp, UserPropertiesGetAndSet) {
   BufferedPort<Bottle> in;
   in.open("/r", local());
-  auto a = dial(in.core(), "CONNACK admin\r\n");
-  expect_bytes(*a, "Welcome admin\r\n");
-  a->write("a\r\n[prop] [get]\r\n");
-  expect_bytes(*a, "\r\n<ACK>\r\n");
+  auto a = admin(in.core());
+  exchange(*a, "a\r\n[prop] [get]\r\n", "\r\n<ACK>\r\n");
   a->write("a\r\n[prop] [get] process\r\n");  // an unknown property: nothing
   expect_bytes(*a, "\r\n<ACK>\r\n");
-  a->write("a\r\n[prop] [set] color red\r\n");
-  expect_bytes(*a, "[ok]\r\n<ACK>\r\n");
-  a->write("a\r\n[prop] [get] color\r\n");
-  expect_bytes(*a, "red\r\n<ACK>\r\n");
-  a->write("a\r\n[prop] [get]\r\n");
-  expect_bytes(*a, "(color red)\r\n<ACK>\r\n");
-  a->write("a\r\n[prop] [get] \"/nothere\"\r\n");
-  expect_bytes(*a, "[fail] \"cannot find any connection to/from /nothere\"\r\n<ACK>\r\n");
-  a->write("a\r\n[prop]\r\n");
-  expect_bytes(*a, "[fail] \"property action not known\"\r\n<ACK>\r\n");
+  exchange(*a, "a\r\n[prop] [set] color red\r\n", "[ok]\r\n<ACK>\r\n");
+  exchange(*a, "a\r\n[prop] [get] color\r\n", "red\r\n<ACK>\r\n");
+  exchange(*a, "a\r\n[prop] [get]\r\n", "(color red)\r\n<ACK>\r\n");
+  exchange(*a, "a\r\n[prop] [get] \"/nothere\"\r\n",
+           "[fail] \"cannot find any connection to/from /nothere\"\r\n<ACK>\r\n");
+  exchange(*a, "a\r\n[prop]\r\n", "[fail] \"property action not known\"\r\n<ACK>\r\n");
 }
 
 // yarpmanager's and yarpviz's view of a port: asked by its own name. YARP's reply to the same
@@ -119,8 +120,7 @@ TEST(PortAdminYarp, PropGetOwnNameDescribesThreadProcessPlatformAndPort) {
   in.open("/r", local());
   RpcServer rpc;
   rpc.open("/rpc", local());
-  auto a = dial(in.core(), "CONNACK admin\r\n");
-  expect_bytes(*a, "Welcome admin\r\n");
+  auto a = admin(in.core());
   a->write("a\r\n[prop] [get] \"/r\"\r\n");
   const std::string line = a->read_line();
   EXPECT_EQ(a->read_line(), "<ACK>");
@@ -132,8 +132,7 @@ TEST(PortAdminYarp, PropGetOwnNameDescribesThreadProcessPlatformAndPort) {
                          R"(\(platform \(\(hostname "127\.0\.0\.1"\) \(os Linux\)\)\) )"
                          R"(\(port \(\(is_input 1\) \(is_output 1\) \(is_rpc 0\) \(type ""\)\)\))");
   EXPECT_TRUE(std::regex_match(line, shape)) << line;
-  auto r = dial(rpc.port().core(), "CONNACK admin\r\n");
-  expect_bytes(*r, "Welcome admin\r\n");
+  auto r = admin(rpc.port().core());
   r->write("a\r\n[prop] [get] \"/rpc\"\r\n");
   EXPECT_NE(r->read_line().find("(port ((is_input 1) (is_output 0) (is_rpc 1) (type \"\")))"),
             std::string::npos);
@@ -149,11 +148,11 @@ TEST(PortAdminYarp, StarDescribesThePortAsYarpPingReadsIt) {
   for (int i = 0; i < 200 && in.core().inputCount() < 1; ++i) std::this_thread::sleep_for(5ms);
   auto p = dial(in.core(), "CONNACK <ping>\r\n");
   expect_bytes(*p, "Welcome <ping>\r\n");
-  p->write("*\r\n");
-  expect_bytes(*p, "This is /r at " + port_address(in.core()) +
-                       "\r\nThere are no outgoing connections\r\nThere is an input connection "
-                       "from /w to /r using tcp\r\nThere is an input connection from <ping> to "
-                       "/r using text_ack\r\n<ACK>\r\n");
+  exchange(*p, "*\r\n",
+           "This is /r at " + port_address(in.core()) +
+               "\r\nThere are no outgoing connections\r\nThere is an input connection "
+               "from /w to /r using tcp\r\nThere is an input connection from <ping> to "
+               "/r using text_ack\r\n<ACK>\r\n");
 }
 
 TEST(PortAdminYarp, PortCommandsOverTextAckAndText) {
@@ -161,22 +160,16 @@ TEST(PortAdminYarp, PortCommandsOverTextAckAndText) {
   in.open("/r", local());
   auto s = dial(in.core(), "CONNACK /probe\r\n");
   expect_bytes(*s, "Welcome /probe\r\n");
-  s->write("?\r\n");
-  expect_bytes(*s, kCommandsHelp + "<ACK>\r\n");
-  s->write("h\r\n");
-  expect_bytes(*s, kCommandsHelp + "<ACK>\r\n");
-  s->write("!nothere\r\n");
-  expect_bytes(*s, "Could not find an outgoing connection to nothere\r\n<ACK>\r\n");
-  s->write("~nothere\r\n");
-  expect_bytes(*s, "Could not find an incoming connection from nothere\r\n<ACK>\r\n");
-  s->write("x\r\n");
-  expect_bytes(*s,
-               "Port command not understood.\r\nType d to send data to the port's owner.\r\n"
-               "Type ? for help.\r\n<ACK>\r\n");
+  exchange(*s, "?\r\n", kCommandsHelp + "<ACK>\r\n");
+  exchange(*s, "h\r\n", kCommandsHelp + "<ACK>\r\n");
+  exchange(*s, "!nothere\r\n", "Could not find an outgoing connection to nothere\r\n<ACK>\r\n");
+  exchange(*s, "~nothere\r\n", "Could not find an incoming connection from nothere\r\n<ACK>\r\n");
+  exchange(*s, "x\r\n",
+           "Port command not understood.\r\nType d to send data to the port's owner.\r\n"
+           "Type ? for help.\r\n<ACK>\r\n");
   auto t = dial(in.core(), "CONNECT /probe2\r\n");  // text: the same lines, no <ACK>
   expect_bytes(*t, "Welcome /probe2\r\n");
-  t->write("?\r\n");
-  expect_bytes(*t, kCommandsHelp);
+  exchange(*t, "?\r\n", kCommandsHelp);
 }
 
 // "/NAME", "!NAME" and "~NAME" act, with YARP's lines (a name server resolves NAME).
@@ -194,18 +187,14 @@ TEST(PortAdminYarp, SlashAddsAnOutputBangRemovesItTildeRemovesAnInput) {
   in.open("/r", o);
   auto s = dial(in.core(), "CONNACK /probe\r\n");
   expect_bytes(*s, "Welcome /probe\r\n");
-  s->write("/nothere\r\n");
-  expect_bytes(*s, "Do not know how to connect to /nothere\r\n<ACK>\r\n");
-  s->write("/target\r\n");
-  expect_bytes(*s, "Added connection from /r to /target\r\n<ACK>\r\n");
+  exchange(*s, "/nothere\r\n", "Do not know how to connect to /nothere\r\n<ACK>\r\n");
+  exchange(*s, "/target\r\n", "Added connection from /r to /target\r\n<ACK>\r\n");
   EXPECT_EQ(in.core().outputNames(), std::vector<std::string>{"/target"});
-  s->write("!/target\r\n");
-  expect_bytes(*s, "Removed connection from /r to /target\r\n<ACK>\r\n");
+  exchange(*s, "!/target\r\n", "Removed connection from /r to /target\r\n<ACK>\r\n");
   EXPECT_TRUE(in.core().outputNames().empty());
   auto other = dial(in.core(), "CONNACK /other\r\n");
   expect_bytes(*other, "Welcome /other\r\n");
-  s->write("~/other\r\n");
-  expect_bytes(*s, "Removing connection from /other to /r\r\n<ACK>\r\n");
+  exchange(*s, "~/other\r\n", "Removing connection from /other to /r\r\n<ACK>\r\n");
 }
 
 // The exchange yarpmanager (YarpBroker::connect / connected -> NetworkBase::isConnected) had
@@ -217,16 +206,13 @@ TEST(PortAdminYarp, ListOutIsWhatIsConnectedAsks) {
   in.open("/vtloc-localizer/cloud:i", local());
   Port out;
   out.open("/vtloc-simulator/cloud:o", local());
-  auto a = dial(out.core(), "CONNACK admin\r\n");
-  expect_bytes(*a, "Welcome admin\r\n");
-  a->write("a\r\n[list] [out] \"/vtloc-localizer/cloud:i\"\r\n");
-  expect_bytes(*a, "\r\n<ACK>\r\n");
+  auto a = admin(out.core());
+  exchange(*a, "a\r\n[list] [out] \"/vtloc-localizer/cloud:i\"\r\n", "\r\n<ACK>\r\n");
   std::string why;
   ASSERT_TRUE(out.addOutput(in.core().contact(), Carrier::tcp, &why)) << why;
-  a->write("a\r\n[list] [out] \"/vtloc-localizer/cloud:i\"\r\n");
-  expect_bytes(*a,
-               "(from \"/vtloc-simulator/cloud:o\") (to \"/vtloc-localizer/cloud:i\") (carrier "
-               "tcp)\r\n<ACK>\r\n");
+  exchange(*a, "a\r\n[list] [out] \"/vtloc-localizer/cloud:i\"\r\n",
+           "(from \"/vtloc-simulator/cloud:o\") (to \"/vtloc-localizer/cloud:i\") (carrier "
+           "tcp)\r\n<ACK>\r\n");
 }
 
 // Over tcp a port command's text is not sent (YARP writes it only on text carriers): '*' is

@@ -9,18 +9,13 @@
 
 #include <cstdlib>
 
+#include "local_port_options.h"
 #include "vtloc/ports/port.h"
 #include "vtloc/ports/tcp_stream.h"
 
 using namespace vtloc::ports;
 
 namespace {
-
-PortOptions local() {
-  PortOptions o;
-  o.register_name = false;
-  return o;
-}
 
 int free_port() {
   TcpListener l("127.0.0.1", 0);
@@ -36,30 +31,29 @@ class PortOpenEnv : public ::testing::Test {
   }
 };
 
-}  // namespace
-
-TEST_F(PortOpenEnv, PortNumberIsLookedUpUnderTheRequestedNameNotThePrefixedOne) {
+// Opens `requested` with YARP_PORTNUMBER<safe> set to a free socket under `right` and to another
+// one under `wrong`; the port must be named `expected` and listen on the first.
+void expect_socket(const char* requested, const char* right, const char* wrong,
+                   const std::string& expected) {
   const int wanted = free_port();
   int other = free_port();
   while (other == wanted) other = free_port();
-  ::setenv("YARP_PORT_PREFIX", "/pre", 1);
-  ::setenv("YARP_PORTNUMBER_r", std::to_string(wanted).c_str(), 1);
-  ::setenv("YARP_PORTNUMBER_pre_r", std::to_string(other).c_str(), 1);
+  ::setenv(right, std::to_string(wanted).c_str(), 1);
+  ::setenv(wrong, std::to_string(other).c_str(), 1);
   Port p;
-  p.open("/r", local());
-  EXPECT_EQ(p.core().name(), "/pre/r");
+  p.open(requested, vtloc::ports::test::local_port_options());
+  EXPECT_EQ(p.core().name(), expected);
   EXPECT_EQ(p.core().contact().port, wanted);
 }
 
+}  // namespace
+
+TEST_F(PortOpenEnv, PortNumberIsLookedUpUnderTheRequestedNameNotThePrefixedOne) {
+  ::setenv("YARP_PORT_PREFIX", "/pre", 1);
+  expect_socket("/r", "YARP_PORTNUMBER_r", "YARP_PORTNUMBER_pre_r", "/pre/r");
+}
+
 TEST_F(PortOpenEnv, PortNumberIsLookedUpUnderTheNameBeforeRenaming) {
-  const int wanted = free_port();
-  int other = free_port();
-  while (other == wanted) other = free_port();
   ::setenv("YARP_RENAME_t", "/tt", 1);
-  ::setenv("YARP_PORTNUMBER_t", std::to_string(wanted).c_str(), 1);
-  ::setenv("YARP_PORTNUMBER_tt", std::to_string(other).c_str(), 1);
-  Port p;
-  p.open("/t", local());
-  EXPECT_EQ(p.core().name(), "/tt");
-  EXPECT_EQ(p.core().contact().port, wanted);
+  expect_socket("/t", "YARP_PORTNUMBER_t", "YARP_PORTNUMBER_tt", "/tt");
 }
