@@ -263,6 +263,12 @@ TEST_F(NameServerTest, YarpCleanExchangeOverAdminConnections) {
   EXPECT_EQ(g->read_exact(53), "garbage collection done.\r\n*** end of message\r\n<ACK>\r\n");
   EXPECT_FALSE(nc.query("/stale"));
   EXPECT_TRUE(nc.query("/live"));
+  // yarpserver answers over plain text (CONNECT) too, without <ACK>.
+  auto t = dial();
+  t->write("CONNECT anon\r\n");
+  EXPECT_EQ(t->read_exact(14), "Welcome anon\r\n");
+  t->write("d\r\ngc\r\n");
+  EXPECT_EQ(t->read_exact(46), "garbage collection done.\r\n*** end of message\r\n");
 }
 
 TEST_F(NameServerTest, ListFiltersByPrefixAsYarpserver) {

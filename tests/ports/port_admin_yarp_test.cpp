@@ -227,3 +227,17 @@ TEST(PortAdminYarp, StarOverTcpIsOnlyAcknowledged) {
           "00 00 00 7E 00 00 01 2A 00"));  // the string command "*"
   EXPECT_EQ(to_hex(s->read_exact(8)), "59 41 00 00 00 00 52 50");
 }
+
+// Over plain text (CONNECT, no acks) a real YARP RPC server (`yarp rpcserver /s`) still writes
+// the reply to 'd' and to an admin message, without <ACK>; 'D' gets nothing (captured). vtloc's
+// ports wrote nothing on text.
+TEST(PortAdminYarp, TextCarrierCarriesRepliesWithoutAcks) {
+  RpcServer server;
+  server.setHandler([](const Bottle& request, Bottle& reply) { reply = request; });
+  server.open("/s", local());
+  auto s = dial(server.port().core(), "CONNECT /t\r\n");
+  expect_bytes(*s, "Welcome /t\r\n");
+  exchange(*s, "d\r\nhello there\r\n", "hello there\r\n");
+  s->write("D\r\nno reply\r\n");
+  exchange(*s, "a\r\n[ver]\r\n", "[ver] 1 2 3\r\n");  // the first bytes after the 'D'
+}

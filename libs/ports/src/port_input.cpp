@@ -157,6 +157,7 @@ struct InputServer {
     s.set_timeout(core.opts_.timeout);
     s.set_deadline(std::nullopt);
     const bool acks = carrier == Carrier::text_ack;
+    const std::string ack = acks ? "<ACK>\r\n" : "";
     for (;;) {
       s.set_deadline(std::nullopt);
       if (!s.wait_readable()) return;
@@ -173,7 +174,7 @@ struct InputServer {
         const std::string text = read_bottle_text();
         s.set_deadline(std::nullopt);
         Bottle reply = admin(text, true);
-        if (acks) s.write(reply.toString() + "\r\n<ACK>\r\n");
+        s.write(reply.toString() + "\r\n" + ack);
         continue;
       }
       if (ch == 'd' || ch == 'D') {
@@ -190,15 +191,16 @@ struct InputServer {
         } catch (const ParseError& e) {
           log_warn(who() + ": malformed text message ignored: " + e.what());
         }
-        if (acks && msg.raw_reply)
-          s.write(*msg.raw_reply + "<ACK>\r\n");
-        else if (acks)
+        // As YARP: the reply goes back on text too (only text_ack adds the <ACK>).
+        if (msg.raw_reply)
+          s.write(*msg.raw_reply + ack);
+        else
           s.write((msg.wants_reply ? text_reply_lines(reply, core.textReplies()) : std::string()) +
-                  "<ACK>\r\n");
+                  ack);
         continue;
       }
       s.set_deadline(std::nullopt);
-      s.write(core.portCommand(line) + (acks ? "<ACK>\r\n" : ""));
+      s.write(core.portCommand(line) + ack);
     }
   }
 };
