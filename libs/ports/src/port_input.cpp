@@ -1,5 +1,7 @@
 // Serving one accepted connection: carrier detection, handshake, then messages until 'q',
 // EOF or a protocol error (which drops only this connection, with a logged reason).
+#include <unistd.h>
+
 #include "input_unit.h"
 #include "text_bottle_reader.h"
 #include "vtloc/ports/errors.h"
@@ -82,11 +84,11 @@ struct InputServer {
   void serve_binary(Carrier carrier) {
     std::string len4 = s.read_exact(4);
     unit.sender = decode_sender_name(s.read_exact(sender_name_length(len4)));
+    core.replaceInputsFrom(unit);
+    unit.ready = true;  // listed before the reply, as in serve_text
     s.write(encode_header_reply(core.contact().port));
     s.set_timeout(core.opts_.timeout);
     s.set_deadline(std::nullopt);  // the handshake is over; idle time between messages is free
-    core.replaceInputsFrom(unit);
-    unit.ready = true;
     const bool acks = carrier == Carrier::tcp;
     for (;;) {
       std::string prefix(kIndexPrefixSize, '\0');
@@ -123,16 +125,22 @@ struct InputServer {
         s.write(out);
       } else if (cmd.ch == 'd' || cmd.ch == 'D') {
         payload.erase(0, used);  // the object, without copying 100 kB clouds again
-        Message msg{std::move(payload), cmd.envelope(), unit.sender, carrier,
-                    cmd.wants_reply(),  s.remote().host};
+        Message msg{std::move(payload), cmd.envelope(),  unit.sender, carrier,
+                    cmd.wants_reply(),  s.remote().host, std::nullopt};
         Bottle reply = deliver(msg);
-        if (msg.wants_reply) {
+        if (msg.raw_reply) {
+          s.write(*msg.raw_reply);
+        } else if (msg.wants_reply) {
           std::string out;
           reply.appendBinary(out, core.opts_.dialect);  // raw, no index (§2.7)
           s.write(out);
         }
       } else {
-        log_warn(who() + ": port command '" + cmd.text + "' not understood");
+        // '*', '?', "/NAME", "!NAME", "~NAME", ...: acted on; their text goes back only on
+        // text carriers, as in YARP.
+        const std::string outcome = core.portCommand(cmd.text);
+        if (outcome.starts_with("Port command not understood"))
+          log_warn(who() + ": port command '" + cmd.text + "' not understood");
       }
       if (acks) s.write(encode_ack());
     }
@@ -142,12 +150,14 @@ struct InputServer {
 
   void serve_text(Carrier carrier) {
     unit.sender = s.read_line(1000);
+    // Listed before the welcome: a peer that asks the port right after it sees itself.
+    core.replaceInputsFrom(unit);
+    unit.ready = true;
     s.write("Welcome " + unit.sender + "\r\n");
     s.set_timeout(core.opts_.timeout);
     s.set_deadline(std::nullopt);
-    core.replaceInputsFrom(unit);
-    unit.ready = true;
     const bool acks = carrier == Carrier::text_ack;
+    const std::string ack = acks ? "<ACK>\r\n" : "";
     for (;;) {
       s.set_deadline(std::nullopt);
       if (!s.wait_readable()) return;
@@ -164,7 +174,7 @@ struct InputServer {
         const std::string text = read_bottle_text();
         s.set_deadline(std::nullopt);
         Bottle reply = admin(text, true);
-        if (acks) s.write(reply.toString() + "\r\n<ACK>\r\n");
+        s.write(reply.toString() + "\r\n" + ack);
         continue;
       }
       if (ch == 'd' || ch == 'D') {
@@ -172,7 +182,8 @@ struct InputServer {
         s.set_deadline(std::nullopt);
         Message msg{{},          line.size() > 2 ? line.substr(2) : std::string(),
                     unit.sender, carrier,
-                    ch == 'd',   s.remote().host};
+                    ch == 'd',   s.remote().host,
+                    std::nullopt};
         Bottle reply;
         try {
           msg.object = Bottle::fromString(text, core.opts_.dialect).toBinary(core.opts_.dialect);
@@ -180,13 +191,16 @@ struct InputServer {
         } catch (const ParseError& e) {
           log_warn(who() + ": malformed text message ignored: " + e.what());
         }
-        if (acks)
+        // As YARP: the reply goes back on text too (only text_ack adds the <ACK>).
+        if (msg.raw_reply)
+          s.write(*msg.raw_reply + ack);
+        else
           s.write((msg.wants_reply ? text_reply_lines(reply, core.textReplies()) : std::string()) +
-                  "<ACK>\r\n");
+                  ack);
         continue;
       }
-      log_warn(who() + ": port command '" + line + "' not understood");
-      if (acks) s.write("<ACK>\r\n");
+      s.set_deadline(std::nullopt);
+      s.write(core.portCommand(line) + ack);
     }
   }
 };
@@ -195,6 +209,7 @@ void PortCore::serve(std::shared_ptr<InputUnit> unit) {
   std::shared_ptr<TcpStream> stream = unit->stream;
   TcpStream& s = *stream;
   InputServer server{*this, *unit, s};
+  unit->tid = static_cast<long>(::gettid());
   try {
     s.set_timeout(opts_.handshake_timeout);
     // The whole handshake within handshake_timeout (a byte per second would pass a per-read one).
