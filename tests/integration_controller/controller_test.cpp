@@ -176,8 +176,15 @@ TEST_F(ControllerEnv, RefusesWhatItCannotDoAndSaysWhy) {
   bad.open("/test/bad-state:o", port_options());
   ASSERT_TRUE(connect("/test/bad-state:o", "/vtloc-controller/state:i"));
   bad.setEnvelope(vp::Stamp{1, 1e6});
-  ASSERT_TRUE(bad.write(vp::Bottle::fromString("(wrist 1 2 3)")));
-  ASSERT_TRUE(wait_status(*ctl, "ignored_states", 1));
+  // state:i keeps only the newest message and the simulator's states arrive at 100 Hz: a bad
+  // one can be replaced before the controller reads it, so it is sent until one is counted.
+  bool counted = false;
+  for (int i = 0; i < vtloc::test::scaled_attempts(200) && !counted; ++i) {
+    ASSERT_TRUE(bad.write(vp::Bottle::fromString("(wrist 1 2 3)")));
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    counted = call(*ctl, "status").find("ignored_states").asInt64() >= 1;
+  }
+  ASSERT_TRUE(counted);
   EXPECT_EQ(call(*ctl, "home").get(0).asString(), "ok");
 }
 
