@@ -55,11 +55,11 @@ void read_image_settings(const ResourceFinder& rf, SimulatorSettings& s) {
     } catch (const std::exception& e) {
       rgb.fail("board", e.what());
     }
-    const geometry::Vector3 size =
-        geometry::bounding_box(geometry::resolve_object(s.object)).sizes();
     if (rgb_rf.check("board_offset")) {
       im.object_in_board.position = vec3(rgb, "board_offset", geometry::Vector3::Zero());
-    } else {
+    } else if (im.enabled) {  // the default sheet must fit the object only when it is drawn
+      const geometry::Vector3 size =
+          geometry::bounding_box(geometry::resolve_object(s.object)).sizes();
       try {
         im.object_in_board = groundtruth::sheet_to_object(im.board_spec, size);
       } catch (const std::exception& e) {

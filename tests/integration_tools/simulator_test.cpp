@@ -424,12 +424,12 @@ TEST(SimulatorConfig, BadWorldErrorsAreOneLineErrorsNamingTheKey) {
 
 // [rgb]: a board that does not fit on the object, a bad spec or value: one line naming the key.
 TEST(SimulatorConfig, BadCameraImageSettingsAreOneLineErrorsNamingTheKey) {
-  expect_one_line_errors("simulator-rgb",
-                         {{"[rgb]\nboard 6x4:0.05:0.01\n", "board"},  // larger than the box's top
-                          {"[rgb]\nboard 6x4:0.027\n", "board"},      // not a spec
-                          {"[rgb]\nsupersample 9\n", "supersample"},
-                          {"[rgb]\nperiod 0\n", "period"},
-                          {"[rgb]\nwidht 320\n", "widht"}});
+  expect_one_line_errors("simulator-rgb", {{"[rgb]\nenabled true\nboard 6x4:0.05:0.01\n",
+                                            "board"},  // larger than the top
+                                           {"[rgb]\nboard 6x4:0.027\n", "board"},  // not a spec
+                                           {"[rgb]\nsupersample 9\n", "supersample"},
+                                           {"[rgb]\nperiod 0\n", "period"},
+                                           {"[rgb]\nwidht 320\n", "widht"}});
 }
 
 // [rgb] enabled: colour and depth images of the configured size at the configured period of
