@@ -33,7 +33,6 @@ class SceneRays {
   /// The distance at which the ray `direction` from the eye meets geom `geom` (< 0: misses).
   double cast_geom(int geom, const Eigen::Vector3d& direction) const;
   Eigen::Vector3d direction(double u, double v) const;
-  const Eigen::Vector3d& eye() const { return eye_; }
 
  private:
   static constexpr int kTile = 16;
