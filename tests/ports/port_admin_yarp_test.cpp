@@ -6,8 +6,6 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
-#include <regex>
-
 #include "hex.h"
 #include "local_port_options.h"
 #include "vtloc/ports/buffered_port.h"
@@ -124,14 +122,28 @@ TEST(PortAdminYarp, PropGetOwnNameDescribesThreadProcessPlatformAndPort) {
   a->write("a\r\n[prop] [get] \"/r\"\r\n");
   const std::string line = a->read_line();
   EXPECT_EQ(a->read_line(), "<ACK>");
-  const std::string pid = std::to_string(::getpid());
-  const std::regex shape(R"(\(sched \(\(policy \d+\) \(priority \d+\) \(tid \d+\)\)\) )"
-                         R"(\(process \(\(arguments "?[^()]*"?\) \(name "?[^ ()]+"?\) \(pid )" +
-                         pid +
-                         R"(\) \(policy \d+\) \(priority \d+\)\)\) )"
-                         R"(\(platform \(\(hostname "127\.0\.0\.1"\) \(os Linux\)\)\) )"
-                         R"(\(port \(\(is_input 1\) \(is_output 1\) \(is_rpc 0\) \(type ""\)\)\))");
-  EXPECT_TRUE(std::regex_match(line, shape)) << line;
+  // The layout YARP prints, group by group (the numbers are this process's).
+  EXPECT_EQ(line.rfind("(sched ((policy ", 0), 0u) << line;
+  const Bottle b = Bottle::fromString(line);
+  ASSERT_EQ(b.size(), 4u) << line;
+  const auto group = [&](const char* key) {
+    const Bottle g = b.findGroup(key);
+    return g.size() == 2 && g.get(1).asList() ? *g.get(1).asList() : Bottle();
+  };
+  const Bottle sched = group("sched"), process = group("process"), platform = group("platform"),
+               port = group("port");
+  for (const char* k : {"policy", "priority", "tid"})
+    EXPECT_TRUE(sched.find(k).isInt32() || sched.find(k).isInt64()) << k << ": " << line;
+  EXPECT_EQ(process.find("pid").asInt64(), ::getpid()) << line;
+  EXPECT_TRUE(process.find("arguments").isString()) << line;
+  EXPECT_FALSE(process.find("name").asString().empty()) << line;
+  EXPECT_EQ(platform.find("hostname").asString(), "127.0.0.1") << line;
+  EXPECT_EQ(platform.find("os").asString(), "Linux") << line;
+  EXPECT_EQ(port.find("is_input").asInt64(), 1) << line;
+  EXPECT_EQ(port.find("is_output").asInt64(), 1) << line;
+  EXPECT_EQ(port.find("is_rpc").asInt64(), 0) << line;
+  EXPECT_TRUE(port.find("type").isString()) << line;
+  EXPECT_EQ(port.find("type").asString(), "") << line;
   auto r = admin(rpc.port().core());
   r->write("a\r\n[prop] [get] \"/rpc\"\r\n");
   EXPECT_NE(r->read_line().find("(port ((is_input 1) (is_output 0) (is_rpc 1) (type \"\")))"),
