@@ -31,6 +31,8 @@ struct CloudMessage {
 };
 /// Writes the yarp::sig::PointCloud<DataXYZ> form (float coordinates).
 void write_wire(const CloudMessage& m, std::string& out, ports::Dialect d);
+/// An empty cloud is not sent (YARP's PointCloud readers refuse it; see ports/portable.h).
+inline bool empty_on_wire(const CloudMessage& m) { return m.points.empty(); }
 /// Throws ports::ParseError / std::invalid_argument on anything else.
 void read_wire(CloudMessage& m, std::string_view bytes, ports::Dialect d,
                const ports::BottleLimits& limits);

@@ -120,7 +120,8 @@ void SimulatorModule::publish(const TickOutput& out) {
     ground_truth_port_.write();
     ++ground_truths_;
   }
-  if (out.cloud) {
+  // An empty cloud (the object out of the camera's view) is not sent: YARP's readers refuse it.
+  if (out.cloud && !out.cloud->points.empty()) {
     auto& c = cloud_port_.prepare();
     c.points.clear();
     for (const auto& x : out.cloud->points)

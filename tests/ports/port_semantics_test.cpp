@@ -294,6 +294,39 @@ TEST(PortSemantics, OversizeMessageIsDroppedAndTheConnectionKept) {
   EXPECT_EQ(reply.get(1).asInt32(), 8);
 }
 
+// YARP's VectorBase::read refuses a zero-length vector, so an empty Vector, Matrix or cloud is
+// never sent: the reader's first message is the next non-empty one.
+TEST(PortSemantics, EmptyVectorMatrixAndCloudAreNotSent) {
+  BufferedPort<Vector> rv;
+  rv.setStrict();
+  rv.open("/v:i", local());
+  Port w;
+  w.open("/v:o", local());
+  ASSERT_TRUE(w.addOutput(contact_of(rv)));
+  EXPECT_FALSE(w.write(Vector{}));
+  EXPECT_FALSE(w.write(Matrix{}));
+  ASSERT_TRUE(w.write(Vector{{7.0}}));
+  Vector* got = rv.read();
+  ASSERT_NE(got, nullptr);
+  EXPECT_EQ(got->values, std::vector<double>{7.0});
+
+  BufferedPort<PointCloudXYZ> rc;
+  rc.setStrict();
+  rc.open("/c:i", local());
+  BufferedPort<PointCloudXYZ> wc;
+  wc.open("/c:o", local());
+  ASSERT_TRUE(wc.addOutput(contact_of(rc)));
+  wc.prepare() = PointCloudXYZ{};
+  wc.writeStrict();
+  wc.prepare() = PointCloudXYZ{1, 1, true, {{1, 2, 3}}};
+  wc.writeStrict();
+  wc.waitForWrite();
+  PointCloudXYZ* c = rc.read();
+  ASSERT_NE(c, nullptr);
+  EXPECT_EQ(c->points.size(), 1u);
+  EXPECT_EQ(rc.getPendingReads(), 0u);
+}
+
 TEST(PortSemantics, VectorAndMatrixThroughTextAndBinaryCarriers) {
   BufferedPort<Vector> rv;
   rv.setStrict();

@@ -101,3 +101,80 @@ TEST(SigTypes, PointCloudLargeRoundTripAndErrors) {
   wrong_count[0] = 1;  // width 6250 -> something else
   EXPECT_THROW(read_wire(back, wrong_count, Dialect::yarp3, {}), ParseError);
 }
+
+// Clouds of the other YARP point types, laid out by hand from yarp/sig/PointCloudTypes.h (packed
+// structs; a YARP writer sends sizeof(T) bytes per point after the same header): the reader
+// keeps x y z of each point.
+namespace {
+std::string float_bytes(std::initializer_list<float> fs) {
+  std::string s;
+  for (float f : fs) s.append(reinterpret_cast<const char*>(&f), 4);  // little-endian host
+  return s;
+}
+std::string cloud_header(std::int32_t width, std::int32_t type, std::int32_t count) {
+  std::string s;
+  for (std::int32_t v : {width, std::int32_t{1}, type})
+    s.append(reinterpret_cast<const char*>(&v), 4);
+  s.push_back(1);
+  const std::int32_t tag = 0x100 | 20;
+  s.append(reinterpret_cast<const char*>(&tag), 4);
+  s.append(reinterpret_cast<const char*>(&count), 4);
+  return s;
+}
+}  // namespace
+
+TEST(SigTypes, PointCloudReaderTakesXyzOfXyzRgba) {
+  // PCL_POINT_XYZ_RGBA = XYZ | RGBA | PADDING3: x y z pad, then b g r a and 12 bytes of padding.
+  const std::int32_t type = (1 << 1) | (1 << 2) | (1 << 25);
+  EXPECT_EQ(type, 33554438);
+  std::string b = cloud_header(2, type, 2);
+  b += float_bytes({1.5f, -2.0f, 0.25f, 0.0f}) + std::string("\x10\x20\x30\xFF", 4) +
+       std::string(12, '\0');
+  b += float_bytes({4.0f, 5.0f, 6.0f, 0.0f}) + std::string("\x01\x02\x03\x04", 4) +
+       std::string(12, '\0');
+  ASSERT_EQ(b.size(), 21u + 2 * 32);
+  PointCloudXYZ c;
+  read_wire(c, b, Dialect::yarp4, {});
+  EXPECT_EQ(c.points, (std::vector<PointXYZ>{{1.5f, -2.0f, 0.25f}, {4.0f, 5.0f, 6.0f}}));
+  EXPECT_EQ(c.width, 2);
+  // The stride is the XYZ_RGBA one: 16-byte points would not fill the data.
+  EXPECT_THROW(read_wire(c, b.substr(0, 21 + 32), Dialect::yarp4, {}), ParseError);
+}
+
+TEST(SigTypes, PointCloudReaderTakesXyzOfEveryTypeWithXyzFirst) {
+  struct Case {
+    std::int32_t type;
+    std::size_t stride;
+  };
+  const Case cases[] = {
+      {(1 << 1) | (1 << 3), 32},                         // XYZ_I: x y z pad, i pad pad pad
+      {(1 << 1) | (1 << 4), 32},                         // INTEREST_POINT_XYZ
+      {(1 << 1) | (1 << 5) | (1 << 6) | (1 << 25), 48},  // XYZ_NORMAL
+      {(1 << 1) | (1 << 2) | (1 << 5) | (1 << 6) | (1 << 24), 48},  // XYZ_NORMAL_RGBA
+  };
+  for (const Case& k : cases) {
+    std::string b = cloud_header(3, k.type, 3);
+    for (int i = 0; i < 3; ++i) {
+      std::string point = float_bytes({float(i), float(10 * i), -0.5f});
+      point.resize(k.stride, '\x7F');  // the other fields: anything
+      b += point;
+    }
+    PointCloudXYZ c;
+    read_wire(c, b, Dialect::yarp3, {});
+    EXPECT_EQ(c.points, (std::vector<PointXYZ>{{0, 0, -0.5f}, {1, 10, -0.5f}, {2, 20, -0.5f}}))
+        << "type " << k.type;
+  }
+}
+
+TEST(SigTypes, PointCloudReaderRefusesTypesWithoutXyz) {
+  for (std::int32_t type : {1 /* XY */, (1 << 5) | (1 << 6) | (1 << 25) /* NORMAL */, 6, 0}) {
+    std::string b = cloud_header(1, type, 1) + std::string(16, '\0');
+    PointCloudXYZ c;
+    try {
+      read_wire(c, b, Dialect::yarp4, {});
+      ADD_FAILURE() << "type " << type << " accepted";
+    } catch (const ParseError& e) {
+      EXPECT_NE(std::string(e.what()).find("has no x y z"), std::string::npos) << e.what();
+    }
+  }
+}

@@ -62,8 +62,13 @@ class BufferedPort {
   void setEnvelope(const Stamp& s) { envelope_ = s; }
   void clearEnvelope() { envelope_.reset(); }  // the next writes go without one
   void setAutoStamp(bool on) { auto_stamp_ = on; }
-  // Returns at once; strict first waits for the previous write on every output.
+  // Returns at once; strict first waits for the previous write on every output. A value YARP's
+  // readers refuse (an empty Vector, Matrix or PointCloud) is not sent, with a warning.
   void write(bool strict = false) {
+    if (refused_by_yarp_readers(prepared_)) {
+      log_warn(name() + ": empty message not sent (YARP's readers refuse a zero-length vector)");
+      return;
+    }
     // The wire buffer is reused once no output still holds it (no allocation per message).
     if (!wire_ || wire_.use_count() != 1) wire_ = std::make_shared<std::string>();
     std::atomic_thread_fence(std::memory_order_acquire);  // after the last holder's release

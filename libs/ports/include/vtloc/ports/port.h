@@ -44,8 +44,13 @@ class Port {
   // The envelope of the last message read (false if it had none).
   bool getEnvelope(Stamp& s) const;
 
+  // False, nothing sent, for a value YARP's readers refuse (empty Vector, Matrix, PointCloud).
   template <Portable T>
   bool write(const T& v) {
+    if (refused_by_yarp_readers(v)) {
+      log_warn(name() + ": empty message not sent (YARP's readers refuse a zero-length vector)");
+      return false;
+    }
     std::string bytes;
     write_wire(v, bytes, core_.options().dialect);
     // True when some output took it, or there was none to take it (as YARP's write).

@@ -16,6 +16,18 @@ inline void read_wire(Bottle& b, std::string_view bytes, Dialect d, const Bottle
   b = Bottle::fromBinary(bytes, d, limits);
 }
 
+// YARP's readers refuse some values that write fine (VectorBase::read fails on a zero length:
+// an empty Vector, Matrix or PointCloud); a type says which with
+//   bool empty_on_wire(const T&);
+// and ports do not send those (a YARP BufferedPort reader would drop the message anyway).
+template <typename T>
+bool refused_by_yarp_readers(const T& v) {
+  if constexpr (requires { empty_on_wire(v); })
+    return empty_on_wire(v);
+  else
+    return false;
+}
+
 template <typename T>
 concept Portable = requires(const T& c, T& m, std::string& out, std::string_view in, Dialect d,
                             const BottleLimits& l) {

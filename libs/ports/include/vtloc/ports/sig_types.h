@@ -17,6 +17,7 @@ struct Vector {
   friend bool operator==(const Vector&, const Vector&) = default;
 };
 void write_wire(const Vector& v, std::string& out, Dialect d);
+inline bool empty_on_wire(const Vector& v) { return v.values.empty(); }  // see portable.h
 // Also accepts any Bottle of numbers (e.g. typed on a text connection).
 void read_wire(Vector& v, std::string_view bytes, Dialect d, const BottleLimits& limits);
 
@@ -30,6 +31,7 @@ struct Matrix {
   friend bool operator==(const Matrix&, const Matrix&) = default;
 };
 void write_wire(const Matrix& m, std::string& out, Dialect d);
+inline bool empty_on_wire(const Matrix& m) { return m.values.empty(); }
 void read_wire(Matrix& m, std::string_view bytes, Dialect d, const BottleLimits& limits);
 
 // yarp::os::Stamp: a sequence number and a time in seconds. Travels as envelope text
