@@ -34,30 +34,9 @@ void Port::interrupt() {
   cv_.notify_all();
 }
 
-std::string Port::nextEnvelope() {
-  if (auto_stamp_) {
-    Stamp s = envelope_.value_or(Stamp{-1, 0.0});
-    s.seq += 1;
-    s.time =
-        std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
-    envelope_ = s;
-  }
-  return envelope_ ? envelope_->toText() : std::string();
-}
-
-bool Port::getEnvelope(Stamp& s) const {
-  std::string env;
-  {
-    std::lock_guard<std::mutex> lk(m_);
-    env = last_envelope_;
-  }
-  if (env.empty()) return false;
-  try {
-    s = Stamp::fromText(env);
-    return true;
-  } catch (const std::exception&) {
-    return false;
-  }
+std::string Port::lastEnvelope() const {
+  std::lock_guard<std::mutex> lk(m_);
+  return last_envelope_;
 }
 
 void Port::onMessage(Message& msg, Bottle* reply) {

@@ -13,6 +13,7 @@
 #include <optional>
 #include <thread>
 
+#include "vtloc/ports/envelope.h"
 #include "vtloc/ports/log.h"
 #include "vtloc/ports/port_core.h"
 #include "vtloc/ports/portable.h"
@@ -59,9 +60,13 @@ class BufferedPort {
 
   // ---- writing
   T& prepare() { return prepared_; }  // reused between writes: clear it before filling
-  void setEnvelope(const Stamp& s) { envelope_ = s; }
-  void clearEnvelope() { envelope_.reset(); }  // the next writes go without one
-  void setAutoStamp(bool on) { auto_stamp_ = on; }
+  // A Stamp or any Portable with a text form (envelope.h) for the next writes.
+  template <Portable E>
+  void setEnvelope(const E& e) {
+    envelope_.set(e);
+  }
+  void clearEnvelope() { envelope_.clear(); }  // the next writes go without one
+  void setAutoStamp(bool on) { envelope_.setAutoStamp(on); }
   // Returns at once; strict first waits for the previous write on every output. A value YARP's
   // readers refuse (an empty Vector, Matrix or PointCloud) is not sent, with a warning.
   void write(bool strict = false) {
@@ -100,14 +105,11 @@ class BufferedPort {
     std::lock_guard<std::mutex> lk(m_);
     return queue_.size();
   }
-  bool getEnvelope(Stamp& s) const {
-    if (!current_ || current_->envelope.empty()) return false;
-    try {
-      s = Stamp::fromText(current_->envelope);
-      return true;
-    } catch (const std::exception&) {
-      return false;
-    }
+  // The envelope of the message read last, as a Stamp, a Bottle or any Portable (false if it
+  // had none or it does not read as E).
+  template <Portable E>
+  bool getEnvelope(E& e) const {
+    return current_ && envelope_from_text(current_->envelope, e);
   }
   void interrupt() {
     std::lock_guard<std::mutex> lk(m_);
@@ -136,16 +138,7 @@ class BufferedPort {
     std::string envelope;
   };
 
-  std::string nextEnvelope() {
-    if (auto_stamp_) {
-      Stamp s = envelope_.value_or(Stamp{-1, 0.0});
-      s.seq += 1;
-      s.time = std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch())
-                   .count();
-      envelope_ = s;
-    }
-    return envelope_ ? envelope_->toText() : std::string();
-  }
+  std::string nextEnvelope() { return envelope_.next(); }
 
   void onMessage(Message& msg) {
     Item item;
@@ -172,8 +165,7 @@ class BufferedPort {
   PortCore core_;
   T prepared_{};
   std::shared_ptr<std::string> wire_;
-  std::optional<Stamp> envelope_;
-  bool auto_stamp_ = false;
+  OutgoingEnvelope envelope_;
   std::mutex m_;
   std::condition_variable cv_;
   std::deque<Item> queue_;

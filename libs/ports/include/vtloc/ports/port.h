@@ -9,6 +9,7 @@
 #include <optional>
 #include <string>
 
+#include "vtloc/ports/envelope.h"
 #include "vtloc/ports/log.h"
 #include "vtloc/ports/port_core.h"
 #include "vtloc/ports/portable.h"
@@ -38,11 +39,19 @@ class Port {
   }
   void setTimeout(std::chrono::milliseconds t) { core_.setTimeout(t); }
 
-  // Envelope for the next writes; with auto-stamping every write gets seq+1 and the time now.
-  void setEnvelope(const Stamp& s) { envelope_ = s; }
-  void setAutoStamp(bool on) { auto_stamp_ = on; }
-  // The envelope of the last message read (false if it had none).
-  bool getEnvelope(Stamp& s) const;
+  // Envelope for the next writes (a Stamp or any Portable with a text form, envelope.h); with
+  // auto-stamping every write gets a Stamp of seq+1 and the time now.
+  template <Portable E>
+  void setEnvelope(const E& e) {
+    envelope_.set(e);
+  }
+  void setAutoStamp(bool on) { envelope_.setAutoStamp(on); }
+  // The envelope of the last message read, as a Stamp, a Bottle or any Portable (false if it
+  // had none or it does not read as E).
+  template <Portable E>
+  bool getEnvelope(E& e) const {
+    return envelope_from_text(lastEnvelope(), e);
+  }
 
   // False, nothing sent, for a value YARP's readers refuse (empty Vector, Matrix, PointCloud).
   template <Portable T>
@@ -96,15 +105,15 @@ class Port {
   void setTextReplies(TextReplies style) { core_.setTextReplies(style); }
 
  private:
-  std::string nextEnvelope();
+  std::string nextEnvelope() { return envelope_.next(); }
+  std::string lastEnvelope() const;
   void onMessage(Message& msg, Bottle* reply);
   Message* take(bool will_reply);
   void release();
 
   PortCore core_;
   std::function<void(const Message&, Bottle*)> callback_;
-  std::optional<Stamp> envelope_;
-  bool auto_stamp_ = false;
+  OutgoingEnvelope envelope_;
   mutable std::mutex m_;
   std::condition_variable cv_;
   Message* slot_ = nullptr;
