@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <chrono>
 
+#include "vtloc/ports/time.h"
+
 namespace vtloc::gtruth_tracker {
 
 const ports::LogComponent& tracker_log() {
@@ -70,10 +72,7 @@ void TrackerModule::on_image(ImageMessage& m) {
     return;
   }
   if (!stamped) {
-    // As YARP's Time::now(): wall-clock seconds since the epoch.
-    const double now =
-        std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
-    stamp = {own_seq_++, now};
+    stamp = {own_seq_++, ports::Time::now()};  // as Stamp::update()
   }
   const auto begin = std::chrono::steady_clock::now();
   // Three 8-bit channels: the detector converts them to grey (a black and white board looks

@@ -9,6 +9,7 @@
 #include "vtloc/ports/image.h"
 #include "vtloc/ports/point_cloud.h"
 #include "vtloc/ports/portable.h"
+#include "vtloc/ports/time.h"
 
 namespace vtloc::recorder {
 
@@ -95,9 +96,7 @@ std::string message_text(PayloadKind kind, std::string_view bytes, ports::Dialec
   return b.toString();
 }
 
-double wall_now() {
-  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
-}
+double receiver_now() { return ports::Time::now(); }
 
 RecordedPort::RecordedPort(std::string source, PayloadKind kind, const std::string& local,
                            std::filesystem::path folder, dataset::StampFlags flags,
@@ -112,7 +111,7 @@ RecordedPort::RecordedPort(std::string source, PayloadKind kind, const std::stri
       writer_(folder_, dataset_type(kind), dataset::stamp_header(flags)) {
   limits_.max_bytes = options.max_message_bytes;
   port_.setReader([this](const ports::Message& msg, ports::Bottle*) {
-    Arrival a{wall_now(), msg.envelope, msg.object};
+    Arrival a{receiver_now(), msg.envelope, msg.object};
     on_arrival_(*this, std::move(a));
   });
   port_.open(local_, options);
@@ -126,7 +125,7 @@ bool RecordedPort::maintain(const ports::NameClient& names) {
     if (ports::connection_carrier(names, source_, local_)) return true;
     connected_ = false;
     std::lock_guard<std::mutex> lock(mutex_);
-    writer_.connection(wall_now(), source_, false);
+    writer_.connection(receiver_now(), source_, false);
   }
   const ports::AdminResult r = ports::connect_ports(names, source_, local_, "tcp");
   if (!r.ok) {
@@ -137,7 +136,7 @@ bool RecordedPort::maintain(const ports::NameClient& names) {
   connected_ = true;
   std::lock_guard<std::mutex> lock(mutex_);
   last_error_.clear();
-  writer_.connection(wall_now(), source_, true);
+  writer_.connection(receiver_now(), source_, true);
   return true;
 }
 
@@ -146,7 +145,7 @@ void RecordedPort::close(const ports::NameClient& names) {
     (void)ports::disconnect_ports(names, source_, local_);
     connected_ = false;
     std::lock_guard<std::mutex> lock(mutex_);
-    writer_.connection(wall_now(), source_, false);
+    writer_.connection(receiver_now(), source_, false);
   }
   port_.close();
 }

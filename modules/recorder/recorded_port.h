@@ -49,8 +49,8 @@ struct Arrival {
   std::string object;
 };
 
-/// The receiver's clock as yarp::os::Time::now() (the system clock, s).
-double wall_now();
+/// The receiver's clock as yarp::os::Time::now() (s: the system clock, or $YARP_CLOCK's).
+double receiver_now();
 
 class RecordedPort {
  public:

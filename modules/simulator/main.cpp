@@ -36,6 +36,8 @@ Ports (prefix /<name>; envelope time = simulated time):
   velocity:o            yarp::sig::Vector vx vy vz wx wy wz px py pz: the hand's motion
                         from the encoders (wrist velocity, angular velocity, wrist as pivot)
   ground_truth:o        Bottle x y z qx qy qz qw, object frame -> root frame
+  clock:o               (sec nsec): the simulated time, every tick (YARP_CLOCK=/<name>/clock:o
+                        makes other modules' Time::now, delays and periods follow it)
   camera/rgb:o          ImageOf<PixelRgb> with the marker board on the object ([rgb] enabled)
   camera/depth:o        ImageOf<PixelFloat>: depth registered to it (m along the optical axis)
   rpc                   help, reset, status, quit
@@ -50,5 +52,7 @@ int main(int argc, char** argv) {
   vtloc::ports::ResourceFinder rf;
   rf.setDefaultConfigFile("simulator.ini");
   vtloc::simulator::SimulatorModule module;
-  return vtloc::ports::run_module_main(module, rf, argc, argv, kHelp);
+  // The simulator is the clock (clock:o): it keeps the system clock whatever YARP_CLOCK says.
+  return vtloc::ports::run_module_main(module, rf, argc, argv, kHelp,
+                                       vtloc::ports::ClockUse::system_clock);
 }

@@ -38,6 +38,7 @@ bool SimulatorModule::configure(ports::ResourceFinder& rf) {
   state_port_.open(getName("right_hand/state:o"));
   velocity_port_.open(getName("velocity:o"));
   ground_truth_port_.open(getName("ground_truth:o"));
+  clock_port_.open(getName("clock:o"));
   command_port_.open(getName("right_hand/command:i"), command_opts);
   if (settings_.images.enabled) {
     rgb_port_.open(getName("camera/rgb:o"));
@@ -108,6 +109,17 @@ void SimulatorModule::onCommand(ports::Bottle& b) {
 
 void SimulatorModule::publish(const TickOutput& out) {
   const ports::Stamp stamp{seq_++, out.time};
+  {
+    // The simulated time as YARP's network clock (YARP_CLOCK=/<name>/clock:o) reads it: the
+    // same time as every envelope of this tick, so modules that follow it and the stamps agree.
+    const double whole = std::floor(out.time);
+    auto& b = clock_port_.prepare();
+    b.clear();
+    b.addInt32(static_cast<std::int32_t>(whole));
+    b.addInt32(
+        static_cast<std::int32_t>(std::min(std::lround((out.time - whole) * 1e9), 999999999L)));
+    clock_port_.write();
+  }
   const auto& p = out.ground_truth;
   if (p) {
     auto& b = ground_truth_port_.prepare();
@@ -254,6 +266,7 @@ bool SimulatorModule::close() {
   state_port_.close();
   velocity_port_.close();
   ground_truth_port_.close();
+  clock_port_.close();
   return true;
 }
 

@@ -75,6 +75,7 @@ class SimulatorModule : public ports::RFModule {
   ports::BufferedPort<ports::Bottle> command_port_;
   ports::BufferedPort<ports::Vector> velocity_port_;
   ports::BufferedPort<ports::Bottle> ground_truth_port_;
+  ports::BufferedPort<ports::Bottle> clock_port_;  // YARP's network clock: (sec nsec)
   ports::BufferedPort<ports::ImageRgb> rgb_port_;
   ports::BufferedPort<ports::ImageFloat> depth_port_;
   std::int32_t image_seq_ = 0;            // the renderer's thread only

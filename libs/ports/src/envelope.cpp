@@ -1,6 +1,6 @@
 #include "vtloc/ports/envelope.h"
 
-#include <chrono>
+#include "vtloc/ports/time.h"
 
 namespace vtloc::ports {
 
@@ -8,8 +8,7 @@ std::string OutgoingEnvelope::next() {
   if (auto_stamp_) {
     Stamp s = stamp_.value_or(Stamp{-1, 0.0});
     s.seq += 1;
-    s.time =
-        std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+    s.time = Time::now();  // as Stamp::update: the process's clock (a network clock if set)
     set(s);
   }
   if (text_) return *text_;

@@ -97,6 +97,18 @@ void NameClient::set_property(std::string_view name, std::string_view key,
 
 void NameClient::announce(std::string_view name) const { command("announce " + std::string(name)); }
 
+void NameClient::subscribe(std::string_view src, std::string_view dest,
+                           std::string_view carrier) const {
+  // YarpNameSpace::connectTopic: a carrier rides on the destination's name ("tcp:/dest").
+  const std::string to =
+      carrier.empty() ? std::string(dest) : std::string(carrier) + ":" + std::string(dest);
+  command("subscribe " + std::string(src) + " " + to);
+}
+
+void NameClient::unsubscribe(std::string_view src, std::string_view dest) const {
+  command("unsubscribe " + std::string(src) + " " + std::string(dest));
+}
+
 std::vector<Contact> NameClient::list() const {
   std::vector<Contact> out;
   for (const std::string& l : command("list"))

@@ -1,5 +1,6 @@
 #include "vtloc/ports/rf_module.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <exception>
@@ -7,6 +8,7 @@
 
 #include "rf_module_signals.h"
 #include "vtloc/ports/rpc_reply.h"
+#include "vtloc/ports/time.h"
 
 namespace vtloc::ports {
 bool RFModule::configure(ResourceFinder& /*rf*/) { return true; }
@@ -57,13 +59,23 @@ int RFModule::runModule() {
 }
 
 int RFModule::loop() {
+  // With a network clock the same schedule runs in its seconds (YARP's runModule measures its
+  // period with Time::now() and sleeps with Time::delay): as fast as the clock advances.
+  const bool network_clock = Time::isNetworkClock();
   auto deadline = std::chrono::steady_clock::now();
+  double clock_deadline = network_clock ? Time::now() : 0.0;
   while (!isStopping()) {
     try {
       if (!updateModule()) break;
     } catch (const std::exception& e) {
       std::fprintf(stderr, "%s: updateModule() threw: %s\n", label().c_str(), e.what());
       return 1;
+    }
+    if (network_clock) {
+      const double now = Time::now();
+      clock_deadline = std::max(clock_deadline + getPeriod(), now);
+      Time::delayUntil(clock_deadline, [this] { return isStopping(); });
+      continue;
     }
     deadline = nextDeadline(deadline, getPeriod(), std::chrono::steady_clock::now());
     std::unique_lock<std::mutex> lock(mutex_);
@@ -87,6 +99,7 @@ bool RFModule::stopModule(bool wait) {
     stopping_.store(true);
   }
   wake_.notify_all();
+  Time::wakeWaiters();
   if (!interrupted_.exchange(true)) interruptModule();
   if (wait) {
     std::unique_lock<std::mutex> lock(mutex_);
@@ -127,7 +140,7 @@ std::string RFModule::getName(const std::string& sub) const {
 }
 
 int run_module_main(RFModule& module, ResourceFinder& rf, int argc, const char* const argv[],
-                    const std::string& help) {
+                    const std::string& help, ClockUse clock) {
   const std::string program = argc > 0 ? std::filesystem::path(argv[0]).filename().string() : "";
   try {
     rf.configure(argc, argv);  // throws ConfigError
@@ -139,6 +152,14 @@ int run_module_main(RFModule& module, ResourceFinder& rf, int argc, const char* 
     std::fputs(help.c_str(), stdout);
     if (help.back() != '\n') std::fputc('\n', stdout);
     return 0;
+  }
+  if (clock == ClockUse::follow_yarp_clock) {
+    try {
+      Time::useClockFromEnvironment();
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "%s: YARP_CLOCK: %s\n", program.c_str(), e.what());
+      return 1;
+    }
   }
   return module.runModule(rf);
 }

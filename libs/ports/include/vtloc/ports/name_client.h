@@ -49,6 +49,10 @@ class NameClient {
   void set_property(std::string_view name, std::string_view key,
                     const std::vector<std::string>& values) const;
   void announce(std::string_view name) const;
+  // A persistent connection src -> dest (YARP's connect with style.persistent): the server
+  // makes it now if both ends are up and again whenever both are announced.
+  void subscribe(std::string_view src, std::string_view dest, std::string_view carrier = "") const;
+  void unsubscribe(std::string_view src, std::string_view dest) const;
   std::vector<Contact> list() const;
 
  private:

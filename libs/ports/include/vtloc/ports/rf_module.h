@@ -4,7 +4,8 @@
 //   runModule(rf): configure(rf); false (or an exception) returns 1 without calling close().
 //   Then, until stopping: updateModule() (false ends the loop), then sleep until the next
 //   deadline start + k * getPeriod() on the steady clock (an overrun restarts the schedule from
-//   now instead of bursting to catch up). stopModule() wakes the sleep at once. Finally close(),
+//   now instead of bursting to catch up); with a network clock (time.h, YARP_CLOCK) the same
+//   schedule runs in that clock's seconds. stopModule() wakes the sleep at once. Finally close(),
 //   and runModule returns 0 (1 if updateModule threw).
 //
 // Signals: while runModule runs, the first such module of the process owns SIGINT and SIGTERM.
@@ -91,11 +92,15 @@ class RFModule {
   std::string name_;
 };
 
-// The usual main() of a module: rf.configure(argc, argv), then module.runModule(rf).
-// `--help` prints `help` to stdout and returns 0 without running the module (when help is
-// non-empty). A bad command line or config file prints one line "<program>: <reason>" to
-// stderr and returns 1.
+// Whether a module follows $YARP_CLOCK (as every YARP program does once yarp::os::Network is
+// initialised) or keeps the system clock (the simulator, which publishes the clock).
+enum class ClockUse { follow_yarp_clock, system_clock };
+
+// The usual main() of a module: rf.configure(argc, argv), the clock from YARP_CLOCK (waiting
+// for its first time), then module.runModule(rf). `--help` prints `help` to stdout and returns
+// 0 without running the module (when help is non-empty). A bad command line or config file
+// prints one line "<program>: <reason>" to stderr and returns 1.
 int run_module_main(RFModule& module, ResourceFinder& rf, int argc, const char* const argv[],
-                    const std::string& help = "");
+                    const std::string& help = "", ClockUse clock = ClockUse::follow_yarp_clock);
 
 }  // namespace vtloc::ports
