@@ -1,5 +1,5 @@
-// ResourceFinder: command line over file, lookups, typed getters, key validation and the
-// findFile search order, using files and directories the tests create.
+// ResourceFinder: command line over file, lookups, typed getters, key validation, using files
+// and directories the tests create (the search order: rf_search_order_test.cpp).
 #include "vtloc/ports/resource_finder.h"
 
 #include <gtest/gtest.h>
@@ -7,36 +7,12 @@
 #include <cstdlib>
 
 #include "config_error.h"
+#include "isolated_env.h"
 #include "temp_dir.h"
 #include "vtloc/ports/ini_command_line.h"
 #include "vtloc/ports/ini_error.h"
 
 namespace vp = vtloc::ports;
-
-namespace {
-
-// Points every search root at `root` subdirectories (or nowhere) so the host's files never
-// take part, and restores the working directory at the end.
-class IsolatedEnv {
- public:
-  explicit IsolatedEnv(const std::filesystem::path& root) : cwd_(std::filesystem::current_path()) {
-    ::setenv("YARP_DATA_HOME", (root / "user").c_str(), 1);
-    ::setenv("YARP_CONFIG_HOME", (root / "userconf").c_str(), 1);
-    ::setenv("YARP_CONFIG_DIRS", (root / "etc").c_str(), 1);
-    ::setenv("YARP_DATA_DIRS",
-             ((root / "inst1").string() + ":" + (root / "inst2").string()).c_str(), 1);
-    ::setenv("VTLOC_CONF_DIR", (root / "project").c_str(), 1);
-    ::unsetenv("YARP_ROBOT_NAME");
-    std::filesystem::create_directories(root / "cwd");
-    std::filesystem::current_path(root / "cwd");
-  }
-  ~IsolatedEnv() { std::filesystem::current_path(cwd_); }
-
- private:
-  std::filesystem::path cwd_;
-};
-
-}  // namespace
 
 TEST(CommandLine, OptionsFlagsGroupsAndValues) {
   const vp::IniProperty p = vp::parse_command_line(
@@ -202,47 +178,7 @@ TEST(ResourceFinder, UnknownKeysNameFileGroupAndSuggestion) {
             "<command line>: unknown key 'peroid'; did you mean 'period'? (known keys: period)");
 }
 
-TEST(ResourceFinder, SearchOrder) {
-  TempDir dir;
-  IsolatedEnv env(dir.path());
-  const auto& root = dir.path();
-  // The same name in every place; each step removes the current winner to reveal the next.
-  const std::vector<std::filesystem::path> order = {
-      root / "cwd",
-      root / "main",                        // directory of the main config file
-      root / "user" / "contexts" / "ctx",   // user contexts
-      root / "etc" / "contexts" / "ctx",    // sysadmin contexts
-      root / "inst1" / "contexts" / "ctx",  // installed contexts, in $YARP_DATA_DIRS order
-      root / "inst2" / "contexts" / "ctx",
-      root / "project" / "contexts" / "ctx",  // the project's conf/
-      root / "userconf",                      // then the config home
-      root / "user",                          // and the share roots themselves
-      root / "etc",
-      root / "inst1",
-      root / "inst2",
-      root / "project",
-  };
-  for (const auto& d : order) dir.write((d / "f.txt").lexically_relative(root).string(), "x");
-  dir.write("main/main.ini", "a 1\n");
-  dir.write("userconf/contexts/ctx/f.txt", "x");  // the config home holds no contexts
-  vp::ResourceFinder rf;
-  ASSERT_TRUE(rf.configure({"--from", (root / "main" / "main.ini").string(), "--context", "ctx"}));
-  EXPECT_EQ(rf.getContext(), "ctx");
-  EXPECT_EQ(rf.getHomeContextPath(), (root / "user" / "contexts" / "ctx").string());
-  for (const auto& d : order) {
-    EXPECT_EQ(rf.findFile("f.txt"), (d / "f.txt").string());
-    std::filesystem::remove(d / "f.txt");
-  }
-  EXPECT_EQ(rf.findFile("f.txt"), "");
-  // A robot directory comes before the contexts.
-  ::setenv("YARP_ROBOT_NAME", "icub", 1);
-  dir.write("inst2/robots/icub/f.txt", "x");
-  dir.write("user/contexts/ctx/f.txt", "x");
-  EXPECT_EQ(rf.findFile("f.txt"), (root / "inst2" / "robots" / "icub" / "f.txt").string());
-  ::unsetenv("YARP_ROBOT_NAME");
-  EXPECT_EQ(rf.findFile((root / "main" / "main.ini").string()),
-            (root / "main" / "main.ini").string());
-}
+// The findFile search order rule by rule: rf_search_order_test.cpp.
 
 TEST(ResourceFinder, ContextFileAndIncludesThroughTheSearchPath) {
   TempDir dir;

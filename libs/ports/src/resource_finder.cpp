@@ -50,7 +50,7 @@ bool ResourceFinder::configure(const std::vector<std::string>& args) {
     from = e->values.get(0).asString();
     user_given = true;
   }
-  const std::string path = findFile(from);
+  const std::string path = find_main_file(from);
   if (path.empty()) {
     config_.merge(cmd);
     if (!user_given) return true;  // no or a missing default config file is not an error
@@ -67,7 +67,8 @@ bool ResourceFinder::configure(const std::vector<std::string>& args) {
   options.limits = limits_;
   options.resolve = [this](const std::string& context, const std::string& name) {
     if (context.empty()) return findFile(name);
-    ResourceFinder other = *this;
+    // YARP's [import] asks a fresh ResourceFinder: this one's near-main state does not apply.
+    ResourceFinder other;
     other.context_ = context;
     return other.findFile(name);
   };

@@ -2,6 +2,7 @@
 #include <cstdlib>
 #include <sstream>
 
+#include "resource_finder_pathd.h"
 #include "vtloc/ports/resource_finder.h"
 
 namespace vtloc::ports {
@@ -50,23 +51,25 @@ void append_non_empty(std::vector<fs::path>& out, std::vector<fs::path> dirs) {
   }
 }
 
-// Roots holding robots/ and contexts/ (user, sysadmin, installed, project), in order.
-std::vector<fs::path> share_roots() {
+// The roots of every step (robots/, contexts/, then the roots themselves), in YARP's order:
+// user config home, user data home, sysadmin, installed, path.d; then the project's conf/.
+std::vector<fs::path> search_roots() {
   std::vector<fs::path> out;
+  append_non_empty(out, {home_dir("YARP_CONFIG_HOME", "XDG_CONFIG_HOME", ".config/yarp")});
   append_non_empty(out, {home_dir("YARP_DATA_HOME", "XDG_DATA_HOME", ".local/share/yarp")});
   append_non_empty(out, system_dirs("YARP_CONFIG_DIRS", "XDG_CONFIG_DIRS", "/etc/xdg/yarp"));
-  append_non_empty(
-      out, system_dirs("YARP_DATA_DIRS", "XDG_DATA_DIRS", "/usr/local/share/yarp:/usr/share/yarp"));
+  std::vector<fs::path> installed =
+      system_dirs("YARP_DATA_DIRS", "XDG_DATA_DIRS", "/usr/local/share/yarp:/usr/share/yarp");
+  append_non_empty(out, installed);
+  append_non_empty(out, path_d_roots(installed));  // path.d is looked up in the installed dirs
   append_non_empty(out, {project_conf_dir()});
   return out;
 }
 
-// The roots searched directly (step 5): the user config home comes first.
-std::vector<fs::path> plain_roots() {
-  std::vector<fs::path> out;
-  append_non_empty(out, {home_dir("YARP_CONFIG_HOME", "XDG_CONFIG_HOME", ".config/yarp")});
-  append_non_empty(out, share_roots());
-  return out;
+// YARP searches robots/default when YARP_ROBOT_NAME is unset (set but empty: robots/ itself).
+std::string robot_name() {
+  const char* v = std::getenv("YARP_ROBOT_NAME");
+  return v ? v : "default";
 }
 
 }  // namespace
@@ -75,16 +78,30 @@ std::vector<fs::path> ResourceFinder::searchPath() const {
   std::vector<fs::path> out;
   std::error_code ec;
   if (fs::path cwd = fs::current_path(ec); !ec) out.push_back(std::move(cwd));
-  if (!config_dir_.empty()) out.push_back(config_dir_);
-  const std::vector<fs::path> share = share_roots();
-  if (const std::string robot = env("YARP_ROBOT_NAME"); !robot.empty()) {
-    for (const auto& r : share) out.push_back(r / "robots" / robot);
+  // Near the main config file only when that was found in the working directory.
+  if (use_near_main_ && !config_dir_.empty()) out.push_back(config_dir_);
+  const std::vector<fs::path> roots = search_roots();
+  const std::string robot = robot_name();
+  for (const auto& r : roots) out.push_back(r / "robots" / robot);
+  // A main config file found in the working directory means the module runs from its own
+  // directory: YARP then ignores the context.
+  if (!use_near_main_ && !context_.empty()) {
+    for (const auto& r : roots) out.push_back(r / "contexts" / context_);
   }
-  if (!context_.empty()) {
-    for (const auto& r : share) out.push_back(r / "contexts" / context_);
-  }
-  append_non_empty(out, plain_roots());
+  out.insert(out.end(), roots.begin(), roots.end());
   return out;
+}
+
+std::string ResourceFinder::find_main_file(const std::string& name) {
+  const std::string found = findFile(name);
+  if (found.empty()) return found;
+  // YARP's first check is <cwd>/name, which an absolute name passes as itself.
+  const fs::path p(name);
+  std::error_code ec;
+  if (p.is_absolute() || found == (fs::current_path(ec) / p).lexically_normal().string()) {
+    use_near_main_ = true;
+  }
+  return found;
 }
 
 namespace {
@@ -102,13 +119,14 @@ std::string first_match(const std::vector<fs::path>& dirs, std::string_view name
 }  // namespace
 
 std::string ResourceFinder::getHomeContextPath() const {
+  if (use_near_main_) return config_dir_;  // as YARP: the module's files stay next to it
   const fs::path home = home_dir("YARP_DATA_HOME", "XDG_DATA_HOME", ".local/share/yarp");
   if (context_.empty() || home.empty()) return {};
   return (home / "contexts" / context_).string();
 }
 
 std::string find_yarp_file(std::string_view name) {
-  return first_match(plain_roots(), name, [](const fs::path& p) {
+  return first_match(search_roots(), name, [](const fs::path& p) {
     std::error_code ec;
     return fs::is_regular_file(p, ec);
   });

@@ -7,29 +7,43 @@
 //      context; `--policy` is accepted and ignored (YARP 2 policies no longer exist);
 //   2. if `--from FILE` (or setDefaultConfigFile) names a file, findFile locates it and it is
 //      parsed (ini_parser.h); [include]s are looked up next to it, then with findFile;
+//      [import CONTEXT FILE] with a fresh finder in CONTEXT (YARP builds a new one);
 //   3. the command line is applied again on top, so `--key v` and `--GROUP::key v` win over the
 //      file. Keys set by setDefault() are used only when neither defines the key.
 //   Every configuration error throws ConfigError (ports' error style, errors.h): a user-given
 //   --from that cannot be found ("<command line>: cannot find config file ..."), a malformed
 //   file or command line (naming file and line). configure returns true (YARP's signature).
 //
-// findFile(name) search order, first existing regular file wins (findPath: first directory):
+// findFile(name) search order, as YARP 3.12.3's findFileBaseInner; the first existing regular
+// file wins (findPath: the first directory):
 //   0. `name` itself if absolute;
 //   1. the current directory;
-//   2. the directory of the main config file (once one was loaded);
-//   3. if $YARP_ROBOT_NAME is set: <root>/robots/$YARP_ROBOT_NAME/ for each share root;
-//   4. if a context is set: <root>/contexts/<context>/ for each share root;
-//   5. $YARP_CONFIG_HOME (default $XDG_CONFIG_HOME/yarp, else ~/.config/yarp), then each
-//      share root itself.
-//   The share roots, in order:
-//        $YARP_DATA_HOME    (default $XDG_DATA_HOME/yarp, else ~/.local/share/yarp)   user
+//   2. the directory of the main config file, only if that file was found in the current
+//      directory (or given as an absolute path): "near main";
+//   3. <root>/robots/$YARP_ROBOT_NAME/ for each root; robots/default/ when YARP_ROBOT_NAME is
+//      unset (set but empty: robots/ itself);
+//   4. if a context is set and the main config file was NOT found near main (step 2 unused):
+//      <root>/contexts/<context>/ for each root. So `--from x.ini` found in the working
+//      directory makes the module ignore its context, as in YARP;
+//   5. each root itself.
+//   The roots, in order:
+//        $YARP_CONFIG_HOME  (default $XDG_CONFIG_HOME/yarp, else ~/.config/yarp)   user config
+//        $YARP_DATA_HOME    (default $XDG_DATA_HOME/yarp, else ~/.local/share/yarp)   user data
 //        $YARP_CONFIG_DIRS  (':'-separated; default each $XDG_CONFIG_DIRS entry + /yarp,
 //                            else /etc/xdg/yarp)                                        sysadmin
 //        $YARP_DATA_DIRS    (':'-separated; default each $XDG_DATA_DIRS entry + /yarp,
 //                            else /usr/local/share/yarp:/usr/share/yarp)                installed
+//        path.d roots:      the first $YARP_DATA_DIRS entry having config/path.d; its *.ini
+//                            files, in name order, read as one text, list bundles
+//                            `[search NAME]` with `path DIR1 DIR2 ...` (as YARP's path.d)
 //        the project's conf/: $VTLOC_CONF_DIR if set (set it empty to disable), else the
-//                            source tree's conf/ (the checkout this library was built from).
-//   (YARP's path.d files are not read.) searchPath() lists the directories actually used.
+//                            source tree's conf/ (the checkout this library was built from);
+//                            vtloc's own addition, always last.
+//   searchPath() lists these directories in order, existing or not. getHomeContextPath() is the
+//   main config file's directory when near main (YARP's rule), else
+//   $YARP_DATA_HOME/contexts/<context>.
+//   Unlike YARP, findFile accepts only regular files, and findFile(key) does not first look
+//   `key` up in the configuration.
 //
 // Lookups follow YARP: find(k) is the first value, findGroup(g) the whole `g (k v) ...` list.
 // The typed getters throw ConfigError naming the file, line, group and key on a wrong type;
@@ -101,8 +115,9 @@ class ResourceFinder {
   std::string findPath(std::string_view name) const;  // the same for a directory
   std::vector<std::filesystem::path> searchPath() const;
   const std::string& getContext() const { return context_; }
-  // Where this context's user files go: <$YARP_DATA_HOME>/contexts/<context> (not created;
-  // "" without a context or a user data directory).
+  // Where this context's user files go: near main, the main config file's directory; else
+  // <$YARP_DATA_HOME>/contexts/<context> (not created; "" without a context or a user data
+  // directory).
   std::string getHomeContextPath() const;
   const std::string& configFile() const { return config_file_; }  // "" when none was loaded
 
@@ -115,6 +130,8 @@ class ResourceFinder {
   [[noreturn]] void typeError(const IniEntry& e, const std::string& expected) const;
   [[noreturn]] void missing(std::string_view key) const;
   std::string where() const;  // " in group [a/b]" or ""
+  // findFile for the main config file; notes whether it was found in the working directory.
+  std::string find_main_file(const std::string& name);
 
   IniProperty config_;
   IniProperty defaults_;
@@ -123,7 +140,8 @@ class ResourceFinder {
   std::string default_config_;
   std::string config_file_;
   std::string config_dir_;
-  std::string group_path_;  // for nested finders
+  std::string group_path_;      // for nested finders
+  bool use_near_main_ = false;  // the main config file was found in the working directory
 };
 
 }  // namespace vtloc::ports
