@@ -121,11 +121,13 @@ TEST(RfSearchOrder, DefaultOrAbsoluteMainFileSkipsContextsToo) {
   ASSERT_TRUE(by_default.configure(std::vector<std::string>{}));
   EXPECT_EQ(by_default.findFile("g.txt"), "");
   vp::ResourceFinder absolute;
-  ASSERT_TRUE(
-      absolute.configure({"--context", "ctx", "--from", (root / "elsewhere/abs.ini").string()}));
+  ASSERT_TRUE(absolute.configure(
+      {"--context", "ctx", "--from", (root / "elsewhere/../elsewhere/abs.ini").string()}));
   EXPECT_EQ(absolute.getInt("a", 0), 3);
   EXPECT_EQ(absolute.findFile("g.txt"), "");
   EXPECT_EQ(absolute.findFile("near.txt"), (root / "elsewhere/near.txt").string());
+  EXPECT_EQ(absolute.findFile((root / "inst1/none.txt").string()), "");  // absolute: only itself
+  EXPECT_EQ(absolute.findFile((root / "cwd/mod.ini").string()), (root / "cwd/mod.ini").string());
 }
 
 // --from found anywhere but the working directory: contexts are searched and the main file's
@@ -163,9 +165,10 @@ TEST(RfSearchOrder, PathDRootsFromTheFirstInstalledPathD) {
   TempDir dir;
   IsolatedEnv env(dir.path());
   const fs::path& root = dir.path();
-  dir.write("inst1/config/path.d/b.ini", bundle("second", {root / "pdB"}));
+  dir.write("inst1/config/path.d/c.ini", bundle("second", {root / "pdB"}));
+  // a.ini ends inside group `open`, which b.ini's `path` would join without the `[]`.
   dir.write("inst1/config/path.d/a.ini", bundle("first", {root / "pdA"}) + "[search open]\n");
-  dir.write("inst1/config/path.d/c.ini", "path " + (root / "pdGlued").string() + "\n");
+  dir.write("inst1/config/path.d/b.ini", "path " + (root / "pdGlued").string() + "\n");
   dir.write("inst1/config/path.d/d.txt", bundle("txt", {root / "pdTxt"}));
   dir.write("inst1/config/path.d/e.ini", "[unlisted]\npath " + (root / "pdU").string() + "\n");
   dir.write("inst2/config/path.d/z.ini", bundle("later", {root / "pdLater"}));
