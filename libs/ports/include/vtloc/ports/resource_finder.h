@@ -42,8 +42,9 @@
 //   searchPath() lists these directories in order, existing or not. getHomeContextPath() is the
 //   main config file's directory when near main (YARP's rule), else
 //   $YARP_DATA_HOME/contexts/<context>.
-//   Unlike YARP, findFile accepts only regular files, and findFile(key) does not first look
-//   `key` up in the configuration.
+//   Unlike YARP (which takes anything that exists), findFile accepts only regular files and
+//   findPath only directories; findFile(key) does not first look `key` up in the
+//   configuration.
 //
 // Lookups follow YARP: find(k) is the first value, findGroup(g) the whole `g (k v) ...` list.
 // The typed getters throw ConfigError naming the file, line, group and key on a wrong type;
@@ -62,8 +63,7 @@
 namespace vtloc::ports {
 
 /// A file as YARP's ResourceFinder singleton finds one outside any context (auth.conf): in the
-/// user config home, then the data and config directories (not the working directory); "" if
-/// none.
+/// search roots above, in order (not the working directory); "" if none.
 std::string find_yarp_file(std::string_view name);
 
 class ResourceFinder {
