@@ -356,7 +356,10 @@ TEST(PortSemantics, VectorAndMatrixThroughTextAndBinaryCarriers) {
 
 TEST(PortSemantics, BindAddressDefaultsToLoopback) {
   ::unsetenv("YARP_IP");
-  EXPECT_EQ(default_bind_address(), "127.0.0.1");
+  // No name server, or one on loopback: 127.0.0.1 (vtloc-server's default).
+  EXPECT_EQ(default_bind_address(std::nullopt), "127.0.0.1");
+  EXPECT_EQ(default_bind_address(NameServerAddress{"127.0.0.1", 10000}), "127.0.0.1");
+  EXPECT_EQ(default_bind_address(NameServerAddress{"localhost", 10000}), "127.0.0.1");
   Port p;
   p.open("/bind", local());
   EXPECT_EQ(p.core().contact().host, "127.0.0.1");

@@ -32,9 +32,10 @@ std::string env(const std::string& key) {
 }
 }  // namespace
 
-std::string default_bind_address() {
-  std::string ip = env("YARP_IP");
-  return ip.empty() ? "127.0.0.1" : ip;
+std::string default_bind_address(const std::optional<NameServerAddress>& name_server) {
+  std::optional<std::string> towards;
+  if (name_server) towards = source_address_towards(name_server->host, name_server->port);
+  return choose_bind_address(env("YARP_IP"), towards, local_interfaces());
 }
 
 PortCore::PortCore() = default;
@@ -60,6 +61,21 @@ void PortCore::open(const std::string& requested, const PortOptions& opts) {
     throw std::runtime_error("invalid port name '" + name +
                              "' (must start with '/', not end with '/', have no spaces)");
   name_ = name;
+  if (opts_.bind_address.empty()) {
+    std::optional<NameServerAddress> server;
+    if (opts_.register_name) {
+      try {
+        server = opts_.name_server ? *opts_.name_server : find_name_server();
+      } catch (const std::exception&) {
+        // No configuration: loopback here, and the registration below says what is missing.
+      }
+    }
+    try {
+      opts_.bind_address = default_bind_address(server);
+    } catch (const std::exception& e) {
+      throw std::runtime_error("cannot open " + name_ + ": " + e.what());
+    }
+  }
   listener_ = std::make_unique<TcpListener>(opts_.bind_address, opts_.port_number);
   std::string host = opts_.advertise_host;
   if (host.empty()) host = advertised_host(listener_->address(), local_interfaces());

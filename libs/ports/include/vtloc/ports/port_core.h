@@ -30,11 +30,16 @@ class KeptRegistration;
 class OutputUnit;
 struct InputUnit;
 
-// $YARP_IP if set (as YARP ports use it), else 127.0.0.1: nothing listens elsewhere unless asked.
-std::string default_bind_address();
+// The address a port binds and registers when PortOptions::bind_address is empty, chosen as a
+// YARP port's (host_address.h): $YARP_IP (a prefix of a local address), else the address this
+// machine reaches `name_server` from (127.0.0.1 for a name server on loopback), else 127.0.0.1.
+// Nothing listens beyond loopback unless YARP_IP or the name server's address asks for it.
+std::string default_bind_address(const std::optional<NameServerAddress>& name_server);
 
 struct PortOptions {
-  std::string bind_address = default_bind_address();
+  // "" (default): default_bind_address() of the name server the port registers with (none when
+  // register_name is false), decided at open.
+  std::string bind_address;
   std::string advertise_host;            // host registered with the name server (default: bind)
   int port_number = 0;                   // 0: the OS picks
   std::chrono::milliseconds timeout{0};  // reads/writes on established connections; 0 = none
