@@ -27,17 +27,28 @@ inline std::string file_text(const std::filesystem::path& p) {
   return s.str();
 }
 
+/// Where the build put vtloc's programs ($VTLOC_BUILD_DIR/bin).
+inline std::filesystem::path build_bin_dir() {
+  const char* b = std::getenv("VTLOC_BUILD_DIR");
+  return std::filesystem::path(b ? b : ".") / "bin";
+}
+
+/// An empty temporary directory named after `prefix`, this process and the running test.
+inline std::filesystem::path fresh_test_dir(const std::string& prefix) {
+  namespace fs = std::filesystem;
+  const fs::path dir =
+      fs::temp_directory_path() / (prefix + std::to_string(::getpid()) + "-" +
+                                   ::testing::UnitTest::GetInstance()->current_test_info()->name());
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
 class YarpEnv : public ::testing::Test {
  protected:
   void SetUp() override {
-    namespace fs = std::filesystem;
-    const char* b = std::getenv("VTLOC_BUILD_DIR");
-    bin_ = fs::path(b ? b : ".") / "bin";
-    home_ = fs::temp_directory_path() /
-            ("vtloc-it-" + std::to_string(::getpid()) + "-" +
-             ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(home_);
-    fs::create_directories(home_);
+    bin_ = build_bin_dir();
+    home_ = fresh_test_dir("vtloc-it-");
     ::setenv("YARP_CONFIG_HOME", home_.c_str(), 1);
     ::unsetenv("YARP_NAMESPACE");
     server_ = start({"vtloc-server", "--socket", "0", "--write", "--json"});

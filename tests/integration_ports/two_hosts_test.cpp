@@ -39,13 +39,8 @@ class TwoHosts : public ::testing::Test {
       tools_[t] = find_tool(t);
       if (tools_[t].empty()) GTEST_SKIP() << "no `" << t << "` (iproute2, util-linux) found";
     }
-    const char* b = std::getenv("VTLOC_BUILD_DIR");
-    bin_ = fs::path(b ? b : ".") / "bin";
-    home_ = fs::temp_directory_path() /
-            ("vtloc-2h-" + std::to_string(::getpid()) + "-" +
-             ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(home_);
-    fs::create_directories(home_);
+    bin_ = build_bin_dir();
+    home_ = fresh_test_dir("vtloc-2h-");
     a_ = make_namespace();
     b_ = make_namespace();
     if (!a_ || !b_) GTEST_SKIP() << "`unshare --net` failed here (no CAP_SYS_ADMIN?)";
