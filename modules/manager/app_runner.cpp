@@ -40,6 +40,19 @@ std::string where(const ports::Application& app, int line) {
   return app.file + (line > 0 ? ":" + std::to_string(line) : "");
 }
 
+// A node server's port name, as YarpBroker makes it: "/" prefixed when missing.
+std::string node_port(const std::string& node) {
+  return !node.empty() && node.front() == '/' ? node : "/" + node;
+}
+
+// The yarprun alias of the index-th module: unique within the run, without spaces or '/'.
+std::string node_tag(const ports::Application& app, std::size_t index, const std::string& name) {
+  std::string tag = app.name + ":" + std::to_string(index) + ":" + name;
+  for (char& c : tag)
+    if (c == ' ' || c == '/' || c == '\t') c = ':';
+  return tag;
+}
+
 }  // namespace
 
 void note(const std::string& message) {
@@ -60,12 +73,8 @@ AppRunner::~AppRunner() = default;
 void AppRunner::check() const {
   for (const auto& m : app_.modules) {
     const std::string who = "module '" + m.name + "' (" + where(app_, m.line) + ")";
-    if (!is_local_node(m.node)) {
-      throw std::runtime_error(who + " runs on node '" + m.node +
-                               "': vtloc-manager starts modules on this machine only "
-                               "(node localhost or 127.0.0.1) and never contacts other hosts");
-    }
-    if (ports::find_executable(m.name).empty())
+    const bool local = is_local_node(m.node);
+    if (local && ports::find_executable(m.name).empty())
       throw std::runtime_error(who + ": executable not found next to vtloc-manager or in $PATH");
     try {
       split_arguments(m.parameters);
@@ -73,10 +82,21 @@ void AppRunner::check() const {
       throw std::runtime_error(who + ": " + e.what());
     }
     if (!m.deployer.empty() || !m.display.empty() || !m.stdio.empty())
-      note(who +
-           ": <deployer>, <display> and <stdio> are ignored (local launch, output inherited)");
+      note(who + ": <deployer>, <display> and <stdio> are ignored (output inherited" +
+           (local ? std::string(")") : " by the node server)"));
     if (!m.prefix.empty() && m.prefix.front() != '/')
       throw std::runtime_error(who + ": prefix '" + m.prefix + "' must start with '/'");
+  }
+}
+
+void AppRunner::check_nodes() const {
+  for (const auto& m : app_.modules) {
+    if (is_local_node(m.node)) continue;
+    const std::string node = node_port(m.node);
+    if (!names_.query(node))
+      throw std::runtime_error("module '" + m.name + "' (" + where(app_, m.line) + ") runs on " +
+                               node + ", which no node server serves: start `vtloc-run --server " +
+                               node + "` (or yarprun --server " + node + ") on that machine");
   }
 }
 
@@ -112,14 +132,32 @@ bool AppRunner::wait_for(const ports::AppPortDependency& d, const std::string& w
 
 bool AppRunner::launch(ModuleState& m) {
   const ports::AppModule& spec = *m.spec;
-  ports::LaunchSpec launch;
-  launch.executable = ports::find_executable(spec.name);
-  launch.args = split_arguments(spec.parameters);
-  launch.environment = spec.environment;
-  if (!spec.prefix.empty()) launch.environment.emplace_back("YARP_PORT_PREFIX", spec.prefix);
-  launch.workdir = spec.workdir;
+  std::vector<std::pair<std::string, std::string>> environment = spec.environment;
+  if (!spec.prefix.empty()) environment.emplace_back("YARP_PORT_PREFIX", spec.prefix);
+  std::string where_text;
   try {
-    m.process = std::make_unique<ports::ChildProcess>(launch);
+    if (is_local_node(spec.node)) {
+      ports::LaunchSpec launch;
+      launch.executable = ports::find_executable(spec.name);
+      launch.args = split_arguments(spec.parameters);
+      launch.environment = environment;
+      launch.workdir = spec.workdir;
+      m.process = std::make_unique<LocalProcess>(launch);
+      where_text = "pid " + std::to_string(m.process->pid());
+    } else {
+      // As YarpBroker::runProperty: the command line is the name and the parameters, the
+      // environment "K=V;K2=V2".
+      std::string env;
+      for (const auto& [k, v] : environment) env += (env.empty() ? "" : ";") + k + "=" + v;
+      const std::string command =
+          spec.parameters.empty() ? spec.name : spec.name + " " + spec.parameters;
+      const std::string tag =
+          node_tag(app_, static_cast<std::size_t>(&m - modules_.data()), spec.name);
+      m.process =
+          std::make_unique<NodeProcess>(node_port(spec.node), tag, command, spec.workdir, env);
+      where_text =
+          "on " + node_port(spec.node) + " as " + tag + ", pid " + std::to_string(m.process->pid());
+    }
   } catch (const std::exception& e) {
     m.state = "failed";
     m.detail = e.what();
@@ -127,7 +165,7 @@ bool AppRunner::launch(ModuleState& m) {
     return false;
   }
   m.state = "running";
-  std::string line = "started " + spec.name + " (pid " + std::to_string(m.process->pid()) + ")";
+  std::string line = "started " + spec.name + " (" + where_text + ")";
   if (!spec.parameters.empty()) line += ": " + spec.parameters;
   if (!spec.prefix.empty()) line += " [prefix " + spec.prefix + "]";
   note(line);
@@ -316,10 +354,6 @@ int AppRunner::execute() {
   if (options_.run) check();  // --connect alone launches nothing: the modules are not checked
   if (options_.run || options_.connect) {
     const ports::NameServerAddress ns = names_.server();  // throws naming the missing file
-    if (!is_loopback_host(ns.host)) {
-      throw std::runtime_error("the name server is at " + ns.host + ":" + std::to_string(ns.port) +
-                               ": vtloc-manager only talks to servers on this machine");
-    }
     try {
       names_.list();
     } catch (const std::exception& e) {
@@ -330,6 +364,7 @@ int AppRunner::execute() {
     note("application " + app_.name + " (" + app_.file + "), name server " + ns.host + ":" +
          std::to_string(ns.port));
   }
+  if (options_.run) check_nodes();
   if (options_.run) {
     bool ok = true;
     for (const auto& d : app_.dependencies) ok = ok && wait_for(d, "application");

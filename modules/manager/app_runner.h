@@ -1,7 +1,9 @@
 #pragma once
 // Runs a loaded yarpmanager application as yarpmanager's `run` and `connect` do (yarp-protocol
-// reference §7), for modules on this machine only:
-//   1. every module must be on node localhost/127.0.0.1 (else an error before anything starts);
+// reference §7):
+//   1. a module on node localhost (or 127.0.0.1) is started here, any other node names a node
+//      server (/NODE: vtloc-run or YARP's yarprun), which must be registered before anything
+//      starts and then starts, watches and stops the module over yarprun's protocol;
 //   2. the application's external <dependencies> must exist;
 //   3. for each module in order: wait for its <dependencies> ports (each with its timeout;
 //      0 = no limit), start it (parameters, environment, YARP_PORT_PREFIX from <prefix>,
@@ -23,8 +25,8 @@
 #include <string>
 #include <vector>
 
+#include "module_process.h"
 #include "vtloc/ports/application.h"
-#include "vtloc/ports/child_process.h"
 #include "vtloc/ports/name_client.h"
 
 namespace vtloc::manager {
@@ -49,6 +51,8 @@ class AppRunner {
   /// Checks that every module can be launched here (node, executable, parameters); throws
   /// std::runtime_error naming the module and the problem.
   void check() const;
+  /// Every node server the modules name is registered (before anything starts).
+  void check_nodes() const;
   /// The whole run; returns the exit status (0: every module started and ended cleanly).
   int execute();
   nlohmann::json report() const;
@@ -56,7 +60,7 @@ class AppRunner {
  private:
   struct ModuleState {
     const ports::AppModule* spec = nullptr;
-    std::unique_ptr<ports::ChildProcess> process;
+    std::unique_ptr<ModuleProcess> process;
     std::string state = "pending";  // pending, waiting, running, exited, stopped, killed, failed
     std::string detail;
     int restarts = 0;

@@ -16,17 +16,18 @@
 namespace {
 
 constexpr const char* kHelp =
-    R"(vtloc-manager: run a yarpmanager application (modules on this machine only).
+    R"(vtloc-manager: run a yarpmanager application (here and on yarprun nodes).
 
 usage: vtloc-manager --application FILE.xml [--run] [--connect] [--stop-after S] [options]
 
   --application FILE  the application XML (yarpmanager format; nested applications are looked
                       up by <name> among the .xml files of the same directory)
-  --run               start every module (node localhost or 127.0.0.1; any other node is an
-                      error): wait for its <dependencies> ports (with their timeouts), then
-                      start it with its parameters, environment, <prefix> (YARP_PORT_PREFIX)
-                      and workdir; executables are looked up next to vtloc-manager, then in
-                      $PATH. Then supervise until SIGINT/SIGTERM, --stop-after, or every module
+  --run               start every module: wait for its <dependencies> ports (with their
+                      timeouts), then start it with its parameters, environment, <prefix>
+                      (YARP_PORT_PREFIX) and workdir. Node localhost (or 127.0.0.1): here,
+                      the executable looked up next to vtloc-manager, then in $PATH. Any other
+                      node: by the node server /NODE (vtloc-run --server /NODE, or YARP's
+                      yarprun), which must be registered before anything starts. Then supervise until SIGINT/SIGTERM, --stop-after, or every module
                       has ended, and stop the modules: SIGTERM, then SIGKILL after --grace.
                       A module whose <ensure><restart>on-failure</restart></ensure> (or always;
                       attribute max, default 5) asks for it is started again 1 s after it ends.
@@ -42,8 +43,8 @@ usage: vtloc-manager --application FILE.xml [--run] [--connect] [--stop-after S]
   --help              this text
 
 Without --run and --connect the file is loaded and checked, and its content printed.
-Needs a running name server (vtloc-server) for --run and --connect; never contacts other
-hosts. Progress lines go to stderr. Exit status: 0 when everything started and stopped cleanly
+Needs a running name server (vtloc-server, or yarpserver) for --run and --connect; talks only
+to it and to the ports and node servers it names. Progress lines go to stderr. Exit status: 0 when everything started and stopped cleanly
 (with --connect alone: every connection made), 1 otherwise, 2 on bad usage.
 )";
 

@@ -312,6 +312,9 @@ TEST_F(Dataset, BadLinesAreSkippedAndCountedAndHalfWrittenFoldersRefused) {
   EXPECT_EQ(s.find("truncated").asInt64(), 1) << s.toString();
   EXPECT_EQ(s.find("messages").asInt64(), 2) << s.toString();
   ASSERT_TRUE(wait_state(*c, "stopped"));
+  // "stopped" is reported once the last write is issued: its message may still be on its way
+  // (got 3 messages below once in five runs under ctest -j2 without this wait).
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
   reader.take();
   EXPECT_EQ(call(*c, "play").get(0).asString(), "ok");
   ASSERT_TRUE(reader.wait_for(2));

@@ -1,8 +1,9 @@
 // vtloc-manager as a process: it starts the localizer from an application file (dependency
 // wait, prefix, connections with their protocols), the localizer localises a simulated cloud
-// sent through a managed connection, and SIGINT stops everything. Also: remote nodes and
-// unmet dependencies are refused, environment/workdir reach the child, a module that ignores
-// SIGTERM is killed after the grace period, and the committed application files load and run.
+// sent through a managed connection, and SIGINT stops everything. Also: nodes without a node
+// server and unmet dependencies are refused, environment/workdir reach the child, a module that
+// ignores SIGTERM is killed after the grace period, and the committed application files load and
+// run.
 #include <nlohmann/json.hpp>
 
 #include "module_fixture.h"
@@ -152,17 +153,18 @@ TEST_F(ModuleEnv, ManagerRestartsADeadModuleAndKeepsItsConnectionsUp) {
   EXPECT_EQ(j["modules"][0]["state"], "stopped");
 }
 
-TEST_F(ModuleEnv, ManagerRefusesRemoteNodesAndUnmetDependencies) {
+TEST_F(ModuleEnv, ManagerRefusesUnservedNodesAndUnmetDependencies) {
   const std::string manager = (bin_ / "vtloc-manager").string();
   const auto remote = write_file("remote.xml", R"(<application><name>remote</name>
   <module><name>vtloc-localizer</name><node>icub-gpu</node></module>
 </application>)");
   auto [rc, out] = run_captured(manager + " --application " + remote.string() + " --run");
   EXPECT_EQ(rc, 1);
-  EXPECT_NE(out.find("icub-gpu"), std::string::npos) << out;
+  // No node server /icub-gpu is registered: refused before anything starts.
+  EXPECT_NE(out.find("vtloc-run --server /icub-gpu"), std::string::npos) << out;
   EXPECT_EQ(out.find("started"), std::string::npos) << out;
 
-  // --connect alone starts nothing (a remote module is then irrelevant) and makes connections.
+  // --connect alone starts nothing (a module's node is then irrelevant) and makes connections.
   vp::Port a;
   a.open("/a:o", port_options());
   vp::BufferedPort<vp::Bottle> b;

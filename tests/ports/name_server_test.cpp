@@ -390,6 +390,26 @@ TEST_F(NameServerTest, PersistentConnectionIsRestoredWhenAPortComesBack) {
   EXPECT_EQ(server_->apply(Bottle("subscribe"), "127.0.0.1").toString(), "subscriptions");
 }
 
+// YARP 3.12.3's NetworkClock subscribes with carrier-qualified names as Contact::toString writes
+// them ("tcp:/" + "/port"); yarpdatadumper with YARP_CLOCK sent exactly this text line
+// (captured against vtloc-server, 2026-12-24) and then waited for a clock that never came.
+TEST_F(NameServerTest, SubscribeWithYarpsCarrierQualifiedNamesConnects) {
+  NameClient nc(addr_);
+  Port out;
+  out.open("/sim/clock:o", port_options());
+  BufferedPort<Bottle> in;
+  in.open("/vm/dumper/42/clock:i", port_options());
+  auto s = dial();
+  s->write("NAME_SERVER subscribe tcp://sim/clock:o tcp://vm/dumper/42/clock:i\n");
+  s->read_line();
+  bool connected = false;
+  for (int i = 0; i < 300 && !connected; ++i) {
+    connected = connection_carrier(nc, "/sim/clock:o", "/vm/dumper/42/clock:i").has_value();
+    if (!connected) std::this_thread::sleep_for(10ms);
+  }
+  EXPECT_TRUE(connected);
+}
+
 TEST_F(NameServerTest, PersistToExpiresWhenItsInputCloses) {
   NameClient nc(addr_);
   Port out;

@@ -6,10 +6,13 @@
 namespace vtloc::ports {
 
 ParsedName parse_port_name(const std::string& text) {
-  // "tcp://p" -> carrier tcp, port /p; "/p" -> port /p.
+  // "tcp:/p" -> carrier tcp, port /p; "/p" -> port /p. YARP's clients write a carrier and a
+  // port name as Contact::toString does, "tcp:/" + "/p" = "tcp://p" (a persistent connection
+  // from NetworkClock arrives so): that is port /p too.
   const std::size_t sep = text.find(":/");
   if (sep == std::string::npos || sep == 0 || text[0] == '/') return {"", text};
-  return {text.substr(0, sep), text.substr(sep + 1)};
+  const bool doubled = text.compare(sep, 3, "://") == 0;
+  return {text.substr(0, sep), text.substr(sep + (doubled ? 2 : 1))};
 }
 
 std::vector<Subscriptions::Action> Subscriptions::subscribe(const std::string& src_full,

@@ -61,6 +61,7 @@ class BufferedPort {
   // ---- writing
   T& prepare() { return prepared_; }  // reused between writes: clear it before filling
   // A Stamp or any Portable with a text form (envelope.h) for the next writes.
+  void setEnvelope(const Stamp& s) { envelope_.set(s); }  // also setEnvelope({seq, time})
   template <Portable E>
   void setEnvelope(const E& e) {
     envelope_.set(e);

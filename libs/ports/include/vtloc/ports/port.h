@@ -41,6 +41,7 @@ class Port {
 
   // Envelope for the next writes (a Stamp or any Portable with a text form, envelope.h); with
   // auto-stamping every write gets a Stamp of seq+1 and the time now.
+  void setEnvelope(const Stamp& s) { envelope_.set(s); }  // also setEnvelope({seq, time})
   template <Portable E>
   void setEnvelope(const E& e) {
     envelope_.set(e);
