@@ -104,7 +104,8 @@ TEST(SigTypes, PointCloudLargeRoundTripAndErrors) {
 
 // Clouds of the other YARP point types, laid out by hand from yarp/sig/PointCloudTypes.h (packed
 // structs; a YARP writer sends sizeof(T) bytes per point after the same header): the reader
-// keeps x y z of each point.
+// keeps x y z of each point. (A real YARP 3.12.3 PointCloud<DataXYZRGBA> of 3 points was 117
+// bytes, 21 + 3 x 32, and read as its points; so was a DataXYZI cloud at 32 bytes a point.)
 namespace {
 std::string float_bytes(std::initializer_list<float> fs) {
   std::string s;
