@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <thread>
+
 #include "hex.h"
 #include "local_port_options.h"
 #include "vtloc/ports/buffered_port.h"
@@ -238,6 +240,38 @@ TEST(PortAdminYarp, StarOverTcpIsOnlyAcknowledged) {
       hex("59 41 0A 00 00 00 52 50 01 01 FF FF FF FF FF FF FF FF 0A 00 00 00 00 00 00 00 02 "
           "00 00 00 7E 00 00 01 2A 00"));  // the string command "*"
   EXPECT_EQ(to_hex(s->read_exact(8)), "59 41 00 00 00 00 52 50");
+}
+
+// 'r' reverses the connection: a real `yarp write /w` acknowledged it, listed "Sending output
+// from /w to /peer" and then sent its next message on the same socket as to any reader
+// (captured 2026-12-24: these bytes).
+TEST(PortAdminYarp, RReversesTheInputIntoAnOutput) {
+  Port w;
+  w.open("/w", local());
+  auto s = dial(w.core(), hex("59 41 E4 1E 00 00 52 50 06 00 00 00 2F 70 65 65 72 00"));  // /peer
+  s->read_exact(8);
+  exchange(*s,
+           hex("59 41 0A 00 00 00 52 50 01 01 FF FF FF FF FF FF FF FF 0A 00 00 00 00 00 00 00 02 "
+               "00 00 00 7E 00 00 01 72 00"),  // the string command "r"
+           hex("59 41 00 00 00 00 52 50"));
+  for (int i = 0; i < 200 && w.core().outputNames().empty(); ++i) std::this_thread::sleep_for(5ms);
+  EXPECT_EQ(w.core().outputNames(), std::vector<std::string>{"/peer"});
+  std::thread writer([&] { EXPECT_TRUE(w.write(Bottle::fromString("hello world"))); });
+  expect_bytes(*s, hex("59 41 0A 00 00 00 52 50 02 01 FF FF FF FF FF FF FF FF 08 00 00 00 1A 00 00 "
+                       "00 00 00 00 00 00 00 00 00 7E 44 00 01 04 01 00 00 02 00 00 00 05 00 00 00 "
+                       "68 65 6C 6C 6F 05 00 00 00 77 6F 72 6C 64"));
+  s->write(hex("59 41 00 00 00 00 52 50"));
+  writer.join();
+  // An RPC server takes no outputs: the connection stays an input (acknowledged as a command).
+  RpcServer rpc;
+  rpc.open("/rpc", local());
+  auto r = dial(rpc.port().core(), hex("59 41 E4 1E 00 00 52 50 06 00 00 00 2F 70 65 65 72 00"));
+  r->read_exact(8);
+  exchange(*r,
+           hex("59 41 0A 00 00 00 52 50 01 01 FF FF FF FF FF FF FF FF 0A 00 00 00 00 00 00 00 02 "
+               "00 00 00 7E 00 00 01 72 00"),
+           hex("59 41 00 00 00 00 52 50"));
+  EXPECT_TRUE(rpc.port().core().outputNames().empty());
 }
 
 // Over plain text (CONNECT, no acks) a real YARP RPC server (`yarp rpcserver /s`) still writes

@@ -38,6 +38,11 @@ void OutputUnit::open(const std::string& sender) {
   stream_->set_timeout(opts_.timeout);
 }
 
+void OutputUnit::adopt(std::shared_ptr<TcpStream> stream) {
+  stream_ = std::move(stream);
+  stream_->set_timeout(opts_.timeout);
+}
+
 void OutputUnit::read_ack() {
   auto extra = parse_ack(stream_->read_exact(kAckSize));
   if (!extra) throw ProtocolError("expected an ack from " + target_);

@@ -27,6 +27,9 @@ class OutputUnit {
 
   // Connects and performs the carrier handshake with our name as sender; throws on failure.
   void open(const std::string& sender_name);
+  // Takes over a connection whose handshake is done: an input the peer reversed with the port
+  // command 'r' (PortCoreInputUnit swaps the route and adds it as an output).
+  void adopt(std::shared_ptr<TcpStream> stream);
   // Sends one message; with `reply`, waits for and parses the reply. Throws on failure.
   void send(std::string_view object, const std::string& envelope, Bottle* reply);
   // Background: true if it was idle and took the message.
@@ -56,7 +59,7 @@ class OutputUnit {
   Carrier carrier_;
   PortOptions opts_;
   std::timed_mutex send_mutex_;
-  std::unique_ptr<TcpStream> stream_;
+  std::shared_ptr<TcpStream> stream_;
   // under send_mutex_: the unsent tail of a posted message, and whether its ack is owed
   std::string rest_head_;
   std::shared_ptr<const std::string> rest_object_;

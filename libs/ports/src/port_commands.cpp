@@ -80,7 +80,7 @@ std::string PortCore::portCommand(const std::string& command) {
       return line("Could not find an incoming connection from " + source);
     }
     case 'r':
-      return {};  // reversing a connection into an output is not implemented: only the ack
+      return {};  // over binary carriers the input unit reverses the connection; text: the ack
     default:
       return line("Port command not understood.") +
              line("Type d to send data to the port's owner.") + line("Type ? for help.");

@@ -347,6 +347,25 @@ bool PortCore::addOutput(const Contact& target, Carrier carrier, std::string* wh
   return true;
 }
 
+bool PortCore::adoptReversedInput(const std::string& peer, std::shared_ptr<TcpStream> stream,
+                                  Carrier carrier, std::string* why) {
+  if (!open_ || !opts_.allow_outputs) {
+    if (why) *why = open_ ? "Outputs not allowed" : "port is not open";
+    return false;
+  }
+  removeOutput(peer);
+  if (outputCount() >= opts_.max_outputs) {
+    if (why) *why = "RPC output already connected";
+    return false;
+  }
+  auto unit = std::make_shared<OutputUnit>(
+      peer, Contact{peer, stream->remote().host, stream->remote().port, "tcp"}, carrier, opts_);
+  unit->adopt(std::move(stream));
+  std::lock_guard<std::mutex> lk(outputs_mutex_);
+  outputs_.push_back(unit);
+  return true;
+}
+
 bool PortCore::removeOutput(const std::string& target) {
   std::shared_ptr<OutputUnit> found;
   {

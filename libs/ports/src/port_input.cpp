@@ -15,6 +15,7 @@ struct InputServer {
   PortCore& core;
   InputUnit& unit;
   TcpStream& s;
+  bool handed_over = false;  // reversed ('r') into an output: the stream is not ours to close
 
   std::string who() const {
     return core.name() + " <- " + (unit.sender.empty() ? s.remote().to_string() : unit.sender);
@@ -123,6 +124,8 @@ struct InputServer {
         std::string out;
         admin(object, false).appendBinary(out, core.opts_.dialect);
         s.write(out);
+      } else if (cmd.ch == 'r' && reverse(carrier, acks)) {
+        return;  // the connection is now one of the port's outputs
       } else if (cmd.ch == 'd' || cmd.ch == 'D') {
         payload.erase(0, used);  // the object, without copying 100 kB clouds again
         Message msg{std::move(payload), cmd.envelope(),  unit.sender, carrier,
@@ -144,6 +147,26 @@ struct InputServer {
       }
       if (acks) s.write(encode_ack());
     }
+  }
+
+  // 'r' (PortCoreInputUnit): acknowledged, then the peer becomes a reader of this port on the
+  // same connection. False (the connection stays an input) when the port takes no outputs.
+  bool reverse(Carrier carrier, bool acks) {
+    std::shared_ptr<TcpStream> stream = unit.stream;
+    const std::string peer = unit.sender.empty() ? s.remote().to_string() : unit.sender;
+    std::string why;
+    if (!stream || !core.opts_.allow_outputs) {
+      log_warn(who() + ": 'r' (reverse the connection) refused: outputs are not allowed here");
+      return false;
+    }
+    if (acks) s.write(encode_ack());
+    if (!core.adoptReversedInput(peer, std::move(stream), carrier, &why)) {
+      log_warn(who() + ": 'r' (reverse the connection) failed: " + why);
+      throw ConnectionClosed("reversal refused");
+    }
+    handed_over = true;
+    log_debug(core.name() + ": connection from " + peer + " reversed into an output");
+    return true;
   }
 
   std::string read_bottle_text() { return read_text_bottle(s, core.opts_.max_message_bytes); }
@@ -208,7 +231,7 @@ struct InputServer {
 void PortCore::serve(std::shared_ptr<InputUnit> unit) {
   std::shared_ptr<TcpStream> stream = unit->stream;
   TcpStream& s = *stream;
-  InputServer server{*this, *unit, s};
+  InputServer server{*this, *unit, s, false};
   unit->tid = static_cast<long>(::gettid());
   try {
     s.set_timeout(opts_.handshake_timeout);
@@ -236,7 +259,7 @@ void PortCore::serve(std::shared_ptr<InputUnit> unit) {
   } catch (const std::exception& e) {
     log_warn(server.who() + ": dropping connection: " + e.what());
   }
-  s.close();
+  if (!server.handed_over) s.close();
   {
     // Free the socket and its descriptors now, not when the next connection arrives.
     std::lock_guard<std::mutex> lk(inputs_mutex_);

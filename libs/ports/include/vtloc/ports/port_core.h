@@ -114,6 +114,10 @@ class PortCore {
   bool addOutput(const std::string& target, std::optional<Carrier> carrier = std::nullopt,
                  std::string* why = nullptr);
   bool addOutput(const Contact& target, Carrier carrier, std::string* why = nullptr);
+  // The port command 'r': the input connection from `peer` becomes an output to it (its
+  // handshake done, the stream handed over). False, nothing taken, when outputs are refused.
+  bool adoptReversedInput(const std::string& peer, std::shared_ptr<TcpStream> stream,
+                          Carrier carrier, std::string* why = nullptr);
   bool removeOutput(const std::string& target);
   bool removeInput(const std::string& source);
   std::vector<std::string> outputNames() const;
