@@ -110,11 +110,7 @@ void BM_BoardPose(benchmark::State& state) {
   camera.set_object_texture(groundtruth::board_on_object(
       groundtruth::BoardTexture(scene().spec), groundtruth::sheet_to_object(scene().spec, kBox)));
   const sim::RgbdImage image = camera.capture(scene().world);
-  groundtruth::CameraModel model;
-  model.fx = c.intrinsics.fx, model.fy = c.intrinsics.fy;
-  model.cx = c.intrinsics.cx, model.cy = c.intrinsics.cy;
-  model.width = c.intrinsics.width, model.height = c.intrinsics.height;
-  model.pose = c.pose;
+  const groundtruth::CameraModel model = groundtruth::camera_model(c.intrinsics, c.pose);
   const groundtruth::ImageView view{image.width, image.height, 3, 0, image.rgb.data()};
   int markers = 0;
   for (auto _ : state) {

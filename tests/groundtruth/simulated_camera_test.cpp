@@ -17,14 +17,6 @@ namespace {
 
 const geometry::Vector3 kBox{0.24, 0.17, 0.055};
 
-CameraModel camera_model(const sim::ColourCameraConfig& c) {
-  CameraModel m;
-  m.fx = c.intrinsics.fx, m.fy = c.intrinsics.fy, m.cx = c.intrinsics.cx, m.cy = c.intrinsics.cy;
-  m.width = c.intrinsics.width, m.height = c.intrinsics.height;
-  m.pose = c.pose;
-  return m;
-}
-
 TEST(SimulatedCamera, BoardOnTheBoxGivesItsPoseWithinTheTargets) {
   const BoardSpec spec;  // 6 x 4 markers of 27 mm, as on the thesis's box
   double worst_mm = 0, worst_deg = 0;
@@ -39,7 +31,7 @@ TEST(SimulatedCamera, BoardOnTheBoxGivesItsPoseWithinTheTargets) {
     camera.set_object_texture(board_on_object(BoardTexture(spec), sheet_to_object(spec, kBox)));
     const sim::RgbdImage image = camera.capture(world);
     const ImageView view{image.width, image.height, 3, 0, image.rgb.data()};
-    const auto estimate = estimate_board_pose(view, spec, camera_model(c));
+    const auto estimate = estimate_board_pose(view, spec, camera_model(c.intrinsics, c.pose));
     ASSERT_TRUE(estimate) << "seed " << seed;
     EXPECT_EQ(estimate->markers, spec.marker_count());
     const geometry::Pose measured = estimate->board_in_root * sheet_to_object(spec, kBox);

@@ -16,10 +16,7 @@ sim::ColourCameraConfig camera_config() {
 groundtruth::BoardTrackerConfig tracker_config(const geometry::TriangleMesh& object) {
   groundtruth::BoardTrackerConfig t;
   const sim::ColourCameraConfig c = camera_config();
-  t.camera.fx = c.intrinsics.fx, t.camera.fy = c.intrinsics.fy;
-  t.camera.cx = c.intrinsics.cx, t.camera.cy = c.intrinsics.cy;
-  t.camera.width = c.intrinsics.width, t.camera.height = c.intrinsics.height;
-  t.camera.pose = c.pose;
+  t.camera = groundtruth::camera_model(c.intrinsics, c.pose);
   t.estimate.min_markers = 4;  // vtloc-gtruth-tracker's default
   t.object_in_board = groundtruth::sheet_to_object(t.board, geometry::bounding_box(object).sizes());
   return t;

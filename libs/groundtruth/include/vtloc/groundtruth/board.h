@@ -56,6 +56,16 @@ struct CameraModel {
 /// Throws std::invalid_argument for non-finite or non-positive focal lengths, non-positive
 /// image sizes or a non-unit orientation.
 void validate(const CameraModel& camera);
+/// The model of a camera described elsewhere by a pinhole struct with members fx, fy, cx, cy,
+/// width, height (sim::CameraIntrinsics: the simulated camera that renders the board).
+template <class Pinhole>
+CameraModel camera_model(const Pinhole& k, const geometry::Pose& pose) {
+  CameraModel m;
+  m.fx = k.fx, m.fy = k.fy, m.cx = k.cx, m.cy = k.cy;
+  m.width = k.width, m.height = k.height;
+  m.pose = pose;
+  return m;
+}
 
 /// A borrowed 8-bit image: 1 (grey), 3 (BGR) or 4 (BGRA) interleaved channels, rows `stride`
 /// bytes apart (stride 0 means width * channels).
