@@ -21,6 +21,7 @@
 #include "vtloc/geometry/ray_caster.h"
 #include "vtloc/geometry/sampling.h"
 #include "vtloc/geometry/simd.h"
+#include "vtloc/geometry/statistics.h"
 #include "vtloc/mupf/localization_setup.h"
 #include "vtloc/mupf/point_filter.h"
 #include "vtloc/mupf/pose_by_pose_model.h"
@@ -113,10 +114,7 @@ double process_cpu_ms() {
   return static_cast<double>(t.tv_sec) * 1e3 + static_cast<double>(t.tv_nsec) * 1e-6;
 }
 
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
+using vtloc::geometry::median;
 
 bool parse_positive(const char* text, double& value) {
   char* end = nullptr;

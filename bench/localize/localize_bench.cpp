@@ -17,6 +17,7 @@
 #include "cli_main.h"
 #include "cli_numbers.h"
 #include "scenario.h"
+#include "vtloc/geometry/statistics.h"
 #include "vtloc/mupf/localization_setup.h"
 
 using namespace vtloc;
@@ -66,19 +67,8 @@ std::vector<std::string> split(const std::string& s) {
   return out;
 }
 
-double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
-double percentile(std::vector<double> v, double q) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const auto i = static_cast<std::size_t>(std::ceil(q * static_cast<double>(v.size())) - 1);
-  return v[std::min(i, v.size() - 1)];
-}
+using vtloc::geometry::median;
+using vtloc::geometry::quantile;
 
 struct Case {
   std::string mesh, preset;
@@ -100,7 +90,7 @@ void print_case(const Case& c) {
       "%6.0fms %6.0fms\n",
       c.mesh.c_str(), c.faces, c.preset.c_str(), c.points, c.threads, c.successes, c.trials,
       median(c.translation_mm), median(c.rotation_deg), 1e3 * median(c.time_s),
-      1e3 * percentile(c.time_s, 0.9), 1e3 * median(c.steps_s), 1e3 * median(c.refine_s),
+      1e3 * quantile(c.time_s, 0.9), 1e3 * median(c.steps_s), 1e3 * median(c.refine_s),
       1e3 * median(c.hypotheses_s), 1e3 * median(c.polish_s));
   std::fflush(stdout);
 }
@@ -143,7 +133,7 @@ nlohmann::json case_json(const Case& c, const mupf::ModelTimings& build, double 
           {"median_translation_mm", median(c.translation_mm)},
           {"median_rotation_deg", median(c.rotation_deg)},
           {"median_s", median(c.time_s)},
-          {"p90_s", percentile(c.time_s, 0.9)},
+          {"p90_s", quantile(c.time_s, 0.9)},
           {"median_steps_s", median(c.steps_s)},
           {"median_refine_s", median(c.refine_s)},
           {"median_hypotheses_s", median(c.hypotheses_s)},

@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "vtloc/geometry/object_library.h"
+#include "vtloc/geometry/statistics.h"
 #include "vtloc/mupf/localization_setup.h"
 #include "vtloc/mupf/tracking_setup.h"
 #include "vtloc/ports/admin_client.h"
@@ -47,14 +48,8 @@ const char* kHelp =
     "  --particles N  tracking particles (default: the library's, 300)\n"
     "  --json         print the results as JSON instead of a table\n";
 
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v.empty() ? 0.0 : v[v.size() / 2];
-}
-double quantile(std::vector<double> v, double q) {
-  std::sort(v.begin(), v.end());
-  return v.empty() ? 0.0 : v[std::min(v.size() - 1, static_cast<std::size_t>(q * v.size()))];
-}
+using vtloc::geometry::median;
+using vtloc::geometry::quantile;
 
 /// Three fingertips on the thesis box at `pose` (top face, +x and +y faces), jittered per sample.
 std::vector<vg::Vector3> contacts_at(const vg::Pose& pose, int k) {

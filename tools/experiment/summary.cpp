@@ -4,25 +4,14 @@
 #include <cmath>
 #include <cstdio>
 
+#include "vtloc/geometry/statistics.h"
+
 namespace vtloc::experiment {
 
 namespace {
 
-double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  const std::size_t mid = v.size() / 2;
-  std::nth_element(v.begin(), v.begin() + mid, v.end());
-  double m = v[mid];
-  if (v.size() % 2 == 0) m = 0.5 * (m + *std::max_element(v.begin(), v.begin() + mid));
-  return m;
-}
-
-double rmse(const std::vector<double>& v) {
-  if (v.empty()) return 0.0;
-  double s = 0.0;
-  for (double x : v) s += x * x;
-  return std::sqrt(s / v.size());
-}
+using geometry::median;
+using geometry::rmse;
 
 double maximum(const std::vector<double>& v) {
   return v.empty() ? 0.0 : *std::max_element(v.begin(), v.end());
