@@ -34,9 +34,6 @@ RunSettings read_settings(const ports::ResourceFinder& rf) {
 }
 
 RunServerModule::RunServerModule() {
-  const auto text = [](const std::string& s) {
-    return [s](const ports::Bottle&, ports::Bottle& reply) { reply.addString(s); };
-  };
   handlers_ = {
       {"which",
        [](const ports::Bottle& r, ports::Bottle& reply) {
@@ -71,9 +68,9 @@ RunServerModule::RunServerModule() {
                                                                                : "sigterm FAILED");
        }},
       {"sigtermall",
-       [this, text](const ports::Bottle& r, ports::Bottle& reply) {
+       [this](const ports::Bottle&, ports::Bottle& reply) {
          table_->signal_all(SIGTERM);
-         text("sigtermall OK")(r, reply);
+         reply.addString("sigtermall OK");
        }},
       {"ps", [this](const ports::Bottle&, ports::Bottle& reply) { reply = table_->ps(); }},
       {"isrunning",

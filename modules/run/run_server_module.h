@@ -34,10 +34,9 @@ class RunServerModule : public ports::RFModule {
   bool updateModule() override;
   bool close() override;
 
-  // One request as the RPC port answers it (public for tests of the table).
-  void answer(const ports::Bottle& request, ports::Bottle& reply);
-
  private:
+  // One request: the first of yarprun's groups present decides.
+  void answer(const ports::Bottle& request, ports::Bottle& reply);
   using Handler = std::function<void(const ports::Bottle& request, ports::Bottle& reply)>;
   void start(const ports::Bottle& request, ports::Bottle& reply);
 

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "local_port_options.h"
 #include "vtloc/ports/buffered_port.h"
 #include "vtloc/ports/point_cloud.h"
 #include "vtloc/ports/port.h"
@@ -11,11 +12,7 @@
 using namespace vtloc::ports;
 
 namespace {
-PortOptions local() {
-  PortOptions o;
-  o.register_name = false;
-  return o;
-}
+PortOptions local() { return vtloc::ports::test::local_port_options(); }
 }  // namespace
 
 TEST(Envelope, TextOfStampBottleAndVector) {

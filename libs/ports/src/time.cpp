@@ -1,5 +1,6 @@
 #include "vtloc/ports/time.h"
 
+#include <atomic>
 #include <chrono>
 #include <cstdlib>
 #include <memory>
@@ -24,7 +25,12 @@ std::shared_ptr<NetworkClock>& network_clock() {
   return *c;
 }
 
+// Whether a network clock is set: Time::now() on the system clock (every auto-stamped write)
+// takes no lock.
+std::atomic<bool> g_network_clock{false};
+
 std::shared_ptr<NetworkClock> current() {
+  if (!g_network_clock.load(std::memory_order_acquire)) return nullptr;
   std::lock_guard<std::mutex> lock(clock_mutex());
   return network_clock();
 }
@@ -70,6 +76,7 @@ void Time::useNetworkClock(const std::string& clock, const std::string& local) {
   {
     std::lock_guard<std::mutex> lock(clock_mutex());
     old = std::exchange(network_clock(), std::move(c));
+    g_network_clock.store(true, std::memory_order_release);
   }
   if (old) old->wake_all();
 }
@@ -79,6 +86,7 @@ void Time::useSystemClock() {
   {
     std::lock_guard<std::mutex> lock(clock_mutex());
     old = std::exchange(network_clock(), nullptr);
+    g_network_clock.store(false, std::memory_order_release);
   }
   if (old) old->wake_all();
 }
